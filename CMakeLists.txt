@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.22)
+project(skillbridge VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# why: no -ffast-math; bit-reproducibility needs IEEE semantics (docs/physics.md).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(PkgConfig REQUIRED)
+# Bullet's double-precision build, as PyBullet uses; the pc file adds -DBT_USE_DOUBLE_PRECISION.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(doctest REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(mujoco QUIET)
+find_package(Threads REQUIRED)
+
+set(SB_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+configure_file(src/common/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)
+
+# Each library globs its own folder, so adding a file needs no edit here.
+function(sb_library name dir)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${dir}/*.cc)
+  if(_srcs)
+    add_library(${name} STATIC ${_srcs})
+    target_include_directories(${name} PUBLIC ${SB_SOURCE_ROOT} ${SB_SOURCE_ROOT}/src
+                               ${CMAKE_BINARY_DIR}/generated)
+    target_link_libraries(${name} PUBLIC ${ARGN})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${SB_SOURCE_ROOT} ${SB_SOURCE_ROOT}/src
+                               ${CMAKE_BINARY_DIR}/generated)
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
+endfunction()
+
+sb_library(sb_common src/common Eigen3::Eigen)
+sb_library(sb_physics src/physics sb_common PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML
+           assimp::assimp)
+sb_library(sb_env src/env sb_common)
+sb_library(sb_tasks tasks sb_env sb_physics)
+sb_library(sb_rl src/rl sb_env Threads::Threads)
+sb_library(sb_render render sb_common PkgConfig::OSMESA assimp::assimp)
+
+file(GLOB _cli_srcs CONFIGURE_DEPENDS src/cli/*.cc)
+add_executable(skillbridge ${_cli_srcs})
+target_link_libraries(skillbridge PRIVATE sb_tasks sb_rl sb_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(mujoco_FOUND)
+  target_link_libraries(skillbridge PRIVATE mujoco::mujoco)
+  target_compile_definitions(skillbridge PRIVATE SB_HAVE_MUJOCO=1)
+endif()
+
+enable_testing()
+add_subdirectory(tests)

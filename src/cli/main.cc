@@ -1,0 +1,26 @@
+// skillbridge: one executable, one subcommand per job. Only main() catches exceptions: it prints
+// the message and exits non-zero.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "build_info.h"
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"skillbridge: composing robot skills with learned transition policies, on Bullet"};
+  app.set_version_flag("--version", std::string("skillbridge ") + sb::kVersion);
+  app.require_subcommand(1);
+  sb::cli::AddRobotsCommand(app);
+  sb::cli::AddBenchCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "skillbridge: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

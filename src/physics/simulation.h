@@ -1,0 +1,161 @@
+#pragma once
+// Simulation: one robot (from a RobotModel) and its scene, stepped by Bullet's Featherstone
+// btMultiBody at a fixed substep. The only public face of Bullet in skillbridge; the
+// implementation (simulation.cc) is the only place that includes Bullet headers.
+//
+// State vectors follow MuJoCo's layout: qpos (nq x 1) and qvel (nv x 1) hold the moving joints
+// in RobotModel::dof_joints order (for a floating base, a 7-vector pose (x y z qw qx qy qz)
+// and a 6-vector (v_W, w_W) come first). Everything is in the world frame W unless named.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "physics/robot_model.h"
+#include "physics/types.h"
+
+namespace sb::physics {
+
+struct SimConfig {
+  double substep = 0.002;                  // s, one Bullet internal step
+  Vec3 gravity{0.0, 0.0, -9.81};           // m/s^2
+  int solver_iterations = 20;
+  // Bullet contact constraint mixing (see docs/physics.md).
+  double contact_erp = 0.2;
+  double friction_erp = 0.2;
+  double linear_slop = 0.0;
+  double collision_margin = 0.001;         // m, for boxes, cylinders and hulls
+  bool friction_anchors = true;            // Bullet's per-contact anchor for static friction
+  double divergence_limit = 1e5;           // |qvel| or |qpos| beyond this counts as divergence
+};
+
+// Bodies of a simulation: robot links and scene objects share one index space.
+using BodyId = int;
+enum class BodyKind { kRobotLink, kPlane, kStaticBox, kFreeBody, kMarker };
+
+struct BodyInfo {
+  std::string name;
+  BodyKind kind = BodyKind::kStaticBox;
+  int link = -1;   // robot link index for kRobotLink
+};
+
+struct FreeBodySpec {
+  Shape shape;       // kBox or kSphere, centred on the body frame
+  double mass = 1.0; // kg; inertia follows from the shape (uniform density)
+  Surface surface;
+  Eigen::Vector4d rgba{0.8, 0.3, 0.2, 1.0};
+};
+
+struct FreeBodyState {
+  Pose X_WB;
+  Vec3 v_WB = Vec3::Zero();   // linear velocity of the COM (m/s)
+  Vec3 w_WB = Vec3::Zero();   // angular velocity (rad/s)
+};
+
+struct Contact {
+  BodyId body_a = -1, body_b = -1;
+  Vec3 p_W = Vec3::Zero();    // point on body b's surface
+  Vec3 n_W = Vec3::Zero();    // normal from b towards a
+  double depth = 0.0;         // m, negative when penetrating
+  double normal_impulse = 0.0;  // N*s over the last substep
+};
+
+enum WarningKind { kWarnBadQpos = 0, kWarnBadQvel, kWarnBadFreeBody, kNumWarnings };
+struct WarningStat {
+  int count = 0;
+  int last_index = -1;  // dof (or free body) index of the last occurrence
+};
+
+// Everything needed to put a simulation back exactly: restoring a saved state and stepping gives
+// the same numbers as a fresh simulation set to that state (contact caches are cleared on both).
+struct SimState {
+  Eigen::VectorXd qpos, qvel, qacc, ctrl;
+  std::vector<FreeBodyState> free_bodies;
+  std::vector<Pose> static_poses;   // one per kStaticBox/kMarker body, in body order
+  double time = 0.0;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const SimConfig& config = {});
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // --- building the scene (before or between episodes) ---
+  // Adds the robot; only one per simulation. Its joints start at their `ref` positions.
+  void AddRobot(const RobotModel& model, const Pose& X_WBase = {});
+  BodyId AddPlane(const std::string& name, const Surface& surface,
+                  const Eigen::Vector4d& rgba = {0.9, 0.9, 0.9, 1.0});
+  BodyId AddStaticBox(const std::string& name, const Vec3& half_extents, const Pose& X_WB,
+                      const Surface& surface, const Eigen::Vector4d& rgba = {0.6, 0.5, 0.4, 1.0});
+  BodyId AddFreeBody(const std::string& name, const FreeBodySpec& spec, const Pose& X_WB);
+  // A visual-only body: never collides, never moves unless told (targets, markers).
+  BodyId AddMarker(const std::string& name, const Shape& shape, const Pose& X_WB);
+  // Moves a static box or marker (a model edit in MuJoCo's terms; survives Reset()).
+  void SetStaticPose(BodyId body, const Pose& X_WB);
+
+  // --- sizes and names ---
+  const SimConfig& config() const;
+  const RobotModel& robot() const;   // throws LogicError if no robot
+  int nq() const;
+  int nv() const;
+  int nu() const;
+  const std::vector<BodyInfo>& bodies() const;
+  BodyId FindBody(const std::string& name) const;   // -1 if absent
+  BodyId LinkBody(int link) const;
+
+  // --- robot state and controls ---
+  const Eigen::VectorXd& qpos() const;   // (nq x 1) rad | m
+  const Eigen::VectorXd& qvel() const;   // (nv x 1) rad/s | m/s
+  const Eigen::VectorXd& qacc() const;   // (nv x 1) (qvel_after - qvel_before) / substep, last substep
+  const Eigen::VectorXd& ctrl() const;   // (nu x 1) as clamped to the control range
+  // Sets the robot's joint state and recomputes kinematics; qacc becomes zero.
+  void SetRobotState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel);
+  // Sets the controls held for the following substeps; each is clamped to its ctrl range
+  // (MuJoCo's ctrllimited). Throws LogicError on a wrong size; NaN is the caller's to reject.
+  void SetControl(const Eigen::VectorXd& ctrl);
+  // A wrench on a robot link or free body, applied at its centre of mass in W, held for every
+  // substep until ClearExternalWrenches() (MuJoCo's xfrc_applied).
+  void SetExternalWrench(BodyId body, const Vec3& force_W, const Vec3& torque_W);
+  void ClearExternalWrenches();
+
+  // --- free bodies ---
+  FreeBodyState GetFreeBodyState(BodyId body) const;
+  void SetFreeBodyState(BodyId body, const FreeBodyState& state);
+
+  // --- stepping ---
+  // Advances one substep. Returns false if the state diverged (non-finite or beyond
+  // divergence_limit); the warning is counted and the state is left as Bullet produced it.
+  bool Substep();
+  double time() const;
+  const std::array<WarningStat, kNumWarnings>& warnings() const;
+  void ClearWarnings();
+
+  // --- queries (valid after construction, Set* calls and every Substep) ---
+  Pose LinkPose(int link) const;            // X_WL: link frame L in W
+  Pose BodyPose(BodyId body) const;         // X_WB: link frame, or scene object frame
+  Vec3 LinkComPosition(int link) const;     // p_WLcm
+  Vec3 CenterOfMass() const;                // robot's total COM, p_WCm
+  double RobotMass() const;
+  const std::vector<Contact>& contacts() const;  // active contacts after the last substep
+  bool InContact(BodyId a, BodyId b) const;
+  bool InContactWithAny(BodyId a) const;
+
+  // --- whole-state snapshots ---
+  SimState SaveState() const;
+  void RestoreState(const SimState& state);
+
+  // --- for the renderer (read only) ---
+  void CollectVisuals(std::vector<VisualInstance>* out) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sb::physics

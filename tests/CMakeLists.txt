@@ -1,0 +1,20 @@
+# One doctest binary per area; each globs tests/<area>/*_test.cc.
+add_library(sb_doctest_main STATIC doctest_main.cc)
+target_link_libraries(sb_doctest_main PUBLIC doctest::doctest)
+
+function(sb_test_area area)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cc)
+  if(NOT _srcs)
+    return()
+  endif()
+  add_executable(test_${area} ${_srcs})
+  target_link_libraries(test_${area} PRIVATE sb_doctest_main ${ARGN})
+  target_compile_definitions(test_${area} PRIVATE SB_SOURCE_DIR="${SB_SOURCE_ROOT}")
+  add_test(NAME ${area} COMMAND test_${area} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endfunction()
+
+sb_test_area(physics sb_physics)
+sb_test_area(env sb_env)
+sb_test_area(tasks sb_tasks)
+sb_test_area(rl sb_rl sb_tasks)
+sb_test_area(render sb_render)
