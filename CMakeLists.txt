@@ -23,7 +23,10 @@ find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(mujoco QUIET)
+# why: Debian's mujoco CMake package points at libqhull headers it does not depend on, so the
+# library is found directly. MuJoCo is only used by the side-by-side benchmarks.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
 find_package(Threads REQUIRED)
 
 set(SB_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
@@ -56,8 +59,9 @@ sb_library(sb_render render sb_common PkgConfig::OSMESA assimp::assimp)
 file(GLOB _cli_srcs CONFIGURE_DEPENDS src/cli/*.cc)
 add_executable(skillbridge ${_cli_srcs})
 target_link_libraries(skillbridge PRIVATE sb_tasks sb_rl sb_render CLI11::CLI11 nlohmann_json::nlohmann_json)
-if(mujoco_FOUND)
-  target_link_libraries(skillbridge PRIVATE mujoco::mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  target_include_directories(skillbridge PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(skillbridge PRIVATE ${MUJOCO_LIBRARY})
   target_compile_definitions(skillbridge PRIVATE SB_HAVE_MUJOCO=1)
 endif()
 

@@ -53,9 +53,11 @@ void CheckWritable(const std::string& path) {
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(path + ": directory '" + dir.string() + "' does not exist");
+  if (!fs::is_directory(dir, ec))
+    throw InputError(path + ": directory '" + dir.string() + "' does not exist");
   if (fs::is_directory(target, ec)) throw InputError(path + ": is a directory");
-  if (::access(dir.c_str(), W_OK) != 0) throw InputError(path + ": directory '" + dir.string() + "' is not writable");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(path + ": directory '" + dir.string() + "' is not writable");
 }
 
 }  // namespace sb

@@ -30,11 +30,11 @@ namespace internal {
 
 }  // namespace sb
 
-#define SB_CHECK(cond, msg)                                                 \
-  do {                                                                      \
-    if (!(cond)) {                                                          \
-      std::ostringstream sb_check_stream_;                                  \
-      sb_check_stream_ << msg;                                              \
+#define SB_CHECK(cond, msg)                                                           \
+  do {                                                                                \
+    if (!(cond)) {                                                                    \
+      std::ostringstream sb_check_stream_;                                            \
+      sb_check_stream_ << msg;                                                        \
       ::sb::internal::CheckFailed(#cond, __FILE__, __LINE__, sb_check_stream_.str()); \
-    }                                                                       \
+    }                                                                                 \
   } while (0)

@@ -67,7 +67,9 @@ class Rng {
     double spare;
     bool has_spare;
   };
-  State GetState() const { return {{state_[0], state_[1], state_[2], state_[3]}, spare_, has_spare_}; }
+  State GetState() const {
+    return {{state_[0], state_[1], state_[2], state_[3]}, spare_, has_spare_};
+  }
   void SetState(const State& st) {
     for (int i = 0; i < 4; ++i) state_[i] = st.s[i];
     spare_ = st.spare;

@@ -19,15 +19,15 @@ struct ObsGroup {
 
 // What an environment is, known before it runs (EnvPool's spec-first rule).
 struct EnvSpec {
-  std::string task;                     // registered name, e.g. "walker-hurdle"
-  int version = 1;                      // bumped on any change to reward, observation, dynamics
-  std::string robot;                    // "walker2d" | "jaco" | test robots
+  std::string task;   // registered name, e.g. "walker-hurdle"
+  int version = 1;    // bumped on any change to reward, observation, dynamics
+  std::string robot;  // "walker2d" | "jaco" | test robots
   int obs_dim = 0;
-  std::vector<ObsGroup> obs_groups;     // in the flat layout's order; they tile [0, obs_dim)
+  std::vector<ObsGroup> obs_groups;  // in the flat layout's order; they tile [0, obs_dim)
   int act_dim = 0;
   double act_low = -1.0, act_high = 1.0;
-  int max_episode_steps = 1000;         // reaching it gives truncated = true
-  double dt = 0.008;                    // s per environment step
+  int max_episode_steps = 1000;  // reaching it gives truncated = true
+  double dt = 0.008;             // s per environment step
   // For complex tasks: the primitive skills the meta-policy chooses among (task names).
   std::vector<std::string> primitives;
 
@@ -39,8 +39,8 @@ struct EnvSpec {
 };
 
 struct StepInfo {
-  bool success = false;                 // this step completed a (sub-)goal
-  bool physics_diverged = false;        // the simulation blew up; the episode was terminated
+  bool success = false;           // this step completed a (sub-)goal
+  bool physics_diverged = false;  // the simulation blew up; the episode was terminated
   // Every reward term by name, in a fixed order; reward == the sum of values in this order.
   std::vector<std::pair<std::string, double>> reward_terms;
 };
@@ -48,8 +48,8 @@ struct StepInfo {
 struct StepResult {
   Eigen::VectorXd obs;
   double reward = 0.0;
-  bool terminated = false;              // a true end (fall, failure, goal): no bootstrapping
-  bool truncated = false;               // the time limit: bootstrap from obs
+  bool terminated = false;  // a true end (fall, failure, goal): no bootstrapping
+  bool truncated = false;   // the time limit: bootstrap from obs
   StepInfo info;
 };
 

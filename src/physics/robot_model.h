@@ -13,17 +13,17 @@ enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
 
 struct LinkSpec {
   std::string name;
-  int parent_joint = -1;           // index into RobotModel::joints; -1 for the root
-  double mass = 0.0;               // kg; 0 only for virtual links (explicit <mass value="0"/>)
-  Pose X_LI;                       // inertial frame I in link frame L (centre of mass + axes)
+  int parent_joint = -1;             // index into RobotModel::joints; -1 for the root
+  double mass = 0.0;                 // kg; 0 only for virtual links (explicit <mass value="0"/>)
+  Pose X_LI;                         // inertial frame I in link frame L (centre of mass + axes)
   Vec3 inertia_diag = Vec3::Zero();  // principal moments about the COM, in I (kg*m^2)
-  std::vector<Shape> visuals;      // shapes in link frame L
-  std::vector<Shape> collisions;   // shapes in link frame L
+  std::vector<Shape> visuals;        // shapes in link frame L
+  std::vector<Shape> collisions;     // shapes in link frame L
   Surface surface;
 };
 
 struct ActuatorSpec {
-  double gear = 1.0;               // torque (N*m) or force (N) per unit control
+  double gear = 1.0;  // torque (N*m) or force (N) per unit control
   double ctrl_min = -1.0;
   double ctrl_max = 1.0;
 };
@@ -33,23 +33,23 @@ struct JointSpec {
   JointType type = JointType::kFixed;
   int parent_link = -1;
   int child_link = -1;
-  Pose X_PJ;                       // joint frame J in parent link frame P (URDF <origin>)
-  Vec3 axis_J = Vec3::UnitX();     // unit axis in J (= child frame at q = 0)
+  Pose X_PJ;                    // joint frame J in parent link frame P (URDF <origin>)
+  Vec3 axis_J = Vec3::UnitX();  // unit axis in J (= child frame at q = 0)
   bool limited = false;
-  double lower = 0.0, upper = 0.0; // rad | m
-  double damping = 0.0;            // N*m*s/rad | N*s/m, applied by the layer each substep
-  double armature = 0.0;           // kg*m^2 | kg, reflected rotor inertia (docs/physics.md)
-  double ref = 0.0;                // default position (MuJoCo's ref / qpos0), rad | m
+  double lower = 0.0, upper = 0.0;  // rad | m
+  double damping = 0.0;             // N*m*s/rad | N*s/m, applied by the layer each substep
+  double armature = 0.0;            // kg*m^2 | kg, reflected rotor inertia (docs/physics.md)
+  double ref = 0.0;                 // default position (MuJoCo's ref / qpos0), rad | m
   std::optional<ActuatorSpec> actuator;
 };
 
 struct RobotModel {
   std::string name;
-  std::string source_path;         // file it was read from, for error messages
-  bool fixed_base = true;          // root link named "world" is welded to the world
+  std::string source_path;  // file it was read from, for error messages
+  bool fixed_base = true;   // root link named "world" is welded to the world
   bool self_collision = false;
   std::vector<LinkSpec> links;
-  std::vector<JointSpec> joints;   // every URDF joint, fixed ones included, in URDF order
+  std::vector<JointSpec> joints;  // every URDF joint, fixed ones included, in URDF order
   // Moving joints (not kFixed) in the order their coordinates appear in qpos/qvel.
   std::vector<int> dof_joints;
   // Actuated joints in actuator order (the URDF order of <skillbridge:actuator> elements).
@@ -58,8 +58,8 @@ struct RobotModel {
   int nq() const { return static_cast<int>(dof_joints.size()); }
   int nv() const { return nq(); }
   int nu() const { return static_cast<int>(actuator_joints.size()); }
-  int LinkIndex(const std::string& link_name) const;   // -1 if absent
-  int JointIndex(const std::string& joint_name) const; // -1 if absent
+  int LinkIndex(const std::string& link_name) const;    // -1 if absent
+  int JointIndex(const std::string& joint_name) const;  // -1 if absent
   double TotalMass() const;
 };
 

@@ -19,16 +19,16 @@
 namespace sb::physics {
 
 struct SimConfig {
-  double substep = 0.002;                  // s, one Bullet internal step
-  Vec3 gravity{0.0, 0.0, -9.81};           // m/s^2
+  double substep = 0.002;         // s, one Bullet internal step
+  Vec3 gravity{0.0, 0.0, -9.81};  // m/s^2
   int solver_iterations = 20;
   // Bullet contact constraint mixing (see docs/physics.md).
   double contact_erp = 0.2;
   double friction_erp = 0.2;
   double linear_slop = 0.0;
-  double collision_margin = 0.001;         // m, for boxes, cylinders and hulls
-  bool friction_anchors = true;            // Bullet's per-contact anchor for static friction
-  double divergence_limit = 1e5;           // |qvel| or |qpos| beyond this counts as divergence
+  double collision_margin = 0.001;  // m, for boxes, cylinders and hulls
+  bool friction_anchors = true;     // Bullet's per-contact anchor for static friction
+  double divergence_limit = 1e5;    // |qvel| or |qpos| beyond this counts as divergence
 };
 
 // Bodies of a simulation: robot links and scene objects share one index space.
@@ -38,27 +38,27 @@ enum class BodyKind { kRobotLink, kPlane, kStaticBox, kFreeBody, kMarker };
 struct BodyInfo {
   std::string name;
   BodyKind kind = BodyKind::kStaticBox;
-  int link = -1;   // robot link index for kRobotLink
+  int link = -1;  // robot link index for kRobotLink
 };
 
 struct FreeBodySpec {
-  Shape shape;       // kBox or kSphere, centred on the body frame
-  double mass = 1.0; // kg; inertia follows from the shape (uniform density)
+  Shape shape;        // kBox or kSphere, centred on the body frame
+  double mass = 1.0;  // kg; inertia follows from the shape (uniform density)
   Surface surface;
   Eigen::Vector4d rgba{0.8, 0.3, 0.2, 1.0};
 };
 
 struct FreeBodyState {
   Pose X_WB;
-  Vec3 v_WB = Vec3::Zero();   // linear velocity of the COM (m/s)
-  Vec3 w_WB = Vec3::Zero();   // angular velocity (rad/s)
+  Vec3 v_WB = Vec3::Zero();  // linear velocity of the COM (m/s)
+  Vec3 w_WB = Vec3::Zero();  // angular velocity (rad/s)
 };
 
 struct Contact {
   BodyId body_a = -1, body_b = -1;
-  Vec3 p_W = Vec3::Zero();    // point on body b's surface
-  Vec3 n_W = Vec3::Zero();    // normal from b towards a
-  double depth = 0.0;         // m, negative when penetrating
+  Vec3 p_W = Vec3::Zero();      // point on body b's surface
+  Vec3 n_W = Vec3::Zero();      // normal from b towards a
+  double depth = 0.0;           // m, negative when penetrating
   double normal_impulse = 0.0;  // N*s over the last substep
 };
 
@@ -73,7 +73,7 @@ struct WarningStat {
 struct SimState {
   Eigen::VectorXd qpos, qvel, qacc, ctrl;
   std::vector<FreeBodyState> free_bodies;
-  std::vector<Pose> static_poses;   // one per kStaticBox/kMarker body, in body order
+  std::vector<Pose> static_poses;  // one per kStaticBox/kMarker body, in body order
   double time = 0.0;
 };
 
@@ -101,19 +101,20 @@ class Simulation {
 
   // --- sizes and names ---
   const SimConfig& config() const;
-  const RobotModel& robot() const;   // throws LogicError if no robot
+  const RobotModel& robot() const;  // throws LogicError if no robot
   int nq() const;
   int nv() const;
   int nu() const;
   const std::vector<BodyInfo>& bodies() const;
-  BodyId FindBody(const std::string& name) const;   // -1 if absent
+  BodyId FindBody(const std::string& name) const;  // -1 if absent
   BodyId LinkBody(int link) const;
 
   // --- robot state and controls ---
-  const Eigen::VectorXd& qpos() const;   // (nq x 1) rad | m
-  const Eigen::VectorXd& qvel() const;   // (nv x 1) rad/s | m/s
-  const Eigen::VectorXd& qacc() const;   // (nv x 1) (qvel_after - qvel_before) / substep, last substep
-  const Eigen::VectorXd& ctrl() const;   // (nu x 1) as clamped to the control range
+  const Eigen::VectorXd& qpos() const;  // (nq x 1) rad | m
+  const Eigen::VectorXd& qvel() const;  // (nv x 1) rad/s | m/s
+  const Eigen::VectorXd& qacc()
+      const;  // (nv x 1) (qvel_after - qvel_before) / substep, last substep
+  const Eigen::VectorXd& ctrl() const;  // (nu x 1) as clamped to the control range
   // Sets the robot's joint state and recomputes kinematics; qacc becomes zero.
   void SetRobotState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel);
   // Sets the controls held for the following substeps; each is clamped to its ctrl range
@@ -137,10 +138,10 @@ class Simulation {
   void ClearWarnings();
 
   // --- queries (valid after construction, Set* calls and every Substep) ---
-  Pose LinkPose(int link) const;            // X_WL: link frame L in W
-  Pose BodyPose(BodyId body) const;         // X_WB: link frame, or scene object frame
-  Vec3 LinkComPosition(int link) const;     // p_WLcm
-  Vec3 CenterOfMass() const;                // robot's total COM, p_WCm
+  Pose LinkPose(int link) const;         // X_WL: link frame L in W
+  Pose BodyPose(BodyId body) const;      // X_WB: link frame, or scene object frame
+  Vec3 LinkComPosition(int link) const;  // p_WLcm
+  Vec3 CenterOfMass() const;             // robot's total COM, p_WCm
   double RobotMass() const;
   const std::vector<Contact>& contacts() const;  // active contacts after the last substep
   bool InContact(BodyId a, BodyId b) const;

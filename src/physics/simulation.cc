@@ -1,0 +1,811 @@
+// The Bullet side of the physics layer. Conventions (docs/physics.md):
+// - Bullet's multibody link frame is the link's centre-of-mass frame I (principal axes); the URDF
+//   link frame L is recovered as X_WL = X_WI * X_IL.
+// - One Substep() is one stepSimulation(dt, 0) call: exactly one internal step, never the
+//   accumulator branch. Torques (actuator, damping) are re-applied before every call because
+//   Bullet clears applied forces after each step.
+// - Friction and restitution combine by MuJoCo's max rule, set in a dispatcher near callback
+//   (Bullet multiplies them by default).
+#include "physics/simulation.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "common/error.h"
+#include "physics/mesh_loader.h"
+
+static_assert(sizeof(btScalar) == 8,
+              "skillbridge needs Bullet's double-precision build (-float64)");
+
+namespace sb::physics {
+namespace {
+
+// --- conversions at the boundary, each naming its frames ---
+btVector3 ToBt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 FromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion ToBt(const Quat& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+Quat FromBt(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()); }
+btTransform ToBt(const Pose& X) { return btTransform(ToBt(X.q), ToBt(X.p)); }
+Pose FromBt(const btTransform& X) {
+  return {FromBt(X.getOrigin()), FromBt(X.getRotation()).normalized()};
+}
+
+// collision filter groups
+constexpr int kGroupRobot = 1 << 6;
+constexpr int kGroupStatic = 1 << 7;
+constexpr int kGroupFree = 1 << 8;
+
+// MuJoCo combines friction by taking the larger coefficient of the two geoms; Bullet multiplies.
+// The near callback runs Bullet's narrow phase and then rewrites the combined coefficients.
+void MaxRuleNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                         const btDispatcherInfo& info) {
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+  if (pair.m_algorithm == nullptr) return;
+  btManifoldArray manifolds;
+  pair.m_algorithm->getAllContactManifolds(manifolds);
+  for (int m = 0; m < manifolds.size(); ++m) {
+    btPersistentManifold* manifold = manifolds[m];
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const double friction = std::max(a->getFriction(), b->getFriction());
+    const double rolling = std::max(a->getRollingFriction(), b->getRollingFriction());
+    const double spinning = std::max(a->getSpinningFriction(), b->getSpinningFriction());
+    const double restitution = std::max(a->getRestitution(), b->getRestitution());
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      btManifoldPoint& point = manifold->getContactPoint(p);
+      point.m_combinedFriction = friction;
+      point.m_combinedRollingFriction = rolling;
+      point.m_combinedSpinningFriction = spinning;
+      point.m_combinedRestitution = restitution;
+    }
+  }
+}
+
+struct DofInfo {
+  int joint = -1;    // RobotModel joint index
+  int bt_link = -1;  // Bullet link index
+  double damping = 0.0;
+  bool prismatic = false;
+};
+
+}  // namespace
+
+struct Simulation::Impl {
+  SimConfig config;
+  // Bullet world, in construction order (destroyed in reverse).
+  std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btBroadphaseInterface> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  // Owned Bullet objects.
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::map<std::string, btCollisionShape*> hull_cache;
+  std::unique_ptr<btMultiBody> multibody;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> link_colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<btCollisionObject>> static_objects;
+  std::vector<std::unique_ptr<btRigidBody>> free_bodies;
+
+  // The robot.
+  bool has_robot = false;
+  RobotModel model;
+  std::vector<int> link_to_bt;  // RobotModel link -> Bullet link (-1 = base)
+  std::vector<Pose> X_IL;       // per link: link frame in its COM frame
+  std::vector<DofInfo> dofs;
+  std::vector<BodyId> link_body;  // per link: BodyId
+  Eigen::VectorXd qpos, qvel, qacc, qvel_before, ctrl, gear, ctrl_min, ctrl_max;
+  std::vector<int> actuator_dof;  // per actuator: index into dofs
+
+  // Scene bodies.
+  std::vector<BodyInfo> bodies;
+  std::vector<btCollisionObject*> body_object;    // per body, nullptr for markers and virtual links
+  std::vector<int> body_free_index;               // per body: index into free_bodies or -1
+  std::vector<Pose> body_static_pose;             // per body (kStaticBox, kMarker, kPlane)
+  std::vector<Shape> body_shape;                  // visual shape of scene bodies
+  std::vector<Vec3> wrench_force, wrench_torque;  // per body, held until cleared
+  bool any_wrench = false;
+
+  std::vector<Contact> contacts;
+  std::array<WarningStat, kNumWarnings> warnings{};
+  double time = 0.0;
+  mutable bool kinematics_dirty = true;
+  mutable btAlignedObjectArray<btQuaternion> scratch_q;
+  mutable btAlignedObjectArray<btVector3> scratch_m;
+
+  explicit Impl(const SimConfig& c) : config(c) {
+    SB_CHECK(config.substep > 0, "substep must be positive, got " << config.substep);
+    collision_config = std::make_unique<btDefaultCollisionConfiguration>();
+    dispatcher = std::make_unique<btCollisionDispatcher>(collision_config.get());
+    dispatcher->setNearCallback(MaxRuleNearCallback);
+    // why: the simple broadphase keeps proxies in insertion order, so pair order (and with it
+    // the solver's order) depends only on the scene, never on history (docs/physics.md).
+    broadphase = std::make_unique<btSimpleBroadphase>(256);
+    solver = std::make_unique<btMultiBodyConstraintSolver>();
+    world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
+                                                       solver.get(), collision_config.get());
+    world->setGravity(ToBt(config.gravity));
+    btContactSolverInfo& info = world->getSolverInfo();
+    info.m_numIterations = config.solver_iterations;
+    info.m_erp2 = config.contact_erp;
+    info.m_frictionERP = config.friction_erp;
+    info.m_linearSlop = config.linear_slop;
+    info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+  }
+
+  ~Impl() {
+    if (!world) return;
+    for (auto& c : limits) world->removeMultiBodyConstraint(c.get());
+    for (auto& b : free_bodies) world->removeRigidBody(b.get());
+    for (auto& o : static_objects) world->removeCollisionObject(o.get());
+    for (auto& c : link_colliders) world->removeCollisionObject(c.get());
+    if (multibody) world->removeMultiBody(multibody.get());
+    limits.clear();
+    free_bodies.clear();
+    static_objects.clear();
+    link_colliders.clear();
+    multibody.reset();
+    world.reset();
+  }
+
+  BodyId NewBody(const std::string& name, BodyKind kind, int link = -1) {
+    for (const auto& b : bodies)
+      if (b.name == name) throw LogicError("simulation: duplicate body name '" + name + "'");
+    bodies.push_back({name, kind, link});
+    body_object.push_back(nullptr);
+    body_free_index.push_back(-1);
+    body_static_pose.emplace_back();
+    body_shape.emplace_back();
+    wrench_force.push_back(Vec3::Zero());
+    wrench_torque.push_back(Vec3::Zero());
+    return static_cast<BodyId>(bodies.size() - 1);
+  }
+
+  btCollisionShape* MakeShape(const Shape& shape) {
+    std::unique_ptr<btCollisionShape> made;
+    switch (shape.type) {
+      case ShapeType::kBox:
+        made = std::make_unique<btBoxShape>(ToBt(shape.size));
+        break;
+      case ShapeType::kSphere:
+        made = std::make_unique<btSphereShape>(shape.size.x());
+        break;
+      case ShapeType::kCylinder:
+        made = std::make_unique<btCylinderShapeZ>(
+            btVector3(shape.size.x(), shape.size.x(), shape.size.y()));
+        break;
+      case ShapeType::kCapsule:
+        made = std::make_unique<btCapsuleShapeZ>(shape.size.x(), 2.0 * shape.size.y());
+        break;
+      case ShapeType::kPlane:
+        made = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0);
+        break;
+      case ShapeType::kMesh: {
+        const std::string key = shape.mesh_path + "|" + std::to_string(shape.mesh_scale.x()) + "," +
+                                std::to_string(shape.mesh_scale.y()) + "," +
+                                std::to_string(shape.mesh_scale.z());
+        if (auto it = hull_cache.find(key); it != hull_cache.end()) return it->second;
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (const Vec3& v : LoadMeshVertices(shape.mesh_path, shape.mesh_scale, "collision mesh"))
+          hull->addPoint(ToBt(v), false);
+        hull->recalcLocalAabb();
+        hull->optimizeConvexHull();
+        made = std::move(hull);
+        made->setMargin(config.collision_margin);
+        hull_cache[key] = made.get();
+        break;
+      }
+    }
+    if (shape.type == ShapeType::kBox || shape.type == ShapeType::kCylinder)
+      made->setMargin(config.collision_margin);
+    shapes.push_back(std::move(made));
+    return shapes.back().get();
+  }
+
+  // A compound of the link's collision shapes, placed in the COM frame I.
+  btCollisionShape* MakeLinkShape(const LinkSpec& link, const Pose& X_IL_link) {
+    auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
+    for (const Shape& s : link.collisions)
+      compound->addChildShape(ToBt(X_IL_link * s.X_BS), MakeShape(s));
+    shapes.push_back(std::move(compound));
+    return shapes.back().get();
+  }
+
+  void ApplySurface(btCollisionObject* object, const Surface& surface) {
+    object->setFriction(surface.friction);
+    object->setRollingFriction(surface.rolling_friction);
+    object->setSpinningFriction(surface.spinning_friction);
+    object->setRestitution(surface.restitution);
+    if (surface.contact_stiffness > 0)
+      object->setContactStiffnessAndDamping(surface.contact_stiffness, surface.contact_damping);
+    if (surface.friction_anchor && config.friction_anchors)
+      object->setCollisionFlags(object->getCollisionFlags() |
+                                btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+  }
+
+  void EnsureKinematics() const {
+    if (!kinematics_dirty || !multibody) return;
+    multibody->forwardKinematics(scratch_q, scratch_m);
+    kinematics_dirty = false;
+  }
+
+  Pose ComPose(int link) const {
+    EnsureKinematics();
+    const int bt = link_to_bt[link];
+    if (bt < 0) return FromBt(multibody->getBaseWorldTransform());
+    return FromBt(multibody->getLink(bt).m_cachedWorldTransform);
+  }
+
+  // Robot state vectors from Bullet.
+  void ReadRobotState() {
+    for (size_t i = 0; i < dofs.size(); ++i) {
+      qpos[i] = multibody->getJointPos(dofs[i].bt_link);
+      qvel[i] = multibody->getJointVel(dofs[i].bt_link);
+    }
+  }
+
+  void WriteRobotState() {
+    for (size_t i = 0; i < dofs.size(); ++i) {
+      multibody->setJointPos(dofs[i].bt_link, qpos[i]);
+      multibody->setJointVel(dofs[i].bt_link, qvel[i]);
+    }
+    multibody->clearForcesAndTorques();
+    multibody->forwardKinematics(scratch_q, scratch_m);
+    multibody->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+    kinematics_dirty = false;
+  }
+
+  // Drops every cached contact (warm-start impulses, manifolds), so what follows depends only on
+  // the state; then recomputes contacts for the new state, as mj_forward would.
+  void ResetContactCaches() {
+    btOverlappingPairCache* pairs = world->getBroadphase()->getOverlappingPairCache();
+    btCollisionObjectArray& objects = world->getCollisionObjectArray();
+    for (int i = 0; i < objects.size(); ++i) {
+      world->updateSingleAabb(objects[i]);
+      pairs->cleanProxyFromPairs(objects[i]->getBroadphaseHandle(), dispatcher.get());
+      pairs->removeOverlappingPairsContainingProxy(objects[i]->getBroadphaseHandle(),
+                                                   dispatcher.get());
+    }
+    world->performDiscreteCollisionDetection();
+    GatherContacts();
+  }
+
+  void GatherContacts() {
+    contacts.clear();
+    const int n = dispatcher->getNumManifolds();
+    for (int m = 0; m < n; ++m) {
+      const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        const btManifoldPoint& point = manifold->getContactPoint(p);
+        if (point.getDistance() > 0.0) continue;
+        Contact c;
+        c.body_a = manifold->getBody0()->getUserIndex();
+        c.body_b = manifold->getBody1()->getUserIndex();
+        c.p_W = FromBt(point.m_positionWorldOnB);
+        c.n_W = FromBt(point.m_normalWorldOnB);
+        c.depth = point.getDistance();
+        c.normal_impulse = point.getAppliedImpulse();
+        contacts.push_back(c);
+      }
+    }
+  }
+};
+
+Simulation::Simulation(const SimConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
+  Impl& s = *impl_;
+  SB_CHECK(!s.has_robot, "simulation: only one robot per simulation");
+  SB_CHECK(!model.links.empty(), "simulation: robot '" << model.name << "' has no links");
+  s.has_robot = true;
+  s.model = model;
+  const int num_links = static_cast<int>(model.links.size());
+  const int num_bt_links = num_links - 1;
+  s.link_to_bt.assign(num_links, -1);
+  for (int i = 1; i < num_links; ++i) s.link_to_bt[i] = i - 1;  // links are topologically ordered
+  s.X_IL.resize(num_links);
+  for (int i = 0; i < num_links; ++i) s.X_IL[i] = model.links[i].X_LI.Inverse();
+
+  // why: Bullet has no armature; it is added to the child's inertia about the joint axis (exact
+  // when the axis is a principal axis, as for every joint of both robots; docs/physics.md).
+  std::vector<Vec3> inertia(num_links);
+  for (int i = 0; i < num_links; ++i) inertia[i] = model.links[i].inertia_diag;
+  for (const JointSpec& j : model.joints) {
+    if (j.armature <= 0 || j.type == JointType::kFixed || j.type == JointType::kPrismatic) continue;
+    const Vec3 axis_I = model.links[j.child_link].X_LI.q.conjugate() * j.axis_J;
+    inertia[j.child_link] += j.armature * axis_I.cwiseAbs2();
+  }
+
+  const LinkSpec& root = model.links[0];
+  const double base_mass = model.fixed_base ? 0.0 : root.mass;
+  s.multibody =
+      std::make_unique<btMultiBody>(num_bt_links, base_mass, ToBt(inertia[0]), model.fixed_base,
+                                    /*canSleep=*/false);
+  s.multibody->setBaseWorldTransform(ToBt(X_WBase * root.X_LI));
+  for (int i = 1; i < num_links; ++i) {
+    const LinkSpec& link = model.links[i];
+    const JointSpec& joint = model.joints[link.parent_joint];
+    const LinkSpec& parent = model.links[joint.parent_link];
+    // X_{Ip J}: the joint frame in the parent's COM frame; the child frame C equals J at q = 0.
+    const Pose X_IpJ = parent.X_LI.Inverse() * joint.X_PJ;
+    const Pose X_IcC = link.X_LI.Inverse();
+    const btQuaternion rot_parent_to_this = ToBt(X_IcC.q) * ToBt(X_IpJ.q).inverse();
+    const btVector3 axis_Ic = ToBt(X_IcC.q * joint.axis_J);
+    const btVector3 pivot_in_parent = ToBt(X_IpJ.p);
+    const btVector3 pivot_to_com = ToBt(link.X_LI.q.conjugate() * link.X_LI.p);
+    const double mass = link.mass;
+    const int bt = i - 1;
+    const int bt_parent = s.link_to_bt[joint.parent_link];
+    switch (joint.type) {
+      case JointType::kFixed:
+        s.multibody->setupFixed(bt, mass, ToBt(inertia[i]), bt_parent, rot_parent_to_this,
+                                pivot_in_parent, pivot_to_com);
+        break;
+      case JointType::kPrismatic:
+        s.multibody->setupPrismatic(bt, mass, ToBt(inertia[i]), bt_parent, rot_parent_to_this,
+                                    axis_Ic, pivot_in_parent, pivot_to_com,
+                                    /*disableParentCollision=*/true);
+        break;
+      case JointType::kRevolute:
+      case JointType::kContinuous:
+        s.multibody->setupRevolute(bt, mass, ToBt(inertia[i]), bt_parent, rot_parent_to_this,
+                                   axis_Ic, pivot_in_parent, pivot_to_com,
+                                   /*disableParentCollision=*/true);
+        break;
+    }
+  }
+  s.multibody->finalizeMultiDof();
+  // why: Bullet's defaults damp every body (0.04) and clamp joint speeds at 100; MuJoCo does
+  // neither, and the reference's damping is applied per joint in Substep().
+  s.multibody->setLinearDamping(0.0);
+  s.multibody->setAngularDamping(0.0);
+  s.multibody->setMaxCoordinateVelocity(s.config.divergence_limit);
+  s.multibody->setMaxAppliedImpulse(1e9);
+  s.multibody->setHasSelfCollision(model.self_collision);
+  s.multibody->setUseGyroTerm(true);
+  s.world->addMultiBody(s.multibody.get());
+
+  // dofs, actuators, limits
+  s.dofs.clear();
+  for (int j : model.dof_joints) {
+    const JointSpec& joint = model.joints[j];
+    s.dofs.push_back(
+        {j, s.link_to_bt[joint.child_link], joint.damping, joint.type == JointType::kPrismatic});
+    if (joint.limited) {
+      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(
+          s.multibody.get(), s.link_to_bt[joint.child_link], joint.lower, joint.upper);
+      limit->setMaxAppliedImpulse(1e9);
+      s.world->addMultiBodyConstraint(limit.get());
+      s.limits.push_back(std::move(limit));
+    }
+  }
+  const int nu = model.nu();
+  s.gear.resize(nu);
+  s.ctrl_min.resize(nu);
+  s.ctrl_max.resize(nu);
+  s.actuator_dof.clear();
+  for (int a = 0; a < nu; ++a) {
+    const JointSpec& joint = model.joints[model.actuator_joints[a]];
+    s.gear[a] = joint.actuator->gear;
+    s.ctrl_min[a] = joint.actuator->ctrl_min;
+    s.ctrl_max[a] = joint.actuator->ctrl_max;
+    const auto it =
+        std::find(model.dof_joints.begin(), model.dof_joints.end(), model.actuator_joints[a]);
+    s.actuator_dof.push_back(static_cast<int>(it - model.dof_joints.begin()));
+  }
+  s.ctrl = Eigen::VectorXd::Zero(nu);
+
+  // bodies and colliders
+  const int robot_mask = kGroupStatic | kGroupFree | (model.self_collision ? kGroupRobot : 0);
+  s.link_body.assign(num_links, -1);
+  for (int i = 0; i < num_links; ++i) {
+    const LinkSpec& link = model.links[i];
+    const BodyId id = s.NewBody(link.name, BodyKind::kRobotLink, i);
+    s.link_body[i] = id;
+    if (link.collisions.empty()) continue;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(s.multibody.get(), s.link_to_bt[i]);
+    collider->setCollisionShape(s.MakeLinkShape(link, s.X_IL[i]));
+    s.ApplySurface(collider.get(), link.surface);
+    collider->setUserIndex(id);
+    s.world->addCollisionObject(collider.get(), kGroupRobot, robot_mask);
+    if (s.link_to_bt[i] < 0)
+      s.multibody->setBaseCollider(collider.get());
+    else
+      s.multibody->getLink(s.link_to_bt[i]).m_collider = collider.get();
+    s.body_object[id] = collider.get();
+    s.link_colliders.push_back(std::move(collider));
+  }
+
+  s.qpos = Eigen::VectorXd::Zero(model.nq());
+  s.qvel = Eigen::VectorXd::Zero(model.nv());
+  s.qacc = Eigen::VectorXd::Zero(model.nv());
+  for (int d = 0; d < model.nq(); ++d) s.qpos[d] = model.joints[model.dof_joints[d]].ref;
+  s.WriteRobotState();
+  s.ResetContactCaches();
+}
+
+BodyId Simulation::AddPlane(const std::string& name, const Surface& surface,
+                            const Eigen::Vector4d& rgba) {
+  Impl& s = *impl_;
+  const BodyId id = s.NewBody(name, BodyKind::kPlane);
+  Shape shape;
+  shape.type = ShapeType::kPlane;
+  shape.rgba = rgba;
+  auto object = std::make_unique<btCollisionObject>();
+  object->setCollisionShape(s.MakeShape(shape));
+  object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+  s.ApplySurface(object.get(), surface);
+  object->setUserIndex(id);
+  s.world->addCollisionObject(object.get(), kGroupStatic, kGroupRobot | kGroupFree);
+  s.body_object[id] = object.get();
+  s.body_shape[id] = shape;
+  s.static_objects.push_back(std::move(object));
+  return id;
+}
+
+BodyId Simulation::AddStaticBox(const std::string& name, const Vec3& half_extents, const Pose& X_WB,
+                                const Surface& surface, const Eigen::Vector4d& rgba) {
+  Impl& s = *impl_;
+  const BodyId id = s.NewBody(name, BodyKind::kStaticBox);
+  Shape shape;
+  shape.type = ShapeType::kBox;
+  shape.size = half_extents;
+  shape.rgba = rgba;
+  shape.name = name;
+  auto object = std::make_unique<btCollisionObject>();
+  object->setCollisionShape(s.MakeShape(shape));
+  object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+  object->setWorldTransform(ToBt(X_WB));
+  s.ApplySurface(object.get(), surface);
+  object->setUserIndex(id);
+  s.world->addCollisionObject(object.get(), kGroupStatic, kGroupRobot | kGroupFree);
+  s.body_object[id] = object.get();
+  s.body_shape[id] = shape;
+  s.body_static_pose[id] = X_WB;
+  s.static_objects.push_back(std::move(object));
+  return id;
+}
+
+BodyId Simulation::AddFreeBody(const std::string& name, const FreeBodySpec& spec,
+                               const Pose& X_WB) {
+  Impl& s = *impl_;
+  SB_CHECK(spec.shape.type == ShapeType::kBox || spec.shape.type == ShapeType::kSphere,
+           "free body '" << name << "': shape must be a box or a sphere");
+  SB_CHECK(spec.mass > 0, "free body '" << name << "': mass must be positive, got " << spec.mass);
+  const BodyId id = s.NewBody(name, BodyKind::kFreeBody);
+  Shape shape = spec.shape;
+  shape.rgba = spec.rgba;
+  shape.name = name;
+  btCollisionShape* collision = s.MakeShape(shape);
+  btVector3 inertia(0, 0, 0);
+  collision->calculateLocalInertia(spec.mass, inertia);
+  if (shape.type == ShapeType::kBox) {
+    // why: btBoxShape's inertia includes the margin; use the exact solid-box moments.
+    const Vec3 e = 2.0 * shape.size;
+    inertia = btVector3(spec.mass / 12.0 * (e.y() * e.y() + e.z() * e.z()),
+                        spec.mass / 12.0 * (e.x() * e.x() + e.z() * e.z()),
+                        spec.mass / 12.0 * (e.x() * e.x() + e.y() * e.y()));
+  }
+  btRigidBody::btRigidBodyConstructionInfo info(spec.mass, nullptr, collision, inertia);
+  info.m_startWorldTransform = ToBt(X_WB);
+  info.m_linearDamping = 0.0;
+  info.m_angularDamping = 0.0;
+  auto body = std::make_unique<btRigidBody>(info);
+  s.ApplySurface(body.get(), spec.surface);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  body->setUserIndex(id);
+  s.world->addRigidBody(body.get(), kGroupFree, kGroupRobot | kGroupStatic | kGroupFree);
+  s.body_object[id] = body.get();
+  s.body_shape[id] = shape;
+  s.body_free_index[id] = static_cast<int>(s.free_bodies.size());
+  s.free_bodies.push_back(std::move(body));
+  return id;
+}
+
+BodyId Simulation::AddMarker(const std::string& name, const Shape& shape, const Pose& X_WB) {
+  Impl& s = *impl_;
+  const BodyId id = s.NewBody(name, BodyKind::kMarker);
+  s.body_shape[id] = shape;
+  s.body_static_pose[id] = X_WB;
+  return id;
+}
+
+void Simulation::SetStaticPose(BodyId body, const Pose& X_WB) {
+  Impl& s = *impl_;
+  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()), "no body " << body);
+  const BodyKind kind = s.bodies[body].kind;
+  SB_CHECK(kind == BodyKind::kStaticBox || kind == BodyKind::kMarker,
+           "SetStaticPose: body '" << s.bodies[body].name << "' is not a static box or marker");
+  s.body_static_pose[body] = X_WB;
+  if (btCollisionObject* object = s.body_object[body]) {
+    object->setWorldTransform(ToBt(X_WB));
+    s.world->updateSingleAabb(object);
+    s.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+        object->getBroadphaseHandle(), s.dispatcher.get());
+  }
+}
+
+const SimConfig& Simulation::config() const { return impl_->config; }
+const RobotModel& Simulation::robot() const {
+  SB_CHECK(impl_->has_robot, "simulation has no robot");
+  return impl_->model;
+}
+int Simulation::nq() const { return static_cast<int>(impl_->qpos.size()); }
+int Simulation::nv() const { return static_cast<int>(impl_->qvel.size()); }
+int Simulation::nu() const { return static_cast<int>(impl_->ctrl.size()); }
+const std::vector<BodyInfo>& Simulation::bodies() const { return impl_->bodies; }
+BodyId Simulation::FindBody(const std::string& name) const {
+  for (size_t i = 0; i < impl_->bodies.size(); ++i)
+    if (impl_->bodies[i].name == name) return static_cast<BodyId>(i);
+  return -1;
+}
+BodyId Simulation::LinkBody(int link) const {
+  SB_CHECK(link >= 0 && link < static_cast<int>(impl_->link_body.size()), "no link " << link);
+  return impl_->link_body[link];
+}
+
+const Eigen::VectorXd& Simulation::qpos() const { return impl_->qpos; }
+const Eigen::VectorXd& Simulation::qvel() const { return impl_->qvel; }
+const Eigen::VectorXd& Simulation::qacc() const { return impl_->qacc; }
+const Eigen::VectorXd& Simulation::ctrl() const { return impl_->ctrl; }
+
+void Simulation::SetRobotState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel) {
+  Impl& s = *impl_;
+  SB_CHECK(qpos.size() == s.qpos.size(),
+           "qpos: expected " << s.qpos.size() << " values, got " << qpos.size());
+  SB_CHECK(qvel.size() == s.qvel.size(),
+           "qvel: expected " << s.qvel.size() << " values, got " << qvel.size());
+  s.qpos = qpos;
+  s.qvel = qvel;
+  s.qacc.setZero();
+  s.WriteRobotState();
+  s.ReadRobotState();
+  s.ResetContactCaches();
+}
+
+void Simulation::SetControl(const Eigen::VectorXd& ctrl) {
+  Impl& s = *impl_;
+  SB_CHECK(ctrl.size() == s.ctrl.size(),
+           "ctrl: expected " << s.ctrl.size() << " values, got " << ctrl.size());
+  s.ctrl = ctrl.cwiseMax(s.ctrl_min).cwiseMin(s.ctrl_max);
+}
+
+void Simulation::SetExternalWrench(BodyId body, const Vec3& force_W, const Vec3& torque_W) {
+  Impl& s = *impl_;
+  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()), "no body " << body);
+  s.wrench_force[body] = force_W;
+  s.wrench_torque[body] = torque_W;
+  s.any_wrench = true;
+}
+
+void Simulation::ClearExternalWrenches() {
+  Impl& s = *impl_;
+  std::fill(s.wrench_force.begin(), s.wrench_force.end(), Vec3::Zero());
+  std::fill(s.wrench_torque.begin(), s.wrench_torque.end(), Vec3::Zero());
+  s.any_wrench = false;
+}
+
+FreeBodyState Simulation::GetFreeBodyState(BodyId body) const {
+  const Impl& s = *impl_;
+  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body_free_index[body] >= 0,
+           "body " << body << " is not a free body");
+  const btRigidBody& rb = *s.free_bodies[s.body_free_index[body]];
+  return {FromBt(rb.getWorldTransform()), FromBt(rb.getLinearVelocity()),
+          FromBt(rb.getAngularVelocity())};
+}
+
+void Simulation::SetFreeBodyState(BodyId body, const FreeBodyState& state) {
+  Impl& s = *impl_;
+  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body_free_index[body] >= 0,
+           "body " << body << " is not a free body");
+  btRigidBody& rb = *s.free_bodies[s.body_free_index[body]];
+  rb.setWorldTransform(ToBt(state.X_WB));
+  rb.setInterpolationWorldTransform(ToBt(state.X_WB));
+  rb.setLinearVelocity(ToBt(state.v_WB));
+  rb.setAngularVelocity(ToBt(state.w_WB));
+  rb.setInterpolationLinearVelocity(ToBt(state.v_WB));
+  rb.setInterpolationAngularVelocity(ToBt(state.w_WB));
+  rb.clearForces();
+  s.ResetContactCaches();
+}
+
+bool Simulation::Substep() {
+  Impl& s = *impl_;
+  if (s.has_robot) {
+    // actuators: torque = gear * ctrl; passive damping, explicit (docs/physics.md)
+    for (size_t i = 0; i < s.dofs.size(); ++i)
+      if (s.dofs[i].damping != 0.0)
+        s.multibody->addJointTorque(s.dofs[i].bt_link, -s.dofs[i].damping * s.qvel[i]);
+    for (size_t a = 0; a < s.actuator_dof.size(); ++a)
+      s.multibody->addJointTorque(s.dofs[s.actuator_dof[a]].bt_link, s.gear[a] * s.ctrl[a]);
+  }
+  if (s.any_wrench) {
+    for (size_t b = 0; b < s.bodies.size(); ++b) {
+      if (s.wrench_force[b].isZero() && s.wrench_torque[b].isZero()) continue;
+      const BodyInfo& info = s.bodies[b];
+      if (info.kind == BodyKind::kRobotLink) {
+        const int bt = s.link_to_bt[info.link];
+        if (bt < 0) {
+          if (s.model.fixed_base) continue;
+          s.multibody->addBaseForce(ToBt(s.wrench_force[b]));
+          s.multibody->addBaseTorque(ToBt(s.wrench_torque[b]));
+        } else {
+          s.multibody->addLinkForce(bt, ToBt(s.wrench_force[b]));
+          s.multibody->addLinkTorque(bt, ToBt(s.wrench_torque[b]));
+        }
+      } else if (s.body_free_index[b] >= 0) {
+        btRigidBody& rb = *s.free_bodies[s.body_free_index[b]];
+        rb.applyCentralForce(ToBt(s.wrench_force[b]));
+        rb.applyTorque(ToBt(s.wrench_torque[b]));
+      }
+    }
+  }
+  s.qvel_before = s.qvel;
+  s.world->stepSimulation(s.config.substep, 0, s.config.substep);
+  s.time += s.config.substep;
+  s.kinematics_dirty = true;
+  bool ok = true;
+  if (s.has_robot) {
+    s.ReadRobotState();
+    s.qacc = (s.qvel - s.qvel_before) / s.config.substep;
+    const double limit = s.config.divergence_limit;
+    for (int i = 0; i < s.qpos.size(); ++i) {
+      if (!std::isfinite(s.qpos[i]) || std::abs(s.qpos[i]) > limit) {
+        ++s.warnings[kWarnBadQpos].count;
+        s.warnings[kWarnBadQpos].last_index = i;
+        ok = false;
+      }
+      if (!std::isfinite(s.qvel[i]) || std::abs(s.qvel[i]) >= limit) {
+        ++s.warnings[kWarnBadQvel].count;
+        s.warnings[kWarnBadQvel].last_index = i;
+        ok = false;
+      }
+    }
+  }
+  for (size_t f = 0; f < s.free_bodies.size(); ++f) {
+    const btRigidBody& rb = *s.free_bodies[f];
+    const Vec3 p = FromBt(rb.getWorldTransform().getOrigin());
+    const Vec3 v = FromBt(rb.getLinearVelocity());
+    if (!p.allFinite() || !v.allFinite() || p.cwiseAbs().maxCoeff() > s.config.divergence_limit ||
+        v.cwiseAbs().maxCoeff() > s.config.divergence_limit) {
+      ++s.warnings[kWarnBadFreeBody].count;
+      s.warnings[kWarnBadFreeBody].last_index = static_cast<int>(f);
+      ok = false;
+    }
+  }
+  s.GatherContacts();
+  return ok;
+}
+
+double Simulation::time() const { return impl_->time; }
+const std::array<WarningStat, kNumWarnings>& Simulation::warnings() const {
+  return impl_->warnings;
+}
+void Simulation::ClearWarnings() { impl_->warnings = {}; }
+
+Pose Simulation::LinkPose(int link) const {
+  const Impl& s = *impl_;
+  SB_CHECK(link >= 0 && link < static_cast<int>(s.model.links.size()), "no link " << link);
+  return s.ComPose(link) * s.X_IL[link];
+}
+
+Pose Simulation::BodyPose(BodyId body) const {
+  const Impl& s = *impl_;
+  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()), "no body " << body);
+  const BodyInfo& info = s.bodies[body];
+  if (info.kind == BodyKind::kRobotLink) return LinkPose(info.link);
+  if (info.kind == BodyKind::kFreeBody)
+    return FromBt(s.free_bodies[s.body_free_index[body]]->getWorldTransform());
+  return s.body_static_pose[body];
+}
+
+Vec3 Simulation::LinkComPosition(int link) const {
+  SB_CHECK(link >= 0 && link < static_cast<int>(impl_->model.links.size()), "no link " << link);
+  return impl_->ComPose(link).p;
+}
+
+Vec3 Simulation::CenterOfMass() const {
+  const Impl& s = *impl_;
+  Vec3 weighted = Vec3::Zero();
+  double mass = 0.0;
+  for (size_t i = 0; i < s.model.links.size(); ++i) {
+    weighted += s.model.links[i].mass * s.ComPose(static_cast<int>(i)).p;
+    mass += s.model.links[i].mass;
+  }
+  return mass > 0 ? Vec3(weighted / mass) : Vec3::Zero();
+}
+
+double Simulation::RobotMass() const { return impl_->model.TotalMass(); }
+
+const std::vector<Contact>& Simulation::contacts() const { return impl_->contacts; }
+
+bool Simulation::InContact(BodyId a, BodyId b) const {
+  for (const Contact& c : impl_->contacts)
+    if ((c.body_a == a && c.body_b == b) || (c.body_a == b && c.body_b == a)) return true;
+  return false;
+}
+
+bool Simulation::InContactWithAny(BodyId a) const {
+  for (const Contact& c : impl_->contacts)
+    if (c.body_a == a || c.body_b == a) return true;
+  return false;
+}
+
+SimState Simulation::SaveState() const {
+  const Impl& s = *impl_;
+  SimState state;
+  state.qpos = s.qpos;
+  state.qvel = s.qvel;
+  state.qacc = s.qacc;
+  state.ctrl = s.ctrl;
+  state.time = s.time;
+  for (size_t b = 0; b < s.bodies.size(); ++b) {
+    if (s.body_free_index[b] >= 0)
+      state.free_bodies.push_back(GetFreeBodyState(static_cast<BodyId>(b)));
+    if (s.bodies[b].kind == BodyKind::kStaticBox || s.bodies[b].kind == BodyKind::kMarker)
+      state.static_poses.push_back(s.body_static_pose[b]);
+  }
+  return state;
+}
+
+void Simulation::RestoreState(const SimState& state) {
+  Impl& s = *impl_;
+  SB_CHECK(state.qpos.size() == s.qpos.size() && state.qvel.size() == s.qvel.size(),
+           "RestoreState: state is for a different robot");
+  size_t free_index = 0, static_index = 0;
+  for (size_t b = 0; b < s.bodies.size(); ++b) {
+    const BodyId id = static_cast<BodyId>(b);
+    if (s.body_free_index[b] >= 0) {
+      SB_CHECK(free_index < state.free_bodies.size(), "RestoreState: too few free bodies in state");
+      btRigidBody& rb = *s.free_bodies[s.body_free_index[b]];
+      const FreeBodyState& f = state.free_bodies[free_index++];
+      rb.setWorldTransform(ToBt(f.X_WB));
+      rb.setInterpolationWorldTransform(ToBt(f.X_WB));
+      rb.setLinearVelocity(ToBt(f.v_WB));
+      rb.setAngularVelocity(ToBt(f.w_WB));
+      rb.clearForces();
+    }
+    if (s.bodies[b].kind == BodyKind::kStaticBox || s.bodies[b].kind == BodyKind::kMarker) {
+      SB_CHECK(static_index < state.static_poses.size(),
+               "RestoreState: too few static poses in state");
+      SetStaticPose(id, state.static_poses[static_index++]);
+    }
+  }
+  s.qpos = state.qpos;
+  s.qvel = state.qvel;
+  s.ctrl = state.ctrl.size() == s.ctrl.size() ? state.ctrl : Eigen::VectorXd::Zero(s.ctrl.size());
+  s.time = state.time;
+  if (s.has_robot) s.WriteRobotState();
+  s.qacc = state.qacc.size() == s.qacc.size() ? state.qacc : Eigen::VectorXd::Zero(s.qacc.size());
+  s.ResetContactCaches();
+}
+
+void Simulation::CollectVisuals(std::vector<VisualInstance>* out) const {
+  const Impl& s = *impl_;
+  out->clear();
+  for (size_t i = 0; i < s.model.links.size(); ++i) {
+    const LinkSpec& link = s.model.links[i];
+    if (link.visuals.empty()) continue;
+    const Pose X_WL = LinkPose(static_cast<int>(i));
+    for (const Shape& shape : link.visuals)
+      out->push_back({shape, X_WL * shape.X_BS, link.name, true});
+  }
+  for (size_t b = 0; b < s.bodies.size(); ++b) {
+    if (s.bodies[b].kind == BodyKind::kRobotLink) continue;
+    out->push_back({s.body_shape[b], BodyPose(static_cast<BodyId>(b)), s.bodies[b].name, false});
+  }
+}
+
+}  // namespace sb::physics
