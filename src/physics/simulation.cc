@@ -286,7 +286,7 @@ struct Simulation::Impl {
       const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
       for (int p = 0; p < manifold->getNumContacts(); ++p) {
         const btManifoldPoint& point = manifold->getContactPoint(p);
-        if (point.getDistance() > 0.0) continue;
+        if (point.getDistance() > config.contact_report_distance) continue;
         Contact c;
         c.body_a = manifold->getBody0()->getUserIndex();
         c.body_b = manifold->getBody1()->getUserIndex();
@@ -426,6 +426,19 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
       s.multibody->getLink(s.link_to_bt[i]).m_collider = collider.get();
     s.body_object[id] = collider.get();
     s.link_colliders.push_back(std::move(collider));
+  }
+
+  // why: Bullet solves a multibody's joint limits within the island of one of its colliders and
+  // silently skips them when it has none (and its unsplit-island path drops them for everyone),
+  // so a robot without collision geometry gets an inert, never-colliding collider.
+  if (s.link_colliders.empty() && num_links > 1 && !s.limits.empty()) {
+    auto inert = std::make_unique<btMultiBodyLinkCollider>(s.multibody.get(), 0);
+    s.shapes.push_back(std::make_unique<btCompoundShape>(false));
+    inert->setCollisionShape(s.shapes.back().get());
+    inert->setUserIndex(s.link_body[1]);
+    s.world->addCollisionObject(inert.get(), 0, 0);
+    s.multibody->getLink(0).m_collider = inert.get();
+    s.link_colliders.push_back(std::move(inert));
   }
 
   s.qpos = Eigen::VectorXd::Zero(model.nq());

@@ -28,7 +28,10 @@ struct SimConfig {
   double linear_slop = 0.0;
   double collision_margin = 0.001;  // m, for boxes, cylinders and hulls
   bool friction_anchors = true;     // Bullet's per-contact anchor for static friction
-  double divergence_limit = 1e5;    // |qvel| or |qpos| beyond this counts as divergence
+  // Contacts within this distance count as touching. why: Bullet's solver leaves resting
+  // contacts at about +-1e-9 m, so a strict "penetrating" test flickers (docs/physics.md).
+  double contact_report_distance = 1e-4;  // m
+  double divergence_limit = 1e5;          // |qvel| or |qpos| beyond this counts as divergence
 };
 
 // Bodies of a simulation: robot links and scene objects share one index space.

@@ -28,7 +28,6 @@ class Where {
  public:
   Where(const std::string& file, const TiXmlElement* element, const std::string& what)
       : text_(file + ":" + std::to_string(element ? element->Row() : 0) + ": " + what) {}
-  const std::string& str() const { return text_; }
   [[noreturn]] void Fail(const std::string& problem) const {
     throw InputError(text_ + ": " + problem);
   }
@@ -108,10 +107,10 @@ std::string ResolveMesh(const std::string& filename, const std::string& base_dir
   return p.lexically_normal().string();
 }
 
-ShapeXml ReadShapeXml(const TiXmlElement* e, const Where& owner, const std::string& base_dir,
+ShapeXml ReadShapeXml(const TiXmlElement* e, const std::string& source_name,
+                      const std::string& link_name, const std::string& base_dir,
                       const std::string& kind) {
-  const Where where(owner.str().substr(0, owner.str().find(": ")), e,
-                    owner.str().substr(owner.str().find(": ") + 2) + " " + kind);
+  const Where where(source_name, e, "link '" + link_name + "' " + kind);
   ShapeXml shape;
   CheckNumbers(e->FirstChildElement("origin"), where, {{"xyz", 3}, {"rpy", 3}});
   const TiXmlElement* geometry = e->FirstChildElement("geometry");
@@ -255,10 +254,10 @@ RobotModel LoadUrdfString(const std::string& xml, const std::string& source_name
     }
     for (const TiXmlElement* v = e->FirstChildElement("visual"); v;
          v = v->NextSiblingElement("visual"))
-      info.visuals.push_back(ReadShapeXml(v, where, base_dir, "visual"));
+      info.visuals.push_back(ReadShapeXml(v, source_name, name, base_dir, "visual"));
     for (const TiXmlElement* c = e->FirstChildElement("collision"); c;
          c = c->NextSiblingElement("collision"))
-      info.collisions.push_back(ReadShapeXml(c, where, base_dir, "collision"));
+      info.collisions.push_back(ReadShapeXml(c, source_name, name, base_dir, "collision"));
     if (const TiXmlElement* contact = e->FirstChildElement("contact")) {
       info.surface.friction = ChildValue(contact, "lateral_friction", where, info.surface.friction);
       info.surface.rolling_friction = ChildValue(contact, "rolling_friction", where, 0.0);
