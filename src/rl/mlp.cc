@@ -1,0 +1,202 @@
+#include "rl/mlp.h"
+
+#include <cmath>
+#include <utility>
+
+#include "common/error.h"
+
+namespace sb::rl {
+
+namespace {
+
+// act'(z) expressed through the activation's output y = act(z), which is what the workspace
+// keeps: tanh' = 1 - y^2, relu' = [y > 0], identity' = 1.
+void MultiplyByDerivative(Activation act, const Eigen::MatrixXd& y, Eigen::MatrixXd* m) {
+  switch (act) {
+    case Activation::kIdentity:
+      return;
+    case Activation::kTanh:
+      m->array() *= 1.0 - y.array().square();
+      return;
+    case Activation::kRelu:
+      m->array() *= (y.array() > 0.0).cast<double>();
+      return;
+  }
+}
+
+void Apply(Activation act, Eigen::MatrixXd* z) {
+  switch (act) {
+    case Activation::kIdentity:
+      return;
+    case Activation::kTanh:
+      z->array() = z->array().tanh();
+      return;
+    case Activation::kRelu:
+      z->array() = z->array().max(0.0);
+      return;
+  }
+}
+
+}  // namespace
+
+const char* ActivationName(Activation activation) {
+  switch (activation) {
+    case Activation::kIdentity:
+      return "identity";
+    case Activation::kTanh:
+      return "tanh";
+    case Activation::kRelu:
+      return "relu";
+  }
+  return "?";
+}
+
+Activation ParseActivation(const std::string& name, const std::string& field) {
+  if (name == "identity") return Activation::kIdentity;
+  if (name == "tanh") return Activation::kTanh;
+  if (name == "relu") return Activation::kRelu;
+  throw InputError("field '" + field + "': value '" + name +
+                   "': expected one of identity, tanh, relu");
+}
+
+Mlp::Mlp(std::vector<int> layer_sizes, std::vector<Activation> activations)
+    : layer_sizes_(std::move(layer_sizes)), activations_(std::move(activations)) {
+  SB_CHECK(layer_sizes_.size() >= 2, "an MLP needs an input and an output size");
+  SB_CHECK(activations_.size() + 1 == layer_sizes_.size(),
+           "need one activation per dense layer: " << activations_.size() << " for "
+                                                   << layer_sizes_.size() - 1 << " layers");
+  int total = 0;
+  for (int l = 0; l < num_layers(); ++l) {
+    SB_CHECK(layer_sizes_[l] > 0 && layer_sizes_[l + 1] > 0, "layer sizes must be positive");
+    offsets_.push_back(total);
+    total += layer_sizes_[l + 1] * layer_sizes_[l] + layer_sizes_[l + 1];
+  }
+  params_ = Eigen::VectorXd::Zero(total);
+}
+
+void Mlp::SetParams(const Eigen::Ref<const Eigen::VectorXd>& params) {
+  SB_CHECK(params.size() == params_.size(),
+           "expected " << params_.size() << " parameters, got " << params.size());
+  params_ = params;
+}
+
+Eigen::Map<const Eigen::MatrixXd> Mlp::W(int layer) const {
+  return {params_.data() + WeightOffset(layer), layer_sizes_[layer + 1], layer_sizes_[layer]};
+}
+Eigen::Map<const Eigen::VectorXd> Mlp::b(int layer) const {
+  return {params_.data() + BiasOffset(layer), layer_sizes_[layer + 1]};
+}
+Eigen::Map<Eigen::MatrixXd> Mlp::mutable_W(int layer) {
+  return {params_.data() + WeightOffset(layer), layer_sizes_[layer + 1], layer_sizes_[layer]};
+}
+Eigen::Map<Eigen::VectorXd> Mlp::mutable_b(int layer) {
+  return {params_.data() + BiasOffset(layer), layer_sizes_[layer + 1]};
+}
+Eigen::Map<Eigen::MatrixXd> Mlp::WIn(const Mlp& shape, int layer, Eigen::Ref<Eigen::VectorXd> v) {
+  SB_CHECK(v.size() == shape.num_params(), "vector has the wrong size for this MLP");
+  return {v.data() + shape.WeightOffset(layer), shape.layer_sizes_[layer + 1],
+          shape.layer_sizes_[layer]};
+}
+Eigen::Map<Eigen::VectorXd> Mlp::BIn(const Mlp& shape, int layer, Eigen::Ref<Eigen::VectorXd> v) {
+  SB_CHECK(v.size() == shape.num_params(), "vector has the wrong size for this MLP");
+  return {v.data() + shape.BiasOffset(layer), shape.layer_sizes_[layer + 1]};
+}
+
+std::vector<ParamSegment> Mlp::Tensors(int base) const {
+  std::vector<ParamSegment> out;
+  for (int l = 0; l < num_layers(); ++l) {
+    out.push_back({base + WeightOffset(l), layer_sizes_[l + 1] * layer_sizes_[l]});
+    out.push_back({base + BiasOffset(l), layer_sizes_[l + 1]});
+  }
+  return out;
+}
+
+void Mlp::InitNormc(const std::vector<double>& sigma, Rng* rng) {
+  SB_CHECK(static_cast<int>(sigma.size()) == num_layers(), "one sigma per layer");
+  for (int l = 0; l < num_layers(); ++l) {
+    auto w = mutable_W(l);
+    // draw in storage order, then rescale each output unit's weights
+    for (int k = 0; k < w.size(); ++k) w.data()[k] = rng->Normal();
+    for (int i = 0; i < w.rows(); ++i) w.row(i) *= sigma[l] / w.row(i).norm();
+    mutable_b(l).setZero();
+  }
+}
+
+void Mlp::InitXavierUniform(Rng* rng) {
+  for (int l = 0; l < num_layers(); ++l) {
+    auto w = mutable_W(l);
+    const double r = std::sqrt(6.0 / (layer_sizes_[l] + layer_sizes_[l + 1]));
+    for (int k = 0; k < w.size(); ++k) w.data()[k] = rng->Uniform(-r, r);
+    mutable_b(l).setZero();
+  }
+}
+
+void Mlp::ResizeWorkspace(int batch, Workspace* ws) const {
+  const size_t n = layer_sizes_.size();
+  if (ws->a.size() != n) {
+    ws->a.assign(n, Eigen::MatrixXd());
+    ws->delta.assign(n, Eigen::MatrixXd());
+    ws->tangent.assign(n, Eigen::MatrixXd());
+  }
+  for (size_t l = 0; l < n; ++l) {
+    if (ws->a[l].rows() != layer_sizes_[l] || ws->a[l].cols() != batch) {
+      ws->a[l].resize(layer_sizes_[l], batch);
+      ws->delta[l].resize(layer_sizes_[l], batch);
+      ws->tangent[l].resize(layer_sizes_[l], batch);
+    }
+  }
+}
+
+const Eigen::MatrixXd& Mlp::Forward(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                    Workspace* ws) const {
+  SB_CHECK(X.rows() == input_size(),
+           "MLP input: expected " << input_size() << " rows, got " << X.rows());
+  ResizeWorkspace(static_cast<int>(X.cols()), ws);
+  ws->a[0] = X;
+  for (int l = 0; l < num_layers(); ++l) {
+    Eigen::MatrixXd& z = ws->a[l + 1];
+    z.noalias() = W(l) * ws->a[l];
+    z.colwise() += b(l);
+    Apply(activations_[l], &z);
+  }
+  return ws->a.back();
+}
+
+void Mlp::Backward(const Eigen::Ref<const Eigen::MatrixXd>& dY, Workspace* ws,
+                   Eigen::Ref<Eigen::VectorXd> grad, Eigen::MatrixXd* dX) const {
+  SB_CHECK(grad.size() == num_params(), "gradient has the wrong size");
+  SB_CHECK(dY.rows() == output_size() && dY.cols() == ws->a.back().cols(),
+           "dY must match the last forward pass");
+  const int L = num_layers();
+  // delta[l+1] holds dLoss/d(pre-activation of layer l)
+  ws->delta[L] = dY;
+  for (int l = L - 1; l >= 0; --l) {
+    Eigen::MatrixXd& d = ws->delta[l + 1];
+    MultiplyByDerivative(activations_[l], ws->a[l + 1], &d);
+    WIn(*this, l, grad).noalias() = d * ws->a[l].transpose();
+    BIn(*this, l, grad) = d.rowwise().sum();
+    if (l > 0) ws->delta[l].noalias() = W(l).transpose() * d;
+  }
+  if (dX != nullptr) dX->noalias() = W(0).transpose() * ws->delta[1];
+}
+
+const Eigen::MatrixXd& Mlp::Jvp(const Eigen::Ref<const Eigen::VectorXd>& dparams,
+                                Workspace* ws) const {
+  SB_CHECK(dparams.size() == num_params(), "direction has the wrong size");
+  // the direction viewed as per-layer (dW, db), read-only
+  const double* base = dparams.data();
+  ws->tangent[0].setZero();
+  for (int l = 0; l < num_layers(); ++l) {
+    Eigen::Map<const Eigen::MatrixXd> dW(base + WeightOffset(l), layer_sizes_[l + 1],
+                                         layer_sizes_[l]);
+    Eigen::Map<const Eigen::VectorXd> db(base + BiasOffset(l), layer_sizes_[l + 1]);
+    Eigen::MatrixXd& t = ws->tangent[l + 1];
+    t.noalias() = dW * ws->a[l];
+    if (l > 0) t.noalias() += W(l) * ws->tangent[l];
+    t.colwise() += db;
+    MultiplyByDerivative(activations_[l], ws->a[l + 1], &t);
+  }
+  return ws->tangent.back();
+}
+
+}  // namespace sb::rl

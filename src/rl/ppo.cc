@@ -1,0 +1,96 @@
+#include "rl/ppo.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+#include "rl/gaussian.h"
+
+namespace sb::rl {
+
+PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
+                     double entropy_coef, double value_coef, PpoWorkspace* ws,
+                     Eigen::VectorXd* grad) {
+  const int B = mb.size();
+  SB_CHECK(B > 0, "PPO loss on an empty minibatch");
+  const double inv_b = 1.0 / B;
+  PpoLossTerms out;
+
+  // policy: clipped surrogate
+  const Eigen::MatrixXd& mean = ac.pi().Forward(mb.inputs, &ws->pi);
+  const Eigen::VectorXd logp = GaussianLogProb(mean, ac.logstd(), mb.actions);
+  Eigen::VectorXd d_logp(B);  // dL/dlog pi per column
+  int clipped = 0;
+  for (int j = 0; j < B; ++j) {
+    const double r = std::exp(logp[j] - mb.old_logp[j]);
+    const double a = mb.advantages[j];
+    const double surr1 = r * a;
+    const double surr2 = std::clamp(r, 1.0 - clip, 1.0 + clip) * a;
+    out.policy -= std::min(surr1, surr2) * inv_b;
+    // the min takes surr1 (gradient r A) unless the clipped term is smaller, which happens only
+    // when r is outside the clip range, where the clipped term is flat
+    d_logp[j] = surr1 <= surr2 ? -r * a * inv_b : 0.0;
+    if (std::abs(r - 1.0) > clip) ++clipped;
+  }
+  out.clipfrac = static_cast<double>(clipped) * inv_b;
+  out.entropy = GaussianEntropy(ac.logstd());
+
+  // value
+  const Eigen::MatrixXd& v = ac.vf().Forward(mb.inputs, &ws->vf);
+  const Eigen::RowVectorXd err = v.row(0) - mb.returns.transpose();
+  out.value = err.squaredNorm() * inv_b;
+  out.total = out.policy - entropy_coef * out.entropy + value_coef * out.value;
+  if (grad == nullptr) return out;
+
+  // backward: dL/dmean and dL/dlogstd through log pi, then through the networks
+  GaussianLogProbGrad(mean, ac.logstd(), mb.actions, &ws->d_mean, &ws->d_logstd);
+  ws->d_mean = ws->d_mean * d_logp.asDiagonal();
+  const Eigen::VectorXd d_ls =
+      ws->d_logstd * d_logp - Eigen::VectorXd::Constant(ac.act_dim(), entropy_coef);
+  ws->grad_pi.resize(ac.pi().num_params());
+  ws->grad_vf.resize(ac.vf().num_params());
+  ac.pi().Backward(ws->d_mean, &ws->pi, ws->grad_pi);
+  ac.vf().Backward((2.0 * value_coef * inv_b) * err, &ws->vf, ws->grad_vf);
+  grad->resize(ac.num_params());
+  *grad << ws->grad_pi, d_ls, ws->grad_vf;
+  return out;
+}
+
+UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatch& batch,
+                      ActorCritic* ac, Adam* adam, Rng* rng) {
+  SB_CHECK(adam->num_params() == ac->num_params(), "PPO's Adam must span all parameters");
+  const int n = batch.size();
+  UpdateStats stats;
+  if (n == 0) return stats;
+  const int mb_size = std::min(config.minibatch_size, n);
+  const double clip = config.clip_param * lrmult;
+  const double lr = config.learning_rate * lrmult;
+  const std::vector<ParamSegment> tensors = ac->Tensors();
+  PpoWorkspace ws;
+  TrainingBatch mb;
+  Eigen::VectorXd grad, theta = ac->GetParams();
+  double policy_loss_sum = 0.0, clipfrac_sum = 0.0;
+  int count = 0;
+  for (int epoch = 0; epoch < config.epochs; ++epoch) {
+    const std::vector<int> order = RandomPermutation(n, rng);
+    for (int begin = 0; begin + mb_size <= n; begin += mb_size) {
+      GatherMinibatch(batch, order, begin, mb_size, &mb);
+      const PpoLossTerms terms =
+          PpoLoss(*ac, mb, clip, config.entropy_coef, config.value_coef, &ws, &grad);
+      adam->Step(grad, lr, tensors, theta);
+      ac->SetParams(theta);
+      if (epoch == config.epochs - 1) {
+        policy_loss_sum += terms.policy;
+        clipfrac_sum += terms.clipfrac;
+        ++count;
+      }
+    }
+  }
+  ComputeDiagnostics(*ac, batch, &stats);
+  // the last epoch's minibatch means (each measured before its own step)
+  stats.policy_loss = count ? policy_loss_sum / count : 0.0;
+  stats.clipfrac = count ? clipfrac_sum / count : 0.0;
+  return stats;
+}
+
+}  // namespace sb::rl

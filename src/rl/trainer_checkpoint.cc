@@ -1,0 +1,207 @@
+// Trainer checkpoints. Fields (all named, see checkpoint.h for the container):
+//   kind, task, task_version, robot, obs_dim, act_dim, obs_groups.{names,starts,sizes}
+//   config.names / config.values      every TrainerConfig field as text (Visit order)
+//   policy.input_groups, policy.{pi,vf}.{layer_sizes,activations,params}, policy.logstd
+//   normalizer.<group>.{sum,sumsq,count}
+//   optimizer.{kind,m,v,t}             PPO's Adam over all parameters, or TRPO's value Adam
+//   rng.update                         xoshiro state s0..s3, spare normal bits, has_spare
+//   worker.<w>.{rng,started,episode_seed,actions,episode,obs}
+//   counters.{iteration,env_steps,wall_s}
+#include <bit>
+
+#include "common/error.h"
+#include "rl/checkpoint.h"
+#include "rl/trainer.h"
+
+namespace sb::rl {
+
+namespace {
+
+std::vector<uint64_t> RngToU64s(const Rng::State& s) {
+  return {
+      s.s[0], s.s[1], s.s[2], s.s[3], std::bit_cast<uint64_t>(s.spare), s.has_spare ? 1ULL : 0ULL};
+}
+
+Rng::State RngFromU64s(const std::vector<uint64_t>& v) {
+  Rng::State s{};
+  for (int i = 0; i < 4; ++i) s.s[i] = v[i];
+  s.spare = std::bit_cast<double>(v[4]);
+  s.has_spare = v[5] != 0;
+  return s;
+}
+
+std::vector<int64_t> ToI64(const std::vector<int>& v) { return {v.begin(), v.end()}; }
+
+std::vector<std::string> ActivationNames(const Mlp& m) {
+  std::vector<std::string> out;
+  for (Activation a : m.activations()) out.push_back(ActivationName(a));
+  return out;
+}
+
+std::string WorkerKey(int w, const char* field) {
+  return "worker." + std::to_string(w) + "." + field;
+}
+
+}  // namespace
+
+void Trainer::SaveCheckpoint(const std::string& path) const {
+  CheckpointWriter out;
+  out.PutString("kind", "rl-trainer");
+  out.PutString("task", spec_.task);
+  out.PutInt("task_version", spec_.version);
+  out.PutString("robot", spec_.robot);
+  out.PutInt("obs_dim", spec_.obs_dim);
+  out.PutInt("act_dim", spec_.act_dim);
+  std::vector<std::string> group_names;
+  std::vector<int64_t> starts, sizes;
+  for (const auto& g : spec_.obs_groups) {
+    group_names.push_back(g.name);
+    starts.push_back(g.start);
+    sizes.push_back(g.size);
+  }
+  out.PutStrings("obs_groups.names", group_names);
+  out.PutInts("obs_groups.starts", starts);
+  out.PutInts("obs_groups.sizes", sizes);
+
+  std::vector<std::string> keys, values;
+  for (const auto& [k, v] : ConfigToStrings(config_)) {
+    keys.push_back(k);
+    values.push_back(v);
+  }
+  out.PutStrings("config.names", keys);
+  out.PutStrings("config.values", values);
+
+  out.PutStrings("policy.input_groups", ac_.input_groups());
+  out.PutInts("policy.pi.layer_sizes", ToI64(ac_.pi().layer_sizes()));
+  out.PutStrings("policy.pi.activations", ActivationNames(ac_.pi()));
+  out.PutDoubles("policy.pi.params", ac_.pi().params());
+  out.PutDoubles("policy.logstd", ac_.logstd());
+  out.PutInts("policy.vf.layer_sizes", ToI64(ac_.vf().layer_sizes()));
+  out.PutStrings("policy.vf.activations", ActivationNames(ac_.vf()));
+  out.PutDoubles("policy.vf.params", ac_.vf().params());
+
+  const ObsNormalizer& norm = ac_.normalizer();
+  for (size_t k = 0; k < norm.groups().size(); ++k) {
+    const std::string key = "normalizer." + norm.groups()[k].name;
+    out.PutDoubles(key + ".sum", norm.stats()[k].sum());
+    out.PutDoubles(key + ".sumsq", norm.stats()[k].sumsq());
+    out.PutDouble(key + ".count", norm.stats()[k].count());
+  }
+
+  out.PutString("optimizer.kind", config_.algorithm == "ppo" ? "adam-all" : "adam-vf");
+  out.PutDoubles("optimizer.m", adam_.m());
+  out.PutDoubles("optimizer.v", adam_.v());
+  out.PutInt("optimizer.t", adam_.t());
+  out.PutU64s("rng.update", RngToU64s(update_rng_.GetState()));
+
+  for (const auto& w : workers_) {
+    const RolloutWorker::State s = w->GetState();
+    const int i = w->index();
+    out.PutU64s(WorkerKey(i, "rng"), RngToU64s(s.rng));
+    out.PutInt(WorkerKey(i, "started"), s.started ? 1 : 0);
+    out.PutU64s(WorkerKey(i, "episode_seed"), {s.episode_seed});
+    out.PutDoubles(WorkerKey(i, "actions"), s.actions);
+    out.PutDoubles(
+        WorkerKey(i, "episode"),
+        std::vector<double>{s.episode.episode_return, static_cast<double>(s.episode.length),
+                            static_cast<double>(s.episode.successes)});
+    out.PutDoubles(WorkerKey(i, "obs"), s.obs);
+  }
+  out.PutInt("counters.iteration", iteration_);
+  out.PutInt("counters.env_steps", env_steps_);
+  out.PutDouble("counters.wall_s", wall_s_);
+  out.WriteAtomic(path);
+}
+
+TrainerConfig Trainer::ReadCheckpointConfig(const std::string& path) {
+  const CheckpointReader in = CheckpointReader::Open(path);
+  in.ExpectString("kind", "rl-trainer");
+  const std::vector<std::string> keys = in.GetStrings("config.names");
+  const std::vector<std::string> values = in.GetStrings("config.values");
+  if (keys.size() != values.size())
+    in.Fail("config.values", std::to_string(values.size()) + " values for " +
+                                 std::to_string(keys.size()) + " names");
+  TrainerConfig config;
+  for (size_t k = 0; k < keys.size(); ++k)
+    SetConfigField(path + ": config", keys[k], values[k], &config);
+  return config;
+}
+
+void Trainer::LoadCheckpoint(const std::string& path) {
+  const CheckpointReader in = CheckpointReader::Open(path);
+  // what the checkpoint is for: it must match this trainer exactly
+  in.ExpectString("kind", "rl-trainer");
+  in.ExpectString("task", spec_.task);
+  in.ExpectInts("task_version", {spec_.version});
+  in.ExpectInts("obs_dim", {spec_.obs_dim});
+  in.ExpectInts("act_dim", {spec_.act_dim});
+  std::vector<std::string> group_names;
+  std::vector<int64_t> starts, sizes;
+  for (const auto& g : spec_.obs_groups) {
+    group_names.push_back(g.name);
+    starts.push_back(g.start);
+    sizes.push_back(g.size);
+  }
+  in.ExpectStrings("obs_groups.names", group_names);
+  in.ExpectInts("obs_groups.starts", starts);
+  in.ExpectInts("obs_groups.sizes", sizes);
+  const TrainerConfig stored = ReadCheckpointConfig(path);
+  if (stored.algorithm != config_.algorithm)
+    in.Fail("config.algorithm",
+            "value '" + stored.algorithm + "': expected '" + config_.algorithm + "'");
+  if (stored.num_workers != config_.num_workers)
+    in.Fail("config.num_workers", "value '" + std::to_string(stored.num_workers) + "': expected '" +
+                                      std::to_string(config_.num_workers) + "'");
+  in.ExpectStrings("policy.input_groups", ac_.input_groups());
+  in.ExpectInts("policy.pi.layer_sizes", ToI64(ac_.pi().layer_sizes()));
+  in.ExpectStrings("policy.pi.activations", ActivationNames(ac_.pi()));
+  in.ExpectInts("policy.vf.layer_sizes", ToI64(ac_.vf().layer_sizes()));
+  in.ExpectStrings("policy.vf.activations", ActivationNames(ac_.vf()));
+  in.ExpectString("optimizer.kind", config_.algorithm == "ppo" ? "adam-all" : "adam-vf");
+
+  // read everything before changing anything, so a bad field leaves the trainer intact
+  const Eigen::VectorXd pi = in.GetDoubles("policy.pi.params", ac_.pi().num_params());
+  const Eigen::VectorXd logstd = in.GetDoubles("policy.logstd", ac_.act_dim());
+  const Eigen::VectorXd vf = in.GetDoubles("policy.vf.params", ac_.vf().num_params());
+  std::vector<RunningMeanStd> stats = ac_.normalizer().stats();
+  for (size_t k = 0; k < stats.size(); ++k) {
+    const std::string key = "normalizer." + ac_.normalizer().groups()[k].name;
+    stats[k].SetState(in.GetDoubles(key + ".sum", stats[k].dim()),
+                      in.GetDoubles(key + ".sumsq", stats[k].dim()), in.GetDouble(key + ".count"));
+  }
+  const Eigen::VectorXd m = in.GetDoubles("optimizer.m", adam_.num_params());
+  const Eigen::VectorXd v = in.GetDoubles("optimizer.v", adam_.num_params());
+  const int64_t t = in.GetInt("optimizer.t");
+  const Rng::State update_rng = RngFromU64s(in.GetU64s("rng.update", 6));
+  std::vector<RolloutWorker::State> worker_states;
+  for (const auto& w : workers_) {
+    const int i = w->index();
+    RolloutWorker::State s;
+    s.rng = RngFromU64s(in.GetU64s(WorkerKey(i, "rng"), 6));
+    s.started = in.GetInt(WorkerKey(i, "started")) != 0;
+    s.episode_seed = in.GetU64s(WorkerKey(i, "episode_seed"), 1)[0];
+    const Eigen::VectorXd actions = in.GetDoubles(WorkerKey(i, "actions"));
+    s.actions.assign(actions.data(), actions.data() + actions.size());
+    const Eigen::VectorXd episode = in.GetDoubles(WorkerKey(i, "episode"), 3);
+    s.episode = {episode[0], static_cast<int>(episode[1]), static_cast<int>(episode[2])};
+    s.obs = in.GetDoubles(WorkerKey(i, "obs"), s.started ? spec_.obs_dim : 0);
+    worker_states.push_back(std::move(s));
+  }
+  const int64_t iteration = in.GetInt("counters.iteration");
+  const int64_t env_steps = in.GetInt("counters.env_steps");
+  const double wall_s = in.GetDouble("counters.wall_s");
+
+  // replay the workers' episodes first: the only step that can still fail
+  for (size_t k = 0; k < workers_.size(); ++k) workers_[k]->Restore(worker_states[k], path);
+  ac_.mutable_pi().SetParams(pi);
+  ac_.mutable_logstd() = logstd;
+  ac_.mutable_vf().SetParams(vf);
+  ac_.mutable_normalizer().mutable_stats() = stats;
+  adam_.SetState(m, v, t);
+  update_rng_.SetState(update_rng);
+  iteration_ = static_cast<int>(iteration);
+  env_steps_ = env_steps;
+  wall_s_ = wall_s;
+}
+
+}  // namespace sb::rl

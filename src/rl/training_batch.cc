@@ -1,0 +1,97 @@
+#include "rl/training_batch.h"
+
+#include <cmath>
+
+#include "common/error.h"
+#include "rl/gaussian.h"
+
+namespace sb::rl {
+
+void NormalizeAdvantages(double min_std, Eigen::VectorXd* advantages) {
+  if (advantages->size() == 0) return;
+  const double mean = advantages->mean();
+  advantages->array() -= mean;
+  const double std = std::sqrt(advantages->squaredNorm() / static_cast<double>(advantages->size()));
+  const double divisor = std::max(std, min_std);
+  if (divisor > 0.0) *advantages /= divisor;
+}
+
+TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& obs,
+                                const Eigen::Ref<const Eigen::MatrixXd>& actions,
+                                const Eigen::Ref<const Eigen::VectorXd>& advantages,
+                                const Eigen::Ref<const Eigen::VectorXd>& returns) {
+  SB_CHECK(obs.cols() == actions.cols() && obs.cols() == advantages.size() &&
+               obs.cols() == returns.size(),
+           "training batch: column counts differ");
+  TrainingBatch b;
+  b.inputs = ac.normalizer().NormalizeBatch(obs);
+  b.actions = actions;
+  b.advantages = advantages;
+  b.returns = returns;
+  Mlp::Workspace ws;
+  b.old_mean = ac.pi().Forward(b.inputs, &ws);
+  b.old_logstd = ac.logstd();
+  b.old_logp = GaussianLogProb(b.old_mean, b.old_logstd, b.actions);
+  return b;
+}
+
+std::vector<int> RandomPermutation(int n, Rng* rng) {
+  std::vector<int> p(n);
+  for (int i = 0; i < n; ++i) p[i] = i;
+  for (int i = n - 1; i > 0; --i) {
+    const int j = static_cast<int>(rng->UniformInt(static_cast<uint64_t>(i) + 1));
+    std::swap(p[i], p[j]);
+  }
+  return p;
+}
+
+void GatherMinibatch(const TrainingBatch& batch, const std::vector<int>& order, int begin,
+                     int count, TrainingBatch* out) {
+  SB_CHECK(begin >= 0 && begin + count <= static_cast<int>(order.size()), "minibatch out of range");
+  out->inputs.resize(batch.inputs.rows(), count);
+  out->actions.resize(batch.actions.rows(), count);
+  out->old_mean.resize(batch.old_mean.rows(), count);
+  out->advantages.resize(count);
+  out->returns.resize(count);
+  out->old_logp.resize(count);
+  for (int k = 0; k < count; ++k) {
+    const int j = order[begin + k];
+    out->inputs.col(k) = batch.inputs.col(j);
+    out->actions.col(k) = batch.actions.col(j);
+    out->old_mean.col(k) = batch.old_mean.col(j);
+    out->advantages[k] = batch.advantages[j];
+    out->returns[k] = batch.returns[j];
+    out->old_logp[k] = batch.old_logp[j];
+  }
+  out->old_logstd = batch.old_logstd;
+}
+
+TrainingBatch Subsample(const TrainingBatch& batch, int stride) {
+  SB_CHECK(stride >= 1, "subsample stride must be >= 1");
+  std::vector<int> order;
+  for (int j = 0; j < batch.size(); j += stride) order.push_back(j);
+  TrainingBatch out;
+  GatherMinibatch(batch, order, 0, static_cast<int>(order.size()), &out);
+  return out;
+}
+
+}  // namespace sb::rl
+
+namespace sb::rl {
+
+void ComputeDiagnostics(const ActorCritic& ac, const TrainingBatch& batch, UpdateStats* stats) {
+  Mlp::Workspace ws;
+  const Eigen::MatrixXd mean = ac.pi().Forward(batch.inputs, &ws);
+  stats->kl =
+      batch.size() ? GaussianKl(batch.old_mean, batch.old_logstd, mean, ac.logstd()).mean() : 0.0;
+  stats->entropy = GaussianEntropy(ac.logstd());
+  const Eigen::VectorXd v = ac.vf().Forward(batch.inputs, &ws).row(0).transpose();
+  const Eigen::VectorXd err = v - batch.returns;
+  stats->value_loss = batch.size() ? err.squaredNorm() / batch.size() : 0.0;
+  const double var_r =
+      batch.size() ? (batch.returns.array() - batch.returns.mean()).square().mean() : 0.0;
+  const double var_e = batch.size() ? (err.array() - err.mean()).square().mean() : 0.0;
+  stats->explained_variance = var_r > 0.0 ? 1.0 - var_e / var_r : 0.0;
+}
+
+}  // namespace sb::rl

@@ -1,0 +1,66 @@
+#pragma once
+// What a policy update sees: the combined segment after the normaliser update, with the
+// "old" policy's log-probabilities and means (algorithms.md 1.10: the old twin is a copy of the
+// current networks taken after the normaliser update, so they are computed here, once).
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/rng.h"
+#include "rl/actor_critic.h"
+
+namespace sb::rl {
+
+struct TrainingBatch {
+  Eigen::MatrixXd inputs;      // (input_dim x N) normalised observations
+  Eigen::MatrixXd actions;     // (act_dim x N)
+  Eigen::VectorXd advantages;  // (N) normalised for the update
+  Eigen::VectorXd returns;     // (N) value targets
+  Eigen::VectorXd old_logp;    // (N) log pi_old(a | s)
+  Eigen::MatrixXd old_mean;    // (act_dim x N) pi_old's mean
+  Eigen::VectorXd old_logstd;  // (act_dim)
+
+  int size() const { return static_cast<int>(inputs.cols()); }
+};
+
+// (A - mean(A)) / max(std(A), min_std), std with divisor N. With min_std = 0 (TRPO's "no
+// epsilon") a constant A is only centred. why: the reference divides by 0 there.
+void NormalizeAdvantages(double min_std, Eigen::VectorXd* advantages);
+
+// Builds the batch from flat observations (obs_dim x N), actions, raw advantages and returns,
+// with the current networks of ac as the old policy.
+TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& obs,
+                                const Eigen::Ref<const Eigen::MatrixXd>& actions,
+                                const Eigen::Ref<const Eigen::VectorXd>& advantages,
+                                const Eigen::Ref<const Eigen::VectorXd>& returns);
+
+// Fisher-Yates with Rng::UniformInt, so the permutation is the same on every platform.
+std::vector<int> RandomPermutation(int n, Rng* rng);
+
+// Copies the columns order[begin, begin + count) of batch into *out (old_logstd as well).
+void GatherMinibatch(const TrainingBatch& batch, const std::vector<int>& order, int begin,
+                     int count, TrainingBatch* out);
+
+// Every `stride`-th column of batch, from column 0 (TRPO's Fisher subsample).
+TrainingBatch Subsample(const TrainingBatch& batch, int stride);
+
+}  // namespace sb::rl
+
+namespace sb::rl {
+
+// What one update reports (the CSV columns kl, entropy, value_loss, and more), measured on the
+// whole batch after the update.
+struct UpdateStats {
+  double policy_loss = 0.0;         // PPO: clipped surrogate loss; TRPO: -surrogate
+  double value_loss = 0.0;          // mean (V - R)^2
+  double entropy = 0.0;             // Gaussian entropy (state-independent)
+  double kl = 0.0;                  // mean KL(pi_old || pi)
+  double clipfrac = 0.0;            // PPO: share of ratios outside [1 - eps, 1 + eps]
+  double explained_variance = 0.0;  // 1 - Var(R - V) / Var(R)
+  bool step_accepted = true;        // TRPO: whether the line search took a step
+};
+
+// Fills value_loss, entropy, kl and explained_variance from ac's current networks.
+void ComputeDiagnostics(const ActorCritic& ac, const TrainingBatch& batch, UpdateStats* stats);
+
+}  // namespace sb::rl

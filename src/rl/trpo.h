@@ -1,0 +1,75 @@
+#pragma once
+// TRPO (algorithms.md 3.4). The policy parameters theta = [pi MLP; logstd] take one natural
+// gradient step per iteration:
+//   L(theta) = mean(exp(log pi(a|s) - log pi_old(a|s)) A) - entropy_coef H (maximised),
+//   g = dL/dtheta at theta_old; s = CG(F + damping I, g) with F the Fisher matrix of the
+//   Gaussian policy on every fvp_subsample-th sample; full step = s / sqrt(s'Fs / (2 max_kl));
+//   backtracking: step sizes 1, 1/2, ... (line_search_steps tries), accept the first with
+//   finite values, mean KL <= kl_accept_factor max_kl and L - L_old >= 0, else keep theta_old.
+// The value network is then fitted by Adam (vf_iters epochs of minibatches of 64).
+//
+// Fisher-vector products are exact: at theta = theta_old the Hessian of mean KL(pi_old || pi)
+// is F = mean_j J_j' diag(1/sigma^2) J_j on the mean network (J_j = dmu(s_j)/dtheta) plus 2 I on
+// logstd, evaluated with one forward-mode (Jvp) and one reverse-mode pass per product.
+#include <Eigen/Core>
+
+#include "common/rng.h"
+#include "rl/actor_critic.h"
+#include "rl/adam.h"
+#include "rl/training_batch.h"
+
+namespace sb::rl {
+
+struct TrpoConfig {
+  double max_kl = 0.01;
+  int cg_iters = 10;
+  double cg_damping = 0.1;
+  int fvp_subsample = 5;          // Fisher products on every 5th sample
+  int line_search_steps = 10;     // halvings of the step size
+  double kl_accept_factor = 1.5;  // accept only mean KL <= this * max_kl
+  double entropy_coef = 0.0;      // entcoeff
+  double gae_lambda = 0.98;       // hard-coded in the reference
+  double vf_stepsize = 1e-3;      // value Adam learning rate, constant
+  int vf_iters = 5;               // value epochs
+  int vf_minibatch_size = 64;
+  AdamConfig vf_adam;
+
+  template <class V>
+  void Visit(V& v) {
+    v("max_kl", max_kl);
+    v("cg_iters", cg_iters);
+    v("cg_damping", cg_damping);
+    v("fvp_subsample", fvp_subsample);
+    v("line_search_steps", line_search_steps);
+    v("kl_accept_factor", kl_accept_factor);
+    v("entropy_coef", entropy_coef);
+    v("gae_lambda", gae_lambda);
+    v("vf_stepsize", vf_stepsize);
+    v("vf_iters", vf_iters);
+    v("vf_minibatch_size", vf_minibatch_size);
+    v("vf_adam.beta1", vf_adam.beta1);
+    v("vf_adam.beta2", vf_adam.beta2);
+    v("vf_adam.epsilon", vf_adam.epsilon);
+    v("vf_adam.grad_clip", vf_adam.grad_clip);
+  }
+};
+
+// L(theta) at ac's current policy parameters; grad (num_policy_params) if not null.
+double TrpoSurrogate(const ActorCritic& ac, const TrainingBatch& batch, double entropy_coef,
+                     Eigen::VectorXd* grad);
+
+// Mean KL(pi_old || pi) over the batch at ac's current parameters.
+double MeanKl(const ActorCritic& ac, const TrainingBatch& batch);
+
+// F v (without damping) at ac's current parameters on batch's inputs, v in the policy
+// parameter layout. ws must hold a forward pass of ac.pi() on batch.inputs (FisherForward).
+Eigen::VectorXd FisherVectorProduct(const ActorCritic& ac, const Eigen::VectorXd& v,
+                                    int num_samples, Mlp::Workspace* ws);
+void FisherForward(const ActorCritic& ac, const TrainingBatch& batch, Mlp::Workspace* ws);
+
+// One TRPO iteration on batch (advantages already normalised): policy step, then the value
+// fit with vf_adam (spanning ac.vf().num_params()) and rng for the minibatch shuffles.
+UpdateStats TrpoUpdate(const TrpoConfig& config, const TrainingBatch& batch, ActorCritic* ac,
+                       Adam* vf_adam, Rng* rng);
+
+}  // namespace sb::rl

@@ -1,0 +1,22 @@
+#include "rl/value_loss.h"
+
+#include "common/error.h"
+
+namespace sb::rl {
+
+double ValueLoss(const Mlp& vf, const Eigen::Ref<const Eigen::MatrixXd>& X,
+                 const Eigen::Ref<const Eigen::VectorXd>& R, Mlp::Workspace* ws,
+                 Eigen::VectorXd* grad) {
+  SB_CHECK(vf.output_size() == 1 && X.cols() == R.size() && R.size() > 0,
+           "value loss: need a scalar network and one target per column");
+  const double n = static_cast<double>(R.size());
+  const Eigen::MatrixXd& v = vf.Forward(X, ws);
+  const Eigen::RowVectorXd err = v.row(0) - R.transpose();
+  if (grad != nullptr) {
+    grad->resize(vf.num_params());
+    vf.Backward((2.0 / n) * err, ws, *grad);
+  }
+  return err.squaredNorm() / n;
+}
+
+}  // namespace sb::rl
