@@ -231,7 +231,8 @@ void PrintJointTable(const mjModel* ref, const mjModel* our) {
   }
   std::printf(
       "\n(armature, gears and control ranges are skillbridge extensions MuJoCo's URDF "
-      "reader ignores; scripts/jaco/check_urdf.py checks them.)\n\n");
+      "reader ignores; scripts/jaco/check_with_loader.cc checks them with skillbridge's "
+      "loader.)\n\n");
 }
 
 // Max pose errors over all arm bodies and joint axes for configuration q.
