@@ -436,7 +436,8 @@ void PrintPinch(const mjModel* ref, const mjModel* our) {
       for (const Vec3& p : GeomPoints(ref, g, false)) palm_low = std::min(palm_low, p[2]);
   std::printf(
       "### Pinching a 0.06 m cube\n\nThe cube is axis-aligned with the hand frame, centred "
-      "on the hand point's x, y (hand frame, zero pose: (%.4f, %.4f, %.4f)); the palm's "
+      "on the hand point's x, y (hand frame, zero pose: (%.4f, %.4f, %.4f)) or, \"centred\", "
+      "between the finger bases (x -0.002, y 0); the palm's "
       "lowest point is at z = %.4f. All three fingers close together from 0; the table "
       "gives the first angle (rad, 0.001 steps) at which each finger touches the cube "
       "(reference: MuJoCo's convex-hull collision of the finger mesh with the cube, "
