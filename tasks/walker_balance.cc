@@ -1,0 +1,88 @@
+// Walker2dBalance-v1 (tasks.md 4.3; paper appendix C): keep the torso up and still.
+// Reward = -x_vel * |v| + alive + angle * cos(pitch) - height * |1.1 - delta_h| - ctrl * |a|^2
+//          - foot * ankle speed.
+// Terminated below min_height; success = surviving the whole episode.
+// Disturbance (after the reward): with probability 0.1 a 400 N / N*m wrench, and from the second
+// step on one extra 4-substep random-action simulation under it inside the same agent step; the
+// wrench then also acts during the next agent step.
+#include "tasks/walker_balance.h"
+
+#include "env/config.h"
+#include "tasks/walker_task.h"
+
+namespace sb::tasks {
+
+namespace {
+
+constexpr int kVersion = 1;
+
+WalkerBalanceConfig ResolveConfig(const TaskOptions& options) {
+  WalkerBalanceConfig c;
+  env::ApplyOverrides(options.overrides, &c);
+  return c;
+}
+
+class WalkerBalance final : public WalkerTask<env::Env> {
+ public:
+  explicit WalkerBalance(const TaskOptions& options)
+      : WalkerTask(WalkerBalanceSpec(options), WalkerSceneSpec{}, options.randomize),
+        config_(ResolveConfig(options)) {
+    Reset(0);
+  }
+
+  std::vector<std::string> RewardTermNames() const override {
+    return {"x_vel", "alive", "angle", "height", "ctrl", "foot"};
+  }
+  std::vector<env::ConfigField> DescribeConfig() const override {
+    return env::DescribeConfig(config_);
+  }
+
+ private:
+  bool DoReset() override {
+    AddCommonNoise(config_.init_randomness);
+    world_.Place(world_.target_forward(), 0.0, 0.0);
+    world_.Place(world_.target_backward(), 0.0, 0.0);
+    return CommonPreSteps(config_.random_steps);
+  }
+
+  void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
+    const WalkerFrames before = world_.Frames();
+    if (!RunSimulation(a, out)) return;
+    const WalkerFrames after = world_.Frames();
+
+    const WalkerMotion m = ComputeMotion(before, after);
+    out->terms = {
+        {"x_vel", -config_.x_vel_reward * std::abs(m.v)},
+        {"alive", config_.alive_reward},
+        {"angle", config_.angle_reward * m.nz},
+        {"height", -config_.height_reward * std::abs(kTargetDeltaH - m.delta_h)},
+        {"ctrl", -config_.ctrl_reward * ActionSquaredNorm(a)},
+        {"foot", -config_.foot_reward * m.foot_vel},
+    };
+    out->terminated = m.height < config_.min_height;
+    out->success = !out->terminated && clock_.steps() >= spec_.max_episode_steps;
+
+    // the push, after the reward; from step 2 on it also gets an extra random-action step
+    world_.ClearWrenches();
+    if (!randomize_ || !(rng_.Uniform() < config_.prob_apply_force)) return;
+    world_.ApplyRandomWrench(&rng_, config_.apply_force);
+    if (clock_.steps() > 1) {
+      Eigen::VectorXd random_action(kWalkerNu);
+      for (int i = 0; i < kWalkerNu; ++i) random_action[i] = rng_.Uniform(-1.0, 1.0);
+      RunSimulation(random_action, out);
+    }
+  }
+
+  WalkerBalanceConfig config_;
+};
+
+}  // namespace
+
+env::EnvSpec WalkerBalanceSpec(const TaskOptions& options) {
+  return MakeWalkerSpec("walker-balance", kVersion, ResolveConfig(options).max_episode_steps);
+}
+std::unique_ptr<env::Env> MakeWalkerBalance(const TaskOptions& options) {
+  return std::make_unique<WalkerBalance>(options);
+}
+
+}  // namespace sb::tasks

@@ -1,0 +1,187 @@
+// Walker2dHurdle-v1 (tasks.md 4.7; paper section 4.2): clear five curbs.
+// Dense reward = alive - ctrl * |a|^2 + x_vel * vclip(v) + angle * cos(pitch)
+//                - height * |1.1 - delta_h| + pass + collision - foot * ankle speed + jump
+//                (the reference's nine terms). Sparse reward (default) = 1 per curb passed.
+// A curb is passed when x_agent is 1.5 m beyond its back face (the stage advances); passing
+// more slowly than min_interval_speed on average since the last pass ends the episode (but the
+// pass still counts). Terminated on a curb contact, below min_height, or at the fifth pass.
+#include "tasks/walker_hurdle.h"
+
+#include "env/config.h"
+#include "tasks/walker_completion.h"
+#include "tasks/walker_obstacles.h"
+#include "tasks/walker_task.h"
+
+namespace sb::tasks {
+
+int HurdleNextPrimitive(int stage, int* last_stage) {
+  if (stage != *last_stage) {
+    *last_stage = stage;
+    return kHurdleForward;
+  }
+  return kHurdleJump;
+}
+
+namespace {
+
+constexpr int kVersion = 1;
+constexpr double kCurbHalfThickness = 0.1;  // m
+constexpr double kSentinelX = 1000.0;       // m, the entry after the last curb
+constexpr double kSentinelHalfSize = 1.0;   // m
+
+WalkerHurdleConfig ResolveConfig(const TaskOptions& options) {
+  WalkerHurdleConfig c;
+  env::ApplyOverrides(options.overrides, &c);
+  if (c.max_success < 1 || c.max_success > 5)
+    throw InputError("walker-hurdle: max_success " + std::to_string(c.max_success) +
+                     " outside [1, 5] (five curbs)");
+  return c;
+}
+
+WalkerSceneSpec Scene(const WalkerHurdleConfig& c) {
+  WalkerSceneSpec s;
+  s.obstacles = true;
+  s.curb_half_height = c.curb_height;
+  return s;
+}
+
+class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
+ public:
+  explicit WalkerHurdle(const TaskOptions& options)
+      : WalkerTask(WalkerHurdleSpec(options), Scene(ResolveConfig(options)), options.randomize),
+        config_(ResolveConfig(options)),
+        dense_(options.dense_reward) {
+    Reset(0);
+  }
+
+  std::vector<std::string> RewardTermNames() const override {
+    if (!dense_) return {"success"};
+    return {"alive", "ctrl", "x_vel", "angle", "height", "pass", "collision", "foot", "jump"};
+  }
+  std::vector<env::ConfigField> DescribeConfig() const override {
+    return env::DescribeConfig(config_);
+  }
+
+  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override {
+    track_.Update(world_.Frames().x_agent());  // the reference refreshes the curb observation
+    return HurdleNextPrimitive(track_.stage(), &meta_stage_);
+  }
+  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
+    switch (p) {
+      case kHurdleForward:
+        return ForwardDone(obs);
+      case kHurdleJump:
+        return jump_done_.Update(obs, init);
+    }
+    SB_CHECK(false, "walker-hurdle: primitive index " << p << " outside [0, 2)");
+  }
+
+ private:
+  bool DoReset() override {
+    std::vector<Obstacle> curbs;
+    for (int i = 0; i < WalkerWorld::kNumCurbs; ++i) {
+      const double x = config_.first_curb_x + config_.curb_spacing * i +
+                       Uniform(-config_.curb_randomness, config_.curb_randomness);
+      curbs.push_back({x, kCurbHalfThickness, ObstacleKind::kCurb, world_.curb(i)});
+      world_.Place(world_.curb(i), x, config_.curb_height);
+    }
+    curbs.push_back({kSentinelX, kSentinelHalfSize, ObstacleKind::kCurb, -1});
+    ObstacleTrackRules rules;
+    rules.detect_dist = config_.curb_detect_dist;
+    rules.detect_inclusive = true;
+    rules.curb_pass_margin = config_.success_dist_after_curb;
+    track_ = ObstacleTrack(std::move(curbs), WalkerWorld::kNumCurbs, rules);
+    success_count_ = 0;
+    meta_stage_ = -1;
+    interval_steps_ = 0;
+    interval_start_x_ = 0.0;
+    passed_.fill(false);
+    AddCommonNoise(config_.init_randomness);
+    return true;
+  }
+
+  void WriteExtraObservation(Eigen::Ref<Eigen::VectorXd> extra) const override {
+    extra = track_.Observe(world_.Frames().x_agent());
+  }
+
+  void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
+    ++interval_steps_;
+    const WalkerFrames before = world_.Frames();
+    track_.Update(before.x_agent());
+    const int stage_before = track_.stage();
+    if (!RunSimulation(a, out)) return;
+    const WalkerFrames after = world_.Frames();
+    track_.Update(after.x_agent());
+    const int stage_after = track_.stage();
+    world_.ClearWrenches();
+    MaybeDisturb(config_.prob_apply_force, config_.apply_force);
+
+    const WalkerMotion m = ComputeMotion(before, after, config_.y_vel_limit);
+    bool terminated = false;
+    bool success = false;
+    double pass = 0.0, jump = 0.0;
+    // the pass event
+    if (stage_before < stage_after && stage_before < WalkerWorld::kNumCurbs &&
+        !passed_[stage_before]) {
+      // why: mean speed over the interval (the reference divides by dt; docs/tasks.md)
+      const double mean_speed = (after.x - interval_start_x_) / (interval_steps_ * kWalkerDt);
+      if (mean_speed < config_.min_interval_speed) terminated = true;
+      interval_start_x_ = after.x;
+      interval_steps_ = 0;
+      pass = config_.pass_reward;
+      passed_[stage_before] = true;
+      success = true;
+      if (++success_count_ >= config_.max_success) terminated = true;
+    }
+    double collision = 0.0;
+    if (world_.TouchesAny(world_.curbs())) {
+      collision = -config_.collision_penalty;
+      if (config_.done_when_collide) terminated = true;
+    }
+    for (const Obstacle& o : track_.obstacles())
+      AddCurbCrossingBonus(o.x, kCurbHalfThickness, before.foot_x(), after.foot_x(), before.x,
+                           after.x, m.y_vel, config_.pass_reward, config_.jump_reward, &pass,
+                           &jump);
+    if (m.height < config_.min_height) terminated = true;
+
+    if (dense_) {
+      out->terms = {
+          {"alive", config_.alive_reward},
+          {"ctrl", -config_.ctrl_reward * ActionSquaredNorm(a)},
+          {"x_vel", config_.x_vel_reward * VClip(m.v, config_.x_vel_limit)},
+          {"angle", config_.angle_reward * m.nz},
+          {"height", -config_.height_reward * std::abs(kTargetDeltaH - m.delta_h)},
+          {"pass", pass},
+          {"collision", collision},
+          {"foot", -config_.foot_reward * m.foot_vel},
+          {"jump", jump},
+      };
+    } else {
+      out->terms = {{"success", success ? 1.0 : 0.0}};
+    }
+    out->success = success;
+    out->terminated = terminated;
+  }
+
+  WalkerHurdleConfig config_;
+  bool dense_;
+  ObstacleTrack track_;
+  ObstacleCompletion jump_done_;
+  int success_count_ = 0;
+  int meta_stage_ = -1;
+  int interval_steps_ = 0;         // env steps since the last pass (or reset)
+  double interval_start_x_ = 0.0;  // m, rootx at the last pass (or 0)
+  std::array<bool, WalkerWorld::kNumCurbs> passed_{};
+};
+
+}  // namespace
+
+env::EnvSpec WalkerHurdleSpec(const TaskOptions& options) {
+  return MakeWalkerSpec("walker-hurdle", kVersion, ResolveConfig(options).max_episode_steps,
+                        {{"curb", 2}}, {"walker-forward", "walker-jump"});
+}
+std::unique_ptr<env::ComplexEnv> MakeWalkerHurdle(const TaskOptions& options) {
+  return std::make_unique<WalkerHurdle>(options);
+}
+
+}  // namespace sb::tasks

@@ -1,0 +1,77 @@
+#pragma once
+// Walker2dHurdle-v1 (tasks.md 4.7): five 0.4 m curbs about 10 m apart; a complex task over
+// walker-forward and walker-jump.
+#include <memory>
+
+#include "env/env.h"
+#include "tasks/task.h"
+
+namespace sb::tasks {
+
+struct WalkerHurdleConfig {
+  double x_vel_reward = 2.0;             // weight of vclip(v) (per m/s)
+  double alive_reward = 1.0;             // per step
+  double angle_reward = 0.1;             // weight of cos(pitch)
+  double foot_reward = 0.01;             // weight of the ankle angular speed penalty (per rad/s)
+  double height_reward = 2.0;            // weight of -|1.1 - delta_h| (per m)
+  double jump_reward = 100.0;            // per m/s of vertical torso speed at a torso crossing
+  double pass_reward = 200.0;            // per curb passed; k/3 of it per foot crossing
+  double collision_penalty = 10.0;       // on a curb contact
+  double ctrl_reward = 1e-3;             // weight of -sum(a^2)
+  double x_vel_limit = 3.0;              // m/s, peak of vclip
+  double y_vel_limit = 2.0;              // m/s, clip of the vertical torso speed
+  double first_curb_x = 8.0;             // m, nominal centre of curb 1
+  double curb_spacing = 10.0;            // m between nominal centres (8, 18, 28, 38, 48)
+  double curb_randomness = 0.5;          // m, U(+-) on each centre
+  double curb_height = 0.2;              // m, curb half height
+  double curb_detect_dist = 4.0;         // m, detection range of the curb observation
+  double success_dist_after_curb = 1.5;  // m past the back face to pass a curb
+  double min_interval_speed = 2.0;       // m/s mean speed between passes; slower ends (0 disables)
+  bool done_when_collide = true;         // a curb contact terminates
+  int max_success = 5;                   // curbs that end the episode
+  double apply_force = 0.0;              // never applied (p = 0)
+  double prob_apply_force = 0.0;
+  double init_randomness = 0.01;  // U(+-r) on qpos and qvel at reset
+  double min_height = 0.8;        // m, terminated below
+  int max_episode_steps = 5000;
+
+  template <class V>
+  void Visit(V& v) {
+    v("x_vel_reward", x_vel_reward, "weight of vclip(v), per m/s");
+    v("alive_reward", alive_reward, "reward per step");
+    v("angle_reward", angle_reward, "weight of cos(pitch)");
+    v("foot_reward", foot_reward, "weight of -(|ankle rates|), per rad/s");
+    v("height_reward", height_reward, "weight of -|1.1 - delta_h|, per m");
+    v("jump_reward", jump_reward, "per m/s of vertical torso speed at each torso crossing");
+    v("pass_reward", pass_reward, "per curb passed; k/3 of it per foot crossing");
+    v("collision_penalty", collision_penalty, "on a curb contact");
+    v("ctrl_reward", ctrl_reward, "weight of -sum(a^2) on the raw action");
+    v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
+    v("y_vel_limit", y_vel_limit, "m/s, clip of the vertical torso speed");
+    v("first_curb_x", first_curb_x, "m, nominal centre of curb 1");
+    v("curb_spacing", curb_spacing, "m between nominal curb centres");
+    v("curb_randomness", curb_randomness, "m, U(+-) on each curb centre");
+    v("curb_height", curb_height, "m, curb half height");
+    v("curb_detect_dist", curb_detect_dist, "m, detection range of the curb observation");
+    v("success_dist_after_curb", success_dist_after_curb, "m past the back face to pass");
+    v("min_interval_speed", min_interval_speed, "m/s, mean speed between passes (0 disables)");
+    v("done_when_collide", done_when_collide, "a curb contact terminates");
+    v("max_success", max_success, "curbs that end the episode");
+    v("apply_force", apply_force, "N | N*m, bound of each random wrench component");
+    v("prob_apply_force", prob_apply_force, "probability of a random wrench per step");
+    v("init_randomness", init_randomness, "U(+-r) noise on qpos and qvel at reset");
+    v("min_height", min_height, "m, terminated when the torso is below");
+    v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+  }
+};
+
+enum HurdlePrimitive { kHurdleForward = 0, kHurdleJump = 1 };
+
+// The meta-policy rule: forward whenever the curb stage changed since the last call (the first
+// call of an episode, with *last_stage = -1, counts as a change), otherwise jump.
+int HurdleNextPrimitive(int stage, int* last_stage);
+
+env::EnvSpec WalkerHurdleSpec(const TaskOptions& options);
+std::unique_ptr<env::ComplexEnv> MakeWalkerHurdle(const TaskOptions& options);
+
+}  // namespace sb::tasks

@@ -1,0 +1,90 @@
+#pragma once
+// Walker2dObstacleCourse-v1 (tasks.md 4.8): three curbs and two ceilings in random order, about
+// 11 m apart; a complex task over walker-forward, walker-jump and walker-crawl.
+#include <memory>
+
+#include "env/env.h"
+#include "tasks/task.h"
+#include "tasks/walker_obstacles.h"
+
+namespace sb::tasks {
+
+struct WalkerObstacleCourseConfig {
+  double x_vel_reward = 2.0;        // weight of vclip(v) (per m/s)
+  double alive_reward = 1.0;        // per step
+  double angle_reward = 0.1;        // weight of cos(pitch)
+  double foot_reward = 0.01;        // weight of the ankle angular speed penalty (per rad/s)
+  double height_reward = 2.0;       // weight of -|1.1 - delta_h| near ceilings (per m)
+  double jump_reward = 100.0;       // per m/s of vertical torso speed at a torso crossing
+  double pass_reward = 200.0;       // per obstacle passed; k/3 of it per foot crossing of a curb
+  double collision_penalty = 10.0;  // on a curb or ceiling contact
+  double ctrl_reward = 1e-3;        // weight of -sum(a^2)
+  double x_vel_limit = 3.0;         // m/s, peak of vclip
+  double y_vel_limit = 2.0;         // m/s, clip of the vertical torso speed
+  double first_slot_x = 8.0;        // m, nominal centre of slot 1
+  double slot_spacing = 11.0;       // m between nominal slot centres (8, 19, 30, 41, 52)
+  double obs_randomness = 0.5;      // m, U(+-) on each slot centre
+  double curb_height = 0.2;         // m, curb half height
+  double ceil_height = 1.0;         // m, ceiling centre height (underside 0.9 m)
+  double ceil_size = 1.5;           // m, ceiling half length along x
+  double ob_detect_dist = 3.0;      // m, detection range of the obstacle observation
+  double success_dist_after_curb = 1.5;  // m past a curb's back face to pass it
+  double ceiling_pass_margin = 0.15;     // m past a ceiling's far end to pass it
+  double min_interval_speed = 2.0;       // m/s mean speed between passes; slower ends (0 disables)
+  double min_height_near_ceiling = 0.3;  // m, terminated below while near a ceiling
+  bool done_when_collide = true;         // an obstacle contact terminates
+  int max_success = 5;                   // obstacles that end the episode
+  double apply_force = 0.0;              // never applied (p = 0)
+  double prob_apply_force = 0.0;
+  double init_randomness = 0.01;  // U(+-r) on qpos and qvel at reset
+  double min_height = 0.8;        // m, terminated below (away from ceilings)
+  int max_episode_steps = 5000;
+
+  template <class V>
+  void Visit(V& v) {
+    v("x_vel_reward", x_vel_reward, "weight of vclip(v), per m/s");
+    v("alive_reward", alive_reward, "reward per step");
+    v("angle_reward", angle_reward, "weight of cos(pitch)");
+    v("foot_reward", foot_reward, "weight of -(|ankle rates|), per rad/s");
+    v("height_reward", height_reward, "weight of -|1.1 - delta_h| near ceilings, per m");
+    v("jump_reward", jump_reward, "per m/s of vertical torso speed at each torso crossing");
+    v("pass_reward", pass_reward, "per obstacle passed; k/3 of it per curb foot crossing");
+    v("collision_penalty", collision_penalty, "on a curb or ceiling contact");
+    v("ctrl_reward", ctrl_reward, "weight of -sum(a^2) on the raw action");
+    v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
+    v("y_vel_limit", y_vel_limit, "m/s, clip of the vertical torso speed");
+    v("first_slot_x", first_slot_x, "m, nominal centre of slot 1");
+    v("slot_spacing", slot_spacing, "m between nominal slot centres");
+    v("obs_randomness", obs_randomness, "m, U(+-) on each slot centre");
+    v("curb_height", curb_height, "m, curb half height");
+    v("ceil_height", ceil_height, "m, ceiling centre height");
+    v("ceil_size", ceil_size, "m, ceiling half length");
+    v("ob_detect_dist", ob_detect_dist, "m, detection range of the obstacle observation");
+    v("success_dist_after_curb", success_dist_after_curb, "m past a curb's back face to pass");
+    v("ceiling_pass_margin", ceiling_pass_margin, "m past a ceiling's far end to pass");
+    v("min_interval_speed", min_interval_speed, "m/s, mean speed between passes (0 disables)");
+    v("min_height_near_ceiling", min_height_near_ceiling, "m, fall height near ceilings");
+    v("done_when_collide", done_when_collide, "an obstacle contact terminates");
+    v("max_success", max_success, "obstacles that end the episode");
+    v("apply_force", apply_force, "N | N*m, bound of each random wrench component");
+    v("prob_apply_force", prob_apply_force, "probability of a random wrench per step");
+    v("init_randomness", init_randomness, "U(+-r) noise on qpos and qvel at reset");
+    v("min_height", min_height, "m, terminated when the torso is below (away from ceilings)");
+    v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+  }
+};
+
+enum ObstacleCoursePrimitive { kCourseForward = 0, kCourseJump = 1, kCourseCrawl = 2 };
+
+// The meta-policy rule: forward whenever the obstacle stage changed since the last call,
+// otherwise jump for a curb and crawl for a ceiling.
+int ObstacleCourseNextPrimitive(int stage, ObstacleKind current, int* last_stage);
+
+// The five slot kinds from a permutation of the slots: the slots at permutation positions 3 and
+// 4 become ceilings (tasks.md 4.8).
+std::array<ObstacleKind, 5> ObstacleKindsFromPermutation(const std::array<int, 5>& permutation);
+
+env::EnvSpec WalkerObstacleCourseSpec(const TaskOptions& options);
+std::unique_ptr<env::ComplexEnv> MakeWalkerObstacleCourse(const TaskOptions& options);
+
+}  // namespace sb::tasks

@@ -1,0 +1,41 @@
+#include "tasks/walker_obstacles.h"
+
+#include "tasks/walker_common.h"
+
+namespace sb::tasks {
+
+bool ObstacleTrack::Update(double x_agent) {
+  if (stage_ >= num_real_) return false;
+  const Obstacle& o = obstacles_[stage_];
+  const double margin =
+      o.kind == ObstacleKind::kCurb ? rules_.curb_pass_margin : rules_.ceiling_pass_margin;
+  if (x_agent > o.x + o.half_size + margin) {
+    ++stage_;
+    return true;
+  }
+  return false;
+}
+
+Eigen::Vector2d ObstacleTrack::Observe(double x_agent) const {
+  const Obstacle& o = obstacles_.at(stage_);
+  const Eigen::Vector2d none(kNoObstacle0, o.kind == ObstacleKind::kCurb ? kNoCurb1 : kNoCeiling1);
+  if (stage_ >= num_real_) return none;
+  const double start = o.x - o.half_size - x_agent;
+  const double end = o.x + o.half_size - x_agent;
+  const bool near =
+      rules_.detect_inclusive ? !(start > rules_.detect_dist) : start < rules_.detect_dist;
+  return near ? Eigen::Vector2d(start, end) : none;
+}
+
+void AddCurbCrossingBonus(double curb_x, double half, double foot_x_before, double foot_x_after,
+                          double x_before, double x_after, double y_vel, double pass_weight,
+                          double jump_weight, double* pass, double* jump) {
+  const double xs[3] = {curb_x - half, curb_x, curb_x + half};
+  for (int k = 1; k <= 3; ++k) {
+    const double x = xs[k - 1];
+    if (foot_x_before <= x && x < foot_x_after) *pass += pass_weight * k / 3.0;
+    if (x_before <= x && x < x_after) *jump += jump_weight * y_vel;
+  }
+}
+
+}  // namespace sb::tasks

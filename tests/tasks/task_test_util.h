@@ -1,0 +1,78 @@
+#pragma once
+// Helpers for task tests: build tasks with overrides, run seeded episodes, hand-set states.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/rng.h"
+#include "env/env.h"
+#include "tasks/registry.h"
+#include "tasks/task.h"
+
+namespace sb::tasks::testing {
+
+inline TaskOptions Options(const std::string& set = "", bool dense = false, bool randomize = true) {
+  TaskOptions o;
+  o.dense_reward = dense;
+  o.randomize = randomize;
+  if (!set.empty()) o.overrides = env::ParseConfigList(set, "test");
+  return o;
+}
+
+inline SimulatedTask& Sim(env::Env& e) { return dynamic_cast<SimulatedTask&>(e); }
+
+// Upright default pose at rootx = x, torso height h, forward speed vx.
+inline void SetUpright(env::Env& e, double x, double h = 1.25, double vx = 0.0) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(9), v = Eigen::VectorXd::Zero(9);
+  q[0] = x;
+  q[1] = h;
+  v[0] = vx;
+  Sim(e).SetRobotState(q, v);
+}
+
+// Torso at (x, h) with both thighs swung back to horizontal (thigh joints -pi/2), so no part of
+// the robot touches the floor at heights above 0.35 m.
+inline void SetLegsBack(env::Env& e, double x, double h, double vx = 0.0) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(9), v = Eigen::VectorXd::Zero(9);
+  q[0] = x;
+  q[1] = h;
+  q[3] = -M_PI / 2;
+  q[6] = -M_PI / 2;
+  v[0] = vx;
+  Sim(e).SetRobotState(q, v);
+}
+
+struct Record {
+  std::vector<Eigen::VectorXd> obs;
+  std::vector<double> rewards;
+  std::vector<bool> terminated, truncated, success;
+};
+
+// An episode under smooth random actions from `action_seed`, at most `max_steps` steps.
+inline Record RunEpisode(env::Env& e, uint64_t seed, int max_steps, uint64_t action_seed = 7) {
+  Record r;
+  r.obs.push_back(e.Reset(seed));
+  Rng rng(action_seed);
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(e.spec().act_dim);
+  for (int t = 0; t < max_steps; ++t) {
+    for (int i = 0; i < a.size(); ++i) a[i] = 0.8 * a[i] + 0.2 * rng.Uniform(-1.0, 1.0);
+    const env::StepResult s = e.Step(a);
+    r.obs.push_back(s.obs);
+    r.rewards.push_back(s.reward);
+    r.terminated.push_back(s.terminated);
+    r.truncated.push_back(s.truncated);
+    r.success.push_back(s.info.success);
+    if (s.terminated || s.truncated) break;
+  }
+  return r;
+}
+
+inline double Term(const env::StepResult& r, const std::string& name) {
+  for (const auto& [n, v] : r.info.reward_terms)
+    if (n == name) return v;
+  throw std::runtime_error("no reward term '" + name + "'");
+}
+
+}  // namespace sb::tasks::testing
