@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "render/gpu_mesh.h"
 
 namespace sb::render {
 
@@ -18,9 +19,8 @@ using physics::Pose;
 using physics::ShapeType;
 using physics::VisualInstance;
 
-struct Renderer::Lists {
-  GLuint cube = 0, sphere = 0, cylinder_side = 0, disk_up = 0, disk_down = 0, hemi_up = 0,
-         hemi_down = 0, sky = 0, floor = 0;
+struct Renderer::Meshes {
+  GpuMesh cube, sphere, cylinder_side, disk_up, disk_down, hemi_up, hemi_down, sky, floor;
 };
 
 namespace {
@@ -40,68 +40,53 @@ void PoseMatrix(const Pose& X, double m[16]) {
   m[15] = 1.0;
 }
 
-// Compiles a triangle mesh into a display list.
-GLuint CompileMesh(const TriangleMesh& mesh) {
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  glBegin(GL_TRIANGLES);
-  for (const uint32_t i : mesh.indices) {
-    glNormal3fv(&mesh.normals[3 * i]);
-    glVertex3fv(&mesh.positions[3 * i]);
-  }
-  glEnd();
-  glEndList();
-  return list;
-}
-
 Vec3 Mix(const Vec3& a, const Vec3& b, double t) { return a + (b - a) * t; }
 
 // A unit sphere whose vertex colours run from the horizon colour (z <= 0) to the zenith (z = 1).
-GLuint CompileSky(const Vec3& horizon, const Vec3& zenith) {
+GpuMesh UploadSky(const Vec3& horizon, const Vec3& zenith) {
   const TriangleMesh sphere = MakeUnitSphere(48, 24);
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  glBegin(GL_TRIANGLES);
-  for (const uint32_t i : sphere.indices) {
+  std::vector<float> colors;
+  for (size_t i = 0; i < sphere.vertex_count(); ++i) {
     const double z = sphere.positions[3 * i + 2];
     const Vec3 c = Mix(horizon, zenith, std::pow(std::clamp(z, 0.0, 1.0), 0.6));
-    glColor3d(c.x(), c.y(), c.z());
-    glVertex3fv(&sphere.positions[3 * i]);
+    colors.insert(colors.end(), {static_cast<float>(c.x()), static_cast<float>(c.y()),
+                                 static_cast<float>(c.z())});
   }
-  glEnd();
-  glEndList();
-  return list;
+  return UploadMesh(sphere, colors);
 }
 
 // The floor as a grid of tiles in its plane (z = 0), centred at the origin, texture coordinates
 // in checker periods. why: fixed-function GL evaluates fog and lighting per vertex, so one huge
 // quad would take the fog of its far corners everywhere; tiles keep the interpolation local.
-GLuint CompileFloor(double extent, double period) {
+GpuMesh UploadFloor(double extent, double period) {
   const int tiles =
       std::max(2, static_cast<int>(std::ceil(2.0 * extent / std::max(period, extent / 30.0))));
   const double tile = 2.0 * extent / tiles;
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  glNormal3d(0, 0, 1);
-  for (int i = 0; i < tiles; ++i) {
-    const double y0 = -extent + i * tile, y1 = y0 + tile;
-    glBegin(GL_QUAD_STRIP);
+  TriangleMesh grid;
+  std::vector<float> texcoords;
+  for (int i = 0; i <= tiles; ++i) {
     for (int j = 0; j <= tiles; ++j) {
-      const double x = -extent + j * tile;
-      glTexCoord2d(x / period, y1 / period);
-      glVertex3d(x, y1, 0.0);
-      glTexCoord2d(x / period, y0 / period);
-      glVertex3d(x, y0, 0.0);
+      const double x = -extent + j * tile, y = -extent + i * tile;
+      grid.positions.insert(grid.positions.end(),
+                            {static_cast<float>(x), static_cast<float>(y), 0.0f});
+      grid.normals.insert(grid.normals.end(), {0.0f, 0.0f, 1.0f});
+      texcoords.insert(texcoords.end(),
+                       {static_cast<float>(x / period), static_cast<float>(y / period)});
     }
-    glEnd();
   }
-  glEndList();
-  return list;
+  const uint32_t row = tiles + 1;
+  for (int i = 0; i < tiles; ++i) {
+    for (int j = 0; j < tiles; ++j) {
+      const uint32_t a = i * row + j, b = a + 1, c = a + row, d = c + 1;
+      grid.indices.insert(grid.indices.end(), {a, b, d, a, d, c});
+    }
+  }
+  return UploadMesh(grid, {}, texcoords);
 }
 
 // Checker texture with thin darker lines on the cell edges, with a full mipmap chain built here
 // by 2x2 averaging (no GLU, no extension needed).
-GLuint MakeFloorTexture() {
+GLuint MakeFloorTexture(double anisotropy) {
   std::vector<uint8_t> level(kFloorTexels * kFloorTexels * 3);
   const int cell = kFloorTexels / 2;
   for (int y = 0; y < kFloorTexels; ++y) {
@@ -141,10 +126,11 @@ GLuint MakeFloorTexture() {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  // anisotropic filtering keeps the far floor crisp; llvmpipe has it, others may not
+  // anisotropic filtering keeps the far floor crisp, at a high cost on llvmpipe
   const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
-  if (extensions != nullptr && std::strstr(extensions, "GL_EXT_texture_filter_anisotropic")) {
-    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);
+  if (anisotropy > 1.0 && extensions != nullptr &&
+      std::strstr(extensions, "GL_EXT_texture_filter_anisotropic")) {
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(anisotropy));
   }
   return texture;
 }
@@ -198,6 +184,9 @@ void CheckRenderOptions(const RenderOptions& o) {
   if (!(o.zfar > o.znear)) fail("zfar", o.zfar, "must be > znear");
   if (!(o.floor_cell > 0.0)) fail("floor_cell", o.floor_cell, "must be > 0");
   if (!(o.floor_extent > 0.0)) fail("floor_extent", o.floor_extent, "must be > 0");
+  if (!(o.floor_anisotropy >= 1.0 && o.floor_anisotropy <= 16.0)) {
+    fail("floor_anisotropy", o.floor_anisotropy, "must be in [1, 16]");
+  }
   if (o.slices < 3 || o.slices > 256) fail("slices", o.slices, "must be in [3, 256]");
   if (!(o.to_light_W.norm() > 0.0)) fail("to_light_W", o.to_light_W.norm(), "must be non-zero");
   if (!(o.shadow_alpha >= 0.0 && o.shadow_alpha <= 1.0)) {
@@ -209,21 +198,21 @@ Renderer::Renderer(const RenderOptions& options) : options_(options) {
   CheckRenderOptions(options_);
   context_ = std::make_unique<OsMesaContext>(options_.width * options_.supersample,
                                              options_.height * options_.supersample);
-  lists_ = std::make_unique<Lists>();
+  gpu_ = std::make_unique<Meshes>();
   const int n = options_.slices;
-  lists_->cube = CompileMesh(MakeUnitCube());
-  lists_->sphere = CompileMesh(MakeUnitSphere(n, n / 2));
-  lists_->cylinder_side = CompileMesh(MakeUnitCylinderSide(n));
-  lists_->disk_up = CompileMesh(MakeUnitDisk(n, true));
-  lists_->disk_down = CompileMesh(MakeUnitDisk(n, false));
-  lists_->hemi_up = CompileMesh(MakeUnitHemisphere(n, n / 4, true));
-  lists_->hemi_down = CompileMesh(MakeUnitHemisphere(n, n / 4, false));
-  lists_->sky = CompileSky(options_.sky_horizon, options_.sky_zenith);
-  lists_->floor = CompileFloor(options_.floor_extent, 2.0 * options_.floor_cell);
-  floor_texture_ = MakeFloorTexture();
+  gpu_->cube = UploadMesh(MakeUnitCube());
+  gpu_->sphere = UploadMesh(MakeUnitSphere(n, n / 2));
+  gpu_->cylinder_side = UploadMesh(MakeUnitCylinderSide(n));
+  gpu_->disk_up = UploadMesh(MakeUnitDisk(n, true));
+  gpu_->disk_down = UploadMesh(MakeUnitDisk(n, false));
+  gpu_->hemi_up = UploadMesh(MakeUnitHemisphere(n, n / 4, true));
+  gpu_->hemi_down = UploadMesh(MakeUnitHemisphere(n, n / 4, false));
+  gpu_->sky = UploadSky(options_.sky_horizon, options_.sky_zenith);
+  gpu_->floor = UploadFloor(options_.floor_extent, 2.0 * options_.floor_cell);
+  floor_texture_ = MakeFloorTexture(options_.floor_anisotropy);
 }
 
-// display lists and textures die with the context
+// buffers and textures die with the context
 Renderer::~Renderer() = default;
 
 void Renderer::SetResolution(int width, int height) {
@@ -234,19 +223,18 @@ void Renderer::SetResolution(int width, int height) {
   options_ = next;
 }
 
-unsigned Renderer::MeshList(const std::string& path) {
-  auto it = mesh_lists_.find(path);
-  if (it != mesh_lists_.end()) return it->second;
-  const GLuint list = CompileMesh(meshes_.Get(path));
-  mesh_lists_.emplace(path, list);
-  return list;
+const GpuMesh& Renderer::MeshBuffers(const std::string& path) {
+  auto it = mesh_buffers_.find(path);
+  if (it == mesh_buffers_.end())
+    it = mesh_buffers_.emplace(path, UploadMesh(meshes_.Get(path))).first;
+  return it->second;
 }
 
 void Renderer::Preload(const std::vector<VisualInstance>& scene) {
   context_->MakeCurrent(options_.width * options_.supersample,
                         options_.height * options_.supersample);
   for (const auto& instance : scene) {
-    if (instance.shape.type == ShapeType::kMesh) MeshList(instance.shape.mesh_path);
+    if (instance.shape.type == ShapeType::kMesh) MeshBuffers(instance.shape.mesh_path);
   }
 }
 
@@ -285,7 +273,7 @@ void Renderer::DrawSky() {
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
   glDepthMask(GL_FALSE);
-  glCallList(lists_->sky);
+  DrawMesh(gpu_->sky);
   glDepthMask(GL_TRUE);
 }
 
@@ -316,7 +304,7 @@ void Renderer::DrawFloor(const VisualInstance& plane, const Vec3& eye_W) {
   // the grid is compiled around the origin; (cx, cy) is a whole number of texture periods, so
   // shifting it leaves texture coordinates unchanged modulo 1
   glTranslated(cx, cy, 0.0);
-  glCallList(lists_->floor);
+  DrawMesh(gpu_->floor);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_TEXTURE_2D);
 }
@@ -332,28 +320,28 @@ void Renderer::DrawGeometry(const VisualInstance& instance) {
   switch (shape.type) {
     case ShapeType::kBox:
       glScaled(shape.size.x(), shape.size.y(), shape.size.z());
-      glCallList(lists_->cube);
+      DrawMesh(gpu_->cube);
       break;
     case ShapeType::kSphere:
       glScaled(r, r, r);
-      glCallList(lists_->sphere);
+      DrawMesh(gpu_->sphere);
       break;
     case ShapeType::kCylinder:
     case ShapeType::kCapsule: {
       const bool capsule = shape.type == ShapeType::kCapsule;
       glPushMatrix();
       glScaled(r, r, half_length);
-      glCallList(lists_->cylinder_side);
+      DrawMesh(gpu_->cylinder_side);
       glPopMatrix();
       for (const int side : {1, -1}) {
         glPushMatrix();
         glTranslated(0, 0, side * half_length);
         if (capsule) {
           glScaled(r, r, r);
-          glCallList(side > 0 ? lists_->hemi_up : lists_->hemi_down);
+          DrawMesh(side > 0 ? gpu_->hemi_up : gpu_->hemi_down);
         } else {
           glScaled(r, r, 1.0);
-          glCallList(side > 0 ? lists_->disk_up : lists_->disk_down);
+          DrawMesh(side > 0 ? gpu_->disk_up : gpu_->disk_down);
         }
         glPopMatrix();
       }
@@ -361,7 +349,7 @@ void Renderer::DrawGeometry(const VisualInstance& instance) {
     }
     case ShapeType::kMesh:
       glScaled(shape.mesh_scale.x(), shape.mesh_scale.y(), shape.mesh_scale.z());
-      glCallList(MeshList(shape.mesh_path));
+      DrawMesh(MeshBuffers(shape.mesh_path));
       break;
     case ShapeType::kPlane:
       break;  // drawn by DrawFloor
@@ -406,13 +394,20 @@ void Renderer::DrawShadows(const std::vector<const VisualInstance*>& casters,
 
 Image Renderer::Render(const std::vector<VisualInstance>& scene, const Camera& camera,
                        const OverlayState* overlay) {
+  Image frame;
+  RenderInto(scene, camera, overlay, &frame);
+  return frame;
+}
+
+void Renderer::RenderInto(const std::vector<VisualInstance>& scene, const Camera& camera,
+                          const OverlayState* overlay, Image* frame) {
   CheckCamera(camera);
   for (const auto& instance : scene) CheckInstance(instance);
   const int ss = options_.supersample;
   context_->MakeCurrent(options_.width * ss, options_.height * ss);
   // meshes first, so an unreadable file fails before any drawing
   for (const auto& instance : scene) {
-    if (instance.shape.type == ShapeType::kMesh) MeshList(instance.shape.mesh_path);
+    if (instance.shape.type == ShapeType::kMesh) MeshBuffers(instance.shape.mesh_path);
   }
   SetUpFrame(camera);
 
@@ -524,18 +519,39 @@ Image Renderer::Render(const std::vector<VisualInstance>& scene, const Camera& c
   const GLenum error = glGetError();
   SB_CHECK(error == GL_NO_ERROR, "OpenGL error 0x" << std::hex << error);
 
-  // read back (the OSMesa buffer is already top row first), drop alpha, filter down
-  const int w = options_.width * ss, h = options_.height * ss;
-  Image full(w, h);
+  // read back (the OSMesa buffer is already top row first), drop alpha, box-filter down; into
+  // the caller's storage, since fresh large allocations cost page faults every frame
+  const int w = options_.width, h = options_.height;
+  const int stride = w * ss * 4;
   const std::vector<uint8_t>& rgba = context_->rgba();
-  for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i) {
-    full.rgb[3 * i] = rgba[4 * i];
-    full.rgb[3 * i + 1] = rgba[4 * i + 1];
-    full.rgb[3 * i + 2] = rgba[4 * i + 2];
+  frame->width = w;
+  frame->height = h;
+  frame->rgb.resize(static_cast<size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y) {
+    uint8_t* out = frame->rgb.data() + static_cast<size_t>(y) * w * 3;
+    const uint8_t* row = rgba.data() + static_cast<size_t>(y) * ss * stride;
+    if (ss == 1) {
+      for (int x = 0; x < w; ++x) {
+        out[3 * x] = row[4 * x];
+        out[3 * x + 1] = row[4 * x + 1];
+        out[3 * x + 2] = row[4 * x + 2];
+      }
+      continue;
+    }
+    // per channel: the rounded mean of the ss x ss block
+    const int n = ss * ss;
+    for (int x = 0; x < w; ++x) {
+      for (int k = 0; k < 3; ++k) {
+        int sum = 0;
+        for (int dy = 0; dy < ss; ++dy) {
+          const uint8_t* p = row + dy * stride + x * ss * 4 + k;
+          for (int dx = 0; dx < ss; ++dx) sum += p[4 * dx];
+        }
+        out[3 * x + k] = static_cast<uint8_t>((sum + n / 2) / n);
+      }
+    }
   }
-  Image frame = Downsample(full, ss);
-  if (overlay != nullptr) DrawOverlay(*overlay, &frame);
-  return frame;
+  if (overlay != nullptr) DrawOverlay(*overlay, frame);
 }
 
 }  // namespace sb::render

@@ -14,6 +14,7 @@
 
 #include "physics/types.h"
 #include "render/camera.h"
+#include "render/gpu_mesh.h"
 #include "render/image.h"
 #include "render/osmesa_context.h"
 #include "render/overlay.h"
@@ -38,6 +39,8 @@ struct RenderOptions {
   double shadow_alpha = 0.35;          // shadow darkness in [0, 1]
   double floor_cell = 0.5;             // checker cell edge (m)
   double floor_extent = 150.0;         // half size of the drawn floor square around the camera (m)
+  double floor_anisotropy = 1.0;       // texture anisotropy, 1..16; > 1 sharpens the far floor but
+                                       // costs about 5x the frame time on llvmpipe (measured at 8)
   bool fog = true;                     // fade the floor into the horizon colour
   double fog_start = 25.0;             // eye distance where fog begins (m)
   double fog_end = 120.0;  // eye distance of full fog (m), < floor_extent hides the edge
@@ -62,6 +65,9 @@ class Renderer {
   // give the same pixels.
   Image Render(const std::vector<physics::VisualInstance>& scene, const Camera& camera,
                const OverlayState* overlay = nullptr);
+  // The same into *frame, reusing its storage (no allocation per frame once it has the size).
+  void RenderInto(const std::vector<physics::VisualInstance>& scene, const Camera& camera,
+                  const OverlayState* overlay, Image* frame);
 
   // Loads (and caches) every mesh the scene uses, so a bad file fails before a long recording.
   void Preload(const std::vector<physics::VisualInstance>& scene);
@@ -71,20 +77,20 @@ class Renderer {
   size_t cached_mesh_count() const { return meshes_.size(); }
 
  private:
-  struct Lists;  // display-list ids, created with the context
+  struct Meshes;  // unit primitives, sky and floor in GL buffers, created with the context
   void SetUpFrame(const Camera& camera);
   void DrawSky();
   void DrawFloor(const physics::VisualInstance& plane, const Vec3& eye_W);
   void DrawGeometry(const physics::VisualInstance& instance);
   void DrawShadows(const std::vector<const physics::VisualInstance*>& casters,
                    const physics::VisualInstance& plane);
-  unsigned MeshList(const std::string& path);
+  const GpuMesh& MeshBuffers(const std::string& path);
 
   RenderOptions options_;
   std::unique_ptr<OsMesaContext> context_;
-  std::unique_ptr<Lists> lists_;
+  std::unique_ptr<Meshes> gpu_;
   MeshCache meshes_;
-  std::map<std::string, unsigned> mesh_lists_;  // path -> display list
+  std::map<std::string, GpuMesh> mesh_buffers_;  // path -> uploaded mesh
   unsigned floor_texture_ = 0;
   double view_[16] = {};  // world-to-eye matrix, column-major
 };

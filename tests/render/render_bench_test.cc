@@ -1,0 +1,36 @@
+#include "render/render_bench.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <iostream>
+
+#include "render/demo_scene.h"
+
+namespace sb::render {
+namespace {
+
+TEST_CASE("render benchmark returns positive rates (no timing assertions)") {
+  RenderBenchOptions options;
+  options.frames =
+      std::getenv("SB_RENDER_BENCH_FRAMES") ? std::atoi(std::getenv("SB_RENDER_BENCH_FRAMES")) : 4;
+  options.warmup = 1;
+  if (std::getenv("SB_RENDER_BENCH_SS"))
+    options.supersample = std::atoi(std::getenv("SB_RENDER_BENCH_SS"));
+  const RenderBenchResult r = BenchmarkRender(MakeDemoScene(), options);
+  CHECK(r.width == 640);
+  CHECK(r.height == 480);
+  CHECK(r.frames == options.frames);
+  CHECK(r.render_fps > 0);
+  CHECK(r.render_ms_min <= r.render_ms_median);
+  CHECK(r.render_ms_median <= r.render_ms_max);
+  CHECK(r.encode_sync_fps > 0);
+  CHECK(r.encode_background_fps > 0);
+  MESSAGE("render " << r.render_fps << " fps (ms min/median/max " << r.render_ms_min << "/"
+                    << r.render_ms_median << "/" << r.render_ms_max << "), +sync encode "
+                    << r.encode_sync_fps << " fps, +background encode " << r.encode_background_fps
+                    << " fps, supersample " << r.supersample);
+}
+
+}  // namespace
+}  // namespace sb::render
