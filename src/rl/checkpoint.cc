@@ -206,6 +206,14 @@ std::vector<std::string> CheckpointReader::FieldNames() const {
   return out;
 }
 
+std::string CheckpointReader::Describe() const {
+  std::string out =
+      source_ + ": skillbridge checkpoint, format version " + std::to_string(version_) + "\n";
+  for (const auto& [name, f] : fields_)
+    out += "  " + name + " " + TypeName(f.type) + "[" + std::to_string(f.count) + "]\n";
+  return out;
+}
+
 const CheckpointReader::Field& CheckpointReader::Find(const std::string& name, uint8_t type,
                                                       int64_t expected_count) const {
   const auto it = fields_.find(name);

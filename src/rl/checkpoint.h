@@ -60,6 +60,8 @@ class CheckpointReader {
   const std::string& source() const { return source_; }
   uint32_t version() const { return version_; }
   std::vector<std::string> FieldNames() const;
+  // One line per field: "name type[count]", sorted by name (for inspection tools).
+  std::string Describe() const;
   bool Has(const std::string& name) const { return fields_.count(name) != 0; }
 
   // Typed getters; each throws InputError naming the file and field if the field is missing,

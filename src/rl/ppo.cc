@@ -62,7 +62,6 @@ UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatc
   const int n = batch.size();
   UpdateStats stats;
   if (n == 0) return stats;
-  const int mb_size = std::min(config.minibatch_size, n);
   const double clip = config.clip_param * lrmult;
   const double lr = config.learning_rate * lrmult;
   const std::vector<ParamSegment> tensors = ac->Tensors();
@@ -72,9 +71,10 @@ UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatc
   double policy_loss_sum = 0.0, clipfrac_sum = 0.0;
   int count = 0;
   for (int epoch = 0; epoch < config.epochs; ++epoch) {
-    const std::vector<int> order = RandomPermutation(n, rng);
-    for (int begin = 0; begin + mb_size <= n; begin += mb_size) {
-      GatherMinibatch(batch, order, begin, mb_size, &mb);
+    const EpochOrder epoch_order = ShuffleEpoch(batch, config.minibatch_size, rng);
+    for (int k = 0; k < epoch_order.num_minibatches; ++k) {
+      GatherMinibatch(batch, epoch_order.order, k * epoch_order.rows_per_minibatch,
+                      epoch_order.rows_per_minibatch, &mb);
       const PpoLossTerms terms =
           PpoLoss(*ac, mb, clip, config.entropy_coef, config.value_coef, &ws, &grad);
       adam->Step(grad, lr, tensors, theta);

@@ -2,8 +2,9 @@
 // PPO (algorithms.md 3.5): per minibatch,
 //   r = exp(log pi(a|s) - log pi_old(a|s)),
 //   L = -mean(min(r A, clip(r, 1 - eps, 1 + eps) A)) - entropy_coef H + value_coef mean (V - R)^2,
-// over `epochs` passes of shuffled minibatches (partial batch dropped), one Adam over all
-// parameters (policy, logstd, value). eps and the learning rate are scaled by lrmult.
+// over `epochs` passes of shuffled minibatches (ShuffleEpoch: minibatch_size rows from each
+// worker's segment, partial batch dropped), one Adam over all parameters (policy, logstd,
+// value). eps and the learning rate are scaled by lrmult.
 #include <Eigen/Core>
 
 #include "common/rng.h"

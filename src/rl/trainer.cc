@@ -71,7 +71,10 @@ IterationStats Trainer::RunIteration() {
     const int at = static_cast<int>(w) * T;
     obs.middleCols(at, T) = s.obs;
     actions.middleCols(at, T) = s.actions;
-    advantages.segment(at, T) = g.advantages;
+    // advantages are normalised per worker, as each reference worker does locally
+    Eigen::VectorXd adv = g.advantages;
+    NormalizeAdvantages(ppo ? config_.ppo.adv_min_std : 0.0, &adv);
+    advantages.segment(at, T) = adv;
     returns.segment(at, T) = g.returns;
     for (const EpisodeRecord& e : s.episodes) {
       ++stats.episodes;
@@ -89,10 +92,10 @@ IterationStats Trainer::RunIteration() {
   stats.success_rate = stats.episodes ? successful / episodes : nan;
   stats.mean_successes = stats.episodes ? success_sum / episodes : nan;
 
-  // normalisers, advantages, the old policy, the update
+  // normalisers, the old policy, the update
   ac_.mutable_normalizer().Update(obs);
-  NormalizeAdvantages(ppo ? config_.ppo.adv_min_std : 0.0, &advantages);
-  const TrainingBatch batch = MakeTrainingBatch(ac_, obs, actions, advantages, returns);
+  TrainingBatch batch = MakeTrainingBatch(ac_, obs, actions, advantages, returns);
+  batch.rows_per_worker = T;
   if (ppo)
     stats.update = PpoUpdate(config_.ppo, stats.lrmult, batch, &ac_, &adam_, &update_rng_);
   else

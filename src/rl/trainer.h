@@ -60,6 +60,10 @@ class Trainer {
   void LoadCheckpoint(const std::string& path);
   // The configuration stored in a checkpoint (to resume with it).
   static TrainerConfig ReadCheckpointConfig(const std::string& path);
+  // Only the policy (normalisers, networks, logstd) of a checkpoint, for evaluation or as a
+  // frozen primitive. Throws InputError naming the file and field unless the checkpoint was
+  // written for spec's task, version and observation layout.
+  static ActorCritic LoadPolicy(const std::string& path, const env::EnvSpec& spec);
 
  private:
   double LrMult() const;

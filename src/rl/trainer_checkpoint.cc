@@ -127,17 +127,18 @@ TrainerConfig Trainer::ReadCheckpointConfig(const std::string& path) {
   return config;
 }
 
-void Trainer::LoadCheckpoint(const std::string& path) {
-  const CheckpointReader in = CheckpointReader::Open(path);
-  // what the checkpoint is for: it must match this trainer exactly
+namespace {
+
+// The checkpoint must have been written for this task, version and observation layout.
+void ExpectSpec(const CheckpointReader& in, const env::EnvSpec& spec) {
   in.ExpectString("kind", "rl-trainer");
-  in.ExpectString("task", spec_.task);
-  in.ExpectInts("task_version", {spec_.version});
-  in.ExpectInts("obs_dim", {spec_.obs_dim});
-  in.ExpectInts("act_dim", {spec_.act_dim});
+  in.ExpectString("task", spec.task);
+  in.ExpectInts("task_version", {spec.version});
+  in.ExpectInts("obs_dim", {spec.obs_dim});
+  in.ExpectInts("act_dim", {spec.act_dim});
   std::vector<std::string> group_names;
   std::vector<int64_t> starts, sizes;
-  for (const auto& g : spec_.obs_groups) {
+  for (const auto& g : spec.obs_groups) {
     group_names.push_back(g.name);
     starts.push_back(g.start);
     sizes.push_back(g.size);
@@ -145,6 +146,36 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   in.ExpectStrings("obs_groups.names", group_names);
   in.ExpectInts("obs_groups.starts", starts);
   in.ExpectInts("obs_groups.sizes", sizes);
+}
+
+}  // namespace
+
+ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spec) {
+  const CheckpointReader in = CheckpointReader::Open(path);
+  ExpectSpec(in, spec);
+  const TrainerConfig stored = ReadCheckpointConfig(path);
+  Rng unused(0);
+  ActorCritic ac(spec, in.GetStrings("policy.input_groups"), stored.network, &unused);
+  in.ExpectInts("policy.pi.layer_sizes", ToI64(ac.pi().layer_sizes()));
+  in.ExpectStrings("policy.pi.activations", ActivationNames(ac.pi()));
+  in.ExpectInts("policy.vf.layer_sizes", ToI64(ac.vf().layer_sizes()));
+  in.ExpectStrings("policy.vf.activations", ActivationNames(ac.vf()));
+  ac.mutable_pi().SetParams(in.GetDoubles("policy.pi.params", ac.pi().num_params()));
+  ac.mutable_logstd() = in.GetDoubles("policy.logstd", ac.act_dim());
+  ac.mutable_vf().SetParams(in.GetDoubles("policy.vf.params", ac.vf().num_params()));
+  for (size_t k = 0; k < ac.normalizer().groups().size(); ++k) {
+    const std::string key = "normalizer." + ac.normalizer().groups()[k].name;
+    RunningMeanStd& s = ac.mutable_normalizer().mutable_stats()[k];
+    s.SetState(in.GetDoubles(key + ".sum", s.dim()), in.GetDoubles(key + ".sumsq", s.dim()),
+               in.GetDouble(key + ".count"));
+  }
+  return ac;
+}
+
+void Trainer::LoadCheckpoint(const std::string& path) {
+  const CheckpointReader in = CheckpointReader::Open(path);
+  // what the checkpoint is for: it must match this trainer exactly
+  ExpectSpec(in, spec_);
   const TrainerConfig stored = ReadCheckpointConfig(path);
   if (stored.algorithm != config_.algorithm)
     in.Fail("config.algorithm",

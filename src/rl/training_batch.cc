@@ -45,6 +45,24 @@ std::vector<int> RandomPermutation(int n, Rng* rng) {
   return p;
 }
 
+EpochOrder ShuffleEpoch(const TrainingBatch& batch, int minibatch_size, Rng* rng) {
+  const int workers = batch.num_workers();
+  const int rows = batch.worker_rows();
+  SB_CHECK(workers * rows == batch.size(), "batch is not " << workers << " segments of " << rows);
+  EpochOrder out;
+  if (rows == 0) return out;
+  const int b = std::min(minibatch_size, rows);
+  out.num_minibatches = rows / b;
+  out.rows_per_minibatch = workers * b;
+  std::vector<std::vector<int>> perms;
+  for (int w = 0; w < workers; ++w) perms.push_back(RandomPermutation(rows, rng));
+  out.order.reserve(static_cast<size_t>(out.num_minibatches) * out.rows_per_minibatch);
+  for (int k = 0; k < out.num_minibatches; ++k)
+    for (int w = 0; w < workers; ++w)
+      for (int i = 0; i < b; ++i) out.order.push_back(w * rows + perms[w][k * b + i]);
+  return out;
+}
+
 void GatherMinibatch(const TrainingBatch& batch, const std::vector<int>& order, int begin,
                      int count, TrainingBatch* out) {
   SB_CHECK(begin >= 0 && begin + count <= static_cast<int>(order.size()), "minibatch out of range");
@@ -69,7 +87,9 @@ void GatherMinibatch(const TrainingBatch& batch, const std::vector<int>& order, 
 TrainingBatch Subsample(const TrainingBatch& batch, int stride) {
   SB_CHECK(stride >= 1, "subsample stride must be >= 1");
   std::vector<int> order;
-  for (int j = 0; j < batch.size(); j += stride) order.push_back(j);
+  const int rows = batch.worker_rows();
+  for (int w = 0; w < batch.num_workers(); ++w)
+    for (int j = 0; j < rows; j += stride) order.push_back(w * rows + j);
   TrainingBatch out;
   GatherMinibatch(batch, order, 0, static_cast<int>(order.size()), &out);
   return out;

@@ -19,8 +19,13 @@ struct TrainingBatch {
   Eigen::VectorXd old_logp;    // (N) log pi_old(a | s)
   Eigen::MatrixXd old_mean;    // (act_dim x N) pi_old's mean
   Eigen::VectorXd old_logstd;  // (act_dim)
+  // The batch is W workers' segments concatenated in worker order, rows_per_worker rows each
+  // (0 = one worker). Minibatches and the Fisher subsample follow this structure.
+  int rows_per_worker = 0;
 
   int size() const { return static_cast<int>(inputs.cols()); }
+  int num_workers() const { return rows_per_worker > 0 ? size() / rows_per_worker : 1; }
+  int worker_rows() const { return rows_per_worker > 0 ? rows_per_worker : size(); }
 };
 
 // (A - mean(A)) / max(std(A), min_std), std with divisor N. With min_std = 0 (TRPO's "no
@@ -37,11 +42,23 @@ TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Ei
 // Fisher-Yates with Rng::UniformInt, so the permutation is the same on every platform.
 std::vector<int> RandomPermutation(int n, Rng* rng);
 
+// One epoch's minibatches as the reference's W workers draw them (algorithms.md 1.7, 7.2):
+// each worker shuffles its own rows (a fresh permutation per epoch, workers in order), takes
+// B = min(minibatch_size, its rows) rows per minibatch and drops its partial batch; minibatch k
+// holds the k-th slice of every worker, worker 0 first. One Adam step on a minibatch's mean
+// gradient is then MpiAdam's average of the W workers' minibatch gradients.
+struct EpochOrder {
+  std::vector<int> order;      // row indices; consecutive runs of rows_per_minibatch
+  int rows_per_minibatch = 0;  // W * B
+  int num_minibatches = 0;     // floor(rows_per_worker / B)
+};
+EpochOrder ShuffleEpoch(const TrainingBatch& batch, int minibatch_size, Rng* rng);
+
 // Copies the columns order[begin, begin + count) of batch into *out (old_logstd as well).
 void GatherMinibatch(const TrainingBatch& batch, const std::vector<int>& order, int begin,
                      int count, TrainingBatch* out);
 
-// Every `stride`-th column of batch, from column 0 (TRPO's Fisher subsample).
+// Every `stride`-th row of each worker's segment, from its first (TRPO's Fisher subsample).
 TrainingBatch Subsample(const TrainingBatch& batch, int stride);
 
 }  // namespace sb::rl

@@ -60,21 +60,21 @@ Eigen::VectorXd FisherVectorProduct(const ActorCritic& ac, const Eigen::VectorXd
 
 namespace {
 
-// Value fit: vf_iters epochs over fresh permutations, minibatches of min(64, n), partial
-// batch dropped (the reference's iterbatches with include_final_partial_batch = False).
+// Value fit: vf_iters epochs, each a fresh shuffle into minibatches of min(64, rows) rows per
+// worker with the partial batch dropped (the reference's iterbatches with
+// include_final_partial_batch = False, averaged over workers by MpiAdam).
 void FitValue(const TrpoConfig& config, const TrainingBatch& batch, ActorCritic* ac, Adam* adam,
               Rng* rng) {
-  const int n = batch.size();
-  const int mb_size = std::min(config.vf_minibatch_size, n);
   const std::vector<ParamSegment> tensors = ac->vf().Tensors(0);
   Mlp::Workspace ws;
   TrainingBatch mb;
   Eigen::VectorXd grad;
   Eigen::VectorXd theta = ac->vf().params();
   for (int epoch = 0; epoch < config.vf_iters; ++epoch) {
-    const std::vector<int> order = RandomPermutation(n, rng);
-    for (int begin = 0; begin + mb_size <= n; begin += mb_size) {
-      GatherMinibatch(batch, order, begin, mb_size, &mb);
+    const EpochOrder order = ShuffleEpoch(batch, config.vf_minibatch_size, rng);
+    for (int k = 0; k < order.num_minibatches; ++k) {
+      GatherMinibatch(batch, order.order, k * order.rows_per_minibatch, order.rows_per_minibatch,
+                      &mb);
       ValueLoss(ac->vf(), mb.inputs, mb.returns, &ws, &grad);
       adam->Step(grad, config.vf_stepsize, tensors, theta);
       ac->mutable_vf().SetParams(theta);

@@ -6,7 +6,9 @@
 //   Gaussian policy on every fvp_subsample-th sample; full step = s / sqrt(s'Fs / (2 max_kl));
 //   backtracking: step sizes 1, 1/2, ... (line_search_steps tries), accept the first with
 //   finite values, mean KL <= kl_accept_factor max_kl and L - L_old >= 0, else keep theta_old.
-// The value network is then fitted by Adam (vf_iters epochs of minibatches of 64).
+// The value network is then fitted by Adam (vf_iters epochs of minibatches of 64 rows per
+// worker). Gradients, surrogate and KL are means over the whole batch, which equals the
+// reference's average of per-worker means because every worker holds the same number of rows.
 //
 // Fisher-vector products are exact: at theta = theta_old the Hessian of mean KL(pi_old || pi)
 // is F = mean_j J_j' diag(1/sigma^2) J_j on the mean network (J_j = dmu(s_j)/dtheta) plus 2 I on
@@ -31,7 +33,7 @@ struct TrpoConfig {
   double gae_lambda = 0.98;       // hard-coded in the reference
   double vf_stepsize = 1e-3;      // value Adam learning rate, constant
   int vf_iters = 5;               // value epochs
-  int vf_minibatch_size = 64;
+  int vf_minibatch_size = 64;     // rows per worker per value Adam step
   AdamConfig vf_adam;
 
   template <class V>
