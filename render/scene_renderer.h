@@ -52,6 +52,8 @@ struct RenderOptions {
 // Throws InputError naming the field unless the options are in range.
 void CheckRenderOptions(const RenderOptions& options);
 
+// One Renderer owns one GL context; use it from one thread at a time (OpenGL binds a context to
+// the calling thread). Separate Renderers may run on separate threads.
 class Renderer {
  public:
   explicit Renderer(const RenderOptions& options = {});

@@ -2,9 +2,6 @@
 
 #include <doctest/doctest.h>
 
-#include <cstdlib>
-#include <iostream>
-
 #include "render/demo_scene.h"
 
 namespace sb::render {
@@ -12,11 +9,8 @@ namespace {
 
 TEST_CASE("render benchmark returns positive rates (no timing assertions)") {
   RenderBenchOptions options;
-  options.frames =
-      std::getenv("SB_RENDER_BENCH_FRAMES") ? std::atoi(std::getenv("SB_RENDER_BENCH_FRAMES")) : 4;
+  options.frames = 4;  // few: this checks the plumbing, not the speed
   options.warmup = 1;
-  if (std::getenv("SB_RENDER_BENCH_SS"))
-    options.supersample = std::atoi(std::getenv("SB_RENDER_BENCH_SS"));
   const RenderBenchResult r = BenchmarkRender(MakeDemoScene(), options);
   CHECK(r.width == 640);
   CHECK(r.height == 480);

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
+#include <tuple>
 
 #include "common/error.h"
 #include "scene_fixtures.h"
@@ -61,6 +62,38 @@ TEST_CASE("one box in front of the camera: background corners, object in the pro
   const Box s = Silhouette(image, kBg);
   CHECK(std::abs((s.x0 + s.x1 + 1) / 2.0 - 160.0) <= 1.0);
   CHECK(std::abs((s.y0 + s.y1 + 1) / 2.0 - 120.0) <= 1.0);
+}
+
+TEST_CASE("on the sky background, corners show the sky colour of their view direction") {
+  RenderOptions options = PlainOptions();
+  options.sky_gradient = true;
+  Renderer renderer(options);
+  const Camera camera = FrontCamera();
+  const Image image = renderer.Render({RedBox(Vec3::Zero())}, camera);
+  // the corner pixel's ray: up = tan(22.5 deg), right = up * aspect, forward 1 (camera frame)
+  const double tan_half = std::tan(22.5 * std::numbers::pi / 180.0);
+  auto expected = [&](double up_sign) {
+    const Vec3 ray(tan_half * 320 / 240, 1.0, up_sign * tan_half);  // world: x right, y forward
+    const double z = std::max(0.0, ray.normalized().z());
+    const Vec3 c =
+        options.sky_horizon + (options.sky_zenith - options.sky_horizon) * std::pow(z, 0.6);
+    return Vec3(255 * c.x(), 255 * c.y(), 255 * c.z());
+  };
+  // why 10: the dome is a 48 x 24 tessellation, colours interpolated per vertex
+  constexpr double kSkyTolerance = 10.0;
+  for (const auto& [x, y, up] :
+       {std::tuple{0, 0, 1.0}, {319, 0, 1.0}, {0, 239, -1.0}, {319, 239, -1.0}}) {
+    const Rgb8 c = image.At(x, y);
+    const Vec3 e = expected(up);
+    CHECK(std::abs(c.r - e.x()) <= kSkyTolerance);
+    CHECK(std::abs(c.g - e.y()) <= kSkyTolerance);
+    CHECK(std::abs(c.b - e.z()) <= kSkyTolerance);
+  }
+  // the box is still where it projects, and red
+  const Rgb8 centre = image.At(160, 120);
+  CHECK(centre.r > 3 * centre.g);
+  const Rgb8 top = image.At(160, 0);
+  CHECK(top.b > top.r);  // zenith side is bluer
 }
 
 TEST_CASE("moving the box moves its silhouette the expected way") {
