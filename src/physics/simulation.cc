@@ -99,8 +99,9 @@ struct Simulation::Impl {
   // The robot.
   bool has_robot = false;
   RobotModel model;
-  std::vector<int> link_to_bt;  // RobotModel link -> Bullet link (-1 = base)
-  std::vector<Pose> X_IL;       // per link: link frame in its COM frame
+  std::vector<int> link_to_bt;   // RobotModel link -> Bullet link (-1 = base or folded)
+  std::vector<int> folded_into;  // per link: the parent it is folded into, or -1
+  std::vector<Pose> X_IL;        // per link: link frame in its COM frame
   std::vector<DofInfo> dofs;
   std::vector<BodyId> link_body;  // per link: BodyId
   Eigen::VectorXd qpos, qvel, qacc, qvel_before, ctrl, gear, ctrl_min, ctrl_max;
@@ -136,10 +137,14 @@ struct Simulation::Impl {
     world->setGravity(ToBt(config.gravity));
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = config.solver_iterations;
+    info.m_leastSquaresResidualThreshold = config.solver_residual_threshold;
     info.m_erp2 = config.contact_erp;
     info.m_frictionERP = config.friction_erp;
     info.m_linearSlop = config.linear_slop;
     info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+    // why: by default a multibody contact gets one friction direction (along the sliding
+    // velocity), so a grasped object slips sideways; MuJoCo's pyramid has both tangents.
+    info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
   }
 
   ~Impl() {
@@ -239,6 +244,11 @@ struct Simulation::Impl {
   }
 
   Pose ComPose(int link) const {
+    if (folded_into[link] >= 0) {
+      const int parent = folded_into[link];
+      return ComPose(parent) * X_IL[parent] * model.joints[model.links[link].parent_joint].X_PJ *
+             model.links[link].X_LI;
+    }
     EnsureKinematics();
     const int bt = link_to_bt[link];
     if (bt < 0) return FromBt(multibody->getBaseWorldTransform());
@@ -312,9 +322,22 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
   s.has_robot = true;
   s.model = model;
   const int num_links = static_cast<int>(model.links.size());
-  const int num_bt_links = num_links - 1;
+  // why: a massless, collision-free leaf on a fixed joint (a named frame such as the walker's
+  // foot_frame) only adds cost to every O(links) pass of Featherstone; its pose follows from
+  // its parent's, so it gets no Bullet link.
+  s.folded_into.assign(num_links, -1);
+  for (int i = 1; i < num_links; ++i) {
+    const LinkSpec& link = model.links[i];
+    const JointSpec& joint = model.joints[link.parent_joint];
+    bool leaf = true;
+    for (const JointSpec& j : model.joints) leaf = leaf && j.parent_link != i;
+    if (leaf && joint.type == JointType::kFixed && link.mass == 0.0 && link.collisions.empty())
+      s.folded_into[i] = joint.parent_link;
+  }
   s.link_to_bt.assign(num_links, -1);
-  for (int i = 1; i < num_links; ++i) s.link_to_bt[i] = i - 1;  // links are topologically ordered
+  int num_bt_links = 0;
+  for (int i = 1; i < num_links; ++i)
+    if (s.folded_into[i] < 0) s.link_to_bt[i] = num_bt_links++;  // topological order is kept
   s.X_IL.resize(num_links);
   for (int i = 0; i < num_links; ++i) s.X_IL[i] = model.links[i].X_LI.Inverse();
 
@@ -335,6 +358,7 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
                                     /*canSleep=*/false);
   s.multibody->setBaseWorldTransform(ToBt(X_WBase * root.X_LI));
   for (int i = 1; i < num_links; ++i) {
+    if (s.folded_into[i] >= 0) continue;
     const LinkSpec& link = model.links[i];
     const JointSpec& joint = model.joints[link.parent_joint];
     const LinkSpec& parent = model.links[joint.parent_link];
@@ -346,7 +370,7 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
     const btVector3 pivot_in_parent = ToBt(X_IpJ.p);
     const btVector3 pivot_to_com = ToBt(link.X_LI.q.conjugate() * link.X_LI.p);
     const double mass = link.mass;
-    const int bt = i - 1;
+    const int bt = s.link_to_bt[i];
     const int bt_parent = s.link_to_bt[joint.parent_link];
     switch (joint.type) {
       case JointType::kFixed:
@@ -431,11 +455,11 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
   // why: Bullet solves a multibody's joint limits within the island of one of its colliders and
   // silently skips them when it has none (and its unsplit-island path drops them for everyone),
   // so a robot without collision geometry gets an inert, never-colliding collider.
-  if (s.link_colliders.empty() && num_links > 1 && !s.limits.empty()) {
+  if (s.link_colliders.empty() && num_bt_links > 0 && !s.limits.empty()) {
     auto inert = std::make_unique<btMultiBodyLinkCollider>(s.multibody.get(), 0);
     s.shapes.push_back(std::make_unique<btCompoundShape>(false));
     inert->setCollisionShape(s.shapes.back().get());
-    inert->setUserIndex(s.link_body[1]);
+    inert->setUserIndex(-1);
     s.world->addCollisionObject(inert.get(), 0, 0);
     s.multibody->getLink(0).m_collider = inert.get();
     s.link_colliders.push_back(std::move(inert));
@@ -649,7 +673,8 @@ bool Simulation::Substep() {
       if (s.wrench_force[b].isZero() && s.wrench_torque[b].isZero()) continue;
       const BodyInfo& info = s.bodies[b];
       if (info.kind == BodyKind::kRobotLink) {
-        const int bt = s.link_to_bt[info.link];
+        const int link = s.folded_into[info.link] >= 0 ? s.folded_into[info.link] : info.link;
+        const int bt = s.link_to_bt[link];
         if (bt < 0) {
           if (s.model.fixed_base) continue;
           s.multibody->addBaseForce(ToBt(s.wrench_force[b]));
