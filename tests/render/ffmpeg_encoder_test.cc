@@ -71,7 +71,8 @@ VideoOptions Options(const std::string& path) {
 }
 
 TEST_CASE("a short MP4 is H.264, yuv420p, with the right size, frames and duration") {
-  const std::string dir = OutputDir("mp4");
+  const TestDir test_dir("mp4");
+  const std::string& dir = test_dir.path;
   const std::string path = dir + "/clip.mp4";
   FfmpegEncoder video(Options(path));
   CHECK(fs::exists(video.temp_path()));
@@ -106,7 +107,8 @@ TEST_CASE("a short MP4 is H.264, yuv420p, with the right size, frames and durati
 }
 
 TEST_CASE("bad video inputs fail clearly before any work") {
-  const std::string dir = OutputDir("mp4_bad");
+  const TestDir test_dir("mp4_bad");
+  const std::string& dir = test_dir.path;
   VideoOptions o = Options(dir + "/x.mp4");
   SUBCASE("odd size for yuv420p") {
     o.width = 161;
@@ -152,7 +154,8 @@ TEST_CASE("bad video inputs fail clearly before any work") {
 }
 
 TEST_CASE("a failure leaves no half file") {
-  const std::string dir = OutputDir("mp4_fail");
+  const TestDir test_dir("mp4_fail");
+  const std::string& dir = test_dir.path;
   const std::string path = dir + "/x.mp4";
   SUBCASE("dropped without Finish") {
     {
@@ -191,7 +194,8 @@ TEST_CASE("a failure leaves no half file") {
 }
 
 TEST_CASE("background VideoWriter encodes every pushed frame") {
-  const std::string dir = OutputDir("writer");
+  const TestDir test_dir("writer");
+  const std::string& dir = test_dir.path;
   const std::string path = dir + "/bg.mp4";
   VideoWriter writer(Options(path), 4);
   for (int i = 0; i < 30; ++i) writer.Push(TestFrame(160, 120, i % 40));
@@ -208,7 +212,8 @@ TEST_CASE("background VideoWriter encodes every pushed frame") {
 }
 
 TEST_CASE("VideoWriter TryPush never blocks and accounts for every frame") {
-  const std::string dir = OutputDir("writer_try");
+  const TestDir test_dir("writer_try");
+  const std::string& dir = test_dir.path;
   const std::string path = dir + "/try.mp4";
   VideoWriter writer(Options(path), 2);
   int accepted = 0;
@@ -222,7 +227,8 @@ TEST_CASE("VideoWriter TryPush never blocks and accounts for every frame") {
 }
 
 TEST_CASE("VideoWriter: checks before work, errors surface, no file without Close") {
-  const std::string dir = OutputDir("writer_bad");
+  const TestDir test_dir("writer_bad");
+  const std::string& dir = test_dir.path;
   VideoOptions o = Options(dir + "/w.mp4");
   o.height = 121;
   CHECK_THROWS_WITH_AS(VideoWriter(o, 4), doctest::Contains("must be even"), InputError);

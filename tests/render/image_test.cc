@@ -31,7 +31,8 @@ Image Gradient(int w, int h) {
 }
 
 TEST_CASE("PNG stills round-trip exactly, top row first") {
-  const std::string dir = OutputDir("png");
+  const TestDir test_dir("png");
+  const std::string& dir = test_dir.path;
   const Image image = Gradient(37, 21);
   const std::string path = dir + "/g.png";
   WritePng(path, image);
@@ -47,7 +48,8 @@ TEST_CASE("PNG stills round-trip exactly, top row first") {
 }
 
 TEST_CASE("PNG to an unwritable place is an input error naming the path") {
-  const std::string dir = OutputDir("png_bad");
+  const TestDir test_dir("png_bad");
+  const std::string& dir = test_dir.path;
   CHECK_THROWS_WITH_AS(WritePng(dir + "/missing_dir/x.png", Gradient(4, 4)),
                        doctest::Contains("missing_dir"), InputError);
   CHECK_THROWS_AS(WritePng(dir, Gradient(4, 4)), InputError);  // a directory
@@ -93,7 +95,8 @@ TEST_CASE("contact sheet lays frames out in a labelled grid") {
     for (int x = 4; x < 44; ++x) label_pixels += sheet.At(x, y) == options.label_color;
   }
   CHECK(label_pixels > 10);
-  WritePng(OutputDir("contact") + "/sheet.png", sheet);
+  const TestDir contact_dir("contact");
+  WritePng(contact_dir.path + "/sheet.png", sheet);
 
   CHECK_THROWS_AS(MakeContactSheet({}, {}), InputError);
   CHECK_THROWS_WITH_AS(MakeContactSheet(frames, {"a"}), doctest::Contains("1 labels for 5"),

@@ -93,7 +93,8 @@ TEST_CASE("transition segments get a border in the transition colour") {
 }
 
 TEST_CASE("overlay gallery: a status frame for each preset (written under SB_RENDER_TEST_OUT)") {
-  const std::string dir = OutputDir("gallery");
+  const TestDir test_dir("gallery");
+  const std::string& dir = test_dir.path;
   Renderer renderer;
   const auto scene = MakeDemoScene(2.0);
   OverlayState acting = MakeStatusOverlay("walker-hurdle", false, 120, 2);

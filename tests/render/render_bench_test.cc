@@ -20,10 +20,6 @@ TEST_CASE("render benchmark returns positive rates (no timing assertions)") {
   CHECK(r.render_ms_median <= r.render_ms_max);
   CHECK(r.encode_sync_fps > 0);
   CHECK(r.encode_background_fps > 0);
-  MESSAGE("render " << r.render_fps << " fps (ms min/median/max " << r.render_ms_min << "/"
-                    << r.render_ms_median << "/" << r.render_ms_max << "), +sync encode "
-                    << r.encode_sync_fps << " fps, +background encode " << r.encode_background_fps
-                    << " fps, supersample " << r.supersample);
 }
 
 }  // namespace

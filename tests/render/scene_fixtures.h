@@ -22,19 +22,33 @@ using physics::ShapeType;
 using physics::Vec3;
 using physics::VisualInstance;
 
-// A fresh directory for a test's files: $SB_RENDER_TEST_OUT/<test> if set (kept for inspection),
-// else one under the system temp directory named after the test and the pid.
-inline std::string OutputDir(const std::string& test) {
-  namespace fs = std::filesystem;
-  const char* keep = std::getenv("SB_RENDER_TEST_OUT");
-  const fs::path dir =
-      keep != nullptr
-          ? fs::path(keep) / test
-          : fs::temp_directory_path() / ("sb_render_" + test + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
+// A fresh directory for a test's files, removed when the test ends; under $SB_RENDER_TEST_OUT
+// (as <that>/<name>, and kept for inspection) if set, else under the system temp directory.
+class TestDir {
+ public:
+  explicit TestDir(const std::string& name) {
+    namespace fs = std::filesystem;
+    const char* keep = std::getenv("SB_RENDER_TEST_OUT");
+    keep_ = keep != nullptr;
+    path = (keep_ ? fs::path(keep) / name
+                  : fs::temp_directory_path() /
+                        ("sb_render_" + name + "_" + std::to_string(::getpid())))
+               .string();
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TestDir() {
+    std::error_code ec;
+    if (!keep_) std::filesystem::remove_all(path, ec);
+  }
+  TestDir(const TestDir&) = delete;
+  TestDir& operator=(const TestDir&) = delete;
+
+  std::string path;
+
+ private:
+  bool keep_ = false;
+};
 
 // Pixel bounding box [x0, x1] x [y0, y1] of the pixels that differ from bg; x0 > x1 if none.
 struct Box {

@@ -198,7 +198,8 @@ TEST_CASE("floor plane and sky gradient") {
   camera.position_W = Vec3(0, -6, 1.5);
   camera.target_W = Vec3(0, 0, 1.5);  // level: horizon across the middle
   const Image image = renderer.Render({MakeDemoScene()[0]}, camera);
-  if (std::getenv("SB_RENDER_TEST_OUT")) WritePng(OutputDir("floor") + "/floor.png", image);
+  const TestDir floor_dir("floor");
+  WritePng(floor_dir.path + "/floor.png", image);
   const Rgb8 top = image.At(5, 2);
   const Rgb8 bottom = image.At(5, 237);
   // sky: bluer at the top than near the horizon
@@ -270,7 +271,8 @@ TEST_CASE("transition tint changes robot shapes only") {
 }
 
 TEST_CASE("meshes load through assimp, are cached by path, and render where posed") {
-  const std::string dir = OutputDir("mesh");
+  const TestDir test_dir("mesh");
+  const std::string& dir = test_dir.path;
   // a unit cube [-0.5, 0.5]^3 as OBJ; as ASCII STL the same cube's front face only
   const std::string obj = dir + "/cube.obj";
   {
@@ -313,7 +315,8 @@ TEST_CASE("meshes load through assimp, are cached by path, and render where pose
 }
 
 TEST_CASE("a mesh that cannot be read gives an error naming the file") {
-  const std::string dir = OutputDir("bad_mesh");
+  const TestDir test_dir("bad_mesh");
+  const std::string& dir = test_dir.path;
   Renderer renderer(PlainOptions());
   VisualInstance mesh =
       MakeVisual(ShapeType::kMesh, Vec3::Zero(), Vec3::Zero(), {1, 1, 1, 1}, "link");
