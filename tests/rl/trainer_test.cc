@@ -1,5 +1,6 @@
 #include "rl/trainer.h"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -335,6 +336,31 @@ TEST_CASE("trainer: LoadPolicy restores the policy of a checkpoint for evaluatio
                        doctest::Contains("field 'task'"), InputError);
   CHECK(CheckpointReader::Open(dir + "/p.sbck").Describe().find("policy.pi.params float64[") !=
         std::string::npos);
+}
+
+}  // namespace
+}  // namespace sb::rl
+
+namespace sb::rl {
+namespace {
+
+// Not run by default (--no-skip runs it): the learner's cost at the reference's sizes, on the
+// physics-free point mass, so the figures are rollout bookkeeping plus the update.
+TEST_CASE("bench: reference-size iterations (W = 4, 10000 steps per worker)" * doctest::skip()) {
+  for (const char* algorithm : {"trpo", "ppo"}) {
+    TrainerConfig c;
+    c.algorithm = algorithm;
+    Trainer t(c, PointMass());
+    for (int i = 0; i < 3; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const IterationStats s = t.RunIteration();
+      const double dt =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      MESSAGE(std::string(algorithm)
+              << " iteration " << s.iteration << ": " << dt << " s, " << s.steps_per_s
+              << " env steps/s, mean return " << s.mean_return << ", kl " << s.update.kl);
+    }
+  }
 }
 
 }  // namespace
