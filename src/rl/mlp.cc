@@ -31,7 +31,7 @@ void Apply(Activation act, Eigen::MatrixXd* z) {
     case Activation::kTanh:
       // why: tanh = 1 - 2 / (exp(2z) + 1) with Eigen's vectorised exp is ~3x faster than
       // glibc's scalar tanh, which dominated training time, and does not depend on the libm
-      // version; the absolute error stays below ~3e-16 (relative error grows only as z -> 0).
+      // version; the absolute error stays below ~4e-16 (relative error grows only as z -> 0).
       z->array() = 1.0 - 2.0 / ((2.0 * z->array()).exp() + 1.0);
       return;
     case Activation::kRelu:

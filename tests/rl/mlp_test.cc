@@ -121,6 +121,21 @@ TEST_CASE("mlp: forward-mode Jvp matches central differences along a direction")
   CHECK((jvp - numeric).cwiseAbs().maxCoeff() < 1e-7);
 }
 
+TEST_CASE("mlp: the tanh layer agrees with std::tanh to a few ulp of 1") {
+  Mlp net({1, 1}, {Activation::kTanh});
+  net.mutable_W(0)(0, 0) = 1.0;
+  Eigen::RowVectorXd x = Eigen::RowVectorXd::LinSpaced(20001, -20.0, 20.0);
+  Mlp::Workspace ws;
+  const Eigen::MatrixXd y = net.Forward(x, &ws);
+  double worst = 0.0;
+  for (int j = 0; j < x.size(); ++j) worst = std::max(worst, std::abs(y(0, j) - std::tanh(x[j])));
+  CHECK(worst < 4.5e-16);                   // measured 3.3e-16: 3 ulp just below 1
+  Eigen::RowVectorXd big{{-800.0, 800.0}};  // exp overflows to inf: still exactly -1, 1
+  const Eigen::MatrixXd yb = net.Forward(big, &ws);
+  CHECK(yb(0, 0) == -1.0);
+  CHECK(yb(0, 1) == 1.0);
+}
+
 TEST_CASE("mlp: flat layout; W and b are views into params") {
   Mlp net({2, 3, 1}, {Activation::kTanh, Activation::kIdentity});
   CHECK(net.num_params() == 2 * 3 + 3 + 3 * 1 + 1);

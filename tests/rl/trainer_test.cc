@@ -130,30 +130,32 @@ TEST_CASE("trainer: (seed, W = 2) twice gives bit-identical runs; another seed d
   }
 }
 
-TEST_CASE("trainer: resume from a checkpoint continues bit-identically (W = 1)") {
+TEST_CASE("trainer: resume from a checkpoint continues bit-identically (W = 1 and 2)") {
   const std::string dir = TempDir("resume");
-  for (const char* algorithm : {"ppo", "trpo"}) {
-    CAPTURE(algorithm);
-    // 130 steps per iteration with 50-step episodes: checkpoints fall inside an episode
-    const TrainerConfig c = SmallConfig(algorithm, 1, 130);
-    const RunRecord uninterrupted = RunFor(c, 6);
+  for (const std::string algorithm : {"ppo", "trpo"})
+    for (int workers : {1, 2}) {
+      CAPTURE(algorithm);
+      CAPTURE(workers);
+      // 130 steps per iteration with 50-step episodes: checkpoints fall inside an episode
+      const TrainerConfig c = SmallConfig(algorithm, workers, 130);
+      const RunRecord uninterrupted = RunFor(c, 6);
 
-    const std::string path = dir + "/" + algorithm + ".sbck";
-    std::vector<std::string> lines;
-    {
-      Trainer first(c, PointMass());
-      for (int i = 0; i < 3; ++i) lines.push_back(LineWithoutTimes(first.RunIteration()));
-      first.SaveCheckpoint(path);
+      const std::string path = dir + "/" + algorithm + std::to_string(workers) + ".sbck";
+      std::vector<std::string> lines;
+      {
+        Trainer first(c, PointMass());
+        for (int i = 0; i < 3; ++i) lines.push_back(LineWithoutTimes(first.RunIteration()));
+        first.SaveCheckpoint(path);
+      }
+      const TrainerConfig stored = Trainer::ReadCheckpointConfig(path);
+      CHECK(ConfigToStrings(stored) == ConfigToStrings(c));
+      Trainer resumed(stored, PointMass());
+      resumed.LoadCheckpoint(path);
+      CHECK(resumed.iteration() == 3);
+      CHECK(resumed.env_steps() == 3 * 130 * workers);
+      for (int i = 0; i < 3; ++i) lines.push_back(LineWithoutTimes(resumed.RunIteration()));
+      CheckSame(Record(resumed, lines), uninterrupted);
     }
-    const TrainerConfig stored = Trainer::ReadCheckpointConfig(path);
-    CHECK(ConfigToStrings(stored) == ConfigToStrings(c));
-    Trainer resumed(stored, PointMass());
-    resumed.LoadCheckpoint(path);
-    CHECK(resumed.iteration() == 3);
-    CHECK(resumed.env_steps() == 3 * 130);
-    for (int i = 0; i < 3; ++i) lines.push_back(LineWithoutTimes(resumed.RunIteration()));
-    CheckSame(Record(resumed, lines), uninterrupted);
-  }
 }
 
 TEST_CASE("trainer: a checkpoint round trip is exact") {
