@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 
-#include "build_info.h"
 #include "common/error.h"
+#include "common/paths.h"
 #include "physics/urdf_loader.h"
 
 namespace sb::tasks {
@@ -15,13 +14,8 @@ using physics::BodyId;
 using physics::Pose;
 using physics::Vec3;
 
-std::string RepoRoot() {
-  const char* env = std::getenv("SKILLBRIDGE_ROOT");
-  return (env && *env) ? std::string(env) : std::string(sb::kSourceRoot);
-}
-
 std::string WalkerUrdfPath() {
-  const std::string path = RepoRoot() + "/robots/walker2d/walker2d.urdf";
+  const std::string path = RepoPath("robots/walker2d/walker2d.urdf");
   if (!std::filesystem::exists(path))
     throw InputError(path + ": walker URDF not found (set SKILLBRIDGE_ROOT to the repository)");
   return path;

@@ -26,8 +26,8 @@ inline constexpr double kNoObstacle0 = 5.1;      // obstacle observation when no
 inline constexpr double kNoCurb1 = 5.2;
 inline constexpr double kNoCeiling1 = 6.0;
 
-// <repo>/robots/walker2d/walker2d.urdf, the repo being $SKILLBRIDGE_ROOT or the source tree.
-std::string RepoRoot();
+// <repo>/robots/walker2d/walker2d.urdf, the repo being $SKILLBRIDGE_ROOT or the source tree
+// (common/paths.h). Throws InputError if the file is missing.
 std::string WalkerUrdfPath();
 
 // The scene around the walker: v1 (targets) or v2 (curbs and ceilings), with box sizes.

@@ -55,7 +55,7 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
   }
 
   std::vector<std::string> RewardTermNames() const override {
-    if (!dense_) return {"success"};
+    if (!dense_) return {"subgoal"};
     return {"alive", "ctrl", "x_vel", "angle", "height", "pass", "collision", "foot", "jump"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
@@ -157,7 +157,7 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
           {"jump", jump},
       };
     } else {
-      out->terms = {{"success", success ? 1.0 : 0.0}};
+      out->terms = {{"subgoal", success ? 1.0 : 0.0}};
     }
     out->success = success;
     out->terminated = terminated;

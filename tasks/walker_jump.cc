@@ -40,8 +40,8 @@ class WalkerJump final : public WalkerTask<env::Env> {
   }
 
   std::vector<std::string> RewardTermNames() const override {
-    return {"alive",  "ctrl",  "collision", "pass", "x_vel",
-            "height", "angle", "success",   "jump", "foot"};
+    return {"alive",  "ctrl",  "collision",     "pass", "x_vel",
+            "height", "angle", "success_bonus", "jump", "foot"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
     return env::DescribeConfig(config_);
@@ -104,7 +104,7 @@ class WalkerJump final : public WalkerTask<env::Env> {
         {"x_vel", config_.x_vel_reward * VClip(m.v, config_.x_vel_limit)},
         {"height", -config_.height_reward * std::abs(kTargetDeltaH - m.delta_h)},
         {"angle", config_.angle_reward * m.nz},
-        {"success", success ? config_.success_reward : 0.0},
+        {"success_bonus", success ? config_.success_reward : 0.0},
         {"jump", jump},
         {"foot", -config_.foot_reward * m.foot_vel},
     };

@@ -66,7 +66,7 @@ class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
   }
 
   std::vector<std::string> RewardTermNames() const override {
-    if (!dense_) return {"success"};
+    if (!dense_) return {"subgoal"};
     return {"alive", "ctrl", "x_vel", "angle", "height", "pass", "collision", "foot", "jump"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
@@ -198,7 +198,7 @@ class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
           {"jump", jump},
       };
     } else {
-      out->terms = {{"success", success ? 1.0 : 0.0}};
+      out->terms = {{"subgoal", success ? 1.0 : 0.0}};
     }
     out->success = success;
     out->terminated = terminated;

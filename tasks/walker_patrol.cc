@@ -42,8 +42,8 @@ class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
   }
 
   std::vector<std::string> RewardTermNames() const override {
-    if (!dense_) return {"success"};
-    return {"x_vel", "angle", "height", "alive", "foot", "ctrl", "success"};
+    if (!dense_) return {"subgoal"};
+    return {"x_vel", "angle", "height", "alive", "foot", "ctrl", "success_bonus"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
     return env::DescribeConfig(config_);
@@ -121,10 +121,10 @@ class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
           {"alive", config_.alive_reward},
           {"foot", -config_.foot_reward * m.foot_vel},
           {"ctrl", -config_.ctrl_reward * ActionSquaredNorm(a)},
-          {"success", success ? config_.success_reward : 0.0},
+          {"success_bonus", success ? config_.success_reward : 0.0},
       };
     } else {
-      out->terms = {{"success", success ? 1.0 : 0.0}};
+      out->terms = {{"subgoal", success ? 1.0 : 0.0}};
     }
     out->success = success;
     out->terminated = terminated;

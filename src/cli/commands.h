@@ -7,5 +7,10 @@ namespace sb::cli {
 
 void AddRobotsCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddTasksCommand(CLI::App& app);
+void AddRolloutCommand(CLI::App& app);
+void AddReplayCommand(CLI::App& app);
+// `bench env`, added by AddBenchCommand to its `bench` subcommand (cmd_bench_env.cc).
+void AddBenchEnvCommand(CLI::App& bench);
 
 }  // namespace sb::cli

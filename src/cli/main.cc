@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   sb::cli::AddRobotsCommand(app);
   sb::cli::AddBenchCommand(app);
+  sb::cli::AddTasksCommand(app);
+  sb::cli::AddRolloutCommand(app);
+  sb::cli::AddReplayCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -74,7 +74,7 @@ TEST_CASE("walker-jump: observation, pass bonus, success and curb collision") {
   SetUpright(*e, 15.5, 1.25);
   r = e->Step(Eigen::VectorXd::Zero(6));
   CHECK(r.info.success);
-  CHECK(Term(r, "success") == 100.0);
+  CHECK(Term(r, "success_bonus") == 100.0);
   CHECK(r.terminated);
 }
 

@@ -1,0 +1,121 @@
+// skillbridge bench env: env steps per second of a task under precomputed smooth-noise actions
+// (never constant), next to the raw physics rate of the same robot on a bare floor from the same
+// run (bench physics' loop, expressed per env step = 4 substeps).
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/bench_physics.h"
+#include "cli/commands.h"
+#include "common/paths.h"
+#include "physics/urdf_loader.h"
+#include "tasks/registry.h"
+#include "tasks/task_options.h"
+
+namespace sb::cli {
+namespace {
+
+constexpr int kSubstepsPerEnvStep = 4;
+
+struct BenchEnvArgs {
+  std::string task = "walker-forward";
+  int steps = 5000;  // timed env steps per repeat
+  int repeats = 5;
+  int warmup = 200;  // env steps before timing
+  uint64_t seed = 1;
+  std::string reward = "sparse";
+  bool json = false;
+};
+
+void RunBenchEnv(const BenchEnvArgs& args) {
+  auto env = tasks::MakeTask(args.task, tasks::MakeTaskOptions(args.reward, {}, false));
+  const env::EnvSpec& spec = env->spec();
+  const auto actions = SmoothNoiseControls(args.warmup + args.steps, spec.act_dim, 1, args.seed);
+
+  std::vector<double> rates;
+  int resets = 0;
+  for (int r = 0; r < args.repeats; ++r) {
+    uint64_t episode_seed = args.seed * 1000 + static_cast<uint64_t>(r) * 100;
+    env->Reset(episode_seed);
+    for (int i = 0; i < args.warmup; ++i) {
+      const env::StepResult s = env->Step(actions[i]);
+      if (s.terminated || s.truncated) env->Reset(++episode_seed);
+    }
+    resets = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = args.warmup; i < args.warmup + args.steps; ++i) {
+      const env::StepResult s = env->Step(actions[i]);
+      if (s.terminated || s.truncated) {
+        env->Reset(++episode_seed);  // inside the timed loop, as a learner would see it
+        ++resets;
+      }
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rates.push_back(args.steps / seconds);
+  }
+  const Spread env_rate = SpreadOf(rates);
+
+  PhysicsBenchConfig pc;
+  pc.substeps = args.steps * kSubstepsPerEnvStep;
+  pc.repeats = args.repeats;
+  pc.warmup = args.warmup * kSubstepsPerEnvStep;
+  pc.hold = kSubstepsPerEnvStep;
+  pc.seed = args.seed;
+  const physics::RobotModel model =
+      physics::LoadUrdfFile(RepoPath("robots/" + spec.robot + "/" + spec.robot + ".urdf"));
+  const PhysicsBenchResult phys = BenchBullet(model, pc);
+  const double physics_env_rate = phys.substeps_per_s_median / kSubstepsPerEnvStep;
+
+  if (args.json) {
+    std::cout << nlohmann::json{{"task", spec.task},
+                                {"env_steps_per_s", env_rate.median},
+                                {"env_steps_per_s_min", env_rate.min},
+                                {"env_steps_per_s_max", env_rate.max},
+                                {"physics_env_steps_per_s", physics_env_rate},
+                                {"substeps_per_env_step", kSubstepsPerEnvStep},
+                                {"env_over_physics", env_rate.median / physics_env_rate},
+                                {"resets_in_last_repeat", resets},
+                                {"steps", args.steps},
+                                {"repeats", args.repeats},
+                                {"threads", 1},
+                                {"precision", "double"}}
+                     .dump()
+              << "\n";
+    return;
+  }
+  std::cout << "bench env: task " << spec.task << ", " << args.steps << " env steps x "
+            << args.repeats << " repeats, one thread, smooth-noise actions (seed " << args.seed
+            << "), resets inside the timed loop (" << resets << " in the last repeat)\n";
+  std::cout << std::fixed << std::setprecision(0) << "  env steps/s            " << env_rate.median
+            << "  (min " << env_rate.min << ", max " << env_rate.max
+            << "; = " << env_rate.median * kSubstepsPerEnvStep << " substeps/s, 4 per env step)\n"
+            << "  physics env steps/s    " << physics_env_rate << "  ("
+            << phys.substeps_per_s_median << " substeps/s / 4; bare robot on a floor)\n"
+            << std::setprecision(2) << "  env / physics          "
+            << env_rate.median / physics_env_rate << "\n";
+}
+
+}  // namespace
+
+void AddBenchEnvCommand(CLI::App& bench) {
+  auto args = std::make_shared<BenchEnvArgs>();
+  auto* cmd =
+      bench.add_subcommand("env", "Env steps per second of a task, next to the raw physics rate");
+  cmd->add_option("--task", args->task, "Task name")->capture_default_str();
+  cmd->add_option("--steps", args->steps, "Timed env steps per repeat")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--repeats", args->repeats, "Repeats (min/median/max)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "Seed of the action noise and episodes")
+      ->capture_default_str();
+  cmd->add_option("--reward", args->reward, "Complex tasks: sparse | dense")->capture_default_str();
+  cmd->add_flag("--json", args->json, "One JSON object");
+  cmd->callback([args] { RunBenchEnv(*args); });
+}
+
+}  // namespace sb::cli
