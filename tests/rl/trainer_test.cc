@@ -1,5 +1,7 @@
 #include "rl/trainer.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -23,9 +25,22 @@ EnvFactory PointMass(const PointMassConfig& c = {}) {
   return [c](int) { return std::make_unique<PointMassEnv>(c); };
 }
 
-// A fresh directory under the build tree (tests run with the build dir as working directory).
+// A fresh directory under the system temp dir, one root per test process, removed at exit.
+const std::filesystem::path& TempRoot() {
+  struct Root {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("sb_rl_test_" + std::to_string(::getpid()));
+    ~Root() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Root root;
+  return root.path;
+}
+
 std::string TempDir(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::current_path() / "rl_test_tmp" / name;
+  const std::filesystem::path p = TempRoot() / name;
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();
