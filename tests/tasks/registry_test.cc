@@ -189,3 +189,32 @@ TEST_CASE("registry: bad actions are InputErrors and change nothing") {
 
 }  // namespace
 }  // namespace sb::tasks
+
+namespace sb::tasks {
+namespace {
+
+TEST_CASE("registry: a diverging simulation terminates with physics_diverged and zero terms") {
+  for (const TaskEntry& entry : TaskTable()) {
+    CAPTURE(entry.name);
+    auto e = entry.make(Options("", false, false));
+    e->Reset(0);
+    Eigen::VectorXd q = testing::Sim(*e).simulation().qpos();
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(9);
+    v[0] = 1e7;  // beyond SimConfig::divergence_limit
+    testing::Sim(*e).SetRobotState(q, v);
+    const env::StepResult r = e->Step(Eigen::VectorXd::Zero(6));
+    CHECK(r.info.physics_diverged);
+    CHECK(r.terminated);
+    CHECK_FALSE(r.info.success);
+    CHECK(r.reward == 0.0);
+    for (const auto& [name, value] : r.info.reward_terms) CHECK(value == 0.0);
+    CHECK(r.obs.allFinite());
+    CHECK_THROWS_AS(e->Step(Eigen::VectorXd::Zero(6)), LogicError);
+    // a reset recovers
+    e->Reset(1);
+    CHECK_FALSE(e->Step(Eigen::VectorXd::Zero(6)).info.physics_diverged);
+  }
+}
+
+}  // namespace
+}  // namespace sb::tasks
