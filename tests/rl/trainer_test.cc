@@ -382,3 +382,42 @@ TEST_CASE("bench: reference-size iterations (W = 4, 10000 steps per worker)" * d
 
 }  // namespace
 }  // namespace sb::rl
+
+namespace sb::rl {
+namespace {
+
+TEST_CASE("trainer config: the defaults are the reference's (algorithms.md 3.6, appendix B)") {
+  const TrainerConfig c;
+  CHECK(c.algorithm == "trpo");  // primitives are trained with TRPO
+  CHECK(c.num_workers == 4);
+  CHECK(c.steps_per_worker == 10000);
+  CHECK(c.max_iters == 10001);
+  CHECK(c.gamma == 0.99);
+  CHECK(c.lr_decay);
+  CHECK(c.exclude_groups == "acc");
+  CHECK(c.save_every == 100);
+  CHECK(c.network.hidden_layers == 2);
+  CHECK(c.network.hidden_size == 32);
+  CHECK(c.network.activation == "tanh");
+  CHECK(c.ppo.clip_param == 0.2);
+  CHECK(c.ppo.epochs == 10);
+  CHECK(c.ppo.minibatch_size == 64);
+  CHECK(c.ppo.learning_rate == 1e-4);
+  CHECK(c.ppo.entropy_coef == 0.0);
+  CHECK(c.ppo.gae_lambda == 0.95);
+  CHECK(c.ppo.adam.grad_clip == 0.0);
+  CHECK(c.trpo.max_kl == 0.01);
+  CHECK(c.trpo.cg_iters == 10);
+  CHECK(c.trpo.cg_damping == 0.1);
+  CHECK(c.trpo.fvp_subsample == 5);
+  CHECK(c.trpo.gae_lambda == 0.98);
+  CHECK(c.trpo.vf_stepsize == 1e-3);
+  CHECK(c.trpo.vf_iters == 5);
+  CHECK(c.trpo.vf_minibatch_size == 64);
+  CHECK(c.trpo.line_search_steps == 10);
+  CHECK(c.trpo.kl_accept_factor == 1.5);
+  CHECK(c.trpo.vf_adam.beta1 == 0.9);
+}
+
+}  // namespace
+}  // namespace sb::rl
