@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The main job: installs dependencies, builds, and runs skillbridge's flagship demonstration.
+# For now: the Walker2d robot, a short simulation of walker-forward under random actions
+# (what happened: returns, lengths, falls), and the physics throughput next to MuJoCo.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bash "$root/scripts/setup.sh"
+bash "$root/scripts/build.sh" "$root/build"
+bin="$root/build/skillbridge"
+echo "== the robot =="
+"$bin" robots --robot walker2d
+echo "== three walker-forward episodes under random actions =="
+"$bin" rollout --task walker-forward --policy random --episodes 3 --seed 0
+echo "== physics throughput (Bullet vs MuJoCo 2.2.2, one thread) =="
+"$bin" bench physics --substeps 10000 --repeats 3
