@@ -145,6 +145,12 @@ struct Simulation::Impl {
     // why: by default a multibody contact gets one friction direction (along the sliding
     // velocity), so a grasped object slips sideways; MuJoCo's pyramid has both tangents.
     info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+    if (!config.cone_friction) info.m_solverMode |= SOLVER_DISABLE_IMPLICIT_CONE_FRICTION;
+    if (config.articulated_warmstart > 0) {
+      info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+      info.m_articulatedWarmstartingFactor = config.articulated_warmstart;
+    }
+    info.m_globalCfm = config.global_cfm;
   }
 
   ~Impl() {

@@ -30,6 +30,13 @@ struct SimConfig {
   double linear_slop = 0.0;
   double collision_margin = 0.001;  // m, for boxes, cylinders and hulls
   bool friction_anchors = true;     // Bullet's per-contact anchor for static friction
+  // Warm start of multibody contact rows from the previous substep's impulses, as a fraction
+  // (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING; 0 = off). Friction rows are never warm started.
+  double articulated_warmstart = 0.0;
+  // true: Bullet's implicit friction cone for the two tangent rows of a multibody contact;
+  // false: a friction box (SOLVER_DISABLE_IMPLICIT_CONE_FRICTION), MuJoCo's pyramid-like limit.
+  bool cone_friction = true;
+  double global_cfm = 0.0;  // Bullet's m_globalCfm: regularises every constraint row
   // Contacts within this distance count as touching. why: Bullet's solver leaves resting
   // contacts at about +-1e-9 m, so a strict "penetrating" test flickers (docs/physics.md).
   double contact_report_distance = 1e-4;  // m

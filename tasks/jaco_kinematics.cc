@@ -1,0 +1,118 @@
+#include "tasks/jaco_kinematics.h"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "common/error.h"
+
+namespace sb::tasks {
+
+using physics::Pose;
+using physics::Quat;
+using physics::Vec3;
+
+JacoKinematics::JacoKinematics(const physics::RobotModel& model) : model_(&model) {
+  hand_link_ = model.LinkIndex("jaco_link_hand");
+  if (hand_link_ < 0) throw InputError(model.source_path + ": no link 'jaco_link_hand'");
+  for (const char* name :
+       {"hand_point_hand", "hand_point_finger_1", "hand_point_finger_2", "hand_point_finger_3"}) {
+    const int link = model.LinkIndex(name);
+    if (link < 0) throw InputError(model.source_path + ": no link '" + std::string(name) + "'");
+    hand_point_links_.push_back(link);
+  }
+  joint_dof_.assign(model.joints.size(), -1);
+  for (size_t d = 0; d < model.dof_joints.size(); ++d) joint_dof_[model.dof_joints[d]] = d;
+}
+
+std::vector<Pose> JacoKinematics::LinkPoses(const Eigen::VectorXd& q) const {
+  const physics::RobotModel& m = *model_;
+  SB_CHECK(q.size() == m.nq(), "LinkPoses: q has " << q.size() << " values, expected " << m.nq());
+  std::vector<Pose> X(m.links.size());
+  for (size_t i = 1; i < m.links.size(); ++i) {
+    const int j = m.links[i].parent_joint;
+    const physics::JointSpec& joint = m.joints[j];
+    Pose X_PC = joint.X_PJ;
+    if (joint_dof_[j] >= 0) {
+      SB_CHECK(joint.type != physics::JointType::kPrismatic, "prismatic joints not supported");
+      X_PC = X_PC * Pose{Vec3::Zero(), Quat(Eigen::AngleAxisd(q[joint_dof_[j]], joint.axis_J))};
+    }
+    X[i] = X[joint.parent_link] * X_PC;  // links are in topological order
+  }
+  return X;
+}
+
+Vec3 JacoKinematics::HandPoint(const Eigen::VectorXd& q) const {
+  const std::vector<Pose> X = LinkPoses(q);
+  Vec3 p = Vec3::Zero();
+  for (int link : hand_point_links_) p += X[link].p / 4.0;
+  return p;
+}
+
+Quat JacoKinematics::HandRotation(const Eigen::VectorXd& q) const {
+  return LinkPoses(q)[hand_link_].q;
+}
+
+Eigen::VectorXd JacoKinematics::GravityTorque(const Eigen::VectorXd& q, const Vec3& g_W) const {
+  const physics::RobotModel& m = *model_;
+  const std::vector<Pose> X = LinkPoses(q);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(m.nq());
+  // each link's weight acts at its COM on every moving joint between it and the root
+  for (size_t i = 1; i < m.links.size(); ++i) {
+    const double mass = m.links[i].mass;
+    if (mass <= 0) continue;
+    const Vec3 p_com = X[i] * m.links[i].X_LI.p;
+    const Vec3 f = mass * g_W;
+    for (int l = static_cast<int>(i); l > 0;) {
+      const int j = m.links[l].parent_joint;
+      const physics::JointSpec& joint = m.joints[j];
+      if (joint_dof_[j] >= 0) {
+        const Pose X_WJ = X[joint.parent_link] * joint.X_PJ;
+        const Vec3 axis_W = X_WJ.q * joint.axis_J;
+        tau[joint_dof_[j]] -= axis_W.dot((p_com - X_WJ.p).cross(f));
+      }
+      l = joint.parent_link;
+    }
+  }
+  return tau;
+}
+
+double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
+                                     const Eigen::VectorXd& q_seed, Eigen::VectorXd* q_out,
+                                     int iterations) const {
+  constexpr int kArm = 6;
+  constexpr double kRotWeight = 0.1;  // m per rad
+  constexpr double kStep = 1e-6;      // rad, finite differences
+  Eigen::VectorXd q = q_seed;
+  auto residual = [&](const Eigen::VectorXd& qq) {
+    const std::vector<Pose> X = LinkPoses(qq);
+    Vec3 p = Vec3::Zero();
+    for (int link : hand_point_links_) p += X[link].p / 4.0;
+    const Eigen::AngleAxisd err(R_W * X[hand_link_].q.conjugate());
+    Eigen::Matrix<double, 6, 1> r;
+    r.head<3>() = p_W - p;
+    r.tail<3>() = kRotWeight * err.angle() * err.axis();
+    return r;
+  };
+  Eigen::Matrix<double, 6, 1> r = residual(q);
+  for (int it = 0; it < iterations && r.norm() > 1e-9; ++it) {
+    Eigen::Matrix<double, 6, kArm> J;
+    for (int k = 0; k < kArm; ++k) {
+      Eigen::VectorXd qk = q;
+      qk[k] += kStep;
+      J.col(k) = (r - residual(qk)) / kStep;  // d(achieved)/dq
+    }
+    const double lambda = 1e-4;
+    const Eigen::Matrix<double, kArm, 1> dq =
+        (J.transpose() * J + lambda * Eigen::Matrix<double, kArm, kArm>::Identity())
+            .ldlt()
+            .solve(J.transpose() * r);
+    const double scale = std::min(1.0, 0.5 / dq.cwiseAbs().maxCoeff());
+    q.head(kArm) += scale * dq;
+    r = residual(q);
+  }
+  *q_out = q;
+  return r.head<3>().norm() + r.tail<3>().norm();
+}
+
+}  // namespace sb::tasks

@@ -1,0 +1,172 @@
+// JacoPick-v1 (tasks.md 7.1; paper section 4.3 "picking") and JacoKeepPick-v1 (7.5).
+// Pick reward = ctrl + pick + hold + guide + success (the reference's five terms):
+//   pick  = 100 * new box height up to 0.3 m while in hand (< 0.06 m) and in the air (> 0.05 m),
+//   hold  = 2 * (1 - |(x0, y0, 0.3) - box|) on each such step,
+//   guide = 2 * (previous - current hand-box distance) until the first pick,
+//   success = 1 * (200 - t) at the 50th held step, which ends the episode (success).
+// Terminated when the box leaves the hand after a pick. No other failure (the 200-step limit).
+// KeepPick: the same per box; after each success the box reappears at a new random spot (the
+// step's observation still shows it in the hand); five picks, a drop, or 200 steps on one box
+// end the episode. Sparse reward (default): 1 per pick.
+#include "tasks/jaco_pick.h"
+
+#include "env/config.h"
+#include "tasks/jaco_completion.h"
+#include "tasks/jaco_pick_logic.h"
+#include "tasks/jaco_task.h"
+
+namespace sb::tasks {
+
+namespace {
+
+constexpr int kVersion = 1;
+
+JacoSceneSpec PickScene() { return {}; }  // jaco_pick.xml: the cube at (0.5, 0.2, 1.03)
+
+template <class Config>
+Config Resolve(const TaskOptions& options, const char* task) {
+  Config c;
+  env::ApplyOverrides(options.overrides, &c);
+  if (c.hold_duration < 1)
+    throw InputError(std::string(task) + ": hold_duration " + std::to_string(c.hold_duration) +
+                     " must be positive");
+  return c;
+}
+
+class JacoPick final : public JacoTask<env::Env> {
+ public:
+  explicit JacoPick(const TaskOptions& options)
+      : JacoTask(JacoPickSpec(options), PickScene(), /*with_rot=*/true, options.randomize),
+        config_(Resolve<JacoPickConfig>(options, "jaco-pick")) {
+    rewards_.pick_reward = config_.pick_reward;
+    rewards_.hold_reward = config_.hold_reward;
+    rewards_.guide_reward = config_.guide_reward;
+    rewards_.success_reward = config_.success_reward;
+    rewards_.hold_duration = config_.hold_duration;
+    Reset(0);
+  }
+
+  std::vector<std::string> RewardTermNames() const override {
+    return {"ctrl", "pick", "hold", "guide", "success"};
+  }
+  std::vector<env::ConfigField> DescribeConfig() const override {
+    return env::DescribeConfig(config_);
+  }
+  const PickTracker& tracker() const { return tracker_; }
+
+ private:
+  bool DoReset() override {
+    AddInitNoise(config_.init_randomness);
+    tracker_.ResetBox(&world_, randomize_ ? config_.init_randomness : 0.0,
+                      [this](double lo, double hi) { return Uniform(lo, hi); });
+    return PreSteps(config_.random_steps);  // prev_dist is not refreshed after them (7.1)
+  }
+
+  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+    if (!RunSimulation(a, out)) return;
+    const PickStep s = tracker_.Step(world_, rewards_);
+    out->terms = {{"ctrl", world_.ControlPenalty(a, config_.ctrl_reward)},
+                  {"pick", s.pick},
+                  {"hold", s.hold},
+                  {"guide", s.guide},
+                  {"success", s.success_bonus}};
+    out->success = s.success;
+    out->terminated = s.success || s.dropped;
+  }
+
+  JacoPickConfig config_;
+  PickRewardConfig rewards_;
+  PickTracker tracker_;
+};
+
+class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
+ public:
+  explicit JacoKeepPick(const TaskOptions& options)
+      : JacoTask(JacoKeepPickSpec(options), PickScene(), /*with_rot=*/true, options.randomize),
+        config_(Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick")),
+        dense_(options.dense_reward),
+        pick_done_(HoldCompletion::kPick, config_.hold_duration) {
+    rewards_.pick_reward = config_.pick_reward;
+    rewards_.hold_reward = config_.hold_reward;
+    rewards_.guide_reward = config_.guide_reward;
+    rewards_.success_reward = config_.success_reward;
+    rewards_.hold_duration = config_.hold_duration;
+    rewards_.box_time_limit = config_.box_time_limit;
+    Reset(0);
+  }
+
+  std::vector<std::string> RewardTermNames() const override {
+    if (!dense_) return {"subgoal"};
+    return {"ctrl", "pick", "hold", "guide", "success"};
+  }
+  std::vector<env::ConfigField> DescribeConfig() const override {
+    return env::DescribeConfig(config_);
+  }
+  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override { return 0; }  // 'pick'
+  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
+    SB_CHECK(p == 0, "jaco-repetitive-pick: primitive index " << p << " outside [0, 1)");
+    return pick_done_.Update(obs, init);
+  }
+  int success_count() const { return success_count_; }
+
+ private:
+  void NewBox() {
+    tracker_.ResetBox(&world_, randomize_ ? config_.init_randomness : 0.0,
+                      [this](double lo, double hi) { return Uniform(lo, hi); });
+  }
+  bool DoReset() override {
+    AddInitNoise(config_.init_randomness);
+    NewBox();
+    success_count_ = 0;
+    return true;  // no random steps (7.5)
+  }
+
+  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+    if (!RunSimulation(a, out)) return;
+    const PickStep s = tracker_.Step(world_, rewards_);
+    bool terminated = s.dropped || tracker_.t() >= config_.box_time_limit;
+    if (s.success && ++success_count_ >= config_.max_success) terminated = true;
+    if (dense_)
+      out->terms = {{"ctrl", world_.ControlPenalty(a, config_.ctrl_reward)},
+                    {"pick", s.pick},
+                    {"hold", s.hold},
+                    {"guide", s.guide},
+                    {"success", s.success_bonus}};
+    else
+      out->terms = {{"subgoal", s.success ? 1.0 : 0.0}};
+    out->success = s.success;
+    out->terminated = terminated;
+    if (s.success) {
+      out->obs_override = Observe(false);  // the reference observes before the teleport
+      NewBox();
+    }
+  }
+
+  JacoKeepPickConfig config_;
+  bool dense_;
+  PickRewardConfig rewards_;
+  PickTracker tracker_;
+  HoldCompletion pick_done_;
+  int success_count_ = 0;
+};
+
+}  // namespace
+
+env::EnvSpec JacoPickSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-pick", kVersion,
+                      Resolve<JacoPickConfig>(options, "jaco-pick").max_episode_steps, true);
+}
+std::unique_ptr<env::Env> MakeJacoPick(const TaskOptions& options) {
+  return std::make_unique<JacoPick>(options);
+}
+env::EnvSpec JacoKeepPickSpec(const TaskOptions& options) {
+  return MakeJacoSpec(
+      "jaco-repetitive-pick", kVersion,
+      Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick").max_episode_steps, true,
+      {"jaco-pick"});
+}
+std::unique_ptr<env::ComplexEnv> MakeJacoKeepPick(const TaskOptions& options) {
+  return std::make_unique<JacoKeepPick>(options);
+}
+
+}  // namespace sb::tasks

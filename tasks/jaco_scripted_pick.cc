@@ -1,0 +1,124 @@
+#include "tasks/jaco_scripted_pick.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace sb::tasks {
+
+using physics::Quat;
+using physics::Vec3;
+
+namespace {
+
+constexpr double kGear[9] = {50, 100, 100, 50, 50, 50, 10, 10, 10};
+// why: the PD torque is held for the whole 8 ms env step (explicit in time), so each joint's
+// derivative gain stays below about 0.4 I / dt, with I its rough joint-space inertia (kg m^2:
+// 0.2, 0.3, 0.06, 0.02, 0.015, 0.0115 incl. the 0.01 armature); kp = kd^2 / (4 I), critical.
+constexpr double kKp[6] = {120, 180, 40, 12, 9, 7};        // N*m/rad
+constexpr double kKd[6] = {10, 15, 3.0, 1.0, 0.75, 0.57};  // N*m*s/rad
+
+}  // namespace
+
+ScriptedPick::ScriptedPick(const JacoKinematics& kinematics, const ScriptedPickConfig& config)
+    : kin_(&kinematics), config_(config), q_ik_(Eigen::VectorXd::Zero(9)) {}
+
+void ScriptedPick::Reset(const Eigen::VectorXd& obs) {
+  SB_CHECK(obs.size() == 49, "ScriptedPick needs the 49-d observation, got " << obs.size());
+  cube0_ = obs.segment<3>(9);
+  // the cube's yaw from its quaternion (w, x, y, z), folded to [-pi/4, pi/4]
+  const Quat q(obs[12], obs[13], obs[14], obs[15]);
+  const Vec3 x = q.normalized() * Vec3::UnitX();
+  yaw_ = std::atan2(x.y(), x.x());
+  yaw_ = std::remainder(yaw_, M_PI / 2);
+  phase_ = kTravel;
+  phase_steps_ = 0;
+  q_ik_ = obs.head(9);
+  hand0_ = kin_->HandPoint(q_ik_);
+  R0_ = kin_->HandRotation(q_ik_);
+}
+
+Eigen::VectorXd ScriptedPick::Act(const Eigen::VectorXd& obs) {
+  SB_CHECK(obs.size() == 49, "ScriptedPick needs the 49-d observation, got " << obs.size());
+  const Eigen::VectorXd q = obs.head(9), qd = obs.segment(16, 9);
+  // hand rotation: yaw with the cube, pitch the fingers from down (0) to horizontal (pi/2), and
+  // the closing direction (hand x) across the cube's y faces
+  const Quat R = Quat(Eigen::AngleAxisd(yaw_, Vec3::UnitZ())) *
+                 Quat(Eigen::AngleAxisd(-config_.pitch, Vec3::UnitY())) *
+                 Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
+  const Vec3 grasp = cube0_ + R * Vec3(config_.grasp_dx, config_.grasp_dy, config_.grasp_dz);
+  const Vec3 pre = grasp + R * Vec3(0, 0, config_.approach_dist);
+  const Vec3 high(pre.x(), pre.y(), std::max(pre.z(), config_.safe_height));
+  const Vec3 lifted = grasp + Vec3(0, 0, config_.lift_height - cube0_.z());
+  auto lerp = [](const Vec3& a, const Vec3& b, double s) {
+    return Vec3(a + std::clamp(s, 0.0, 1.0) * (b - a));
+  };
+
+  ++phase_steps_;
+  Vec3 target = pre;
+  Quat rot = R;
+  double finger = std::nan("");  // NaN: hold the pre-shape
+  const int n = config_.travel_steps;
+  switch (phase_) {
+    case kTravel: {
+      // at a safe height to above the pre-grasp while turning the hand, then down to it
+      const double s = phase_steps_ / double(n);
+      const Vec3 start(hand0_.x(), hand0_.y(), std::max(hand0_.z(), config_.safe_height));
+      target = s < 1.0 ? lerp(start, high, s) : lerp(high, pre, s - 1.0);
+      rot = R0_.slerp(std::min(s, 1.0), R);
+      if (phase_steps_ >= 2 * n + 10) {
+        phase_ = kInsert;
+        phase_steps_ = 0;
+      }
+      break;
+    }
+    case kInsert:
+      target = lerp(pre, grasp, phase_steps_ / double(config_.insert_steps));
+      if (phase_steps_ >= config_.insert_steps + 5) {
+        phase_ = kClose;
+        phase_steps_ = 0;
+      }
+      break;
+    case kClose:
+      target = grasp;
+      finger = config_.grip;
+      if (phase_steps_ >= config_.close_steps) {
+        phase_ = kLift;
+        phase_steps_ = 0;
+      }
+      break;
+    case kLift:
+      target = lerp(grasp, lifted, phase_steps_ / double(config_.lift_steps));
+      finger = config_.grip;
+      if (phase_steps_ >= config_.lift_steps) {
+        phase_ = kHold;
+        phase_steps_ = 0;
+      }
+      break;
+    case kHold:
+      target = lifted;
+      finger = config_.grip;
+      break;
+  }
+  Eigen::VectorXd q_des;
+  kin_->SolveHandPose(target, rot, q_ik_, &q_des, 30);
+  q_ik_ = q_des;
+
+  // joint PD plus gravity compensation, in torque, then per-actuator control
+  const Eigen::VectorXd tau_g = kin_->GravityTorque(q, Vec3(0, 0, -9.81));
+  Eigen::VectorXd a(9);
+  for (int i = 0; i < 6; ++i) {
+    const double kp = config_.gain_scale * kKp[i];
+    const double kd = config_.gain_scale * kKd[i];
+    const double err = std::remainder(q_des[i] - q[i], 2 * M_PI);
+    a[i] = std::clamp((kp * err - kd * qd[i] + tau_g[i]) / kGear[i], -1.0, 1.0);
+  }
+  for (int i = 6; i < 9; ++i)
+    a[i] = std::isnan(finger)
+               ? std::clamp(1.0 * (config_.preshape - q[i]) - 0.04 * qd[i], -1.0, 1.0)
+               : finger;
+  return a;
+}
+
+}  // namespace sb::tasks
