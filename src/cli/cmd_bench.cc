@@ -87,6 +87,7 @@ void AddBenchCommand(CLI::App& app) {
   physics->add_flag("--no-mujoco", args->no_mujoco, "Skip the MuJoCo baseline");
   physics->callback([args] { RunBenchPhysics(*args); });
   AddBenchEnvCommand(*bench);  // TEMP-LOCAL
+  AddBenchRenderCommand(*bench);
 }
 
 }  // namespace sb::cli

@@ -12,5 +12,8 @@ void AddRolloutCommand(CLI::App& app);
 void AddReplayCommand(CLI::App& app);
 // `bench env`, added by AddBenchCommand to its `bench` subcommand (cmd_bench_env.cc).
 void AddBenchEnvCommand(CLI::App& bench);
+void AddRenderCommand(CLI::App& app);
+// `bench render` (cmd_bench_render.cc), added by AddBenchCommand.
+void AddBenchRenderCommand(CLI::App& bench);
 
 }  // namespace sb::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   sb::cli::AddTasksCommand(app);
   sb::cli::AddRolloutCommand(app);
   sb::cli::AddReplayCommand(app);
+  sb::cli::AddRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
