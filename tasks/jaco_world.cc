@@ -25,6 +25,7 @@ physics::SimConfig JacoSimConfig() {
   physics::SimConfig c;
   c.substep = 0.002;  // MuJoCo's timestep in the reference
   c.friction_anchors = true;
+  c.deterministic_pairs = true;
   return c;
 }
 
@@ -186,8 +187,9 @@ bool JacoWorld::RandomSteps(Rng* rng, int n) {
 bool JacoWorld::Throw(Rng* rng, double dx, double dy) {
   const Vec3 d = BasePoint() + Vec3(dx, dy, 1.0) - ObjectPos();
   sim_.SetExternalWrench(object_, kCatchThrowForce * d.normalized(), Vec3::Zero());
-  Eigen::VectorXd a(kJacoNu);
-  for (int i = 0; i < kJacoNu; ++i) a[i] = rng->Uniform(-1.0, 1.0);
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(kJacoNu);
+  if (rng)
+    for (int i = 0; i < kJacoNu; ++i) a[i] = rng->Uniform(-1.0, 1.0);
   const bool ok = Simulate(a);
   sim_.SetExternalWrench(object_, Vec3::Zero(), Vec3::Zero());
   return ok;

@@ -151,6 +151,7 @@ struct Simulation::Impl {
       info.m_articulatedWarmstartingFactor = config.articulated_warmstart;
     }
     info.m_globalCfm = config.global_cfm;
+    world->getDispatchInfo().m_deterministicOverlappingPairs = config.deterministic_pairs;
   }
 
   ~Impl() {
@@ -661,6 +662,9 @@ void Simulation::SetFreeBodyState(BodyId body, const FreeBodyState& state) {
   rb.setInterpolationLinearVelocity(ToBt(state.v_WB));
   rb.setInterpolationAngularVelocity(ToBt(state.w_WB));
   rb.clearForces();
+  // why: the world inverse inertia is otherwise left at the previous orientation until the
+  // next integration, so the first substep after a set would depend on history
+  rb.updateInertiaTensor();
   s.ResetContactCaches();
 }
 
@@ -819,7 +823,10 @@ void Simulation::RestoreState(const SimState& state) {
       rb.setInterpolationWorldTransform(ToBt(f.X_WB));
       rb.setLinearVelocity(ToBt(f.v_WB));
       rb.setAngularVelocity(ToBt(f.w_WB));
+      rb.setInterpolationLinearVelocity(ToBt(f.v_WB));
+      rb.setInterpolationAngularVelocity(ToBt(f.w_WB));
       rb.clearForces();
+      rb.updateInertiaTensor();
     }
     if (s.bodies[b].kind == BodyKind::kStaticBox || s.bodies[b].kind == BodyKind::kMarker) {
       SB_CHECK(static_index < state.static_poses.size(),

@@ -37,6 +37,11 @@ struct SimConfig {
   // false: a friction box (SOLVER_DISABLE_IMPLICIT_CONE_FRICTION), MuJoCo's pyramid-like limit.
   bool cone_friction = true;
   double global_cfm = 0.0;  // Bullet's m_globalCfm: regularises every constraint row
+  // Sort the broadphase pairs before every narrow phase (m_deterministicOverlappingPairs). why:
+  // removing and re-adding pairs on a restore reorders Bullet's pair array, so with several
+  // resting contacts (the Jaco's object on the ground) the solver order, and the result, would
+  // depend on the history of resets.
+  bool deterministic_pairs = false;
   // Contacts within this distance count as touching. why: Bullet's solver leaves resting
   // contacts at about +-1e-9 m, so a strict "penetrating" test flickers (docs/physics.md).
   double contact_report_distance = 1e-4;  // m

@@ -1,0 +1,198 @@
+// JacoCatch-v1 (tasks.md 7.2; paper section 4.3 "catching") and JacoKeepCatch-v1 (7.6).
+// Catch reward = ctrl + catch + hold: catch = 100 and hold = 4 * (1 - |(0.5, 0.2, 0.2) - box|)
+// on every step with the box in the hand (< 0.06 m) and in the air (> 0.05 m). Success (and the
+// end) at the 50th such step; the box on the ground (z <= 0.05) ends the episode as a failure.
+// The throw: after 10 random steps, 110 N toward base_point + (0.4 + U(0, 0.1), 0.3 + U(0, 0.1),
+// 1) for one env step of a random action.
+// KeepCatch: five catches; after each the next box hangs at (0, 2, 1.5) for 49 steps and is
+// thrown on the 50th; the hold target is (0, 0.2, 0.2); a drop ends the episode. Sparse reward
+// (default): 1 per catch.
+#include "tasks/jaco_catch.h"
+
+#include "env/config.h"
+#include "tasks/jaco_completion.h"
+#include "tasks/jaco_task.h"
+
+namespace sb::tasks {
+
+namespace {
+
+constexpr int kVersion = 1;
+const Eigen::Vector3d kThrowStart(0.0, 2.0, 1.5);
+
+template <class Config>
+Config Resolve(const TaskOptions& options) {
+  Config c;
+  env::ApplyOverrides(options.overrides, &c);
+  return c;
+}
+
+// in_hand / in_air / on_ground and the catch terms of one step
+struct CatchStep {
+  bool held = false, on_ground = false;
+  double catch_term = 0.0, hold_term = 0.0;
+};
+CatchStep EvalCatch(const JacoWorld& w, const Eigen::Vector3d& hold_target, double catch_reward,
+                    double hold_reward) {
+  CatchStep s;
+  const Eigen::Vector3d box = w.ObjectPos();
+  const bool in_hand = (box - w.HandPos()).norm() < kInHandDistance;
+  s.on_ground = box.z() <= 0.05;
+  s.held = in_hand && !s.on_ground;
+  if (s.held) {
+    s.catch_term = catch_reward;
+    s.hold_term = hold_reward * (1.0 - (hold_target - box).norm());
+  }
+  return s;
+}
+
+class JacoCatch final : public JacoTask<env::Env> {
+ public:
+  explicit JacoCatch(const TaskOptions& options)
+      : JacoTask(JacoCatchSpec(options), JacoSceneSpec{}, true, options.randomize),
+        config_(Resolve<JacoCatchConfig>(options)) {
+    Reset(0);
+  }
+  std::vector<std::string> RewardTermNames() const override { return {"ctrl", "catch", "hold"}; }
+  std::vector<env::ConfigField> DescribeConfig() const override {
+    return env::DescribeConfig(config_);
+  }
+
+ private:
+  bool DoReset() override {
+    AddInitNoise(config_.init_randomness);
+    Eigen::VectorXd q = world_.qpos(), v = world_.qvel();
+    q.segment<3>(9) = kThrowStart;  // the quaternion keeps its noise
+    world_.SetState(q, v);
+    hold_ = 0;
+    if (!PreSteps(config_.random_steps)) return false;
+    const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
+    return world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy);
+  }
+  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+    if (!RunSimulation(a, out)) return;
+    const CatchStep s =
+        EvalCatch(world_, {0.5, 0.2, 0.2}, config_.catch_reward, config_.hold_reward);
+    if (s.held) ++hold_;
+    out->success = s.held && hold_ == config_.hold_duration;
+    out->terminated = s.on_ground || out->success;
+    out->terms = {{"ctrl", world_.ControlPenalty(a, config_.ctrl_reward)},
+                  {"catch", s.catch_term},
+                  {"hold", s.hold_term}};
+  }
+  JacoCatchConfig config_;
+  int hold_ = 0;
+};
+
+class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
+ public:
+  explicit JacoKeepCatch(const TaskOptions& options)
+      : JacoTask(JacoKeepCatchSpec(options), JacoSceneSpec{}, true, options.randomize),
+        config_(Resolve<JacoKeepCatchConfig>(options)),
+        dense_(options.dense_reward),
+        catch_done_(HoldCompletion::kCatch, config_.hold_duration) {
+    Reset(0);
+  }
+  std::vector<std::string> RewardTermNames() const override {
+    if (!dense_) return {"subgoal"};
+    return {"ctrl", "catch", "hold"};
+  }
+  std::vector<env::ConfigField> DescribeConfig() const override {
+    return env::DescribeConfig(config_);
+  }
+  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override { return 0; }  // 'catch'
+  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
+    SB_CHECK(p == 0, "jaco-repetitive-catch: primitive index " << p << " outside [0, 1)");
+    return catch_done_.Update(obs, init);
+  }
+  int success_count() const { return success_count_; }
+
+ private:
+  void NewBox() {
+    Eigen::VectorXd q = world_.qpos(), v = world_.qvel();
+    const double r = config_.init_randomness;
+    q.segment<3>(9) = kThrowStart;
+    q.segment<4>(12) << 1.0, 0.0, 0.0, 0.0;
+    for (int i = 12; i < 16; ++i) q[i] += Uniform(-r, r);
+    for (int i = 9; i < 15; ++i) v[i] = randomize_ ? Uniform(-r, r) : 0.0;
+    world_.SetState(q, v);
+    box_q_ = q.tail(7);
+    box_v_ = v.tail(6);
+    t_ = 0;
+    hold_ = 0;
+  }
+  void RestoreBox() {
+    Eigen::VectorXd q = world_.qpos(), v = world_.qvel();
+    q.tail(7) = box_q_;
+    v.tail(6) = box_v_;
+    world_.SetState(q, v);
+  }
+  bool DoReset() override {
+    AddInitNoise(config_.init_randomness);
+    NewBox();
+    ep_t_ = 0;
+    success_count_ = 0;
+    return true;  // no throw at reset (7.6)
+  }
+  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+    ++t_;
+    ++ep_t_;
+    if (ep_t_ == 1 || (ep_t_ != t_ && t_ == config_.wait)) {
+      RestoreBox();
+      const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
+      if (!world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy)) {
+        out->diverged = true;
+        return;
+      }
+    } else if (ep_t_ != t_ && t_ < config_.wait) {
+      RestoreBox();  // the next box hangs still
+    }
+    if (!RunSimulation(a, out)) return;
+    const CatchStep s =
+        EvalCatch(world_, {0.0, 0.2, 0.2}, config_.catch_reward, config_.hold_reward);
+    bool terminated = s.on_ground, new_box = s.on_ground;
+    bool success = false;
+    if (s.held && ++hold_ == config_.hold_duration) {
+      success = true;
+      new_box = true;
+      if (++success_count_ >= config_.max_success) terminated = true;
+    }
+    if (dense_)
+      out->terms = {{"ctrl", world_.ControlPenalty(a, config_.ctrl_reward)},
+                    {"catch", s.catch_term},
+                    {"hold", s.hold_term}};
+    else
+      out->terms = {{"subgoal", success ? 1.0 : 0.0}};
+    out->success = success;
+    out->terminated = terminated;
+    if (new_box && !terminated) {
+      out->obs_override = Observe(false);
+      NewBox();
+    }
+  }
+  JacoKeepCatchConfig config_;
+  bool dense_;
+  HoldCompletion catch_done_;
+  Eigen::VectorXd box_q_, box_v_;  // the waiting box's stored pose (7) and velocity (6)
+  int t_ = 0, ep_t_ = 0, hold_ = 0, success_count_ = 0;
+};
+
+}  // namespace
+
+env::EnvSpec JacoCatchSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-catch", kVersion, Resolve<JacoCatchConfig>(options).max_episode_steps,
+                      true);
+}
+std::unique_ptr<env::Env> MakeJacoCatch(const TaskOptions& options) {
+  return std::make_unique<JacoCatch>(options);
+}
+env::EnvSpec JacoKeepCatchSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-repetitive-catch", kVersion,
+                      Resolve<JacoKeepCatchConfig>(options).max_episode_steps, true,
+                      {"jaco-catch"});
+}
+std::unique_ptr<env::ComplexEnv> MakeJacoKeepCatch(const TaskOptions& options) {
+  return std::make_unique<JacoKeepCatch>(options);
+}
+
+}  // namespace sb::tasks
