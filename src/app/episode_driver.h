@@ -40,6 +40,8 @@ class EpisodeDriver {
   // Who acts from the current state; after the episode's last step, who acted last.
   virtual const StepAnnotation& annotation() const = 0;
   virtual int elapsed_steps() const = 0;
+  // What acts, for logs: "policy random", "method <m> from run <dir>".
+  virtual std::string description() const = 0;
 };
 
 // The meta-policy loop of the composite rollout (algorithms.md 5.2 steps 1 and 3): Choose() at
@@ -89,6 +91,9 @@ class FixedPolicyDriver : public EpisodeDriver {
   env::StepResult Step() override;
   const StepAnnotation& annotation() const override { return annotation_; }
   int elapsed_steps() const override { return env_->elapsed_steps(); }
+  std::string description() const override {
+    return std::string("policy ") + FixedPolicyName(policy_);
+  }
 
  private:
   void Annotate();

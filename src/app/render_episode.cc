@@ -59,7 +59,7 @@ int StepsPerFrame(double fps, double dt) {
   return std::max(1, static_cast<int>(std::lround(1.0 / (fps * dt))));
 }
 
-void CheckRenderConfig(const RenderEpisodeConfig& c) {
+void CheckDriverConfig(const RenderEpisodeConfig& c) {
   // issue 6 hooks: refuse loudly rather than render something else
   if (!c.method.empty() && c.run.empty())
     throw InputError("--method: value '" + c.method +
@@ -72,7 +72,10 @@ void CheckRenderConfig(const RenderEpisodeConfig& c) {
   ParseFixedPolicy(c.policy);
   const tasks::TaskEntry& entry = tasks::FindTask(c.task);  // "unknown task (closest: ...)"
   const tasks::TaskOptions options = tasks::MakeTaskOptions(c.reward, c.sets, c.no_noise);
-  const env::EnvSpec spec = entry.spec(options);  // rejects unknown --set keys
+  entry.spec(options);  // rejects unknown --set keys and bad values
+}
+
+void CheckOutputConfig(const RenderEpisodeConfig& c, const std::string& robot) {
   CheckPositive("--episodes", c.episodes);
   if (c.max_steps < 0)
     throw InputError("--max-steps: value " + std::to_string(c.max_steps) +
@@ -88,7 +91,7 @@ void CheckRenderConfig(const RenderEpisodeConfig& c) {
     if (value < 2 || value > 8192 || value % 2 != 0)
       throw InputError(std::string(name) + ": value " + std::to_string(value) +
                        ": must be even and in [2, 8192] (H.264 yuv420p)");
-  const render::OrbitCamera orbit = ParseCameraArg(c.camera, spec.robot);
+  const render::OrbitCamera orbit = ParseCameraArg(c.camera, robot);
   render::CheckCamera(render::ToCamera(orbit));
   if (c.out.empty()) throw InputError("--out: missing (an .mp4 file to write)");
   if (!EndsWith(c.out, ".mp4")) throw InputError("--out: value '" + c.out + "': must end in .mp4");
@@ -101,6 +104,12 @@ void CheckRenderConfig(const RenderEpisodeConfig& c) {
       throw InputError("--contact-sheet: value '" + c.contact_sheet + "': must end in .png");
     CheckWritable(c.contact_sheet);
   }
+}
+
+void CheckRenderConfig(const RenderEpisodeConfig& c) {
+  CheckDriverConfig(c);
+  const tasks::TaskOptions options = tasks::MakeTaskOptions(c.reward, c.sets, c.no_noise);
+  CheckOutputConfig(c, tasks::FindTask(c.task).spec(options).robot);
 }
 
 std::unique_ptr<EpisodeDriver> MakeEpisodeDriver(const RenderEpisodeConfig& c) {
@@ -123,8 +132,15 @@ render::OverlayState MakeFrameOverlay(const StepAnnotation& annotation, int step
 
 RenderSummary RenderEpisodes(const RenderEpisodeConfig& c, std::ostream* log) {
   CheckRenderConfig(c);
-  std::unique_ptr<EpisodeDriver> driver = MakeEpisodeDriver(c);
+  const std::unique_ptr<EpisodeDriver> driver = MakeEpisodeDriver(c);
+  return RenderEpisodes(c, driver.get(), log);
+}
+
+RenderSummary RenderEpisodes(const RenderEpisodeConfig& c, EpisodeDriver* driver,
+                             std::ostream* log) {
+  SB_CHECK(driver != nullptr, "RenderEpisodes needs a driver");
   const env::EnvSpec& spec = driver->spec();
+  CheckOutputConfig(c, spec.robot);
   const render::OrbitCamera orbit = ParseCameraArg(c.camera, spec.robot);
 
   RenderSummary summary;
@@ -147,10 +163,11 @@ RenderSummary RenderEpisodes(const RenderEpisodeConfig& c, std::ostream* log) {
   render::Image frame;
   std::unique_ptr<render::VideoWriter> video;  // started after the first reset
   if (log)
-    *log << "render: task " << spec.task << " v" << spec.version << ", policy " << c.policy << ", "
-         << c.episodes << " episode(s) from seed " << c.seed << ", " << c.width << "x" << c.height
-         << " at " << c.fps << " fps, one frame every " << stride << " step(s) of " << spec.dt
-         << " s (" << std::setprecision(3) << c.fps * stride * spec.dt << "x real time)\n";
+    *log << "render: task " << spec.task << " v" << spec.version << ", " << driver->description()
+         << ", " << c.episodes << " episode(s) from seed " << c.seed << ", " << c.width << "x"
+         << c.height << " at " << c.fps << " fps, one frame every " << stride << " step(s) of "
+         << spec.dt << " s (" << std::setprecision(3) << c.fps * stride * spec.dt
+         << "x real time)\n";
 
   for (int ep = 0; ep < c.episodes; ++ep) {
     EpisodeRecord record;

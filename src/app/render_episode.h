@@ -49,10 +49,15 @@ struct RenderEpisodeConfig {
 int StepsPerFrame(double fps, double dt);
 
 // Every check that can fail, each as an InputError naming the option and value, without building
-// a task, starting ffmpeg or creating a file: task name, policy, reward, --set keys (by building
-// the task's spec), camera string, sizes, fps, counts, ffmpeg on PATH, and that the output, PNG
-// and contact-sheet paths can be written.
+// a task, starting ffmpeg or creating a file: CheckDriverConfig, then CheckOutputConfig.
 void CheckRenderConfig(const RenderEpisodeConfig& config);
+// What chooses the episodes: --run/--method (refused until issue 6), policy, task name, reward,
+// --set keys and values (by building the task's spec).
+void CheckDriverConfig(const RenderEpisodeConfig& config);
+// What is drawn and written: counts, sizes, supersample, the camera string (for robot, used by
+// "auto"), the output names, fps and crf, ffmpeg on PATH, and that the output and contact-sheet
+// paths can be written.
+void CheckOutputConfig(const RenderEpisodeConfig& config, const std::string& robot);
 
 // The driver for a checked config: today the fixed-policy driver. (Issue 6 adds the trained-run
 // driver here, selected by config.run and config.method.)
@@ -89,5 +94,11 @@ struct RenderSummary {
 // complete (atomic renames); on a failure no MP4 is left. log (may be null) gets one line per
 // episode and a final line.
 RenderSummary RenderEpisodes(const RenderEpisodeConfig& config, std::ostream* log = nullptr);
+
+// The same with a driver the caller made (how issue 6's trained-run driver plugs in): only the
+// output fields of config are used (CheckOutputConfig); task, policy, reward, sets, run and method
+// are the driver's business. driver must outlive the call.
+RenderSummary RenderEpisodes(const RenderEpisodeConfig& config, EpisodeDriver* driver,
+                             std::ostream* log = nullptr);
 
 }  // namespace sb::app

@@ -81,6 +81,7 @@ void RunBenchRender(const BenchRenderArgs& args) {
     scenes.push_back(name == "jaco-pick" && !Registered(name) ? JacoStandIn() : TaskScene(name));
   if (!args.no_encode) {
     render::VideoOptions video;
+    video.path = "bench.mp4";  // stands for the temporary files render_bench.cc writes
     video.width = args.options.width;
     video.height = args.options.height;
     video.fps = args.options.fps;
