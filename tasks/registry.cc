@@ -2,6 +2,10 @@
 
 #include "common/error.h"
 #include "env/closest_names.h"
+#include "tasks/jaco_catch.h"
+#include "tasks/jaco_pick.h"
+#include "tasks/jaco_serve.h"
+#include "tasks/jaco_toss.h"
 #include "tasks/walker_balance.h"
 #include "tasks/walker_crawl.h"
 #include "tasks/walker_forward.h"
@@ -80,6 +84,25 @@ const std::vector<TaskEntry>& TaskTable() {
        WalkerObstacleCourseSpec,
        AsEnv<MakeWalkerObstacleCourse>,
        true},
+      {"jaco-pick", 1, "jaco", {"primitive", "jaco"}, JacoPickSpec, MakeJacoPick, false},
+      {"jaco-catch", 1, "jaco", {"primitive", "jaco"}, JacoCatchSpec, MakeJacoCatch, false},
+      {"jaco-toss", 1, "jaco", {"primitive", "jaco"}, JacoTossSpec, MakeJacoToss, false},
+      {"jaco-hit", 1, "jaco", {"primitive", "jaco"}, JacoHitSpec, MakeJacoHit, false},
+      {"jaco-repetitive-pick",
+       1,
+       "jaco",
+       {"complex", "jaco"},
+       JacoKeepPickSpec,
+       AsEnv<MakeJacoKeepPick>,
+       true},
+      {"jaco-repetitive-catch",
+       1,
+       "jaco",
+       {"complex", "jaco"},
+       JacoKeepCatchSpec,
+       AsEnv<MakeJacoKeepCatch>,
+       true},
+      {"jaco-serve", 1, "jaco", {"complex", "jaco"}, JacoServeSpec, AsEnv<MakeJacoServe>, true},
   };
   return kTable;
 }

@@ -5,6 +5,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/error.h"
 #include "env/observation.h"
@@ -16,44 +20,97 @@ namespace {
 
 using testing::Options;
 
-// The reference's sizes (tasks.md 8, algorithms.md 0.1).
-int ExpectedObsDim(const std::string& name) {
-  if (name == "walker-jump" || name == "walker-hurdle" || name == "walker-obstacle-course")
-    return 28;
-  if (name == "walker-patrol") return 27;
-  return 26;
+// The reference's sizes (tasks.md 8, algorithms.md 0.1), one row per task.
+struct Expected {
+  std::string name;
+  int obs_dim, act_dim, limit;
+  std::vector<std::pair<std::string, int>> groups;  // in the flat layout's order
+  std::vector<std::string> primitives;
+};
+const std::vector<Expected>& ExpectedTable() {
+  using G = std::vector<std::pair<std::string, int>>;
+  const G walker = {{"joint", 17}, {"acc", 9}};
+  const G curb = {{"joint", 17}, {"acc", 9}, {"curb", 2}};
+  const G rot = {{"joint", 31}, {"acc", 15}, {"hand", 3}};
+  const G norot = {{"joint", 24}, {"acc", 12}, {"hand", 3}};
+  static const std::vector<Expected> kTable = {
+      {"walker-forward", 26, 6, 1000, walker, {}},
+      {"walker-backward", 26, 6, 1000, walker, {}},
+      {"walker-balance", 26, 6, 1000, walker, {}},
+      {"walker-jump", 28, 6, 1000, curb, {}},
+      {"walker-crawl", 26, 6, 1000, walker, {}},
+      {"walker-patrol",
+       27,
+       6,
+       10000,
+       {{"joint", 17}, {"acc", 9}, {"distance", 1}},
+       {"walker-forward", "walker-backward", "walker-balance"}},
+      {"walker-hurdle", 28, 6, 5000, curb, {"walker-forward", "walker-jump"}},
+      {"walker-obstacle-course",
+       28,
+       6,
+       5000,
+       curb,
+       {"walker-forward", "walker-jump", "walker-crawl"}},
+      {"jaco-pick", 49, 9, 200, rot, {}},
+      {"jaco-catch", 49, 9, 200, rot, {}},
+      {"jaco-toss", 39, 9, 200, norot, {}},
+      {"jaco-hit", 39, 9, 200, norot, {}},
+      {"jaco-repetitive-pick", 49, 9, 1000, rot, {"jaco-pick"}},
+      {"jaco-repetitive-catch", 49, 9, 1000, rot, {"jaco-catch"}},
+      {"jaco-serve", 39, 9, 300, norot, {"jaco-toss", "jaco-hit"}},
+  };
+  return kTable;
 }
-int ExpectedLimit(const std::string& name) {
-  if (name == "walker-patrol") return 10000;
-  if (name == "walker-hurdle" || name == "walker-obstacle-course") return 5000;
-  return 1000;
+const Expected& ExpectedFor(const std::string& name) {
+  for (const Expected& e : ExpectedTable())
+    if (e.name == name) return e;
+  FAIL("no expectation row for task " << name);
+  throw std::logic_error("unreachable");
 }
+int ActDim(const TaskEntry& entry) { return ExpectedFor(entry.name).act_dim; }
+bool IsWalker(const TaskEntry& entry) { return entry.robot == "walker2d"; }
 
 TEST_CASE("registry: every task's spec matches the reference and what the env reports") {
-  REQUIRE(TaskTable().size() == 8);
+  // the table and the expectations list the same tasks, in the same order
+  REQUIRE(TaskTable().size() == ExpectedTable().size());
+  for (size_t i = 0; i < TaskTable().size(); ++i)
+    CHECK(TaskTable()[i].name == ExpectedTable()[i].name);
   for (const TaskEntry& entry : TaskTable()) {
     CAPTURE(entry.name);
+    const Expected& x = ExpectedFor(entry.name);
     const env::EnvSpec spec = entry.spec({});
     CHECK(spec.task == entry.name);
     CHECK(spec.version == entry.version);
     CHECK(spec.robot == entry.robot);
-    CHECK(spec.obs_dim == ExpectedObsDim(entry.name));
-    CHECK(spec.act_dim == 6);
+    CHECK(spec.obs_dim == x.obs_dim);
+    CHECK(spec.act_dim == x.act_dim);
     CHECK(spec.act_low == -1.0);
     CHECK(spec.act_high == 1.0);
     CHECK(spec.dt == 0.008);
-    CHECK(spec.max_episode_steps == ExpectedLimit(entry.name));
+    CHECK(spec.max_episode_steps == x.limit);
     CHECK_NOTHROW(env::CheckGroupsTile(spec));
-    REQUIRE(spec.FindGroup("joint"));
-    CHECK(spec.FindGroup("joint")->start == 0);
-    CHECK(spec.FindGroup("joint")->size == 17);
-    REQUIRE(spec.FindGroup("acc"));
-    CHECK(spec.FindGroup("acc")->start == 17);
-    CHECK(spec.FindGroup("acc")->size == 9);
-    if (spec.obs_dim == 28) CHECK(spec.FindGroup("curb")->size == 2);
-    if (spec.obs_dim == 27) CHECK(spec.FindGroup("distance")->size == 1);
+    REQUIRE(spec.obs_groups.size() == x.groups.size());
+    int start = 0;
+    for (size_t g = 0; g < x.groups.size(); ++g) {
+      CHECK(spec.obs_groups[g].name == x.groups[g].first);
+      CHECK(spec.obs_groups[g].start == start);
+      CHECK(spec.obs_groups[g].size == x.groups[g].second);
+      start += x.groups[g].second;
+    }
+    CHECK(spec.primitives == x.primitives);
     CHECK(entry.complex == !spec.primitives.empty());
-    for (const auto& p : spec.primitives) CHECK_NOTHROW(FindTask(p));
+    CHECK(entry.tags.at(0) == (entry.complex ? "complex" : "primitive"));
+    for (const auto& p : spec.primitives) {
+      CHECK_NOTHROW(FindTask(p));
+      // a primitive reads its groups out of the complex task's observation (the last N of
+      // each, tasks.md 1.9): every group it has is there, at least as large
+      for (const env::ObsGroup& g : FindTask(p).spec({}).obs_groups) {
+        CAPTURE(g.name);
+        REQUIRE(spec.FindGroup(g.name));
+        CHECK(spec.FindGroup(g.name)->size >= g.size);
+      }
+    }
 
     auto e = entry.make({});
     CHECK(e->spec().obs_dim == spec.obs_dim);
@@ -74,6 +131,10 @@ TEST_CASE("registry: unknown names give an InputError listing the closest names"
                        InputError);
   CHECK_THROWS_AS(MakeComplexTask("walker-forward"), InputError);
   CHECK_NOTHROW(MakeComplexTask("walker-patrol"));
+  CHECK_THROWS_WITH_AS(MakeTask("jaco-serv"), doctest::Contains("(closest: jaco-serve"),
+                       InputError);
+  CHECK_THROWS_AS(MakeComplexTask("jaco-toss"), InputError);
+  CHECK_NOTHROW(MakeComplexTask("jaco-serve"));
   CHECK_THROWS_WITH_AS(MakeTask("walker-forward", Options("x_vel_rewrd=2")),
                        doctest::Contains("unknown key 'x_vel_rewrd'"), InputError);
 }
@@ -108,8 +169,16 @@ TEST_CASE("registry: without randomisation every seed gives the same start, the 
     const Eigen::VectorXd o1 = e->Reset(1);
     const Eigen::VectorXd o2 = e->Reset(2);
     CHECK((o1.array() == o2.array()).all());
-    CHECK(o1[0] == 1.25);  // torso height of qpos0
-    CHECK(o1.segment(1, 16).isZero(0.0));
+    if (IsWalker(entry)) {
+      CHECK(o1[0] == 1.25);  // torso height of qpos0
+      CHECK(o1.segment(1, 16).isZero(0.0));
+    } else if (entry.name == "jaco-catch") {
+      // the throw's one env step (zero action) comes before the first observation
+      CHECK(o1.head(9).cwiseAbs().maxCoeff() < 0.01);
+    } else {
+      CHECK(o1.head(9).isZero(0.0));  // arm and fingers at qpos0
+      CHECK(o1.segment(9, 3).allFinite());
+    }
   }
 }
 
@@ -122,8 +191,8 @@ TEST_CASE("registry: reward equals the in-order sum of its named terms, exactly"
       e->Reset(5);
       Rng rng(3);
       for (int t = 0; t < 100; ++t) {
-        Eigen::VectorXd a(6);
-        for (int i = 0; i < 6; ++i) a[i] = rng.Uniform(-1.5, 1.5);
+        Eigen::VectorXd a(ActDim(entry));
+        for (int i = 0; i < a.size(); ++i) a[i] = rng.Uniform(-1.5, 1.5);
         const env::StepResult r = e->Step(a);
         REQUIRE(r.info.reward_terms.size() == names.size());
         for (size_t i = 0; i < names.size(); ++i) CHECK(r.info.reward_terms[i].first == names[i]);
@@ -140,14 +209,17 @@ TEST_CASE("registry: reward equals the in-order sum of its named terms, exactly"
 TEST_CASE("registry: the episode limit gives truncated, not terminated") {
   for (const TaskEntry& entry : TaskTable()) {
     CAPTURE(entry.name);
-    std::string set = "max_episode_steps=25,min_height=-100";
+    const int nu = ActDim(entry);
+    // walkers: no falls; the Jaco tasks do not end in 25 steps of zero torque
+    std::string set = "max_episode_steps=25";
+    if (IsWalker(entry)) set += ",min_height=-100";
     if (entry.name == "walker-obstacle-course") set += ",min_height_near_ceiling=-100";
     auto e = entry.make(Options(set));
     CHECK(e->spec().max_episode_steps == 25);
     e->Reset(1);
     env::StepResult r;
     for (int t = 0; t < 25; ++t) {
-      r = e->Step(Eigen::VectorXd::Zero(6));
+      r = e->Step(Eigen::VectorXd::Zero(nu));
       CHECK(r.truncated == (t == 24));
       CHECK_FALSE(r.terminated);
     }
@@ -156,29 +228,33 @@ TEST_CASE("registry: the episode limit gives truncated, not terminated") {
     if (entry.name == "walker-forward" || entry.name == "walker-backward" ||
         entry.name == "walker-balance" || entry.name == "walker-crawl")
       CHECK(r.info.success);
-    CHECK_THROWS_AS(e->Step(Eigen::VectorXd::Zero(6)), LogicError);
+    CHECK_THROWS_AS(e->Step(Eigen::VectorXd::Zero(nu)), LogicError);
     e->Reset(2);
     CHECK(e->elapsed_steps() == 0);
-    CHECK_NOTHROW(e->Step(Eigen::VectorXd::Zero(6)));
+    CHECK_NOTHROW(e->Step(Eigen::VectorXd::Zero(nu)));
   }
 }
 
 TEST_CASE("registry: bad actions are InputErrors and change nothing") {
   for (const TaskEntry& entry : TaskTable()) {
     CAPTURE(entry.name);
+    const int nu = ActDim(entry);
     auto e = entry.make({});
     e->Reset(4);
-    e->Step(Eigen::VectorXd::Constant(6, 0.1));
+    e->Step(Eigen::VectorXd::Constant(nu, 0.1));
     const physics::SimState before = testing::Sim(*e).simulation().SaveState();
     const int steps = e->elapsed_steps();
-    Eigen::VectorXd bad = Eigen::VectorXd::Zero(6);
+    Eigen::VectorXd bad = Eigen::VectorXd::Zero(nu);
     bad[2] = std::nan("");
     CHECK_THROWS_WITH_AS(e->Step(bad), (entry.name + ": action[2] is nan").c_str(), InputError);
     bad[2] = -INFINITY;
     CHECK_THROWS_WITH_AS(e->Step(bad), (entry.name + ": action[2] is infinite").c_str(),
                          InputError);
-    CHECK_THROWS_WITH_AS(e->Step(Eigen::VectorXd::Zero(5)),
-                         (entry.name + ": action: expected 6 values, got 5").c_str(), InputError);
+    CHECK_THROWS_WITH_AS(e->Step(Eigen::VectorXd::Zero(nu - 1)),
+                         (entry.name + ": action: expected " + std::to_string(nu) +
+                          " values, got " + std::to_string(nu - 1))
+                             .c_str(),
+                         InputError);
     const physics::SimState after = testing::Sim(*e).simulation().SaveState();
     CHECK(e->elapsed_steps() == steps);
     CHECK((before.qpos.array() == after.qpos.array()).all());
@@ -202,17 +278,17 @@ TEST_CASE("registry: a diverging simulation terminates with physics_diverged and
     Eigen::VectorXd v = Eigen::VectorXd::Zero(9);
     v[0] = 1e7;  // beyond SimConfig::divergence_limit
     testing::Sim(*e).SetRobotState(q, v);
-    const env::StepResult r = e->Step(Eigen::VectorXd::Zero(6));
+    const env::StepResult r = e->Step(Eigen::VectorXd::Zero(ActDim(entry)));
     CHECK(r.info.physics_diverged);
     CHECK(r.terminated);
     CHECK_FALSE(r.info.success);
     CHECK(r.reward == 0.0);
     for (const auto& [name, value] : r.info.reward_terms) CHECK(value == 0.0);
     CHECK(r.obs.allFinite());
-    CHECK_THROWS_AS(e->Step(Eigen::VectorXd::Zero(6)), LogicError);
+    CHECK_THROWS_AS(e->Step(Eigen::VectorXd::Zero(ActDim(entry))), LogicError);
     // a reset recovers
     e->Reset(1);
-    CHECK_FALSE(e->Step(Eigen::VectorXd::Zero(6)).info.physics_diverged);
+    CHECK_FALSE(e->Step(Eigen::VectorXd::Zero(ActDim(entry))).info.physics_diverged);
   }
 }
 

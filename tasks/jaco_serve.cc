@@ -1,0 +1,223 @@
+// JacoServe-v1 (tasks.md 7.7; paper section 4.3 "serving"), in the reference's step order.
+// The ball is in the air above 0.07 m, in the hand within 0.10 m of the hand point, touched
+// ("hit") within 0.12 m. Toss phase as jaco-toss (guide, pick, release, apex); failures: the
+// ball dropped after a pick, carried above 0.7 m, an apex not within 0.1 m of 2 m. Once it
+// falls, the toss counts as good (success_toss, latched) if it comes down within 0.1 m of
+// (0.4, 0.3) in x and y. Hit phase as jaco-hit: a touch away from 1 m height ends the episode;
+// after a good touch the ball reaching 0.2 m from the target is the success (and the end); the
+// ball landing after the hit ends it with partial credit.
+// Sparse reward (default): subgoal = 1 on the step the target is hit (max 1 per episode; the
+// reference's sparse reward also pays 1 on every step after a good toss, docs/tasks_jaco.md).
+// Dense (TaskOptions::dense_reward): the reference's twelve terms; the return term is the
+// reference's dead code (always 0).
+#include "tasks/jaco_serve.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "env/config.h"
+#include "tasks/jaco_completion.h"
+#include "tasks/jaco_task.h"
+
+namespace sb::tasks {
+
+namespace {
+
+constexpr int kVersion = 1;
+const Eigen::Vector2d kTossSpot(0.4, 0.3);  // m, the ball's nominal start in x, y
+
+JacoServeConfig ResolveConfig(const TaskOptions& options) {
+  JacoServeConfig c;
+  env::ApplyOverrides(options.overrides, &c);
+  if (!(c.release_height < c.max_height))
+    throw InputError("jaco-serve: release_height " + std::to_string(c.release_height) +
+                     " must be below max_height " + std::to_string(c.max_height));
+  return c;
+}
+
+JacoSceneSpec ServeScene() {
+  JacoSceneSpec s;  // jaco_serve.xml: toss's ball and markers plus hit's target and wall
+  s.object = JacoObject::kBall;
+  s.object_pos = {0.4, 0.3, 0.04};
+  s.markers = true;
+  s.target_and_wall = true;
+  s.bouncy_ground = true;
+  return s;
+}
+
+physics::Pose At(const Eigen::Vector3d& p) {
+  physics::Pose X;
+  X.p = p;
+  return X;
+}
+
+class JacoServe final : public JacoTask<env::ComplexEnv> {
+ public:
+  explicit JacoServe(const TaskOptions& options)
+      : JacoTask(JacoServeSpec(options), ServeScene(), /*with_rot=*/false, options.randomize),
+        config_(ResolveConfig(options)),
+        dense_(options.dense_reward) {
+    Reset(0);
+  }
+
+  std::vector<std::string> RewardTermNames() const override {
+    if (!dense_) return {"subgoal"};
+    return {"ctrl", "guide", "pick",   "release", "up",      "pos_stable",
+            "hit",  "x_vel", "target", "return",  "success", "success_toss"};
+  }
+  std::vector<env::ConfigField> DescribeConfig() const override {
+    return env::DescribeConfig(config_);
+  }
+  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override {
+    return ServeNextPrimitive(released_);
+  }
+  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
+    SB_CHECK(p == kServeToss || p == kServeHit,
+             "jaco-serve: primitive index " << p << " outside [0, 2)");
+    if (p == kServeToss) return TossDone(obs, config_.release_height);
+    return HitDone(obs, target());
+  }
+  Eigen::Vector3d target() const { return world_.sim().BodyPose(world_.target()).p; }
+
+ private:
+  bool DoReset() override {
+    const JacoServeConfig& c = config_;
+    AddInitNoise(c.init_randomness);
+    Eigen::VectorXd q = world_.qpos(), v = world_.qvel();
+    q[9] = kTossSpot.x() + Uniform(-c.random_box, c.random_box);
+    q[10] = kTossSpot.y() + Uniform(-c.random_box, c.random_box);
+    q[11] = kBallRadius;  // no extra velocity noise on the ball (unlike toss)
+    world_.SetState(q, v);
+    world_.sim().SetStaticPose(world_.release_point(), At({0.1, 0.1, c.release_height}));
+    world_.sim().SetStaticPose(world_.max_point(), At({0.1, 0.1, c.max_height}));
+    world_.sim().SetStaticPose(world_.target(), At({0.4, 2.0, c.target_height}));
+    picked_ = released_ = falling_ = success_toss_ = hit_box_ = hit_target_ = false;
+    // why: the reference computes prev_d from the previous episode's boxtop (tasks.md 9.9);
+    // that would carry state across episodes, so this uses the current one
+    boxtop_ = q.segment<3>(9) + Eigen::Vector3d(0, 0, kBallRadius);
+    prev_d_ = (world_.HandPos() - boxtop_).norm();
+    pick_height_ = max_h_ = 0.0;
+    min_dist_target_ = 5.0;
+    return true;  // no random steps
+  }
+
+  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+    const JacoServeConfig& c = config_;
+    const double x_before = world_.ObjectPos().x();
+    if (!RunSimulation(a, out)) return;
+    const Eigen::Vector3d ball = world_.ObjectPos();
+    const double z = ball.z();
+    const double d = (ball - world_.HandPos()).norm();
+    const bool in_air = z > kBallRadius + 0.03, on_ground = z < kBallRadius + 0.03;
+    const bool in_hand = d < 0.10, hit = d < 0.12;
+    const double x_vel = (ball.x() - x_before) / kJacoDt;
+    double guide = 0, pick = 0, release = 0, up = 0, stable = 0, hit_term = 0, x_vel_term = 0,
+           target_term = 0, success_term = 0, toss_term = 0;
+    bool done = false, success = false;
+
+    // toss phase: guide, pick, fail, release (as jaco-toss)
+    const double d_top = (world_.HandPos() - boxtop_).norm();
+    if (!picked_ && !(in_hand && in_air)) {
+      guide = c.guide_reward * (prev_d_ - d_top);
+      prev_d_ = d_top;
+    }
+    if (in_hand && !released_ && pick_height_ < std::min(z, c.release_height)) {
+      pick = c.pick_reward * (std::min(z, c.release_height) - pick_height_);
+      picked_ = true;
+      pick_height_ = z;
+    }
+    if (picked_ && !in_hand && !in_air) done = true;
+    if (!released_ && z > c.release_height) {
+      if (in_hand) {
+        done = true;  // carried above the release height
+      } else {
+        release = c.release_reward;
+        released_ = true;
+      }
+    }
+    const double l1 = std::abs(ball.x() - kTossSpot.x()) + std::abs(ball.y() - kTossSpot.y());
+    if (picked_ && !hit_box_) stable = -c.pos_stable_reward * (l1 - 0.5);
+    // apex
+    if (released_ && !falling_) {
+      if (max_h_ < z) {
+        max_h_ = z;
+      } else {
+        up = c.up_reward * (1.0 - std::abs(c.max_height - z) / c.max_height);
+        if (std::abs(z - c.max_height) < 0.1) {
+          up += c.up_reward;
+          falling_ = true;
+        } else {
+          done = true;
+        }
+      }
+    }
+    // a good toss: re-checked until it holds or the ball is touched
+    if (falling_ && !hit_box_ && !success_toss_ && (z < 0.9 || hit)) {
+      success_toss_ =
+          std::abs(ball.x() - kTossSpot.x()) < 0.1 && std::abs(ball.y() - kTossSpot.y()) < 0.1;
+      if (success_toss_) toss_term = c.success_toss_reward;
+    }
+    // hit phase (as jaco-hit)
+    if (falling_ && hit && !hit_box_) {
+      hit_term = c.hit_reward * (1.0 - std::abs(z - c.hit_height));
+      if (std::abs(z - c.hit_height) < c.hit_threshold) {
+        hit_box_ = true;
+        hit_term += c.hit_reward;
+      } else {
+        done = true;  // touched at the wrong height
+      }
+    }
+    if (hit_box_ && !hit_target_) {
+      x_vel_term = -c.x_vel_reward * std::abs(x_vel);
+      const double dist = (target() - ball).norm();
+      min_dist_target_ = std::min(min_dist_target_, dist);
+      if (dist < c.target_threshold) {
+        hit_target_ = true;
+        target_term = c.target_reward;
+        success_term = c.success_reward;
+        success = done = true;
+      }
+    }
+    if (hit_box_ && on_ground) {
+      done = true;
+      if (!hit_target_) target_term = c.target_reward * (2.0 - min_dist_target_) / 2.0;
+    }
+
+    if (dense_)
+      out->terms = {{"ctrl", world_.ControlPenalty(a, c.ctrl_reward)},
+                    {"guide", guide},
+                    {"pick", pick},
+                    {"release", release},
+                    {"up", up},
+                    {"pos_stable", stable},
+                    {"hit", hit_term},
+                    {"x_vel", x_vel_term},
+                    {"target", target_term},
+                    {"return", 0.0},
+                    {"success", success_term},
+                    {"success_toss", toss_term}};
+    else
+      out->terms = {{"subgoal", success ? 1.0 : 0.0}};
+    out->success = success;
+    out->terminated = done;
+  }
+
+  JacoServeConfig config_;
+  bool dense_;
+  Eigen::Vector3d boxtop_ = Eigen::Vector3d::Zero();  // the ball's initial top, fixed
+  double prev_d_ = 0, pick_height_ = 0, max_h_ = 0, min_dist_target_ = 5.0;
+  bool picked_ = false, released_ = false, falling_ = false, success_toss_ = false;
+  bool hit_box_ = false, hit_target_ = false;
+};
+
+}  // namespace
+
+env::EnvSpec JacoServeSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-serve", kVersion, ResolveConfig(options).max_episode_steps, false,
+                      {"jaco-toss", "jaco-hit"});
+}
+std::unique_ptr<env::ComplexEnv> MakeJacoServe(const TaskOptions& options) {
+  return std::make_unique<JacoServe>(options);
+}
+
+}  // namespace sb::tasks
