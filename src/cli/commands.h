@@ -15,5 +15,11 @@ void AddBenchEnvCommand(CLI::App& bench);
 void AddRenderCommand(CLI::App& app);
 // `bench render` (cmd_bench_render.cc), added by AddBenchCommand.
 void AddBenchRenderCommand(CLI::App& bench);
+// Skill training, evaluation and initiation sets (cmd_train_skill.cc, cmd_eval.cc, cmd_collect.cc).
+void AddTrainSkillCommand(CLI::App& app);
+void AddEvalCommand(CLI::App& app);
+void AddCollectCommand(CLI::App& app);
+// Transition policies and the baselines on complex tasks (cmd_train.cc).
+void AddTrainCommand(CLI::App& app);
 
 }  // namespace sb::cli

@@ -18,6 +18,10 @@ int main(int argc, char** argv) {
   sb::cli::AddRolloutCommand(app);
   sb::cli::AddReplayCommand(app);
   sb::cli::AddRenderCommand(app);
+  sb::cli::AddTrainSkillCommand(app);
+  sb::cli::AddEvalCommand(app);
+  sb::cli::AddCollectCommand(app);
+  sb::cli::AddTrainCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

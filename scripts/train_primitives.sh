@@ -1,0 +1,158 @@
+#!/usr/bin/env bash
+# Trains the Walker2d primitive skills in the background, resumably (docs/learning_results.md).
+#
+#   scripts/train_primitives.sh [start]   start the driver unless it is already running
+#   scripts/train_primitives.sh status    one line per run: iteration, env steps, success, state
+#   scripts/train_primitives.sh stop      SIGTERM to the training process (it checkpoints and
+#                                         exits) and to the driver
+#
+# Idempotent: `start` resumes every run that has a checkpoint, starts those that do not, and
+# skips those marked done; running it while the driver is alive does nothing. The driver works
+# through RUNS one after the other (W = 2 each, `nice -n 10`): it trains in chunks of CHUNK
+# iterations (`train-skill --resume --max-iterations`), evaluates after each chunk
+# (`skillbridge eval`, EVAL_EPISODES sampled episodes under the training pushes) and stops a run
+# when its criterion holds (success rate >= 0.9, plus mean forward speed >= 2 m/s for forward and
+# <= -2 m/s for backward, the speeds Patrol accepts on arrival) or when it reaches --steps.
+# A reached run gets runs/<name>/REACHED (env steps, training wall time, the evaluation) and its
+# latest.sbck + config.toml + progress.csv copied to robots/walker2d/skills/<task>/ (not
+# committed by the script).
+#
+# Environment: SB (the skillbridge binary; default build-skills/skillbridge next to the repo),
+# RUNS_DIR (default <repo>/runs), CHUNK (25), EVAL_EPISODES (30), WORKERS (2).
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+SB=${SB:-$root/../build-skills/skillbridge}
+RUNS_DIR=${RUNS_DIR:-$root/runs}
+CHUNK=${CHUNK:-25}
+EVAL_EPISODES=${EVAL_EPISODES:-30}
+WORKERS=${WORKERS:-2}
+driver_pid_file=$RUNS_DIR/primitives_driver.pid
+driver_log=$RUNS_DIR/primitives_driver.log
+
+# name task algo env-steps min-speed max-speed (speeds in m/s; "-" = no speed criterion)
+RUNS=(
+  "walker-forward-trpo walker-forward trpo 10000000 2 -"
+  "walker-backward-trpo walker-backward trpo 10000000 - -2"
+  "walker-balance-trpo walker-balance trpo 10000000 - -"
+  "walker-jump-trpo walker-jump trpo 10000000 - -"
+  "walker-crawl-trpo walker-crawl trpo 10000000 - -"
+  "walker-forward-ppo walker-forward ppo 10000000 2 -"
+)
+
+alive() { [[ -f $1 ]] && kill -0 "$(cat "$1")" 2>/dev/null; }
+
+log() { echo "$(date '+%F %T') $*"; }
+
+# Prints "ok" if the eval JSON on stdin meets the criterion (success >= 0.9, speed bounds).
+criterion() {
+  python3 -c '
+import json, sys
+e = json.loads(sys.stdin.read()); lo, hi = sys.argv[1], sys.argv[2]
+ok = e["success_rate"] >= 0.9
+v = e.get("mean_forward_speed")
+if lo != "-": ok = ok and v is not None and v >= float(lo)
+if hi != "-": ok = ok and v is not None and v <= float(hi)
+print("ok" if ok else "no")' "$1" "$2"
+}
+
+train_one() {
+  local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6
+  local dir=$RUNS_DIR/$name
+  [[ -f $dir/DONE || -f $dir/REACHED ]] && return 0
+  mkdir -p "$dir"
+  while true; do
+    local resume=()
+    [[ -f $dir/config.toml ]] && resume=(--resume)
+    nice -n 10 "$SB" train-skill --task "$task" --algo "$algo" --steps "$steps" \
+      --workers "$WORKERS" --seed 1 --run "$dir" --checkpoint-every 5 \
+      --max-iterations "$CHUNK" --json "${resume[@]}" >>"$dir/chunks.jsonl" 2>>"$dir/train.log" &
+    local child=$!
+    echo "$child" >"$dir/pid"
+    wait "$child"
+    local rc=$?
+    rm -f "$dir/pid"
+    if [[ $rc -ne 0 ]]; then
+      log "$name: train-skill exited with $rc (see $dir/train.log)"
+      return 1
+    fi
+    [[ -f $RUNS_DIR/STOP ]] && return 1
+    local last ran
+    last=$(tail -n 1 "$dir/chunks.jsonl")
+    ran=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["iterations_this_call"], d["env_steps"], d["stopped_by_signal"])' "$last")
+    read -r iters env_steps stopped <<<"$ran"
+    [[ $stopped == True ]] && return 1
+    local eval_json
+    eval_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --json)
+    echo "{\"env_steps\": $env_steps, \"eval\": $eval_json}" >>"$dir/evals.jsonl"
+    log "$name: $env_steps env steps: $eval_json"
+    if [[ $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
+      local wall
+      wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
+      echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall, \"eval\": $eval_json}" >"$dir/REACHED"
+      local skill=$root/robots/walker2d/skills/$task
+      mkdir -p "$skill"
+      cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
+      cp "$dir/REACHED" "$skill/reached.json"
+      log "$name: criterion reached at $env_steps env steps; copied to $skill"
+      return 0
+    fi
+    if [[ $iters -eq 0 ]]; then
+      echo "max steps reached without the criterion" >"$dir/DONE"
+      log "$name: finished its steps without reaching the criterion"
+      return 0
+    fi
+  done
+}
+
+driver() {
+  trap 'if [[ -n ${current:-} && -f $current/pid ]]; then kill -TERM "$(cat "$current/pid")"; fi' TERM INT
+  log "driver $$ started (SB=$SB)"
+  for spec in "${RUNS[@]}"; do
+    read -r name task algo steps lo hi <<<"$spec"
+    current=$RUNS_DIR/$name
+    train_one "$name" "$task" "$algo" "$steps" "$lo" "$hi" || { log "driver stops at $name"; break; }
+  done
+  log "driver $$ finished"
+  rm -f "$driver_pid_file"
+}
+
+status() {
+  for spec in "${RUNS[@]}"; do
+    read -r name _ <<<"$spec"
+    local dir=$RUNS_DIR/$name state=pending
+    [[ -f $dir/config.toml ]] && state=started
+    alive "$dir/pid" && state="running (pid $(cat "$dir/pid"))"
+    [[ -f $dir/REACHED ]] && state="reached: $(cat "$dir/REACHED")"
+    [[ -f $dir/DONE ]] && state="done: $(cat "$dir/DONE")"
+    local it=""
+    [[ -f $dir/progress.csv ]] && it=$(tail -n 1 "$dir/progress.csv" | cut -d, -f1,2,7 | tr , ' ')
+    echo "$name [iteration env_steps success: $it] $state"
+  done
+  alive "$driver_pid_file" && echo "driver: pid $(cat "$driver_pid_file")" || echo "driver: not running"
+}
+
+mkdir -p "$RUNS_DIR"
+case ${1:-start} in
+  start)
+    if alive "$driver_pid_file"; then
+      echo "driver already running (pid $(cat "$driver_pid_file"))"
+      exit 0
+    fi
+    [[ -x $SB ]] || { echo "no skillbridge binary at $SB (set SB=...)" >&2; exit 1; }
+    rm -f "$RUNS_DIR/STOP"
+    nohup setsid bash "$0" --driver >>"$driver_log" 2>&1 </dev/null &
+    echo $! >"$driver_pid_file"
+    echo "driver started (pid $!), log $driver_log"
+    ;;
+  --driver) driver ;;
+  status) status ;;
+  stop)
+    touch "$RUNS_DIR/STOP"
+    for spec in "${RUNS[@]}"; do
+      read -r name _ <<<"$spec"
+      alive "$RUNS_DIR/$name/pid" && kill -TERM "$(cat "$RUNS_DIR/$name/pid")"
+    done
+    echo "stop requested (the training process checkpoints and exits; the driver then stops)"
+    ;;
+  *) echo "usage: $0 [start|status|stop]" >&2; exit 2 ;;
+esac

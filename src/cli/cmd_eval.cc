@@ -1,0 +1,144 @@
+// skillbridge eval: N fresh episodes with the policy of a run directory (or a skill directory of
+// robots/<robot>/skills): success rate, return and length (mean and std), and for Walker2d the
+// mean forward speed. A run of another kind (its config.toml `kind`) is handed to that trainer's
+// evaluator at the marked dispatch point.
+//
+// Episodes follow rl::Evaluate's protocol: reset seeds and action noise come from
+// Rng(MixSeed(seed, 0)); actions are sampled unless --deterministic (algorithms.md 6.1).
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "common/error.h"
+#include "common/rng.h"
+#include "rl/skill_library.h"
+#include "rl/trainer.h"
+#include "tasks/registry.h"
+#include "tasks/task_options.h"
+
+namespace sb::cli {
+namespace {
+
+struct EvalArgs {
+  std::string run_dir;
+  std::string checkpoint;  // empty = run_dir/latest.sbck
+  int episodes = 50;
+  bool deterministic = false;
+  uint64_t seed = 1;
+  bool json = false;
+};
+
+struct MeanStd {
+  double mean = 0.0, std = 0.0;
+};
+
+MeanStd MeanStdOf(const std::vector<double>& x) {
+  MeanStd out;
+  if (x.empty()) return {NAN, NAN};
+  for (double v : x) out.mean += v;
+  out.mean /= x.size();
+  for (double v : x) out.std += (v - out.mean) * (v - out.mean);
+  out.std = std::sqrt(out.std / x.size());
+  return out;
+}
+
+void EvaluateSkillRun(const EvalArgs& args) {
+  const rl::RunConfig config = rl::ReadRunConfig(args.run_dir);
+  tasks::TaskOptions options = tasks::MakeTaskOptions(config.reward, {}, false);
+  options.overrides = config.task_overrides;
+  auto env = tasks::MakeTask(config.task, options);
+  const env::EnvSpec& spec = env->spec();
+  const std::string checkpoint =
+      args.checkpoint.empty() ? args.run_dir + "/" + rl::kLatestCheckpointFile : args.checkpoint;
+  const rl::ActorCritic policy = rl::Trainer::LoadPolicy(checkpoint, spec);
+  // Walker2d: qpos[0] is the torso's x (m), for the mean forward speed
+  const auto* sim_task = dynamic_cast<const tasks::SimulatedTask*>(env.get());
+  const bool has_x = spec.robot == "walker2d" && sim_task != nullptr;
+
+  Rng rng(MixSeed(args.seed, 0));
+  rl::ActorCritic::ActWorkspace ws;
+  Eigen::VectorXd action(policy.act_dim());
+  std::vector<double> returns, lengths, successes, speeds;
+  int successful = 0, diverged = 0;
+  for (int e = 0; e < args.episodes; ++e) {
+    Eigen::VectorXd obs = env->Reset(rng.NextU64());
+    const double x0 = has_x ? sim_task->simulation().qpos()[0] : 0.0;
+    double ret = 0.0;
+    int length = 0, count = 0;
+    while (true) {
+      policy.Act(obs, args.deterministic, &rng, &ws, action);
+      env::StepResult r = env->Step(action);
+      ret += r.reward;
+      ++length;
+      count += r.info.success ? 1 : 0;
+      diverged += r.info.physics_diverged ? 1 : 0;
+      if (r.terminated || r.truncated) break;
+      obs = std::move(r.obs);
+    }
+    if (has_x) speeds.push_back((sim_task->simulation().qpos()[0] - x0) / (length * spec.dt));
+    returns.push_back(ret);
+    lengths.push_back(length);
+    successes.push_back(count);
+    successful += count > 0 ? 1 : 0;
+  }
+  const MeanStd ret = MeanStdOf(returns), len = MeanStdOf(lengths), succ = MeanStdOf(successes),
+                speed = MeanStdOf(speeds);
+  const double rate = static_cast<double>(successful) / args.episodes;
+  if (args.json) {
+    nlohmann::json j{{"task", spec.task},           {"checkpoint", checkpoint},
+                     {"episodes", args.episodes},   {"deterministic", args.deterministic},
+                     {"seed", args.seed},           {"success_rate", rate},
+                     {"mean_successes", succ.mean}, {"mean_return", ret.mean},
+                     {"std_return", ret.std},       {"mean_length", len.mean},
+                     {"std_length", len.std},       {"physics_diverged_steps", diverged}};
+    if (has_x) {
+      j["mean_forward_speed"] = speed.mean;
+      j["std_forward_speed"] = speed.std;
+    }
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::cout << "eval: task " << spec.task << " v" << spec.version << ", " << checkpoint << ", "
+            << args.episodes << " episodes, " << (args.deterministic ? "mean" : "sampled")
+            << " actions, seed " << args.seed << "\n"
+            << std::fixed << std::setprecision(3) << "  success rate      " << rate << "  ("
+            << successful << "/" << args.episodes << " episodes with a success; mean count "
+            << succ.mean << ")\n"
+            << "  return            " << ret.mean << " +- " << ret.std << "\n"
+            << std::setprecision(1) << "  length            " << len.mean << " +- " << len.std
+            << "\n";
+  if (has_x)
+    std::cout << std::setprecision(3) << "  forward speed     " << speed.mean << " +- " << speed.std
+              << " m/s (x displacement / episode time)\n";
+  if (diverged > 0) std::cout << "  physics diverged  " << diverged << " steps\n";
+}
+
+void RunEval(const EvalArgs& args) {
+  const std::string kind = rl::ReadRunKind(args.run_dir);
+  if (kind == rl::kSkillKind) return EvaluateSkillRun(args);
+  // >>> DISPATCH POINT for other run kinds (HRL runs of issue 6): add one line here, e.g.
+  // >>>   if (kind == "hrl") return EvaluateHrlRun(args.run_dir, args.episodes, ...);
+  throw InputError(args.run_dir + "/" + rl::kRunConfigFile + ": key 'kind': value '" + kind +
+                   "': no evaluator for this kind of run (known: skill)");
+}
+
+}  // namespace
+
+void AddEvalCommand(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  auto* cmd = app.add_subcommand("eval", "Evaluate the policy of a run or skill directory");
+  cmd->add_option("--run", args->run_dir, "Run directory (config.toml + latest.sbck)")->required();
+  cmd->add_option("--checkpoint", args->checkpoint, "A checkpoint other than DIR/latest.sbck");
+  cmd->add_option("--episodes", args->episodes, "Fresh episodes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--deterministic", args->deterministic, "Act with the Gaussian mean");
+  cmd->add_option("--seed", args->seed, "Evaluation seed")->capture_default_str();
+  cmd->add_flag("--json", args->json, "One JSON object on stdout");
+  cmd->callback([args] { RunEval(*args); });
+}
+
+}  // namespace sb::cli

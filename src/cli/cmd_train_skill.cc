@@ -1,0 +1,299 @@
+// skillbridge train-skill: trains a primitive skill (or a flat baseline on a complex task with
+// --reward dense) with TRPO or PPO (src/rl/trainer.h) into a run directory: config.toml (the
+// resolved configuration, rl/skill_library.h), progress.csv, checkpoint_NNNNN.sbck and
+// latest.sbck. SIGINT/SIGTERM set the trainer's stop flag: the iteration in progress finishes, a
+// checkpoint is written and the command exits 0. --resume continues from latest.sbck and refuses
+// a configuration that differs from the run's, naming the key.
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "rl/skill_library.h"
+#include "rl/trainer.h"
+#include "tasks/registry.h"
+#include "tasks/task_options.h"
+
+namespace sb::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrainSkillArgs {
+  std::string task;
+  std::string algo = "trpo";
+  int64_t steps = 0;  // 0 = the config's max_iters
+  int workers = 2;
+  uint64_t seed = 123;
+  std::string run_dir;
+  std::string config_file;
+  bool resume = false;
+  std::string reward = "sparse";
+  std::vector<std::string> sets;  // trainer or task.<key> overrides
+  bool json = false;
+  int checkpoint_every = 0;  // 0 = the config's save_every
+  int max_iterations = -1;   // this invocation only (benchmarks); -1 = no limit
+  bool quiet = false;
+};
+
+// The stop flag lives in RunTrainSkill's frame; the handler reaches it through this pointer,
+// which is set only while that frame is alive (ScopedStopSignals). Nothing else reads it.
+std::atomic<std::atomic<bool>*> g_stop_target{nullptr};
+static_assert(std::atomic<std::atomic<bool>*>::is_always_lock_free);
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void HandleStopSignal(int) {
+  if (std::atomic<bool>* flag = g_stop_target.load()) flag->store(true);
+}
+
+// Installs SIGINT/SIGTERM handlers that set *flag, and restores the previous ones on exit. A
+// second signal gets the default action (SA_RESETHAND), so a stuck run can still be killed.
+class ScopedStopSignals {
+ public:
+  explicit ScopedStopSignals(std::atomic<bool>* flag) {
+    g_stop_target.store(flag);
+    struct sigaction sa {};
+    sa.sa_handler = HandleStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~ScopedStopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+    g_stop_target.store(nullptr);
+  }
+  ScopedStopSignals(const ScopedStopSignals&) = delete;
+  ScopedStopSignals& operator=(const ScopedStopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+// Applies one "key = value" item: trainer fields, or task.<key> task overrides.
+void ApplyItem(const env::ConfigOverride& item, rl::RunConfig* config) {
+  if (item.key.rfind("task.", 0) == 0) {
+    env::ConfigOverride o = item;
+    o.key = item.key.substr(5);
+    config->task_overrides.push_back(o);
+  } else if (item.key == "task" || item.key == "kind" || item.key == "reward") {
+    throw InputError(env::OverrideLocation(item) + ": key '" + item.key +
+                     "': set it with --task/--reward, not in the config");
+  } else {
+    rl::SetConfigField(env::OverrideLocation(item), item.key, item.value, &config->trainer);
+  }
+}
+
+// Defaults, then --config, then the flags, then --set items.
+rl::RunConfig ResolveConfig(const TrainSkillArgs& args) {
+  rl::RunConfig config;
+  config.task = args.task;
+  config.reward = args.reward;
+  config.trainer.algorithm = args.algo;
+  if (!args.config_file.empty())
+    for (const auto& item : env::ParseConfigText(ReadFile(args.config_file), args.config_file))
+      ApplyItem(item, &config);
+  // flags win over the file
+  config.trainer.algorithm = args.algo;
+  config.trainer.num_workers = args.workers;
+  config.trainer.seed = args.seed;
+  if (args.checkpoint_every > 0) config.trainer.save_every = args.checkpoint_every;
+  for (const auto& s : args.sets)
+    for (const auto& item : env::ParseConfigList(s, "--set")) ApplyItem(item, &config);
+  if (args.steps > 0) {
+    const int64_t per_iter =
+        static_cast<int64_t>(config.trainer.num_workers) * config.trainer.steps_per_worker;
+    config.trainer.max_iters = static_cast<int>((args.steps + per_iter - 1) / per_iter);
+  }
+  config.trainer.Validate();
+  return config;
+}
+
+tasks::TaskOptions OptionsOf(const rl::RunConfig& config) {
+  tasks::TaskOptions o = tasks::MakeTaskOptions(config.reward, {}, false);
+  o.overrides = config.task_overrides;
+  return o;
+}
+
+// Keeps the CSV lines of iterations <= `iterations` (those the checkpoint includes), so a
+// resumed run does not log the lost iterations twice.
+void TrimProgressCsv(const std::string& path, int iterations) {
+  if (!fs::exists(path)) return;
+  std::istringstream in(ReadFile(path));
+  std::string line, out;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) {
+      out += line + "\n";
+      header = false;
+      continue;
+    }
+    if (line.empty()) continue;
+    if (std::stoi(line.substr(0, line.find(','))) <= iterations) out += line + "\n";
+  }
+  WriteFileAtomic(path, out);
+}
+
+std::string FormatDuration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = std::lround(seconds);
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof(buf), "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else
+    std::snprintf(buf, sizeof(buf), "%ldm%02lds", s / 60, s % 60);
+  return buf;
+}
+
+nlohmann::json NumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; }
+
+void RunTrainSkill(const TrainSkillArgs& args) {
+  if (args.algo != "trpo" && args.algo != "ppo")
+    throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
+  const rl::RunConfig config = ResolveConfig(args);
+  const tasks::TaskOptions options = OptionsOf(config);
+  tasks::FindTask(config.task);  // an unknown name fails here, with the closest names
+  const std::string config_path = args.run_dir + "/" + rl::kRunConfigFile;
+  const std::string latest = args.run_dir + "/" + rl::kLatestCheckpointFile;
+
+  // a new run, or a resumed one with the same configuration
+  const bool has_checkpoint = fs::exists(latest);
+  if (!args.resume && (has_checkpoint || fs::exists(config_path)))
+    throw InputError(args.run_dir + ": already holds a run; pass --resume to continue it, or " +
+                     "choose another --run directory");
+  if (args.resume && fs::exists(config_path)) {
+    const rl::RunConfig stored = rl::ReadRunConfig(args.run_dir);
+    const auto diffs = rl::RunConfigDifferences(stored, config);
+    if (!diffs.empty()) {
+      std::string text;
+      for (const auto& d : diffs) text += "\n  " + d;
+      throw InputError(config_path + ": --resume with a different configuration (key: run's " +
+                       "value vs this command's):" + text);
+    }
+  }
+  fs::create_directories(args.run_dir);
+  if (!fs::exists(config_path)) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
+
+  rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
+  if (args.resume && has_checkpoint) {
+    trainer.LoadCheckpoint(latest);
+    TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
+  } else if (fs::exists(args.run_dir + "/progress.csv")) {
+    // a run killed before its first checkpoint: start its log again
+    fs::remove(args.run_dir + "/progress.csv");
+  }
+  const env::EnvSpec& spec = trainer.spec();
+  const int64_t per_iter =
+      static_cast<int64_t>(config.trainer.num_workers) * config.trainer.steps_per_worker;
+  if (!args.quiet)
+    std::cerr << "train-skill: task " << spec.task << " v" << spec.version << ", "
+              << config.trainer.algorithm << ", W = " << config.trainer.num_workers << " x "
+              << config.trainer.steps_per_worker << " steps, " << config.trainer.max_iters
+              << " iterations (" << config.trainer.max_iters * per_iter << " env steps), seed "
+              << config.trainer.seed << ", checkpoints every " << config.trainer.save_every
+              << " iterations, run " << args.run_dir
+              << (trainer.iteration() > 0
+                      ? ", resumed at iteration " + std::to_string(trainer.iteration())
+                      : std::string())
+              << "\n";
+
+  std::atomic<bool> stop{false};
+  ScopedStopSignals signals(&stop);
+  const int start_iteration = trainer.iteration();
+  const int64_t start_steps = trainer.env_steps();
+  const auto t0 = std::chrono::steady_clock::now();
+  rl::IterationStats last;
+  const auto on_iteration = [&](const rl::IterationStats& s) {
+    last = s;
+    if (args.quiet) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const int done = s.iteration - start_iteration;
+    const double eta = elapsed / done * (config.trainer.max_iters - s.iteration);
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "it %d/%d  steps %lld  success %.2f  return %.1f  length %.0f  %.0f steps/s  "
+                  "ETA %s\n",
+                  s.iteration, config.trainer.max_iters, static_cast<long long>(s.env_steps),
+                  s.success_rate, s.mean_return, s.mean_length, s.steps_per_s,
+                  FormatDuration(eta).c_str());
+    std::cerr << line << std::flush;
+  };
+  const int ran = trainer.Run({.out_dir = args.run_dir,
+                               .on_iteration = on_iteration,
+                               .stop = &stop,
+                               .max_iterations = args.max_iterations});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const int64_t steps_now = trainer.env_steps() - start_steps;
+  if (!args.quiet)
+    std::cerr << "train-skill: " << (stop.load() ? "stopped by signal" : "done") << " after "
+              << trainer.iteration() << " iterations, " << trainer.env_steps()
+              << " env steps; checkpoint " << latest << "\n";
+  if (args.json) {
+    std::cout << nlohmann::json{{"task", spec.task},
+                                {"algorithm", config.trainer.algorithm},
+                                {"workers", config.trainer.num_workers},
+                                {"env_steps", trainer.env_steps()},
+                                {"iterations", trainer.iteration()},
+                                {"iterations_this_call", ran},
+                                {"env_steps_this_call", steps_now},
+                                {"wall_s", wall},
+                                {"train_wall_s_total", last.wall_s},
+                                {"env_steps_per_s", wall > 0 ? steps_now / wall : 0.0},
+                                {"success_rate", NumberOrNull(ran > 0 ? last.success_rate : NAN)},
+                                {"mean_return", NumberOrNull(ran > 0 ? last.mean_return : NAN)},
+                                {"stopped_by_signal", stop.load()}}
+                     .dump()
+              << "\n";
+  }
+}
+
+}  // namespace
+
+void AddTrainSkillCommand(CLI::App& app) {
+  auto args = std::make_shared<TrainSkillArgs>();
+  auto* cmd = app.add_subcommand(
+      "train-skill",
+      "Train a primitive skill (or a flat baseline) with TRPO or PPO into a run dir");
+  cmd->add_option("--task", args->task, "Task name (see `skillbridge tasks`)")->required();
+  cmd->add_option("--algo", args->algo, "trpo | ppo")->capture_default_str();
+  cmd->add_option("--steps", args->steps,
+                  "Total env steps; sets max_iters = ceil(N / (W x steps_per_worker)) "
+                  "(0: the config's max_iters)")
+      ->capture_default_str();
+  cmd->add_option("--workers", args->workers, "W rollout threads")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "Run seed")->capture_default_str();
+  cmd->add_option("--run", args->run_dir, "Run directory (created)")->required();
+  cmd->add_option("--config", args->config_file,
+                  "TOML file of trainer keys (trainer_config.h) and task.<key> task overrides");
+  cmd->add_flag("--resume", args->resume,
+                "Continue from DIR/latest.sbck (the configuration must be the run's)");
+  cmd->add_option("--reward", args->reward, "Complex tasks: sparse | dense (flat baselines)")
+      ->capture_default_str();
+  cmd->add_option("--set", args->sets, "Override key=value[,key=value] (trainer or task.<key>)");
+  cmd->add_flag("--json", args->json, "Print one JSON summary on stdout at the end");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every,
+                  "Iterations between checkpoints (0: the config's save_every, 100)")
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", args->max_iterations,
+                  "Run at most this many iterations in this call (-1: no limit)")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
+  cmd->callback([args] { RunTrainSkill(*args); });
+}
+
+}  // namespace sb::cli
