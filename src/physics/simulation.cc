@@ -111,6 +111,7 @@ struct Simulation::Impl {
   std::vector<BodyInfo> bodies;
   std::vector<btCollisionObject*> body_object;    // per body, nullptr for markers and virtual links
   std::vector<int> body_free_index;               // per body: index into free_bodies or -1
+  std::vector<FreeBodyState> free_body_initial;   // per free body: the pose it was added with
   std::vector<Pose> body_static_pose;             // per body (kStaticBox, kMarker, kPlane)
   std::vector<Shape> body_shape;                  // visual shape of scene bodies
   std::vector<Vec3> wrench_force, wrench_torque;  // per body, held until cleared
@@ -554,6 +555,7 @@ BodyId Simulation::AddFreeBody(const std::string& name, const FreeBodySpec& spec
   s.body_object[id] = body.get();
   s.body_shape[id] = shape;
   s.body_free_index[id] = static_cast<int>(s.free_bodies.size());
+  s.free_body_initial.push_back({X_WB, Vec3::Zero(), Vec3::Zero()});
   s.free_bodies.push_back(std::move(body));
   return id;
 }
@@ -806,6 +808,23 @@ SimState Simulation::SaveState() const {
       state.static_poses.push_back(s.body_static_pose[b]);
   }
   return state;
+}
+
+void Simulation::Reset() {
+  Impl& s = *impl_;
+  SimState state = SaveState();
+  if (s.has_robot) {
+    for (int d = 0; d < s.model.nq(); ++d)
+      state.qpos[d] = s.model.joints[s.model.dof_joints[d]].ref;
+    state.qvel.setZero();
+    state.qacc.setZero();
+    state.ctrl.setZero();
+  }
+  state.free_bodies = s.free_body_initial;
+  state.time = 0.0;
+  ClearExternalWrenches();
+  ClearWarnings();
+  RestoreState(state);
 }
 
 void Simulation::RestoreState(const SimState& state) {

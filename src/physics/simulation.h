@@ -164,6 +164,12 @@ class Simulation {
   bool InContact(BodyId a, BodyId b) const;
   bool InContactWithAny(BodyId a) const;
 
+  // --- reset ---
+  // MuJoCo's mj_resetData: joints at their ref positions with zero velocity, zero controls and
+  // wrenches, free bodies back at the poses they were added with, time 0, warnings cleared.
+  // Static boxes and markers keep their current poses (model edits survive, as in MuJoCo).
+  void Reset();
+
   // --- whole-state snapshots ---
   SimState SaveState() const;
   void RestoreState(const SimState& state);

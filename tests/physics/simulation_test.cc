@@ -255,3 +255,37 @@ TEST_CASE("static boxes move between episodes and block the walker") {
   // the shin overlaps the curb, so there is contact with it
   CHECK(sim.InContactWithAny(curb));
 }
+
+TEST_CASE("Reset returns to the model's default state, keeping moved scenery") {
+  Simulation sim = MakeWalkerScene();
+  FreeBodySpec spec;
+  spec.shape.type = ShapeType::kSphere;
+  spec.shape.size = Vec3(0.1, 0, 0);
+  Pose start;
+  start.p = Vec3(3, 0, 1);
+  const BodyId ball = sim.AddFreeBody("ball", spec, start);
+  Pose curb_pose;
+  curb_pose.p = Vec3(-5, 0, 0.2);
+  const BodyId curb = sim.AddStaticBox("curb", Vec3(0.1, 2, 0.2), curb_pose, Surface{});
+  const SimState fresh = sim.SaveState();
+  curb_pose.p.x() = 7.0;
+  sim.SetStaticPose(curb, curb_pose);
+  Eigen::VectorXd u = Eigen::VectorXd::Ones(6);
+  sim.SetControl(u);
+  sim.SetExternalWrench(sim.FindBody("torso"), Vec3(50, 0, 0), Vec3::Zero());
+  for (int i = 0; i < 200; ++i) sim.Substep();
+  sim.Reset();
+  CHECK((sim.qpos().array() == fresh.qpos.array()).all());
+  CHECK(sim.qvel().isZero());
+  CHECK(sim.ctrl().isZero());
+  CHECK(sim.time() == 0.0);
+  CHECK(sim.GetFreeBodyState(ball).X_WB.p == start.p);
+  CHECK(sim.BodyPose(curb).p.x() == 7.0);
+  // and stepping from a reset matches stepping a fresh simulation set to the same scenery
+  for (int i = 0; i < 100; ++i) sim.Substep();
+  Simulation other = MakeWalkerScene();
+  other.AddFreeBody("ball", spec, start);
+  other.AddStaticBox("curb", Vec3(0.1, 2, 0.2), curb_pose, Surface{});
+  for (int i = 0; i < 100; ++i) other.Substep();
+  CHECK((sim.qpos().array() == other.qpos().array()).all());
+}
