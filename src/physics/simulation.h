@@ -21,7 +21,9 @@ namespace sb::physics {
 struct SimConfig {
   double substep = 0.002;         // s, one Bullet internal step
   Vec3 gravity{0.0, 0.0, -9.81};  // m/s^2
-  int solver_iterations = 20;     // upper bound; see solver_residual_threshold
+  // Sequential-impulse iterations per substep (Bullet's default, 10), an upper bound; see
+  // solver_residual_threshold. The Jaco tasks use 20 for grasping.
+  int solver_iterations = 10;
   // The solver stops early once its least-squares residual falls below this (0: never).
   double solver_residual_threshold = 1e-6;
   // Bullet contact constraint mixing (see docs/physics.md).
