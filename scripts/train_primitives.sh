@@ -15,7 +15,7 @@
 # <= -2 m/s for backward, the speeds Patrol accepts on arrival) or when it reaches --steps.
 # A reached run gets runs/<name>/REACHED (env steps, training wall time, the evaluation) and its
 # latest.sbck + config.toml + progress.csv copied to robots/walker2d/skills/<task>/ (not
-# committed by the script).
+# committed by the script), and its initiation sets collected (collect_sets below).
 #
 # Environment: SB (the skillbridge binary; default build-skills/skillbridge next to the repo),
 # RUNS_DIR (default <repo>/runs), CHUNK (25), EVAL_EPISODES (30), WORKERS (2).
@@ -30,13 +30,15 @@ driver_pid_file=$RUNS_DIR/primitives_driver.pid
 driver_log=$RUNS_DIR/primitives_driver.log
 
 # name task algo env-steps min-speed max-speed (speeds in m/s; "-" = no speed criterion)
+# Order: forward and jump first (walker-hurdle's primitives), then the PPO comparison, then
+# Patrol's backward and balance, then crawl (obstacle course).
 RUNS=(
   "walker-forward-trpo walker-forward trpo 10000000 2 -"
+  "walker-jump-trpo walker-jump trpo 10000000 - -"
+  "walker-forward-ppo walker-forward ppo 10000000 2 -"
   "walker-backward-trpo walker-backward trpo 10000000 - -2"
   "walker-balance-trpo walker-balance trpo 10000000 - -"
-  "walker-jump-trpo walker-jump trpo 10000000 - -"
   "walker-crawl-trpo walker-crawl trpo 10000000 - -"
-  "walker-forward-ppo walker-forward ppo 10000000 2 -"
 )
 
 alive() { [[ -f $1 ]] && kill -0 "$(cat "$1")" 2>/dev/null; }
@@ -94,6 +96,7 @@ train_one() {
       cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
       cp "$dir/REACHED" "$skill/reached.json"
       log "$name: criterion reached at $env_steps env steps; copied to $skill"
+      collect_sets "$name" "$task" "$dir" "$skill"
       return 0
     fi
     if [[ $iters -eq 0 ]]; then
@@ -102,6 +105,24 @@ train_one() {
       return 0
     fi
   done
+}
+
+# Initiation sets of a reached skill: a small one next to the committed skill (as many episodes
+# as keep the file under ~900 kB at the default portion and full-length episodes) and the
+# reference's 1000 episodes in the run directory (not committed).
+collect_sets() {
+  local name=$1 task=$2 dir=$3 skill=$4
+  local small
+  small=$(python3 -c '
+import sys
+portion = {"walker-forward": 0.2, "walker-backward": 0.2, "walker-balance": 1.0,
+           "walker-jump": 0.4, "walker-crawl": 0.1}.get(sys.argv[1], 1.0)
+obs_dim = 28 if sys.argv[1] in ("walker-jump",) else 26
+print(max(1, int(900000 / (portion * 1000 * obs_dim * 4))))' "$task")
+  nice -n 10 "$SB" collect --run "$skill" --episodes "$small" --seed 11 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
+    log "$name: small initiation set: $(tail -n 1 "$dir/collect.jsonl")"
+  nice -n 10 "$SB" collect --run "$dir" --episodes 1000 --seed 1 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
+    log "$name: 1000-episode initiation set: $(tail -n 1 "$dir/collect.jsonl")"
 }
 
 driver() {
