@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/eval_hrl.h"
 #include "common/error.h"
 #include "common/rng.h"
 #include "rl/skill_library.h"
@@ -121,6 +122,9 @@ void RunEval(const EvalArgs& args) {
   if (kind == rl::kSkillKind) return EvaluateSkillRun(args);
   // >>> DISPATCH POINT for other run kinds (HRL runs of issue 6): add one line here, e.g.
   // >>>   if (kind == "hrl") return EvaluateHrlRun(args.run_dir, args.episodes, ...);
+  if (kind == kHrlKind)
+    return EvaluateHrlRun(
+        {args.run_dir, args.checkpoint, args.episodes, args.seed, args.json, args.deterministic});
   throw InputError(args.run_dir + "/" + rl::kRunConfigFile + ": key 'kind': value '" + kind +
                    "': no evaluator for this kind of run (known: skill)");
 }
