@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Trains the Walker2d primitive skills in the background, resumably (docs/learning_results.md).
+# Trains the primitive skills (Walker2d, then Jaco) in the background, resumably
+# (docs/learning_results.md).
 #
 #   scripts/train_primitives.sh [start]   start the driver unless it is already running
 #   scripts/train_primitives.sh status    one line per run: iteration, env steps, success, state
@@ -14,11 +15,14 @@
 # when its criterion holds (success rate >= 0.9, plus mean forward speed >= 2 m/s for forward and
 # <= -2 m/s for backward, the speeds Patrol accepts on arrival) or when it reaches --steps.
 # A reached run gets runs/<name>/REACHED (env steps, training wall time, the evaluation) and its
-# latest.sbck + config.toml + progress.csv copied to robots/walker2d/skills/<task>/ (not
+# latest.sbck + config.toml + progress.csv copied to robots/<robot>/skills/<task>/ (not
 # committed by the script), and its initiation sets collected (collect_sets below).
 #
 # Environment: SB (the skillbridge binary; default build-skills/skillbridge next to the repo),
 # RUNS_DIR (default <repo>/runs), CHUNK (25), EVAL_EPISODES (30), WORKERS (2).
+# SB must simulate the tasks as the checkpoints were written: a resume replays each worker's
+# episode in progress and refuses (train-skill exits non-zero, the driver stops and logs it)
+# if the task version or the replayed observation differs.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/../build-skills/skillbridge}
@@ -39,6 +43,10 @@ RUNS=(
   "walker-backward-trpo walker-backward trpo 10000000 - -2"
   "walker-balance-trpo walker-balance trpo 10000000 - -"
   "walker-crawl-trpo walker-crawl trpo 10000000 - -"
+  "jaco-pick-trpo jaco-pick trpo 10000000 - -"
+  "jaco-catch-trpo jaco-catch trpo 10000000 - -"
+  "jaco-toss-trpo jaco-toss trpo 10000000 - -"
+  "jaco-hit-trpo jaco-hit trpo 10000000 - -"
 )
 
 alive() { [[ -f $1 ]] && kill -0 "$(cat "$1")" 2>/dev/null; }
@@ -74,8 +82,9 @@ train_one() {
     local rc=$?
     rm -f "$dir/pid"
     if [[ $rc -ne 0 ]]; then
-      log "$name: train-skill exited with $rc (see $dir/train.log)"
-      return 1
+      [[ -f $RUNS_DIR/STOP ]] && return 1
+      log "$name: train-skill exited with $rc (see $dir/train.log); going on with the next run"
+      return 2
     fi
     [[ -f $RUNS_DIR/STOP ]] && return 1
     local last ran
@@ -91,7 +100,9 @@ train_one() {
       local wall
       wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
       echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall, \"eval\": $eval_json}" >"$dir/REACHED"
-      local skill=$root/robots/walker2d/skills/$task
+      local robot=walker2d
+      [[ $task == jaco-* ]] && robot=jaco
+      local skill=$root/robots/$robot/skills/$task
       mkdir -p "$skill"
       cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
       cp "$dir/REACHED" "$skill/reached.json"
@@ -115,10 +126,13 @@ collect_sets() {
   local small
   small=$(python3 -c '
 import sys
-portion = {"walker-forward": 0.2, "walker-backward": 0.2, "walker-balance": 1.0,
-           "walker-jump": 0.4, "walker-crawl": 0.1}.get(sys.argv[1], 1.0)
-obs_dim = 28 if sys.argv[1] in ("walker-jump",) else 26
-print(max(1, int(900000 / (portion * 1000 * obs_dim * 4))))' "$task")
+# task: (default portion, obs_dim, max_episode_steps)
+size = {"walker-forward": (0.2, 26, 1000), "walker-backward": (0.2, 26, 1000),
+        "walker-balance": (1.0, 26, 1000), "walker-jump": (0.4, 28, 1000),
+        "walker-crawl": (0.1, 26, 1000), "jaco-pick": (0.3, 49, 200),
+        "jaco-catch": (0.25, 49, 200), "jaco-toss": (0.1, 39, 200), "jaco-hit": (0.6, 39, 200)}
+portion, obs_dim, length = size.get(sys.argv[1], (1.0, 49, 1000))
+print(max(1, int(900000 / (portion * length * obs_dim * 4))))' "$task")
   nice -n 10 "$SB" collect --run "$skill" --episodes "$small" --seed 11 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
     log "$name: small initiation set: $(tail -n 1 "$dir/collect.jsonl")"
   nice -n 10 "$SB" collect --run "$dir" --episodes 1000 --seed 1 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
@@ -131,7 +145,8 @@ driver() {
   for spec in "${RUNS[@]}"; do
     read -r name task algo steps lo hi <<<"$spec"
     current=$RUNS_DIR/$name
-    train_one "$name" "$task" "$algo" "$steps" "$lo" "$hi" || { log "driver stops at $name"; break; }
+    train_one "$name" "$task" "$algo" "$steps" "$lo" "$hi"
+    [[ $? -eq 1 ]] && { log "driver stops at $name"; break; }
   done
   log "driver $$ finished"
   rm -f "$driver_pid_file"
