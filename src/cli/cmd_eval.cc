@@ -120,13 +120,12 @@ void EvaluateSkillRun(const EvalArgs& args) {
 void RunEval(const EvalArgs& args) {
   const std::string kind = rl::ReadRunKind(args.run_dir);
   if (kind == rl::kSkillKind) return EvaluateSkillRun(args);
-  // >>> DISPATCH POINT for other run kinds (HRL runs of issue 6): add one line here, e.g.
-  // >>>   if (kind == "hrl") return EvaluateHrlRun(args.run_dir, args.episodes, ...);
+  // dispatch point: one line per other run kind (config.toml `kind`)
   if (kind == kHrlKind)
     return EvaluateHrlRun(
         {args.run_dir, args.checkpoint, args.episodes, args.seed, args.json, args.deterministic});
   throw InputError(args.run_dir + "/" + rl::kRunConfigFile + ": key 'kind': value '" + kind +
-                   "': no evaluator for this kind of run (known: skill)");
+                   "': no evaluator for this kind of run (known: skill, hrl)");
 }
 
 }  // namespace
