@@ -184,6 +184,8 @@ void RunHrlTrain(const TrainArgs& args) {
   if (args.resume && has_checkpoint) trainer.LoadCheckpoint(latest);
 
   if (!args.quiet) {
+    if (!rl::UsesTransitions(config.hrl.Method()))
+      std::cerr << "train: no-tp trains nothing; this writes the run for `skillbridge eval`\n";
     std::cerr << "train: task " << spec.task << " v" << spec.version << ", method "
               << config.hrl.method << ", W = " << config.hrl.num_workers
               << " x >= " << config.hrl.steps_per_worker << " steps per iteration, budget "

@@ -151,7 +151,7 @@ void GetPredictor(const CheckpointReader& in, int p, ProximityPredictor* pp) {
 
 }  // namespace
 
-void HrlTrainer::SaveCheckpoint(const std::string& path) const {
+void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) const {
   CheckpointWriter out;
   out.PutString("kind", "hrl-trainer");
   PutSpec(spec_, &out);
@@ -195,7 +195,7 @@ void HrlTrainer::SaveCheckpoint(const std::string& path) const {
     PutAdam(P("pp", i, "adam"), predictor_adam_[p], &out);
     out.PutInt(P("pp", i, "initiation.rows"), initiation_rows_[p]);
     out.PutInt(P("pp", i, "initiation.crc"), initiation_crc_[p]);
-    if (!config_.buffers_in_checkpoint) continue;
+    if (!config_.buffers_in_checkpoint || !with_buffers) continue;
     const StateBuffer& s = buffers_[p].success();
     const StateBuffer& f = buffers_[p].failure();
     out.PutInt(P("buf", i, "success.size"), s.size());

@@ -360,7 +360,7 @@ int HrlTrainer::Run(const RunOptions& options) {
     if (options.out_dir.empty()) return;
     char name[64];
     std::snprintf(name, sizeof(name), "/checkpoint_%05d.sbck", iteration_);
-    SaveCheckpoint(options.out_dir + name);
+    SaveCheckpoint(options.out_dir + name, /*with_buffers=*/false);
     SaveCheckpoint(options.out_dir + "/latest.sbck");
   };
   int ran = 0;

@@ -90,7 +90,10 @@ class HrlTrainer {
   int Run(const RunOptions& options);
   bool Finished() const;
 
-  void SaveCheckpoint(const std::string& path) const;
+  // with_buffers: include the replay buffers (when config().buffers_in_checkpoint). Run() writes
+  // them into latest.sbck only; the numbered checkpoint_NNNNN.sbck files hold everything but the
+  // buffers, so keeping them costs kilobytes, not the buffers' hundreds of megabytes each.
+  void SaveCheckpoint(const std::string& path, bool with_buffers = true) const;
   // Restores a checkpoint written for this task, primitives, method and W; InputError naming the
   // file and field otherwise. Without stored buffers the buffers are left empty.
   void LoadCheckpoint(const std::string& path);

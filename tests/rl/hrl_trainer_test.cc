@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "rl/hrl_evaluate.h"
 #include "rl/hrl_trainer.h"
@@ -140,6 +141,28 @@ TEST_CASE("hrl trainer: reproducible for a given (seed, W), and resume continues
   CHECK(models.transitions.size() == 2);
   CHECK(models.predictors.size() == 2);
   CHECK(IsHrlCheckpoint((dir / "x.sbck").string()));
+
+  // Run: progress.csv, numbered checkpoints without buffers, latest.sbck with them
+  HrlConfig rc = cfg;
+  rc.save_every = 1;
+  HrlTrainer r(rc, factory, InitSets());
+  int seen = 0;
+  CHECK(r.Run({.out_dir = (dir / "run").string(),
+               .on_iteration = [&](const HrlIterationStats&) { ++seen; },
+               .max_iterations = 2}) == 2);
+  CHECK(seen == 2);
+  CHECK(fs::file_size(dir / "run" / "checkpoint_00002.sbck") <
+        fs::file_size(dir / "run" / "latest.sbck"));
+  HrlTrainer rr(rc, factory, InitSets());
+  rr.LoadCheckpoint((dir / "run" / "latest.sbck").string());
+  CHECK(rr.buffers()[1].failure().size() == r.buffers()[1].failure().size());
+  std::ifstream csv(dir / "run" / "progress.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  CHECK(header.find("pass/proximity_reward") != std::string::npos);
+  int lines = 0;
+  while (std::getline(csv, line)) ++lines;
+  CHECK(lines == 2);
   fs::remove_all(dir);
 }
 
