@@ -49,7 +49,7 @@ CatchStep EvalCatch(const JacoWorld& w, const Eigen::Vector3d& hold_target, doub
 class JacoCatch final : public JacoTask<env::Env> {
  public:
   explicit JacoCatch(const TaskOptions& options)
-      : JacoTask(JacoCatchSpec(options), JacoSceneSpec{}, true, options.randomize),
+      : JacoTask(JacoCatchSpec(options), JacoScene(JacoXml::kPick), true, options.randomize),
         config_(Resolve<JacoCatchConfig>(options)) {
     Reset(0);
   }
@@ -87,7 +87,7 @@ class JacoCatch final : public JacoTask<env::Env> {
 class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
  public:
   explicit JacoKeepCatch(const TaskOptions& options)
-      : JacoTask(JacoKeepCatchSpec(options), JacoSceneSpec{}, true, options.randomize),
+      : JacoTask(JacoKeepCatchSpec(options), JacoScene(JacoXml::kPick), true, options.randomize),
         config_(Resolve<JacoKeepCatchConfig>(options)),
         dense_(options.dense_reward),
         catch_done_(HoldCompletion::kCatch, config_.hold_duration) {

@@ -21,8 +21,6 @@ namespace {
 
 constexpr int kVersion = 1;
 
-JacoSceneSpec PickScene() { return {}; }  // jaco_pick.xml: the cube at (0.5, 0.2, 1.03)
-
 template <class Config>
 Config Resolve(const TaskOptions& options, const char* task) {
   Config c;
@@ -36,7 +34,8 @@ Config Resolve(const TaskOptions& options, const char* task) {
 class JacoPick final : public JacoTask<env::Env> {
  public:
   explicit JacoPick(const TaskOptions& options)
-      : JacoTask(JacoPickSpec(options), PickScene(), /*with_rot=*/true, options.randomize),
+      : JacoTask(JacoPickSpec(options), JacoScene(JacoXml::kPick), /*with_rot=*/true,
+                 options.randomize),
         config_(Resolve<JacoPickConfig>(options, "jaco-pick")) {
     rewards_.pick_reward = config_.pick_reward;
     rewards_.hold_reward = config_.hold_reward;
@@ -47,7 +46,7 @@ class JacoPick final : public JacoTask<env::Env> {
   }
 
   std::vector<std::string> RewardTermNames() const override {
-    return {"ctrl", "pick", "hold", "guide", "success"};
+    return {"ctrl", "pick", "hold", "guide", "success_bonus"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
     return env::DescribeConfig(config_);
@@ -69,7 +68,7 @@ class JacoPick final : public JacoTask<env::Env> {
                   {"pick", s.pick},
                   {"hold", s.hold},
                   {"guide", s.guide},
-                  {"success", s.success_bonus}};
+                  {"success_bonus", s.success_bonus}};
     out->success = s.success;
     out->terminated = s.success || s.dropped;
   }
@@ -82,7 +81,8 @@ class JacoPick final : public JacoTask<env::Env> {
 class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
  public:
   explicit JacoKeepPick(const TaskOptions& options)
-      : JacoTask(JacoKeepPickSpec(options), PickScene(), /*with_rot=*/true, options.randomize),
+      : JacoTask(JacoKeepPickSpec(options), JacoScene(JacoXml::kPick), /*with_rot=*/true,
+                 options.randomize),
         config_(Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick")),
         dense_(options.dense_reward),
         pick_done_(HoldCompletion::kPick, config_.hold_duration) {
@@ -97,7 +97,7 @@ class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
 
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
-    return {"ctrl", "pick", "hold", "guide", "success"};
+    return {"ctrl", "pick", "hold", "guide", "success_bonus"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
     return env::DescribeConfig(config_);
@@ -131,7 +131,7 @@ class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
                     {"pick", s.pick},
                     {"hold", s.hold},
                     {"guide", s.guide},
-                    {"success", s.success_bonus}};
+                    {"success_bonus", s.success_bonus}};
     else
       out->terms = {{"subgoal", s.success ? 1.0 : 0.0}};
     out->success = s.success;

@@ -35,16 +35,6 @@ JacoServeConfig ResolveConfig(const TaskOptions& options) {
   return c;
 }
 
-JacoSceneSpec ServeScene() {
-  JacoSceneSpec s;  // jaco_serve.xml: toss's ball and markers plus hit's target and wall
-  s.object = JacoObject::kBall;
-  s.object_pos = {0.4, 0.3, 0.04};
-  s.markers = true;
-  s.target_and_wall = true;
-  s.bouncy_ground = true;
-  return s;
-}
-
 physics::Pose At(const Eigen::Vector3d& p) {
   physics::Pose X;
   X.p = p;
@@ -54,7 +44,8 @@ physics::Pose At(const Eigen::Vector3d& p) {
 class JacoServe final : public JacoTask<env::ComplexEnv> {
  public:
   explicit JacoServe(const TaskOptions& options)
-      : JacoTask(JacoServeSpec(options), ServeScene(), /*with_rot=*/false, options.randomize),
+      : JacoTask(JacoServeSpec(options), JacoScene(JacoXml::kServe), /*with_rot=*/false,
+                 options.randomize),
         config_(ResolveConfig(options)),
         dense_(options.dense_reward) {
     Reset(0);
@@ -62,8 +53,8 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
 
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
-    return {"ctrl", "guide", "pick",   "release", "up",      "pos_stable",
-            "hit",  "x_vel", "target", "return",  "success", "success_toss"};
+    return {"ctrl",  "guide",  "pick",   "release",       "up",          "pos_stable", "hit",
+            "x_vel", "target", "return", "success_bonus", "success_toss"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
     return env::DescribeConfig(config_);
@@ -194,7 +185,7 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
                     {"x_vel", x_vel_term},
                     {"target", target_term},
                     {"return", 0.0},
-                    {"success", success_term},
+                    {"success_bonus", success_term},
                     {"success_toss", toss_term}};
     else
       out->terms = {{"subgoal", success ? 1.0 : 0.0}};

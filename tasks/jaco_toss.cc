@@ -27,24 +27,6 @@ Config Resolve(const TaskOptions& options) {
   return c;
 }
 
-JacoSceneSpec TossScene() {
-  JacoSceneSpec s;
-  s.object = JacoObject::kBall;
-  s.object_pos = {0.4, 0.3, 0.04};
-  s.markers = true;
-  s.bouncy_ground = true;
-  return s;
-}
-
-JacoSceneSpec HitScene() {
-  JacoSceneSpec s;
-  s.object = JacoObject::kBall;
-  s.object_pos = {0.4, 0.3, 2.0};
-  s.target_and_wall = true;
-  s.bouncy_ground = true;
-  return s;
-}
-
 physics::Pose At(const Eigen::Vector3d& p) {
   physics::Pose X;
   X.p = p;
@@ -54,12 +36,12 @@ physics::Pose At(const Eigen::Vector3d& p) {
 class JacoToss final : public JacoTask<env::Env> {
  public:
   explicit JacoToss(const TaskOptions& options)
-      : JacoTask(JacoTossSpec(options), TossScene(), false, options.randomize),
+      : JacoTask(JacoTossSpec(options), JacoScene(JacoXml::kToss), false, options.randomize),
         config_(Resolve<JacoTossConfig>(options)) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
-    return {"ctrl", "guide", "pick", "release", "up", "pos_stable", "success"};
+    return {"ctrl", "guide", "pick", "release", "up", "pos_stable", "success_bonus"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
     return env::DescribeConfig(config_);
@@ -136,7 +118,7 @@ class JacoToss final : public JacoTask<env::Env> {
                   {"release", release},
                   {"up", up},
                   {"pos_stable", stable},
-                  {"success", success_term}};
+                  {"success_bonus", success_term}};
     out->success = success;
     out->terminated = done;
   }
@@ -150,12 +132,12 @@ class JacoToss final : public JacoTask<env::Env> {
 class JacoHit final : public JacoTask<env::Env> {
  public:
   explicit JacoHit(const TaskOptions& options)
-      : JacoTask(JacoHitSpec(options), HitScene(), false, options.randomize),
+      : JacoTask(JacoHitSpec(options), JacoScene(JacoXml::kHit), false, options.randomize),
         config_(Resolve<JacoHitConfig>(options)) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
-    return {"ctrl", "hit", "x_vel", "target", "return", "success"};
+    return {"ctrl", "hit", "x_vel", "target", "return", "success_bonus"};
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
     return env::DescribeConfig(config_);
@@ -215,7 +197,7 @@ class JacoHit final : public JacoTask<env::Env> {
                   {"x_vel", x_vel_term},
                   {"target", target_term},
                   {"return", 0.0},
-                  {"success", success_term}};
+                  {"success_bonus", success_term}};
     out->success = success;
     out->terminated = done;
   }

@@ -21,6 +21,27 @@ std::string JacoUrdfPath() {
   return path;
 }
 
+JacoSceneSpec JacoScene(JacoXml xml) {
+  JacoSceneSpec s;  // jaco_pick.xml: the cube at (0.5, 0.2, 1.03)
+  if (xml == JacoXml::kPick) return s;
+  s.object = JacoObject::kBall;
+  s.object_pos = {0.4, 0.3, xml == JacoXml::kHit ? 2.0 : 0.04};
+  s.markers = xml != JacoXml::kHit;
+  s.target_and_wall = xml != JacoXml::kToss;
+  s.bouncy_ground = true;
+  return s;
+}
+
+JacoXml JacoXmlOf(const std::string& task) {
+  if (task == "jaco-pick" || task == "jaco-catch" || task == "jaco-repetitive-pick" ||
+      task == "jaco-repetitive-catch")
+    return JacoXml::kPick;
+  if (task == "jaco-toss") return JacoXml::kToss;
+  if (task == "jaco-hit") return JacoXml::kHit;
+  if (task == "jaco-serve") return JacoXml::kServe;
+  throw InputError("'" + task + "' is not a Jaco task");
+}
+
 physics::SimConfig JacoSimConfig() {
   physics::SimConfig c;
   c.substep = 0.002;  // MuJoCo's timestep in the reference

@@ -42,6 +42,17 @@ struct JacoSceneSpec {
   bool bouncy_ground = false;                // ground solref (0.02, 0.1): toss, hit, serve
 };
 
+// The four scene files of the Jaco tasks (tasks.md 5.1, 5.5).
+enum class JacoXml {
+  kPick,   // jaco_pick.xml: the cube (pick, catch, repetitive pick and catch)
+  kToss,   // jaco_toss.xml: the ball on the table, markers
+  kHit,    // jaco_hit.xml: the ball overhead, target and wall
+  kServe,  // jaco_serve.xml: toss's ball and markers, hit's target and wall
+};
+JacoSceneSpec JacoScene(JacoXml xml);
+// The scene file a Jaco task loads; InputError for a name that is not a Jaco task.
+JacoXml JacoXmlOf(const std::string& task);
+
 // Contact and substep settings that make the Bullet grasp hold (docs/tasks_jaco.md).
 physics::SimConfig JacoSimConfig();
 

@@ -78,7 +78,7 @@ TEST_CASE("jaco-toss: guide, pick, position stability and the drop failure") {
   r = e->Step(kZero);
   CHECK(r.terminated);
   CHECK_FALSE(r.info.success);
-  CHECK(Term(r, "success") == 0.0);
+  CHECK(Term(r, "success_bonus") == 0.0);
 }
 
 TEST_CASE("jaco-toss: release, apex and the landing window") {
@@ -106,7 +106,7 @@ TEST_CASE("jaco-toss: release, apex and the landing window") {
   r = e->Step(kZero);
   CHECK(r.terminated);
   CHECK(r.info.success);
-  CHECK(Term(r, "success") == 100.0);
+  CHECK(Term(r, "success_bonus") == 100.0);
   CHECK(r.reward == env::SumInOrder(r.info.reward_terms));
 }
 
@@ -136,7 +136,7 @@ TEST_CASE("jaco-toss: a low apex, a landing off the window, a carried ball are f
     const env::StepResult r = e->Step(kZero);
     CHECK(r.terminated);
     CHECK_FALSE(r.info.success);
-    CHECK(Term(r, "success") == 0.0);
+    CHECK(Term(r, "success_bonus") == 0.0);
   }
   SUBCASE("carried above the release height in the hand") {
     // release height lowered under the hand point so the ball can be in hand above it
@@ -186,7 +186,7 @@ TEST_CASE("jaco-hit: a touch at the wrong height fails; a good one, then the tar
     Place(*e, {0.4, 1.85, 1.2});
     r = e->Step(kZero);
     CHECK(Term(r, "target") == 200.0);
-    CHECK(Term(r, "success") == 1000.0);
+    CHECK(Term(r, "success_bonus") == 1000.0);
     CHECK(Term(r, "return") == 0.0);
     CHECK(r.info.success);
     CHECK(r.terminated);
@@ -266,7 +266,7 @@ TEST_CASE("jaco-serve: dense terms along a constructed toss-then-hit episode") {
   CHECK(Term(s.steps[7], "x_vel") ==
         doctest::Approx(-std::abs(BallOf(s.steps[7]).x() - 0.4) / 0.008));
   CHECK(Term(s.steps[8], "target") == 200.0);
-  CHECK(Term(s.steps[8], "success") == 1000.0);
+  CHECK(Term(s.steps[8], "success_bonus") == 1000.0);
   for (const auto& r : s.steps) CHECK(Term(r, "return") == 0.0);
 }
 

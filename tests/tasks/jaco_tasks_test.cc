@@ -1,5 +1,6 @@
-// The Jaco tasks (tasks.md 5-7): model numbers, the hand point, observation layouts, reset
-// ranges, the Catch throw's arc, completion rules, determinism and bad actions.
+// The Jaco tasks (tasks.md 5-7): model numbers (masses, COMs, inertia tensors, object inertias),
+// the hand point, observation layouts, reset ranges of every task, the Catch throw's arc and aim,
+// completion rules and the repetitive tasks' sequencing, scenes, determinism and bad actions.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -452,6 +453,33 @@ TEST_CASE("jaco repetitive tasks: meta-policy and completion tests on constructe
     CHECK(e->PrimitiveDone(0, held, false));
     CHECK_THROWS_AS(e->PrimitiveDone(1, held, false), LogicError);
   }
+}
+
+}  // namespace
+}  // namespace sb::tasks
+
+namespace sb::tasks {
+namespace {
+
+TEST_CASE("jaco scenes: every registered Jaco task maps to its reference XML's scene") {
+  int jaco = 0;
+  for (const TaskEntry& e : TaskTable()) {
+    if (e.robot != "jaco") {
+      CHECK_THROWS_AS(JacoXmlOf(e.name), InputError);
+      continue;
+    }
+    CAPTURE(e.name);
+    ++jaco;
+    const JacoSceneSpec s = JacoScene(JacoXmlOf(e.name));
+    const bool ball = e.name == "jaco-toss" || e.name == "jaco-hit" || e.name == "jaco-serve";
+    CHECK((s.object == JacoObject::kBall) == ball);
+    CHECK(s.bouncy_ground == ball);
+    CHECK(s.markers == (e.name == "jaco-toss" || e.name == "jaco-serve"));
+    CHECK(s.target_and_wall == (e.name == "jaco-hit" || e.name == "jaco-serve"));
+  }
+  CHECK(jaco == 7);
+  CHECK(JacoScene(JacoXml::kHit).object_pos.z() == 2.0);
+  CHECK(JacoScene(JacoXml::kServe).object_pos.z() == kBallRadius);
 }
 
 }  // namespace

@@ -188,6 +188,10 @@ TEST_CASE("registry: reward equals the in-order sum of its named terms, exactly"
       CAPTURE(entry.name);
       auto e = entry.make(Options("", dense));
       const auto names = testing::Sim(*e).RewardTermNames();
+      // the replay CSV puts the terms among its own columns
+      for (const auto& n : names)
+        for (const char* column : {"step", "time", "reward", "success", "terminated", "truncated"})
+          CHECK(n != column);
       e->Reset(5);
       Rng rng(3);
       for (int t = 0; t < 100; ++t) {
