@@ -44,8 +44,9 @@ void SheetCollector::Add(const render::Image& frame, std::string label, bool mar
     marked_.push_back({order, Thumb(frame), std::move(label), true});
     return;
   }
+  last_ = {order, Thumb(frame), std::move(label), false};
   if (order % stride_ != 0) return;
-  sampled_.push_back({order, Thumb(frame), std::move(label), false});
+  sampled_.push_back(last_);
   if (static_cast<int>(sampled_.size()) >= 2 * options_.slots) {
     // keep every other one: the survivors are the multiples of the doubled stride
     stride_ *= 2;
@@ -59,8 +60,11 @@ render::Image SheetCollector::Build() const {
   const int marked = static_cast<int>(marked_.size());
   for (int i : EvenPicks(marked, options_.slots)) chosen.push_back(&marked_[i]);
   const int free_slots = options_.slots - static_cast<int>(chosen.size());
-  for (int i : EvenPicks(static_cast<int>(sampled_.size()), free_slots))
-    chosen.push_back(&sampled_[i]);
+  std::vector<const Entry*> pool;
+  for (const Entry& e : sampled_) pool.push_back(&e);
+  if (!last_.thumb.empty() && (pool.empty() || pool.back()->order < last_.order))
+    pool.push_back(&last_);
+  for (int i : EvenPicks(static_cast<int>(pool.size()), free_slots)) chosen.push_back(pool[i]);
   std::sort(chosen.begin(), chosen.end(),
             [](const Entry* a, const Entry* b) { return a->order < b->order; });
 

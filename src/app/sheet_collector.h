@@ -2,7 +2,8 @@
 // Picks the frames of a contact sheet while an episode renders, without holding the whole video:
 // every "marked" frame (a controller switch) is kept, plus ordinary frames sampled with a stride
 // that doubles whenever the buffer fills (so at most 2 x slots are held, evenly spread over
-// whatever length the episodes turn out to have). Frames are stored as thumbnails.
+// whatever length the episodes turn out to have); the latest ordinary frame is kept too, so the
+// sheet ends on the final state. Frames are stored as thumbnails.
 #include <string>
 #include <vector>
 
@@ -46,6 +47,7 @@ class SheetCollector {
   SheetCollectorOptions options_;
   std::vector<Entry> marked_;
   std::vector<Entry> sampled_;  // ordinary frames whose order is a multiple of stride_
+  Entry last_;                  // the latest ordinary frame, so the sheet can end on it
   int stride_ = 1;
   int offered_ = 0;
 };

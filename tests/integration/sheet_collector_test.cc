@@ -42,8 +42,8 @@ TEST_CASE("without marks the sheet spreads over the whole run, first frame inclu
   const int gap = render::ContactSheetOptions{}.gap;
   // first thumbnail is frame 0 (grey 0)
   CHECK(image.At(gap + 5, gap + 5) == render::Rgb8{0, 0, 0});
-  // the last one is from the second half of the run
-  CHECK(image.At(gap + 2 * (40 + gap) + 5, gap + 5).r >= 50);
+  // the last one is the last frame offered (grey 99)
+  CHECK(image.At(gap + 2 * (40 + gap) + 5, gap + 5) == render::Rgb8{99, 99, 99});
 }
 
 TEST_CASE("an empty sheet and bad options are input errors") {
