@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs dependencies, builds, and runs skillbridge's flagship demonstration.
 # For now: the Walker2d robot, a short simulation of walker-forward under random actions
-# (what happened: returns, lengths, falls), and the physics throughput next to MuJoCo.
+# (what happened: returns, lengths, falls), the trained walker-forward skill walking under random
+# pushes, and the physics throughput next to MuJoCo.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh"
@@ -11,5 +12,7 @@ echo "== the robot =="
 "$bin" robots --robot walker2d
 echo "== three walker-forward episodes under random actions =="
 "$bin" rollout --task walker-forward --policy random --episodes 3 --seed 0
+echo "== the trained walker-forward skill (robots/walker2d/skills), five episodes with random pushes =="
+"$bin" eval --run "$root/robots/walker2d/skills/walker-forward" --episodes 5 --seed 0
 echo "== physics throughput (Bullet vs MuJoCo 2.2.2, one thread) =="
 "$bin" bench physics --substeps 10000 --repeats 3
