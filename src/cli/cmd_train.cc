@@ -147,6 +147,19 @@ std::string Differences(const HrlRunConfig& a, const HrlRunConfig& b) {
   return out;
 }
 
+// Keeps the header and the lines of iterations <= `iterations` (those the checkpoint holds), so a
+// resumed run does not log lost iterations twice.
+void TrimProgress(const std::string& path, int iterations) {
+  if (!fs::exists(path)) return;
+  std::istringstream in(ReadFile(path));
+  std::string line, out;
+  for (bool header = true; std::getline(in, line); header = false) {
+    if (header || (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= iterations))
+      out += line + "\n";
+  }
+  WriteFileAtomic(path, out);
+}
+
 void RunHrlTrain(const TrainArgs& args) {
   const tasks::TaskEntry& entry = tasks::FindTask(args.task);
   if (!entry.complex)
@@ -181,7 +194,12 @@ void RunHrlTrain(const TrainArgs& args) {
   trainer.set_metadata({{"skills", config.skills_dir}});
   fs::create_directories(args.run_dir);
   WriteFileAtomic(config_path, FormatHrlRunConfig(config));
-  if (args.resume && has_checkpoint) trainer.LoadCheckpoint(latest);
+  if (args.resume && has_checkpoint) {
+    trainer.LoadCheckpoint(latest);
+    TrimProgress(args.run_dir + "/progress.csv", trainer.iteration());
+  } else if (fs::exists(args.run_dir + "/progress.csv")) {
+    fs::remove(args.run_dir + "/progress.csv");  // killed before its first checkpoint
+  }
 
   if (!args.quiet) {
     if (!rl::UsesTransitions(config.hrl.Method()))
