@@ -7,6 +7,11 @@
 // applied to it as an external force, and from t = 1.2 s three times its weight. The cube must
 // stay in the hand: within 0.06 m of the hand point (the reference's in_hand test, tasks.md
 // 7.1) at t = 2 s, with all three fingers touching it.
+// The contact settings are the Jaco tasks' (tasks/jaco_world.cc, docs/tasks_jaco.md): friction
+// anchors on the cube (JACO_CUBE_ANCHOR=0 turns them off: the cube then slips out, the failure
+// this README used to report), arm PD damping 0.02 (JACO_ARM_KD; 0.2 is at the explicit-damping
+// stability limit of the wrist and shakes the cube loose).
+// `sweep` as the second argument runs the 9 placements x grips of docs/tasks_jaco.md instead.
 //
 // Not part of the CMake build. Build the two libraries first, then (from the repository root):
 //   cmake -S . -B /work/build-jaco -DCMAKE_BUILD_TYPE=Release
@@ -15,7 +20,7 @@
 //     scripts/jaco/check_with_loader.cc /work/build-jaco/libsb_physics.a \
 //     /work/build-jaco/libsb_common.a $(pkg-config --libs bullet-float64 urdfdom tinyxml) \
 //     -lassimp -o /tmp/check_loader
-//   /tmp/check_loader robots/jaco/jaco.urdf
+//   /tmp/check_loader robots/jaco/jaco.urdf [DROP CTRL_FINGER_1 CTRL_FINGERS_2_3 | sweep]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -115,9 +120,18 @@ void PrintModel(const sp::RobotModel& m) {
   std::printf("\n");
 }
 
-void PinchTest(const sp::RobotModel& m, double drop, double c1, double c23) {
-  sp::SimConfig cfg;
+struct PinchResult {
+  bool in_hand = false;  // < 0.06 m from the hand point after 2 s (the tasks' in_hand)
+  int touching = 0;      // fingers touching the cube after 2 s
+  double deepest = 0.0;  // m, deepest cube contact after 2 s
+};
+
+// The pinch test; prints the table and checks if `print`.
+PinchResult PinchTest(const sp::RobotModel& m, double drop, double c1, double c23,
+                      bool print = true) {
+  sp::SimConfig cfg;  // substep 0.002 s, friction anchors on: as JacoSimConfig()
   cfg.gravity = sp::Vec3::Zero();
+  cfg.deterministic_pairs = true;
   if (const char* v = std::getenv("JACO_SOLVER_ITERATIONS")) cfg.solver_iterations = std::atoi(v);
   if (const char* v = std::getenv("JACO_CONTACT_ERP")) cfg.contact_erp = std::atof(v);
   if (const char* v = std::getenv("JACO_FRICTION_ANCHORS")) cfg.friction_anchors = std::atoi(v);
@@ -137,11 +151,18 @@ void PinchTest(const sp::RobotModel& m, double drop, double c1, double c23) {
   cube.shape.size = sp::Vec3(0.03, 0.03, 0.03);
   cube.mass = 0.216;
   cube.surface.friction = 1.0;
+  const char* anchor = std::getenv("JACO_CUBE_ANCHOR");
+  cube.surface.friction_anchor = anchor ? std::atoi(anchor) != 0 : true;
+  const char* kd_env = std::getenv("JACO_ARM_KD");
+  const double kd = kd_env ? std::atof(kd_env) : 0.02;  // ctrl per rad/s
   const sp::BodyId cube_id = sim.AddFreeBody("box", cube, X_WH * X_HC);
-  std::printf("### Pinch test in Bullet (skillbridge Simulation)\n\n");
-  std::printf(
-      "| t (s) | fingers (rad) | cube pos in hand frame (m) | cube - hand point (m) | "
-      "finger contacts |\n|---|---|---|---|---|\n");
+  if (print) {
+    std::printf("### Pinch test in Bullet (skillbridge Simulation)\n\n");
+    std::printf(
+        "| t (s) | fingers (rad) | cube pos in hand frame (m) | cube - hand point (m) | "
+        "finger contacts |\n|---|---|---|---|---|\n");
+  }
+  PinchResult result;
   const int steps = 1000;  // 2 s at 0.002 s
   const int print_every =
       std::getenv("JACO_PRINT_EVERY") ? std::atoi(std::getenv("JACO_PRINT_EVERY")) : 100;
@@ -155,10 +176,18 @@ void PinchTest(const sp::RobotModel& m, double drop, double c1, double c23) {
       const sp::Vec3 c = sim.GetFreeBodyState(cube_id).X_WB.p;
       const sp::Vec3 c_H = sim.LinkPose(hand).Inverse() * c;
       const double d = (c - HandPoint(sim, m)).norm();
-      std::printf("| %.1f | %.3f %.3f %.3f | (%.4f, %.4f, %.4f) | %.4f | %d |\n", sim.time(),
-                  sim.qpos()[6], sim.qpos()[7], sim.qpos()[8], c_H.x(), c_H.y(), c_H.z(), d,
-                  touching);
+      if (print)
+        std::printf("| %.1f | %.3f %.3f %.3f | (%.4f, %.4f, %.4f) | %.4f | %d |\n", sim.time(),
+                    sim.qpos()[6], sim.qpos()[7], sim.qpos()[8], c_H.x(), c_H.y(), c_H.z(), d,
+                    touching);
       if (k == steps) {
+        result.in_hand = d < 0.06;
+        result.touching = touching;
+        for (const sp::Contact& c : sim.contacts())
+          if (c.body_a == cube_id || c.body_b == cube_id)
+            result.deepest = std::max(result.deepest, -c.depth);
+      }
+      if (k == steps && print) {
         Expect(d < 0.06, "cube in hand (< 0.06 m from the hand point) after 2 s");
         Expect(touching == 3, "all three fingers touch the cube after 2 s");
         Expect(sim.qpos()[6] < 0.69 && sim.qpos()[7] < 0.69 && sim.qpos()[8] < 0.69,
@@ -166,15 +195,38 @@ void PinchTest(const sp::RobotModel& m, double drop, double c1, double c23) {
       }
     }
     // hold the arm at 0 (PD on the arm actuators, clamped to [-1, 1] by the simulation)
-    for (int i = 0; i < 6; ++i) ctrl[i] = -2.0 * sim.qpos()[i] - 0.2 * sim.qvel()[i];
+    for (int i = 0; i < 6; ++i) ctrl[i] = -2.0 * sim.qpos()[i] - kd * sim.qvel()[i];
     ctrl[6] = c1;
     ctrl[7] = ctrl[8] = c23;
     sim.SetControl(ctrl);
     const double load = k < 150 ? 0.0 : k < 600 ? 1.0 : 3.0;  // times the cube's weight
     sim.SetExternalWrench(cube_id, sp::Vec3(0, 0, -load * 0.216 * 9.81), sp::Vec3::Zero());
-    if (!sim.Substep()) Expect(false, "simulation diverged");
+    if (!sim.Substep()) {
+      if (print) Expect(false, "simulation diverged");
+      return {};
+    }
   }
-  std::printf("\n");
+  if (print) std::printf("\n");
+  return result;
+}
+
+// 3 placements (cube top 1, 10, 20 mm below the palm) x 3 grips (finger ctrl 0.3, 0.6, 1.0).
+void Sweep(const sp::RobotModel& m) {
+  std::printf(
+      "### Pinch sweep in Bullet (after 2 s: in hand or slipped, fingers touching, deepest cube "
+      "contact)\n\n| cube top below palm | grip 0.3 | grip 0.6 | grip 1.0 |\n|---|---|---|---|\n");
+  int held = 0;
+  for (double drop : {0.001, 0.010, 0.020}) {
+    std::printf("| %.0f mm |", drop * 1000);
+    for (double grip : {0.3, 0.6, 1.0}) {
+      const PinchResult r = PinchTest(m, drop, grip, grip, /*print=*/false);
+      held += r.in_hand;
+      std::printf(" %s, %d, %.1f mm |", r.in_hand ? "held" : "**slipped**", r.touching,
+                  1000 * r.deepest);
+    }
+    std::printf("\n");
+  }
+  std::printf("\n%d/9 held\n\n", held);
 }
 
 }  // namespace
@@ -183,6 +235,10 @@ int main(int argc, char** argv) {
   const std::string urdf = argc > 1 ? argv[1] : "robots/jaco/jaco.urdf";
   const sp::RobotModel m = sp::LoadUrdfFile(urdf);
   PrintModel(m);
+  if (argc > 2 && std::string(argv[2]) == "sweep") {
+    Sweep(m);
+    return 0;
+  }
   const double drop = argc > 2 ? std::atof(argv[2]) : 0.010;
   const double c1 = argc > 3 ? std::atof(argv[3]) : 1.0;
   const double c23 = argc > 4 ? std::atof(argv[4]) : 1.0;

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/bench_jaco_mujoco.h"
 #include "cli/bench_physics.h"
 #include "cli/commands.h"
 #include "common/paths.h"
@@ -68,22 +69,28 @@ void RunBenchEnv(const BenchEnvArgs& args) {
       physics::LoadUrdfFile(RepoPath("robots/" + spec.robot + "/" + spec.robot + ".urdf"));
   const PhysicsBenchResult phys = BenchBullet(model, pc);
   const double physics_env_rate = phys.substeps_per_s_median / kSubstepsPerEnvStep;
+  // Jaco tasks: the reference-equivalent scene in MuJoCo, same actions (bench_jaco_mujoco.h)
+  const bool jaco_baseline = IsJacoTask(spec.task) && HaveMujoco();
+  const JacoBaseline jaco = jaco_baseline
+                                ? BenchJacoBaseline(spec.task, actions, args.warmup, args.steps,
+                                                    args.repeats, args.seed * 1000)
+                                : JacoBaseline{};
 
   if (args.json) {
-    std::cout << nlohmann::json{{"task", spec.task},
-                                {"env_steps_per_s", env_rate.median},
-                                {"env_steps_per_s_min", env_rate.min},
-                                {"env_steps_per_s_max", env_rate.max},
-                                {"physics_env_steps_per_s", physics_env_rate},
-                                {"substeps_per_env_step", kSubstepsPerEnvStep},
-                                {"env_over_physics", env_rate.median / physics_env_rate},
-                                {"resets_in_last_repeat", resets},
-                                {"steps", args.steps},
-                                {"repeats", args.repeats},
-                                {"threads", 1},
-                                {"precision", "double"}}
-                     .dump()
-              << "\n";
+    nlohmann::json j{{"task", spec.task},
+                     {"env_steps_per_s", env_rate.median},
+                     {"env_steps_per_s_min", env_rate.min},
+                     {"env_steps_per_s_max", env_rate.max},
+                     {"physics_env_steps_per_s", physics_env_rate},
+                     {"substeps_per_env_step", kSubstepsPerEnvStep},
+                     {"env_over_physics", env_rate.median / physics_env_rate},
+                     {"resets_in_last_repeat", resets},
+                     {"steps", args.steps},
+                     {"repeats", args.repeats},
+                     {"threads", 1},
+                     {"precision", "double"}};
+    if (jaco_baseline) AddJacoBaseline(jaco, &j);
+    std::cout << j.dump() << "\n";
     return;
   }
   std::cout << "bench env: task " << spec.task << ", " << args.steps << " env steps x "
@@ -96,6 +103,7 @@ void RunBenchEnv(const BenchEnvArgs& args) {
             << phys.substeps_per_s_median << " substeps/s / 4; bare robot on a floor)\n"
             << std::setprecision(2) << "  env / physics          "
             << env_rate.median / physics_env_rate << "\n";
+  if (jaco_baseline) PrintJacoBaseline(jaco, std::cout);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "common/error.h"
+
 namespace sb::physics {
 namespace {
 
@@ -15,6 +17,12 @@ std::string V3(const Vec3& v) {
 std::string Q4(const Quat& q) {
   std::ostringstream out;
   out << std::setprecision(17) << q.w() << " " << q.x() << " " << q.y() << " " << q.z();
+  return out.str();
+}
+
+std::string Num(double x) {
+  std::ostringstream out;
+  out << std::setprecision(17) << x;
   return out.str();
 }
 
@@ -31,13 +39,22 @@ class Writer {
     out_ << "<mujoco model=\"" << model_.name << "\">\n"
          << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
          << "  <option timestep=\"" << options_.timestep << "\" integrator=\""
-         << options_.integrator << "\"/>\n"
-         << "  <worldbody>\n";
+         << options_.integrator << "\" impratio=\"" << options_.impratio << "\"/>\n"
+         << "  <default><geom margin=\"" << options_.geom_margin << "\"/></default>\n";
+    if (options_.nconmax > 0 || options_.njmax > 0) {
+      out_ << "  <size";
+      if (options_.nconmax > 0) out_ << " nconmax=\"" << options_.nconmax << "\"";
+      if (options_.njmax > 0) out_ << " njmax=\"" << options_.njmax << "\"";
+      out_ << "/>\n";
+    }
+    out_ << "  <worldbody>\n";
     if (options_.add_floor)
       out_ << "    <geom name=\"floor\" type=\"plane\" size=\"40 40 0.1\" contype=\"1\" "
               "conaffinity=\"1\" friction=\""
-           << options_.floor_friction << " 0.1 0.1\"/>\n";
+           << options_.floor_friction << " 0.1 0.1\" solref=\"" << options_.floor_solref.x() << " "
+           << options_.floor_solref.y() << "\"/>\n";
     for (int j : ChildJoints(0)) Body(j, {}, 2);
+    for (const MjcfSceneBody& b : options_.scene) SceneBody(b);
     out_ << "  </worldbody>\n  <actuator>\n";
     for (int j : model_.actuator_joints) {
       const ActuatorSpec& a = *model_.joints[j].actuator;
@@ -49,6 +66,8 @@ class Writer {
     out_ << "  </actuator>\n  <keyframe>\n    <key name=\"ref\" qpos=\"";
     for (size_t d = 0; d < model_.dof_joints.size(); ++d)
       out_ << (d ? " " : "") << model_.joints[model_.dof_joints[d]].ref;
+    for (const MjcfSceneBody& b : options_.scene)
+      if (b.mass > 0) out_ << " " << V3(b.X_WB.p) << " " << Q4(b.X_WB.q);
     out_ << "\"/>\n  </keyframe>\n</mujoco>\n";
     return out_.str();
   }
@@ -104,6 +123,31 @@ class Writer {
     for (const Shape& s : l.collisions) Geom(s, l.surface, indent + 1);
     for (int c : ChildJoints(link)) Body(c, {}, indent + 1);
     out_ << pad << "</body>\n";
+  }
+
+  // a free body with a free joint (mass > 0) or a static geom in the world body
+  void SceneBody(const MjcfSceneBody& b) {
+    SB_CHECK(b.shape.type == ShapeType::kBox || b.shape.type == ShapeType::kSphere,
+             "MJCF export: scene body '" << b.name << "' must be a box or a sphere");
+    const std::string type = b.shape.type == ShapeType::kBox ? "box" : "sphere";
+    out_ << "    <body name=\"" << b.name << "\" pos=\"" << V3(b.X_WB.p) << "\" quat=\""
+         << Q4(b.X_WB.q) << "\">\n";
+    if (b.mass > 0)
+      out_ << "      <freejoint name=\"" << b.name << "\"/>\n"
+           << "      <inertial pos=\"0 0 0\" mass=\"" << b.mass << "\" diaginertia=\""
+           << V3(UniformInertia(b.shape, b.mass)) << "\"/>\n";
+    out_ << "      <geom name=\"" << b.name << "\" type=\"" << type << "\" size=\""
+         << (b.shape.type == ShapeType::kBox ? V3(b.shape.size) : Num(b.shape.size.x()))
+         << "\" contype=\"1\" conaffinity=\"1\" friction=\"" << b.friction
+         << " 0.005 0.0001\" solref=\"" << b.solref.x() << " " << b.solref.y() << "\"/>\n"
+         << "    </body>\n";
+  }
+
+  // principal moments of a uniform box (half extents) or sphere
+  static Vec3 UniformInertia(const Shape& s, double m) {
+    if (s.type == ShapeType::kSphere) return Vec3::Constant(0.4 * m * s.size.x() * s.size.x());
+    const Vec3 h2 = s.size.cwiseProduct(s.size);
+    return m / 3.0 * Vec3(h2.y() + h2.z(), h2.x() + h2.z(), h2.x() + h2.y());
   }
 
   void Geom(const Shape& s, const Surface& surface, int indent) {
