@@ -54,7 +54,7 @@ sb_library(sb_physics src/physics sb_common PkgConfig::BULLET PkgConfig::URDFDOM
 sb_library(sb_env src/env sb_common)
 sb_library(sb_tasks tasks sb_env sb_physics)
 sb_library(sb_rl src/rl sb_env Threads::Threads)
-sb_library(sb_render render sb_common PkgConfig::OSMESA assimp::assimp)
+sb_library(sb_render render sb_common PkgConfig::OSMESA assimp::assimp Threads::Threads)
 sb_library(sb_app src/app sb_tasks sb_rl sb_render)
 
 file(GLOB _cli_srcs CONFIGURE_DEPENDS src/cli/*.cc)

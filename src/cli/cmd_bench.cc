@@ -17,6 +17,7 @@ struct BenchPhysicsArgs {
   PhysicsBenchConfig config;
   bool json = false;
   bool no_mujoco = false;
+  std::string engine = "all";  // all | bullet | mujoco-euler | mujoco-rk4
 };
 
 void RunBenchPhysics(const BenchPhysicsArgs& args) {
@@ -38,7 +39,9 @@ void RunBenchPhysics(const BenchPhysicsArgs& args) {
                                   {"substeps_per_s_max", r.substeps_per_s_max},
                                   {"us_per_substep", 1e6 / r.substeps_per_s_median},
                                   {"contacts_per_substep", r.contacts_per_substep},
-                                  {"bullet_ratio", bullet / r.substeps_per_s_median},
+                                  {"bullet_ratio",
+                                   bullet > 0 ? nlohmann::json(bullet / r.substeps_per_s_median)
+                                              : nlohmann::json()},
                                   {"threads", 1},
                                   {"precision", "double"},
                                   {"substeps", args.config.substeps},
@@ -85,8 +88,11 @@ void AddBenchCommand(CLI::App& app) {
       ->capture_default_str();
   physics->add_flag("--json", args->json, "One JSON object per engine and integrator");
   physics->add_flag("--no-mujoco", args->no_mujoco, "Skip the MuJoCo baseline");
+  physics->add_option("--engine", args->engine, "Run one engine only")
+      ->check(CLI::IsMember({"all", "bullet", "mujoco-euler", "mujoco-rk4"}))
+      ->capture_default_str();
   physics->callback([args] { RunBenchPhysics(*args); });
-  AddBenchEnvCommand(*bench);  // TEMP-LOCAL
+  AddBenchEnvCommand(*bench);
   AddBenchRenderCommand(*bench);
 }
 
