@@ -164,7 +164,8 @@ void RunTrainSkill(const TrainSkillArgs& args) {
     throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
   const rl::RunConfig config = ResolveConfig(args);
   const tasks::TaskOptions options = OptionsOf(config);
-  tasks::FindTask(config.task);  // an unknown name fails here, with the closest names
+  // an unknown task or task key fails here, before the run directory is touched
+  tasks::MakeTask(config.task, options);
   const std::string config_path = args.run_dir + "/" + rl::kRunConfigFile;
   const std::string latest = args.run_dir + "/" + rl::kLatestCheckpointFile;
 
