@@ -129,9 +129,10 @@ struct PinchResult {
 // The pinch test; prints the table and checks if `print`.
 PinchResult PinchTest(const sp::RobotModel& m, double drop, double c1, double c23,
                       bool print = true) {
-  sp::SimConfig cfg;  // substep 0.002 s, friction anchors on: as JacoSimConfig()
-  cfg.gravity = sp::Vec3::Zero();
+  sp::SimConfig cfg;           // substep 0.002 s, friction anchors on
+  cfg.solver_iterations = 20;  // the rest as tasks/jaco_world.cc JacoSimConfig()
   cfg.deterministic_pairs = true;
+  cfg.gravity = sp::Vec3::Zero();
   if (const char* v = std::getenv("JACO_SOLVER_ITERATIONS")) cfg.solver_iterations = std::atoi(v);
   if (const char* v = std::getenv("JACO_CONTACT_ERP")) cfg.contact_erp = std::atof(v);
   if (const char* v = std::getenv("JACO_FRICTION_ANCHORS")) cfg.friction_anchors = std::atoi(v);

@@ -181,9 +181,11 @@ class MujocoScene {
 
 // One timed repeat: warm up, restart, `steps` env steps restarting every `episode`; returns
 // env steps per CPU second of this thread and sets *contacts to the mean contacts.
+// why: noinline keeps one symbol per scene, whose inclusive instruction count callgrind reports
+// (scripts/jaco/bench_jaco_callgrind.sh)
 template <class Scene>
-double TimeRepeat(Scene& scene, const std::vector<Eigen::VectorXd>& actions, int warmup, int steps,
-                  int episode, double* contacts) {
+[[gnu::noinline]] double TimeRepeat(Scene& scene, const std::vector<Eigen::VectorXd>& actions,
+                                    int warmup, int steps, int episode, double* contacts) {
   scene.Start();
   for (int i = 0; i < warmup; ++i) scene.Step(actions[i]);
   scene.Start();
