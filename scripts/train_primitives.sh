@@ -36,9 +36,11 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # name task algo env-steps min-speed max-speed (speeds in m/s; "-" = no speed criterion)
 # Order: forward and jump first (walker-hurdle's primitives), then the PPO comparison, then
 # Patrol's backward and balance, then crawl (obstacle course).
+# walker-jump did not reach its criterion in 10 M steps (success 0.25 in its last iteration and
+# rising), so it is extended to 20 M.
 RUNS=(
   "walker-forward-trpo walker-forward trpo 10000000 2 -"
-  "walker-jump-trpo walker-jump trpo 10000000 - -"
+  "walker-jump-trpo walker-jump trpo 20000000 - -"
   "walker-forward-ppo walker-forward ppo 10000000 2 -"
   "walker-backward-trpo walker-backward trpo 10000000 - -2"
   "walker-balance-trpo walker-balance trpo 10000000 - -"
@@ -68,7 +70,10 @@ print("ok" if ok else "no")' "$1" "$2"
 train_one() {
   local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6
   local dir=$RUNS_DIR/$name
-  [[ -f $dir/DONE || -f $dir/REACHED ]] && return 0
+  [[ -f $dir/REACHED ]] && return 0
+  # a run that used up its steps is done unless RUNS now gives it more (TRPO runs extend)
+  [[ -f $dir/DONE && $(cut -d' ' -f1 "$dir/DONE") == "steps=$steps" ]] && return 0
+  rm -f "$dir/DONE"
   mkdir -p "$dir"
   while true; do
     local resume=()
@@ -111,7 +116,7 @@ train_one() {
       return 0
     fi
     if [[ $iters -eq 0 ]]; then
-      echo "max steps reached without the criterion" >"$dir/DONE"
+      echo "steps=$steps used up without reaching the criterion" >"$dir/DONE"
       log "$name: finished its steps without reaching the criterion"
       return 0
     fi

@@ -3,7 +3,8 @@
 // resolved configuration, rl/skill_library.h), progress.csv, checkpoint_NNNNN.sbck and
 // latest.sbck. SIGINT/SIGTERM set the trainer's stop flag: the iteration in progress finishes, a
 // checkpoint is written and the command exits 0. --resume continues from latest.sbck and refuses
-// a configuration that differs from the run's, naming the key.
+// a configuration that differs from the run's, naming the key (except a larger max_iters for a
+// TRPO run, which extends it).
 #include <signal.h>
 
 #include <atomic>
@@ -174,8 +175,16 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   if (!args.resume && (has_checkpoint || fs::exists(config_path)))
     throw InputError(args.run_dir + ": already holds a run; pass --resume to continue it, or " +
                      "choose another --run directory");
+  bool extend = false;
   if (args.resume && fs::exists(config_path)) {
-    const rl::RunConfig stored = rl::ReadRunConfig(args.run_dir);
+    rl::RunConfig stored = rl::ReadRunConfig(args.run_dir);
+    // TRPO ignores max_iters apart from stopping (lrmult scales only PPO's lr and clip), so a
+    // TRPO run may be extended; for PPO it changes the schedule and must match.
+    if (stored.trainer.algorithm == "trpo" && config.trainer.algorithm == "trpo" &&
+        config.trainer.max_iters > stored.trainer.max_iters) {
+      stored.trainer.max_iters = config.trainer.max_iters;
+      extend = true;
+    }
     const auto diffs = rl::RunConfigDifferences(stored, config);
     if (!diffs.empty()) {
       std::string text;
@@ -185,7 +194,7 @@ void RunTrainSkill(const TrainSkillArgs& args) {
     }
   }
   fs::create_directories(args.run_dir);
-  if (!fs::exists(config_path)) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
+  if (!fs::exists(config_path) || extend) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
 
   rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
   if (args.resume && has_checkpoint) {
