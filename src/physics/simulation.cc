@@ -350,7 +350,7 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
   for (int i = 0; i < num_links; ++i) s.X_IL[i] = model.links[i].X_LI.Inverse();
 
   // why: Bullet has no armature; it is added to the child's inertia about the joint axis (exact
-  // when the axis is a principal axis, as for every joint of both robots; docs/physics.md).
+  // when the axis is a principal axis, as for the walker; approximate for the Jaco, docs/physics.md).
   std::vector<Vec3> inertia(num_links);
   for (int i = 0; i < num_links; ++i) inertia[i] = model.links[i].inertia_diag;
   for (const JointSpec& j : model.joints) {
