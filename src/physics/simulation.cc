@@ -70,6 +70,20 @@ void MaxRuleNearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatch
   }
 }
 
+// Puts a rigid body in a state, leaving no trace of its previous one.
+void WriteFreeBody(const FreeBodyState& state, btRigidBody* rb) {
+  rb->setWorldTransform(ToBt(state.X_WB));
+  rb->setInterpolationWorldTransform(ToBt(state.X_WB));
+  rb->setLinearVelocity(ToBt(state.v_WB));
+  rb->setAngularVelocity(ToBt(state.w_WB));
+  rb->setInterpolationLinearVelocity(ToBt(state.v_WB));
+  rb->setInterpolationAngularVelocity(ToBt(state.w_WB));
+  rb->clearForces();
+  // why: the world inverse inertia is otherwise left at the previous orientation until the
+  // next integration, so the first substep after a set would depend on history
+  rb->updateInertiaTensor();
+}
+
 struct DofInfo {
   int joint = -1;    // RobotModel joint index
   int bt_link = -1;  // Bullet link index
@@ -350,7 +364,8 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
   for (int i = 0; i < num_links; ++i) s.X_IL[i] = model.links[i].X_LI.Inverse();
 
   // why: Bullet has no armature; it is added to the child's inertia about the joint axis (exact
-  // when the axis is a principal axis, as for the walker; approximate for the Jaco, docs/physics.md).
+  // when the axis is a principal axis, as for the walker; approximate for the Jaco,
+  // docs/physics.md).
   std::vector<Vec3> inertia(num_links);
   for (int i = 0; i < num_links; ++i) inertia[i] = model.links[i].inertia_diag;
   for (const JointSpec& j : model.joints) {
@@ -656,17 +671,7 @@ void Simulation::SetFreeBodyState(BodyId body, const FreeBodyState& state) {
   Impl& s = *impl_;
   SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body_free_index[body] >= 0,
            "body " << body << " is not a free body");
-  btRigidBody& rb = *s.free_bodies[s.body_free_index[body]];
-  rb.setWorldTransform(ToBt(state.X_WB));
-  rb.setInterpolationWorldTransform(ToBt(state.X_WB));
-  rb.setLinearVelocity(ToBt(state.v_WB));
-  rb.setAngularVelocity(ToBt(state.w_WB));
-  rb.setInterpolationLinearVelocity(ToBt(state.v_WB));
-  rb.setInterpolationAngularVelocity(ToBt(state.w_WB));
-  rb.clearForces();
-  // why: the world inverse inertia is otherwise left at the previous orientation until the
-  // next integration, so the first substep after a set would depend on history
-  rb.updateInertiaTensor();
+  WriteFreeBody(state, s.free_bodies[s.body_free_index[body]].get());
   s.ResetContactCaches();
 }
 
@@ -836,16 +841,7 @@ void Simulation::RestoreState(const SimState& state) {
     const BodyId id = static_cast<BodyId>(b);
     if (s.body_free_index[b] >= 0) {
       SB_CHECK(free_index < state.free_bodies.size(), "RestoreState: too few free bodies in state");
-      btRigidBody& rb = *s.free_bodies[s.body_free_index[b]];
-      const FreeBodyState& f = state.free_bodies[free_index++];
-      rb.setWorldTransform(ToBt(f.X_WB));
-      rb.setInterpolationWorldTransform(ToBt(f.X_WB));
-      rb.setLinearVelocity(ToBt(f.v_WB));
-      rb.setAngularVelocity(ToBt(f.w_WB));
-      rb.setInterpolationLinearVelocity(ToBt(f.v_WB));
-      rb.setInterpolationAngularVelocity(ToBt(f.w_WB));
-      rb.clearForces();
-      rb.updateInertiaTensor();
+      WriteFreeBody(state.free_bodies[free_index++], s.free_bodies[s.body_free_index[b]].get());
     }
     if (s.bodies[b].kind == BodyKind::kStaticBox || s.bodies[b].kind == BodyKind::kMarker) {
       SB_CHECK(static_index < state.static_poses.size(),
