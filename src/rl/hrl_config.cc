@@ -1,78 +1,43 @@
 #include "rl/hrl_config.h"
 
-#include <charconv>
-#include <cstdio>
-#include <type_traits>
-
 #include "common/error.h"
+#include "rl/config_text.h"
 
 namespace sb::rl {
-
-namespace {
-
-template <class T>
-std::string ToText(const T& value) {
-  if constexpr (std::is_same_v<T, std::string>) {
-    return value;
-  } else if constexpr (std::is_same_v<T, bool>) {
-    return value ? "true" : "false";
-  } else if constexpr (std::is_floating_point_v<T>) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.17g", value);
-    return buf;
-  } else {
-    return std::to_string(value);
-  }
-}
-
-template <class T>
-bool FromText(const std::string& text, T* value) {
-  if constexpr (std::is_same_v<T, std::string>) {
-    *value = text;
-    return true;
-  } else if constexpr (std::is_same_v<T, bool>) {
-    if (text != "true" && text != "false") return false;
-    *value = text == "true";
-    return true;
-  } else {
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
-    return ec == std::errc() && ptr == end && !text.empty();
-  }
-}
-
-}  // namespace
 
 void HrlConfig::Validate() const {
   const auto fail = [](const std::string& field, const std::string& value, const std::string& why) {
     throw InputError("config: field '" + field + "': value '" + value + "': " + why);
   };
   Method();
-  if (num_workers < 1) fail("num_workers", ToText(num_workers), "must be >= 1");
-  if (steps_per_worker < 1) fail("steps_per_worker", ToText(steps_per_worker), "must be >= 1");
-  if (max_iters < 0) fail("max_iters", ToText(max_iters), "must be >= 0");
-  if (max_env_steps < 0) fail("max_env_steps", ToText(max_env_steps), "must be >= 0");
-  if (save_every < 0) fail("save_every", ToText(save_every), "must be >= 0");
-  if (buffer_capacity < 1) fail("buffer_capacity", ToText(buffer_capacity), "must be >= 1");
-  if (max_decisions < 1) fail("max_decisions", ToText(max_decisions), "must be >= 1");
+  if (num_workers < 1) fail("num_workers", ConfigValueToText(num_workers), "must be >= 1");
+  if (steps_per_worker < 1)
+    fail("steps_per_worker", ConfigValueToText(steps_per_worker), "must be >= 1");
+  if (max_iters < 0) fail("max_iters", ConfigValueToText(max_iters), "must be >= 0");
+  if (max_env_steps < 0) fail("max_env_steps", ConfigValueToText(max_env_steps), "must be >= 0");
+  if (save_every < 0) fail("save_every", ConfigValueToText(save_every), "must be >= 0");
+  if (buffer_capacity < 1)
+    fail("buffer_capacity", ConfigValueToText(buffer_capacity), "must be >= 1");
+  if (max_decisions < 1) fail("max_decisions", ConfigValueToText(max_decisions), "must be >= 1");
   if (ppo.minibatch_size < 1)
-    fail("ppo.minibatch_size", ToText(ppo.minibatch_size), "must be >= 1");
-  if (ppo.epochs < 0) fail("ppo.epochs", ToText(ppo.epochs), "must be >= 0");
-  if (ppo.max_steps < 0) fail("ppo.max_steps", ToText(ppo.max_steps), "must be >= 0");
+    fail("ppo.minibatch_size", ConfigValueToText(ppo.minibatch_size), "must be >= 1");
+  if (ppo.epochs < 0) fail("ppo.epochs", ConfigValueToText(ppo.epochs), "must be >= 0");
+  if (ppo.max_steps < 0) fail("ppo.max_steps", ConfigValueToText(ppo.max_steps), "must be >= 0");
   if (proximity.batch_size < 2)
-    fail("proximity.batch_size", ToText(proximity.batch_size), "must be >= 2");
-  if (proximity.steps < 0) fail("proximity.steps", ToText(proximity.steps), "must be >= 0");
+    fail("proximity.batch_size", ConfigValueToText(proximity.batch_size), "must be >= 2");
+  if (proximity.steps < 0)
+    fail("proximity.steps", ConfigValueToText(proximity.steps), "must be >= 0");
   if (!(label.exp_delta > 0.0 && label.exp_delta <= 1.0))
-    fail("label.exp_delta", ToText(label.exp_delta), "must be in (0, 1]");
+    fail("label.exp_delta", ConfigValueToText(label.exp_delta), "must be in (0, 1]");
   if (!(label.linear_delta > 0.0 && label.linear_delta <= 1.0))
-    fail("label.linear_delta", ToText(label.linear_delta), "must be in (0, 1]");
+    fail("label.linear_delta", ConfigValueToText(label.linear_delta), "must be in (0, 1]");
 }
 
 std::vector<std::pair<std::string, std::string>> HrlConfigToStrings(const HrlConfig& config) {
   std::vector<std::pair<std::string, std::string>> out;
   HrlConfig copy = config;
   auto visitor = [&](const std::string& name, auto& field) {
-    out.emplace_back(name, ToText(field));
+    out.emplace_back(name, ConfigValueToText(field));
   };
   copy.Visit(visitor);
   return out;
@@ -85,7 +50,7 @@ void SetHrlConfigField(const std::string& source, const std::string& name, const
     if (field_name != name) return;
     found = true;
     using T = std::decay_t<decltype(field)>;
-    if (!FromText(text, &field))
+    if (!ConfigValueFromText(text, &field))
       throw InputError(source + ": field '" + name + "': value '" + text + "': not a valid " +
                        (std::is_same_v<T, bool>       ? "boolean (true|false)"
                         : std::is_floating_point_v<T> ? "number"

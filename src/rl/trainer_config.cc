@@ -1,52 +1,9 @@
 #include "rl/trainer_config.h"
 
-#include <charconv>
-#include <cstdio>
-#include <type_traits>
-
 #include "common/error.h"
+#include "rl/config_text.h"
 
 namespace sb::rl {
-
-namespace {
-
-template <class T>
-std::string ToText(const T& value) {
-  if constexpr (std::is_same_v<T, std::string>) {
-    return value;
-  } else if constexpr (std::is_same_v<T, bool>) {
-    return value ? "true" : "false";
-  } else if constexpr (std::is_floating_point_v<T>) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%.17g", value);
-    return buf;
-  } else {
-    return std::to_string(value);
-  }
-}
-
-// Parses the whole text into value; returns false otherwise.
-template <class T>
-bool FromText(const std::string& text, T* value) {
-  if constexpr (std::is_same_v<T, std::string>) {
-    *value = text;
-    return true;
-  } else if constexpr (std::is_same_v<T, bool>) {
-    if (text == "true")
-      *value = true;
-    else if (text == "false")
-      *value = false;
-    else
-      return false;
-    return true;
-  } else {
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
-    return ec == std::errc() && ptr == end && !text.empty();
-  }
-}
-
-}  // namespace
 
 void TrainerConfig::Validate() const {
   const auto fail = [](const std::string& field, const std::string& value, const std::string& why) {
@@ -58,7 +15,7 @@ void TrainerConfig::Validate() const {
   if (steps_per_worker < 1)
     fail("steps_per_worker", std::to_string(steps_per_worker), "must be >= 1");
   if (max_iters < 0) fail("max_iters", std::to_string(max_iters), "must be >= 0");
-  if (!(gamma >= 0.0 && gamma <= 1.0)) fail("gamma", ToText(gamma), "must be in [0, 1]");
+  if (!(gamma >= 0.0 && gamma <= 1.0)) fail("gamma", ConfigValueToText(gamma), "must be in [0, 1]");
   if (save_every < 0) fail("save_every", std::to_string(save_every), "must be >= 0");
   if (ppo.minibatch_size < 1)
     fail("ppo.minibatch_size", std::to_string(ppo.minibatch_size), "must be >= 1");
@@ -67,7 +24,7 @@ void TrainerConfig::Validate() const {
     fail("trpo.vf_minibatch_size", std::to_string(trpo.vf_minibatch_size), "must be >= 1");
   if (trpo.fvp_subsample < 1)
     fail("trpo.fvp_subsample", std::to_string(trpo.fvp_subsample), "must be >= 1");
-  if (!(trpo.max_kl > 0.0)) fail("trpo.max_kl", ToText(trpo.max_kl), "must be > 0");
+  if (!(trpo.max_kl > 0.0)) fail("trpo.max_kl", ConfigValueToText(trpo.max_kl), "must be > 0");
   ParseActivation(network.activation, "network.activation");
 }
 
@@ -75,7 +32,7 @@ std::vector<std::pair<std::string, std::string>> ConfigToStrings(const TrainerCo
   std::vector<std::pair<std::string, std::string>> out;
   TrainerConfig copy = config;
   auto visitor = [&](const std::string& name, auto& field) {
-    out.emplace_back(name, ToText(field));
+    out.emplace_back(name, ConfigValueToText(field));
   };
   copy.Visit(visitor);
   return out;
@@ -87,7 +44,7 @@ void SetConfigField(const std::string& source, const std::string& name, const st
   auto visitor = [&](const std::string& field_name, auto& field) {
     if (field_name != name) return;
     found = true;
-    if (!FromText(text, &field))
+    if (!ConfigValueFromText(text, &field))
       throw InputError(source + ": field '" + name + "': value '" + text + "': not a valid " +
                        (std::is_same_v<std::decay_t<decltype(field)>, bool> ? "boolean (true|false)"
                         : std::is_floating_point_v<std::decay_t<decltype(field)>> ? "number"
