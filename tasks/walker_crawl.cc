@@ -12,7 +12,7 @@ namespace sb::tasks {
 
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 WalkerCrawlConfig ResolveConfig(const TaskOptions& options) {
   WalkerCrawlConfig c;

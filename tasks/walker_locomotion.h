@@ -11,7 +11,7 @@
 
 namespace sb::tasks::internal {
 
-inline constexpr int kLocomotionVersion = 1;
+inline constexpr int kLocomotionVersion = 2;
 
 inline WalkerForwardConfig ResolveLocomotionConfig(const TaskOptions& options) {
   WalkerForwardConfig c;
