@@ -89,12 +89,19 @@ void EvaluateSkillRun(const EvalArgs& args) {
                 speed = MeanStdOf(speeds);
   const double rate = static_cast<double>(successful) / args.episodes;
   if (args.json) {
-    nlohmann::json j{{"task", spec.task},           {"checkpoint", checkpoint},
-                     {"episodes", args.episodes},   {"deterministic", args.deterministic},
-                     {"seed", args.seed},           {"success_rate", rate},
-                     {"mean_successes", succ.mean}, {"mean_return", ret.mean},
-                     {"std_return", ret.std},       {"mean_length", len.mean},
-                     {"std_length", len.std},       {"physics_diverged_steps", diverged}};
+    nlohmann::json j{{"task", spec.task},
+                     {"checkpoint", checkpoint},
+                     {"episodes", args.episodes},
+                     {"deterministic", args.deterministic},
+                     {"seed", args.seed},
+                     {"success_rate", rate},
+                     {"mean_successes", succ.mean},
+                     {"std_successes", succ.std},
+                     {"mean_return", ret.mean},
+                     {"std_return", ret.std},
+                     {"mean_length", len.mean},
+                     {"std_length", len.std},
+                     {"physics_diverged_steps", diverged}};
     if (has_x) {
       j["mean_forward_speed"] = speed.mean;
       j["std_forward_speed"] = speed.std;
@@ -107,7 +114,7 @@ void EvaluateSkillRun(const EvalArgs& args) {
             << " actions, seed " << args.seed << "\n"
             << std::fixed << std::setprecision(3) << "  success rate      " << rate << "  ("
             << successful << "/" << args.episodes << " episodes with a success; mean count "
-            << succ.mean << ")\n"
+            << succ.mean << " +- " << succ.std << ")\n"
             << "  return            " << ret.mean << " +- " << ret.std << "\n"
             << std::setprecision(1) << "  length            " << len.mean << " +- " << len.std
             << "\n";
