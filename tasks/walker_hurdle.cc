@@ -56,7 +56,7 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
 
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
-    return {"alive", "ctrl", "x_vel", "angle", "height", "pass", "collision", "foot", "jump"};
+    return ObstacleDenseTermNames();
   }
   std::vector<env::ConfigField> DescribeConfig() const override {
     return env::DescribeConfig(config_);
@@ -91,11 +91,8 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
     rules.detect_inclusive = true;
     rules.curb_pass_margin = config_.success_dist_after_curb;
     track_ = ObstacleTrack(std::move(curbs), WalkerWorld::kNumCurbs, rules);
-    success_count_ = 0;
+    passes_.Reset();
     meta_stage_ = -1;
-    interval_steps_ = 0;
-    interval_start_x_ = 0.0;
-    passed_.fill(false);
     AddCommonNoise(config_.init_randomness);
     return true;
   }
@@ -105,7 +102,7 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
-    ++interval_steps_;
+    passes_.Tick();
     const WalkerFrames before = world_.Frames();
     track_.Update(before.x_agent());
     const int stage_before = track_.stage();
@@ -117,22 +114,11 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
     MaybeDisturb(config_.prob_apply_force, config_.apply_force);
 
     const WalkerMotion m = ComputeMotion(before, after, config_.y_vel_limit);
-    bool terminated = false;
-    bool success = false;
-    double pass = 0.0, jump = 0.0;
-    // the pass event
-    if (stage_before < stage_after && stage_before < WalkerWorld::kNumCurbs &&
-        !passed_[stage_before]) {
-      // why: mean speed over the interval (the reference divides by dt; docs/tasks.md)
-      const double mean_speed = (after.x - interval_start_x_) / (interval_steps_ * kWalkerDt);
-      if (mean_speed < config_.min_interval_speed) terminated = true;
-      interval_start_x_ = after.x;
-      interval_steps_ = 0;
-      pass = config_.pass_reward;
-      passed_[stage_before] = true;
-      success = true;
-      if (++success_count_ >= config_.max_success) terminated = true;
-    }
+    const PassLog::Pass passed =
+        passes_.Record(stage_before, stage_after, WalkerWorld::kNumCurbs, after.x, kWalkerDt,
+                       config_.min_interval_speed, config_.max_success);
+    bool terminated = passed.terminates;
+    double pass = passed.passed ? config_.pass_reward : 0.0, jump = 0.0;
     double collision = 0.0;
     if (world_.TouchesAny(world_.curbs())) {
       collision = -config_.collision_penalty;
@@ -144,22 +130,13 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
                            &jump);
     if (m.height < config_.min_height) terminated = true;
 
-    if (dense_) {
-      out->terms = {
-          {"alive", config_.alive_reward},
-          {"ctrl", -config_.ctrl_reward * ActionSquaredNorm(a)},
-          {"x_vel", config_.x_vel_reward * VClip(m.v, config_.x_vel_limit)},
-          {"angle", config_.angle_reward * m.nz},
-          {"height", -config_.height_reward * std::abs(kTargetDeltaH - m.delta_h)},
-          {"pass", pass},
-          {"collision", collision},
-          {"foot", -config_.foot_reward * m.foot_vel},
-          {"jump", jump},
-      };
-    } else {
-      out->terms = {{"subgoal", success ? 1.0 : 0.0}};
-    }
-    out->success = success;
+    out->terms =
+        dense_ ? ObstacleDenseTerms(ObstacleWeightsOf(config_), ActionSquaredNorm(a), m.v, m.nz,
+                                    m.foot_vel,
+                                    -config_.height_reward * std::abs(kTargetDeltaH - m.delta_h),
+                                    pass, collision, jump)
+               : env::RewardTerms{{"subgoal", passed.passed ? 1.0 : 0.0}};
+    out->success = passed.passed;
     out->terminated = terminated;
   }
 
@@ -167,11 +144,8 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
   bool dense_;
   ObstacleTrack track_;
   ObstacleCompletion jump_done_;
-  int success_count_ = 0;
+  PassLog passes_;
   int meta_stage_ = -1;
-  int interval_steps_ = 0;         // env steps since the last pass (or reset)
-  double interval_start_x_ = 0.0;  // m, rootx at the last pass (or 0)
-  std::array<bool, WalkerWorld::kNumCurbs> passed_{};
 };
 
 }  // namespace

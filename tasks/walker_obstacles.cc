@@ -38,4 +38,43 @@ void AddCurbCrossingBonus(double curb_x, double half, double foot_x_before, doub
   }
 }
 
+void PassLog::Reset() {
+  passed_.fill(false);
+  count_ = 0;
+  interval_steps_ = 0;
+  interval_start_x_ = 0.0;
+}
+
+PassLog::Pass PassLog::Record(int stage_before, int stage_after, int num_real, double x_after,
+                              double dt, double min_interval_speed, int max_success) {
+  Pass p;
+  if (!(stage_before < stage_after && stage_before < num_real && !passed_.at(stage_before)))
+    return p;
+  // why: mean speed over the interval (the reference divides by dt; docs/tasks.md)
+  const double mean_speed = (x_after - interval_start_x_) / (interval_steps_ * dt);
+  p.terminates = mean_speed < min_interval_speed;
+  interval_start_x_ = x_after;
+  interval_steps_ = 0;
+  passed_[stage_before] = true;
+  p.passed = true;
+  if (++count_ >= max_success) p.terminates = true;
+  return p;
+}
+
+env::RewardTerms ObstacleDenseTerms(const ObstacleDenseWeights& w, double action_sq_norm, double v,
+                                    double nz, double foot_vel, double height, double pass,
+                                    double collision, double jump) {
+  return {
+      {"alive", w.alive},
+      {"ctrl", -w.ctrl * action_sq_norm},
+      {"x_vel", w.x_vel * VClip(v, w.x_vel_limit)},
+      {"angle", w.angle * nz},
+      {"height", height},
+      {"pass", pass},
+      {"collision", collision},
+      {"foot", -w.foot * foot_vel},
+      {"jump", jump},
+  };
+}
+
 }  // namespace sb::tasks

@@ -2,10 +2,12 @@
 // The obstacle line of Hurdle and ObstacleCourse (tasks.md 4.7, 4.8): obstacles in x order plus
 // a sentinel, a persistent stage that advances by at most one per Update, and the 2-number
 // obstacle observation (start - x_agent, end - x_agent) or a "nothing ahead" constant.
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "env/reward_terms.h"
 #include "physics/simulation.h"
 
 namespace sb::tasks {
@@ -56,5 +58,45 @@ class ObstacleTrack {
 void AddCurbCrossingBonus(double curb_x, double half, double foot_x_before, double foot_x_after,
                           double x_before, double x_after, double y_vel, double pass_weight,
                           double jump_weight, double* pass, double* jump);
+
+// The pass bookkeeping of Hurdle and ObstacleCourse: an obstacle counts once, when the stage
+// advances past it; a pass whose mean speed since the previous pass (or the reset) is below the
+// task's minimum ends the episode but still counts.
+class PassLog {
+ public:
+  static constexpr int kMaxObstacles = 5;
+  struct Pass {
+    bool passed = false;      // this step passed an obstacle (a subgoal success)
+    bool terminates = false;  // too slow, or the max_success-th pass
+  };
+  void Reset();
+  void Tick() { ++interval_steps_; }  // once per env step, before Record
+  Pass Record(int stage_before, int stage_after, int num_real, double x_after, double dt,
+              double min_interval_speed, int max_success);
+  int count() const { return count_; }
+
+ private:
+  std::array<bool, kMaxObstacles> passed_{};
+  int count_ = 0;
+  int interval_steps_ = 0;         // env steps since the last pass (or reset)
+  double interval_start_x_ = 0.0;  // m, rootx at the last pass (or 0)
+};
+
+// The dense reward of Hurdle and ObstacleCourse in RewardTermNames() order (the reference's nine
+// terms); `height` is passed in because ObstacleCourse pays it only near a ceiling.
+inline std::vector<std::string> ObstacleDenseTermNames() {
+  return {"alive", "ctrl", "x_vel", "angle", "height", "pass", "collision", "foot", "jump"};
+}
+struct ObstacleDenseWeights {
+  double alive, ctrl, x_vel, x_vel_limit, angle, foot;
+};
+template <class Config>
+ObstacleDenseWeights ObstacleWeightsOf(const Config& c) {
+  return {c.alive_reward, c.ctrl_reward,  c.x_vel_reward,
+          c.x_vel_limit,  c.angle_reward, c.foot_reward};
+}
+env::RewardTerms ObstacleDenseTerms(const ObstacleDenseWeights& w, double action_sq_norm, double v,
+                                    double nz, double foot_vel, double height, double pass,
+                                    double collision, double jump);
 
 }  // namespace sb::tasks
