@@ -260,8 +260,11 @@ HrlIterationStats HrlTrainer::RunIteration() {
     ps.predictor_loss = ps.mean_p_success = ps.mean_p_failure = kNaN;
   }
 
-  // proximity predictors first (rewards of this iteration were computed before, at collection)
-  if (UsesPredictors(method_)) {
+  // The predictors and the transition policies train on disjoint state with their own RNG
+  // streams (this iteration's rewards were computed at collection), so with W > 1 the two
+  // phases run on two threads and give the same bits as one after the other.
+  const auto train_predictors = [&]() {
+    if (!UsesPredictors(method_)) return;
     for (int p = 0; p < K; ++p) {
       PrimitiveIterationStats& ps = stats.primitives[p];
       ProximityPredictor& pred = predictors_[p];
@@ -296,35 +299,59 @@ HrlIterationStats HrlTrainer::RunIteration() {
       ps.mean_p_success = fs / steps_done;
       ps.mean_p_failure = ff / steps_done;
     }
-  }
+  };
 
-  // transition policies
-  for (int p = 0; p < K; ++p) {
-    const int n = static_cast<int>(rows[p].size());
-    if (n == 0) continue;
-    TransitionPolicy& pi = transitions_[p];
-    Eigen::MatrixXd obs(spec_.obs_dim, n);
-    TransitionBatch batch;
-    batch.actions.resize(spec_.act_dim, n);
-    batch.terms.resize(n);
-    batch.action_mask.resize(n);
-    batch.term_mask.resize(n);
-    batch.advantages.resize(n);
-    batch.returns.resize(n);
-    for (int j = 0; j < n; ++j) {
-      const TransitionEntry& e = *rows[p][j];
-      obs.col(j) = e.obs;
-      batch.actions.col(j) = e.action;
-      batch.terms[j] = e.terminate;
-      batch.action_mask[j] = e.action_taken ? 1.0 : 0.0;
-      batch.term_mask[j] = e.decided ? 1.0 : 0.0;
-      batch.advantages[j] = adv[p][j];
-      batch.returns[j] = ret[p][j];
+  const auto train_transitions = [&]() {
+    for (int p = 0; p < K; ++p) {
+      const int n = static_cast<int>(rows[p].size());
+      if (n == 0) continue;
+      TransitionPolicy& pi = transitions_[p];
+      Eigen::MatrixXd obs(spec_.obs_dim, n);
+      TransitionBatch batch;
+      batch.actions.resize(spec_.act_dim, n);
+      batch.terms.resize(n);
+      batch.action_mask.resize(n);
+      batch.term_mask.resize(n);
+      batch.advantages.resize(n);
+      batch.returns.resize(n);
+      for (int j = 0; j < n; ++j) {
+        const TransitionEntry& e = *rows[p][j];
+        obs.col(j) = e.obs;
+        batch.actions.col(j) = e.action;
+        batch.terms[j] = e.terminate;
+        batch.action_mask[j] = e.action_taken ? 1.0 : 0.0;
+        batch.term_mask[j] = e.decided ? 1.0 : 0.0;
+        batch.advantages[j] = adv[p][j];
+        batch.returns[j] = ret[p][j];
+      }
+      pi.mutable_normalizer().Update(obs);
+      FillTransitionBatch(pi, obs, &batch);
+      stats.primitives[p].update = TransitionPpoUpdate(config_.ppo, stats.lrmult, W, batch, &pi,
+                                                       &transition_adam_[p], &update_rng_);
     }
-    pi.mutable_normalizer().Update(obs);
-    FillTransitionBatch(pi, obs, &batch);
-    stats.primitives[p].update = TransitionPpoUpdate(config_.ppo, stats.lrmult, W, batch, &pi,
-                                                     &transition_adam_[p], &update_rng_);
+  };
+
+  if (W > 1) {
+    std::exception_ptr predictor_error;
+    std::thread predictor_thread([&]() {
+      try {
+        train_predictors();
+      } catch (...) {
+        predictor_error = std::current_exception();
+      }
+    });
+    std::exception_ptr transition_error;
+    try {
+      train_transitions();
+    } catch (...) {
+      transition_error = std::current_exception();
+    }
+    predictor_thread.join();
+    if (predictor_error) std::rethrow_exception(predictor_error);
+    if (transition_error) std::rethrow_exception(transition_error);
+  } else {
+    train_predictors();
+    train_transitions();
   }
 
   ++iteration_;
