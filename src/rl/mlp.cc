@@ -141,13 +141,11 @@ void Mlp::ResizeWorkspace(int batch, Workspace* ws) const {
     ws->delta.assign(n, Eigen::MatrixXd());
     ws->tangent.assign(n, Eigen::MatrixXd());
   }
-  for (size_t l = 0; l < n; ++l) {
-    if (ws->a[l].rows() != layer_sizes_[l] || ws->a[l].cols() != batch) {
+  // only the activations: Backward and Jvp size delta and tangent on first use, so a
+  // forward-only workspace holds a third of the memory
+  for (size_t l = 0; l < n; ++l)
+    if (ws->a[l].rows() != layer_sizes_[l] || ws->a[l].cols() != batch)
       ws->a[l].resize(layer_sizes_[l], batch);
-      ws->delta[l].resize(layer_sizes_[l], batch);
-      ws->tangent[l].resize(layer_sizes_[l], batch);
-    }
-  }
 }
 
 const Eigen::MatrixXd& Mlp::Forward(const Eigen::Ref<const Eigen::MatrixXd>& X,
@@ -186,9 +184,9 @@ void Mlp::Backward(const Eigen::Ref<const Eigen::MatrixXd>& dY, Workspace* ws,
 const Eigen::MatrixXd& Mlp::Jvp(const Eigen::Ref<const Eigen::VectorXd>& dparams,
                                 Workspace* ws) const {
   SB_CHECK(dparams.size() == num_params(), "direction has the wrong size");
-  // the direction viewed as per-layer (dW, db), read-only
+  // the direction viewed as per-layer (dW, db), read-only; tangent[0] (the input's) is 0 and
+  // never read
   const double* base = dparams.data();
-  ws->tangent[0].setZero();
   for (int l = 0; l < num_layers(); ++l) {
     Eigen::Map<const Eigen::MatrixXd> dW(base + WeightOffset(l), layer_sizes_[l + 1],
                                          layer_sizes_[l]);

@@ -74,7 +74,8 @@ class Mlp {
   // Glorot/Xavier uniform: W_l ~ U(-r, r), r = sqrt(6 / (fan_in + fan_out)); biases 0.
   void InitXavierUniform(Rng* rng);
 
-  // Sizes ws for batches of `batch` columns (a no-op when already so).
+  // Sizes ws's activations for batches of `batch` columns (a no-op when already so); delta and
+  // tangent are sized by the first Backward or Jvp.
   void ResizeWorkspace(int batch, Workspace* ws) const;
   // Runs the network on the columns of X (input_size x B); returns the outputs (output_size x B),
   // which stay in ws until the next call.

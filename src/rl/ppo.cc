@@ -57,36 +57,55 @@ PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip
 }
 
 UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatch& batch,
-                      ActorCritic* ac, Adam* adam, Rng* rng) {
+                      ActorCritic* ac, Adam* adam, Rng* rng, PpoUpdateWorkspace* ws,
+                      WorkerPool* pool) {
   SB_CHECK(adam->num_params() == ac->num_params(), "PPO's Adam must span all parameters");
   const int n = batch.size();
   UpdateStats stats;
   if (n == 0) return stats;
+  PpoUpdateWorkspace local;
+  if (ws == nullptr) ws = &local;
+  const int workers = batch.num_workers();
+  if (static_cast<int>(ws->chunks.size()) != workers) ws->chunks.resize(workers);
   const double clip = config.clip_param * lrmult;
   const double lr = config.learning_rate * lrmult;
   const std::vector<ParamSegment> tensors = ac->Tensors();
-  PpoWorkspace ws;
-  TrainingBatch mb;
-  Eigen::VectorXd grad, theta = ac->GetParams();
+  Eigen::VectorXd grad(ac->num_params()), theta = ac->GetParams();
   double policy_loss_sum = 0.0, clipfrac_sum = 0.0;
   int count = 0;
   for (int epoch = 0; epoch < config.epochs; ++epoch) {
     const EpochOrder epoch_order = ShuffleEpoch(batch, config.minibatch_size, rng);
+    const int rows = epoch_order.rows_per_minibatch / workers;
     for (int k = 0; k < epoch_order.num_minibatches; ++k) {
-      GatherMinibatch(batch, epoch_order.order, k * epoch_order.rows_per_minibatch,
-                      epoch_order.rows_per_minibatch, &mb);
-      const PpoLossTerms terms =
-          PpoLoss(*ac, mb, clip, config.entropy_coef, config.value_coef, &ws, &grad);
+      ParallelFor(pool, workers, [&](int w) {
+        PpoChunk& c = ws->chunks[w];
+        GatherMinibatch(batch, epoch_order.order, k * epoch_order.rows_per_minibatch + w * rows,
+                        rows, &c.mb);
+        c.terms = PpoLoss(*ac, c.mb, clip, config.entropy_coef, config.value_coef, &c.ws, &c.grad);
+      });
+      // the mean over workers, in worker order
+      grad = ws->chunks[0].grad;
+      double policy = ws->chunks[0].terms.policy, clipfrac = ws->chunks[0].terms.clipfrac;
+      for (int w = 1; w < workers; ++w) {
+        grad += ws->chunks[w].grad;
+        policy += ws->chunks[w].terms.policy;
+        clipfrac += ws->chunks[w].terms.clipfrac;
+      }
+      if (workers > 1) {
+        grad /= static_cast<double>(workers);
+        policy /= workers;
+        clipfrac /= workers;
+      }
       adam->Step(grad, lr, tensors, theta);
       ac->SetParams(theta);
       if (epoch == config.epochs - 1) {
-        policy_loss_sum += terms.policy;
-        clipfrac_sum += terms.clipfrac;
+        policy_loss_sum += policy;
+        clipfrac_sum += clipfrac;
         ++count;
       }
     }
   }
-  ComputeDiagnostics(*ac, batch, &stats);
+  ComputeDiagnostics(*ac, batch, nullptr, &ws->diagnostics, pool, &stats);
   // the last epoch's minibatch means (each measured before its own step)
   stats.policy_loss = count ? policy_loss_sum / count : 0.0;
   stats.clipfrac = count ? clipfrac_sum / count : 0.0;

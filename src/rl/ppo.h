@@ -5,11 +5,14 @@
 // over `epochs` passes of shuffled minibatches (ShuffleEpoch: minibatch_size rows from each
 // worker's segment, partial batch dropped), one Adam over all parameters (policy, logstd,
 // value). eps and the learning rate are scaled by lrmult.
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "common/rng.h"
 #include "rl/actor_critic.h"
 #include "rl/adam.h"
+#include "rl/parallel_for.h"
 #include "rl/training_batch.h"
 
 namespace sb::rl {
@@ -63,8 +66,24 @@ PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip
                      double entropy_coef, double value_coef, PpoWorkspace* ws,
                      Eigen::VectorXd* grad);
 
+// One worker's share of a minibatch step, and the buffers for it (kept across iterations).
+struct PpoChunk {
+  PpoWorkspace ws;
+  TrainingBatch mb;  // the worker's rows of the minibatch
+  Eigen::VectorXd grad;
+  PpoLossTerms terms;
+};
+struct PpoUpdateWorkspace {
+  std::vector<PpoChunk> chunks;  // one per worker segment
+  DiagnosticsWorkspace diagnostics;
+};
+
 // One PPO update on batch (advantages already normalised). adam must span ac.num_params().
+// Each minibatch step computes every worker's loss and gradient on that worker's rows (one
+// chunk each, on pool when given) and averages them in worker order, as MpiAdam does; ws and
+// pool may be null (a local workspace, serially: the same result).
 UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatch& batch,
-                      ActorCritic* ac, Adam* adam, Rng* rng);
+                      ActorCritic* ac, Adam* adam, Rng* rng, PpoUpdateWorkspace* ws = nullptr,
+                      WorkerPool* pool = nullptr);
 
 }  // namespace sb::rl

@@ -40,6 +40,7 @@ Trainer::Trainer(const TrainerConfig& config, const EnvFactory& factory)
     adam_ = Adam(ac_.num_params(), config_.ppo.adam);
   else
     adam_ = Adam(ac_.vf().num_params(), config_.trpo.vf_adam);
+  if (config_.num_workers > 1) update_.pool = std::make_unique<WorkerPool>(config_.num_workers);
 }
 
 double Trainer::LrMult() const {
@@ -57,18 +58,18 @@ IterationStats Trainer::RunIteration() {
   std::vector<Segment> segments;
   CollectParallel(ac_, config_.steps_per_worker, workers_, &segments);
 
-  // GAE per worker, then concatenate in worker order
+  // GAE per worker, then concatenate in worker order (one pool task per worker)
   const int T = config_.steps_per_worker;
-  const int N = T * static_cast<int>(workers_.size());
+  const int W = static_cast<int>(workers_.size());
+  const int N = T * W;
+  WorkerPool* pool = update_.pool.get();
   Eigen::MatrixXd obs(spec_.obs_dim, N), actions(spec_.act_dim, N);
   Eigen::VectorXd advantages(N), returns(N);
   const double lambda = ppo ? config_.ppo.gae_lambda : config_.trpo.gae_lambda;
-  double return_sum = 0.0, length_sum = 0.0, success_sum = 0.0;
-  int successful = 0;
-  for (size_t w = 0; w < segments.size(); ++w) {
+  ParallelFor(pool, W, [&](int w) {
     const Segment& s = segments[w];
     const GaeOutput g = ComputeGae(s.gae, config_.gamma, lambda, config_.bootstrap_truncation);
-    const int at = static_cast<int>(w) * T;
+    const int at = w * T;
     obs.middleCols(at, T) = s.obs;
     actions.middleCols(at, T) = s.actions;
     // advantages are normalised per worker, as each reference worker does locally
@@ -76,6 +77,10 @@ IterationStats Trainer::RunIteration() {
     NormalizeAdvantages(ppo ? config_.ppo.adv_min_std : 0.0, &adv);
     advantages.segment(at, T) = adv;
     returns.segment(at, T) = g.returns;
+  });
+  double return_sum = 0.0, length_sum = 0.0, success_sum = 0.0;
+  int successful = 0;
+  for (const Segment& s : segments) {
     for (const EpisodeRecord& e : s.episodes) {
       ++stats.episodes;
       return_sum += e.episode_return;
@@ -94,12 +99,12 @@ IterationStats Trainer::RunIteration() {
 
   // normalisers, the old policy, the update
   ac_.mutable_normalizer().Update(obs);
-  TrainingBatch batch = MakeTrainingBatch(ac_, obs, actions, advantages, returns);
-  batch.rows_per_worker = T;
+  const TrainingBatch batch = MakeTrainingBatch(ac_, obs, actions, advantages, returns, T, pool);
   if (ppo)
-    stats.update = PpoUpdate(config_.ppo, stats.lrmult, batch, &ac_, &adam_, &update_rng_);
+    stats.update =
+        PpoUpdate(config_.ppo, stats.lrmult, batch, &ac_, &adam_, &update_rng_, &update_.ppo, pool);
   else
-    stats.update = TrpoUpdate(config_.trpo, batch, &ac_, &adam_, &update_rng_);
+    stats.update = TrpoUpdate(config_.trpo, batch, &ac_, &adam_, &update_rng_, &update_.trpo, pool);
 
   ++iteration_;
   env_steps_ += N;

@@ -21,6 +21,7 @@
 #include "rl/rollout.h"
 #include "rl/trainer_config.h"
 #include "rl/training_log.h"
+#include "rl/update_resources.h"
 
 namespace sb::rl {
 
@@ -74,6 +75,7 @@ class Trainer {
   ActorCritic ac_;
   Adam adam_;  // PPO: all parameters; TRPO: the value network
   Rng update_rng_;
+  UpdateResources update_;  // thread pool and buffers of the update (not checkpointed)
   int iteration_ = 0;
   int64_t env_steps_ = 0;
   double wall_s_ = 0.0;

@@ -35,6 +35,39 @@ TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Ei
   return b;
 }
 
+TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& obs,
+                                const Eigen::Ref<const Eigen::MatrixXd>& actions,
+                                const Eigen::Ref<const Eigen::VectorXd>& advantages,
+                                const Eigen::Ref<const Eigen::VectorXd>& returns,
+                                int rows_per_worker, WorkerPool* pool) {
+  SB_CHECK(obs.cols() == actions.cols() && obs.cols() == advantages.size() &&
+               obs.cols() == returns.size(),
+           "training batch: column counts differ");
+  const int n = static_cast<int>(obs.cols());
+  SB_CHECK(rows_per_worker > 0 && n % rows_per_worker == 0,
+           "training batch: " << n << " rows are not segments of " << rows_per_worker);
+  TrainingBatch b;
+  b.rows_per_worker = rows_per_worker;
+  b.inputs.resize(ac.input_dim(), n);
+  b.old_mean.resize(ac.act_dim(), n);
+  b.old_logp.resize(n);
+  b.actions = actions;
+  b.advantages = advantages;
+  b.returns = returns;
+  b.old_logstd = ac.logstd();
+  const int R = rows_per_worker;
+  ParallelFor(pool, n / R, [&](int c) {
+    const int at = c * R;
+    auto inputs = b.inputs.middleCols(at, R);
+    for (int j = 0; j < R; ++j) ac.normalizer().Normalize(obs.col(at + j), inputs.col(j));
+    Mlp::Workspace ws;
+    b.old_mean.middleCols(at, R) = ac.pi().Forward(inputs, &ws);
+    b.old_logp.segment(at, R) =
+        GaussianLogProb(b.old_mean.middleCols(at, R), b.old_logstd, b.actions.middleCols(at, R));
+  });
+  return b;
+}
+
 std::vector<int> RandomPermutation(int n, Rng* rng) {
   std::vector<int> p(n);
   for (int i = 0; i < n; ++i) p[i] = i;
@@ -92,6 +125,7 @@ TrainingBatch Subsample(const TrainingBatch& batch, int stride) {
     for (int j = 0; j < rows; j += stride) order.push_back(w * rows + j);
   TrainingBatch out;
   GatherMinibatch(batch, order, 0, static_cast<int>(order.size()), &out);
+  if (batch.rows_per_worker > 0) out.rows_per_worker = (rows + stride - 1) / stride;
   return out;
 }
 
@@ -111,6 +145,49 @@ void ComputeDiagnostics(const ActorCritic& ac, const TrainingBatch& batch, Updat
   const double var_r =
       batch.size() ? (batch.returns.array() - batch.returns.mean()).square().mean() : 0.0;
   const double var_e = batch.size() ? (err.array() - err.mean()).square().mean() : 0.0;
+  stats->explained_variance = var_r > 0.0 ? 1.0 - var_e / var_r : 0.0;
+}
+
+}  // namespace sb::rl
+
+namespace sb::rl {
+
+void ComputeDiagnostics(const ActorCritic& ac, const TrainingBatch& batch, const double* known_kl,
+                        DiagnosticsWorkspace* ws, WorkerPool* pool, UpdateStats* stats) {
+  const int n = batch.size();
+  stats->entropy = GaussianEntropy(ac.logstd());
+  if (n == 0) {
+    stats->kl = stats->value_loss = stats->explained_variance = 0.0;
+    return;
+  }
+  const int chunks = batch.num_workers();
+  const int R = batch.worker_rows();
+  ws->pi.resize(chunks);
+  ws->vf.resize(chunks);
+  ws->kl_sum.assign(chunks, 0.0);
+  ws->err.resize(n);
+  ParallelFor(pool, chunks, [&](int c) {
+    const int at = c * R;
+    const auto inputs = batch.inputs.middleCols(at, R);
+    if (known_kl == nullptr) {
+      const Eigen::MatrixXd& mean = ac.pi().Forward(inputs, &ws->pi[c]);
+      ws->kl_sum[c] =
+          GaussianKl(batch.old_mean.middleCols(at, R), batch.old_logstd, mean, ac.logstd()).sum();
+    }
+    ws->err.segment(at, R) =
+        ac.vf().Forward(inputs, &ws->vf[c]).row(0).transpose() - batch.returns.segment(at, R);
+  });
+  if (known_kl != nullptr) {
+    stats->kl = *known_kl;
+  } else {
+    double kl = 0.0;
+    for (int c = 0; c < chunks; ++c) kl += ws->kl_sum[c];
+    stats->kl = kl / n;
+  }
+  const Eigen::VectorXd& err = ws->err;
+  stats->value_loss = err.squaredNorm() / n;
+  const double var_r = (batch.returns.array() - batch.returns.mean()).square().mean();
+  const double var_e = (err.array() - err.mean()).square().mean();
   stats->explained_variance = var_r > 0.0 ? 1.0 - var_e / var_r : 0.0;
 }
 

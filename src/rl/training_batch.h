@@ -8,6 +8,7 @@
 
 #include "common/rng.h"
 #include "rl/actor_critic.h"
+#include "rl/parallel_for.h"
 
 namespace sb::rl {
 
@@ -38,6 +39,13 @@ TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Ei
                                 const Eigen::Ref<const Eigen::MatrixXd>& actions,
                                 const Eigen::Ref<const Eigen::VectorXd>& advantages,
                                 const Eigen::Ref<const Eigen::VectorXd>& returns);
+// The same, with rows_per_worker set and the normalisation and old-policy pass split into one
+// chunk per worker segment on pool (may be null): the same bits with or without the pool.
+TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& obs,
+                                const Eigen::Ref<const Eigen::MatrixXd>& actions,
+                                const Eigen::Ref<const Eigen::VectorXd>& advantages,
+                                const Eigen::Ref<const Eigen::VectorXd>& returns,
+                                int rows_per_worker, WorkerPool* pool);
 
 // Fisher-Yates with Rng::UniformInt, so the permutation is the same on every platform.
 std::vector<int> RandomPermutation(int n, Rng* rng);
@@ -58,7 +66,8 @@ EpochOrder ShuffleEpoch(const TrainingBatch& batch, int minibatch_size, Rng* rng
 void GatherMinibatch(const TrainingBatch& batch, const std::vector<int>& order, int begin,
                      int count, TrainingBatch* out);
 
-// Every `stride`-th row of each worker's segment, from its first (TRPO's Fisher subsample).
+// Every `stride`-th row of each worker's segment, from its first (TRPO's Fisher subsample);
+// rows_per_worker is set to the rows taken from each worker when the batch has it set.
 TrainingBatch Subsample(const TrainingBatch& batch, int stride);
 
 }  // namespace sb::rl
@@ -79,5 +88,17 @@ struct UpdateStats {
 
 // Fills value_loss, entropy, kl and explained_variance from ac's current networks.
 void ComputeDiagnostics(const ActorCritic& ac, const TrainingBatch& batch, UpdateStats* stats);
+
+// Buffers of the chunked ComputeDiagnostics, kept across iterations.
+struct DiagnosticsWorkspace {
+  std::vector<Mlp::Workspace> pi, vf;  // per chunk
+  std::vector<double> kl_sum;          // per chunk
+  Eigen::VectorXd err;                 // (N) V - R
+};
+// The same statistics with the passes split into one chunk per worker segment on pool (may be
+// null) and the sums added in worker order. If known_kl is not null it is the kl (TRPO's line
+// search measured it at the final parameters) and the policy pass is skipped.
+void ComputeDiagnostics(const ActorCritic& ac, const TrainingBatch& batch, const double* known_kl,
+                        DiagnosticsWorkspace* ws, WorkerPool* pool, UpdateStats* stats);
 
 }  // namespace sb::rl

@@ -60,48 +60,177 @@ Eigen::VectorXd FisherVectorProduct(const ActorCritic& ac, const Eigen::VectorXd
 
 namespace {
 
+constexpr double kLog2Pi = 1.8378770664093454836;  // log(2 pi), as rl/gaussian.cc
+
+void SizeChunks(const TrainingBatch& batch, TrpoWorkspace* ws) {
+  if (static_cast<int>(ws->chunks.size()) != batch.num_workers())
+    ws->chunks.resize(batch.num_workers());
+}
+
+// One chunk's surrogate sum, KL sum and (want_grad) gradient share, from one forward pass, in
+// the formulas of rl/gaussian.cc: z = (a - mu) / sigma, log p = -z.z / 2 - d log(2 pi) / 2 -
+// sum log sigma, r = exp(log p - log p_old); dL/dmu = z / sigma * r A / n, dL/dlogstd =
+// (z^2 - 1) r A / n; KL_j = sum_i [log sigma_i - log sigma_old,i + (sigma_old,i^2 +
+// (mu_old - mu)^2) / (2 sigma_i^2)] - d / 2.
+void EvaluateChunk(const ActorCritic& ac, const TrainingBatch& b, int begin, int count,
+                   bool want_grad, TrpoChunk* c) {
+  const Eigen::MatrixXd& mean = ac.pi().Forward(b.inputs.middleCols(begin, count), &c->pi);
+  const Eigen::VectorXd& ls = ac.logstd();
+  const int d = static_cast<int>(ls.size());
+  c->inv_std = (-ls.array()).exp();
+  c->var_old = (2.0 * b.old_logstd.array()).exp();
+  c->inv_2var = 0.5 * (-2.0 * ls.array()).exp();
+  const double logp_const = -0.5 * d * kLog2Pi - ls.sum();
+  const double log_ratio = (ls - b.old_logstd).sum();
+  const double inv_n = 1.0 / b.size();
+  if (want_grad) {
+    c->d_mean.resize(d, count);
+    c->d_logstd.setZero(d);
+  }
+  double surrogate = 0.0, kl = 0.0;
+  for (int j = 0; j < count; ++j) {
+    const int col = begin + j;
+    double quad = 0.0, kl_j = 0.0;
+    for (int i = 0; i < d; ++i) {
+      const double z = (b.actions(i, col) - mean(i, j)) * c->inv_std[i];
+      quad += z * z;
+      const double diff = b.old_mean(i, col) - mean(i, j);
+      kl_j += (c->var_old[i] + diff * diff) * c->inv_2var[i];
+    }
+    const double ratio = std::exp(-0.5 * quad + logp_const - b.old_logp[col]);
+    surrogate += ratio * b.advantages[col];
+    kl += log_ratio + kl_j - 0.5 * d;
+    if (want_grad) {
+      const double w = ratio * b.advantages[col] * inv_n;
+      for (int i = 0; i < d; ++i) {
+        const double z = (b.actions(i, col) - mean(i, j)) * c->inv_std[i];
+        c->d_mean(i, j) = z * c->inv_std[i] * w;
+        c->d_logstd[i] += (z * z - 1.0) * w;
+      }
+    }
+  }
+  c->surrogate_sum = surrogate;
+  c->kl_sum = kl;
+  if (want_grad) {
+    c->grad.resize(ac.pi().num_params());
+    ac.pi().Backward(c->d_mean, &c->pi, c->grad);
+  }
+}
+
+// F v on the Fisher subsample `sub`, one chunk per worker (the chunks' fisher workspaces hold
+// the forward pass at theta_old), summed in worker order.
+void ChunkedFisherProduct(const ActorCritic& ac, const TrainingBatch& sub, const Eigen::VectorXd& v,
+                          TrpoWorkspace* ws, WorkerPool* pool, Eigen::VectorXd* out) {
+  const int np = ac.pi().num_params();
+  const int chunks = sub.num_workers();
+  const double inv_samples = 1.0 / sub.size();
+  ParallelFor(pool, chunks, [&](int k) {
+    TrpoChunk& c = ws->chunks[k];
+    const Eigen::MatrixXd& jv = ac.pi().Jvp(v.head(np), &c.fisher);
+    c.d_mean.resize(jv.rows(), jv.cols());
+    for (int i = 0; i < jv.rows(); ++i)
+      c.d_mean.row(i) = (std::exp(-2.0 * ac.logstd()[i]) * inv_samples) * jv.row(i);
+    c.grad.resize(np);
+    ac.pi().Backward(c.d_mean, &c.fisher, c.grad);
+  });
+  out->resize(v.size());
+  out->head(np) = ws->chunks[0].grad;
+  for (int k = 1; k < chunks; ++k) out->head(np) += ws->chunks[k].grad;
+  out->tail(ac.act_dim()) = 2.0 * v.tail(ac.act_dim());
+}
+
 // Value fit: vf_iters epochs, each a fresh shuffle into minibatches of min(64, rows) rows per
 // worker with the partial batch dropped (the reference's iterbatches with
-// include_final_partial_batch = False, averaged over workers by MpiAdam).
+// include_final_partial_batch = False). Each worker's minibatch gradient is computed on its own
+// chunk and the W gradients are averaged in worker order, as MpiAdam does.
 void FitValue(const TrpoConfig& config, const TrainingBatch& batch, ActorCritic* ac, Adam* adam,
-              Rng* rng) {
+              Rng* rng, TrpoWorkspace* ws, WorkerPool* pool) {
   const std::vector<ParamSegment> tensors = ac->vf().Tensors(0);
-  Mlp::Workspace ws;
-  TrainingBatch mb;
-  Eigen::VectorXd grad;
-  Eigen::VectorXd theta = ac->vf().params();
+  const int workers = batch.num_workers();
+  Eigen::VectorXd grad(ac->vf().num_params());
   for (int epoch = 0; epoch < config.vf_iters; ++epoch) {
     const EpochOrder order = ShuffleEpoch(batch, config.vf_minibatch_size, rng);
+    const int rows = order.rows_per_minibatch / std::max(workers, 1);
     for (int k = 0; k < order.num_minibatches; ++k) {
-      GatherMinibatch(batch, order.order, k * order.rows_per_minibatch, order.rows_per_minibatch,
-                      &mb);
-      ValueLoss(ac->vf(), mb.inputs, mb.returns, &ws, &grad);
-      adam->Step(grad, config.vf_stepsize, tensors, theta);
-      ac->mutable_vf().SetParams(theta);
+      ParallelFor(pool, workers, [&](int w) {
+        TrpoChunk& c = ws->chunks[w];
+        c.mb_inputs.resize(batch.inputs.rows(), rows);
+        c.mb_returns.resize(rows);
+        const int* idx = order.order.data() + k * order.rows_per_minibatch + w * rows;
+        for (int i = 0; i < rows; ++i) {
+          c.mb_inputs.col(i) = batch.inputs.col(idx[i]);
+          c.mb_returns[i] = batch.returns[idx[i]];
+        }
+        ValueLoss(ac->vf(), c.mb_inputs, c.mb_returns, &c.vf, &c.vf_grad);
+      });
+      grad = ws->chunks[0].vf_grad;
+      for (int w = 1; w < workers; ++w) grad += ws->chunks[w].vf_grad;
+      if (workers > 1) grad /= static_cast<double>(workers);
+      adam->Step(grad, config.vf_stepsize, tensors, ac->mutable_vf().mutable_params());
     }
   }
 }
 
 }  // namespace
 
+SurrogateKl TrpoSurrogateAndKl(const ActorCritic& ac, const TrainingBatch& batch,
+                               double entropy_coef, Eigen::VectorXd* grad, TrpoWorkspace* ws,
+                               WorkerPool* pool) {
+  const int n = batch.size();
+  SB_CHECK(n > 0, "TRPO surrogate on an empty batch");
+  SizeChunks(batch, ws);
+  const int chunks = batch.num_workers();
+  const int R = batch.worker_rows();
+  ParallelFor(pool, chunks,
+              [&](int c) { EvaluateChunk(ac, batch, c * R, R, grad != nullptr, &ws->chunks[c]); });
+  double surrogate = 0.0, kl = 0.0;
+  for (int c = 0; c < chunks; ++c) {
+    surrogate += ws->chunks[c].surrogate_sum;
+    kl += ws->chunks[c].kl_sum;
+  }
+  SurrogateKl out;
+  out.surrogate = surrogate / n - entropy_coef * GaussianEntropy(ac.logstd());
+  out.kl = kl / n;
+  if (grad != nullptr) {
+    const int np = ac.pi().num_params();
+    grad->resize(ac.num_policy_params());
+    grad->head(np) = ws->chunks[0].grad;
+    Eigen::VectorXd d_logstd = ws->chunks[0].d_logstd;
+    for (int c = 1; c < chunks; ++c) {
+      grad->head(np) += ws->chunks[c].grad;
+      d_logstd += ws->chunks[c].d_logstd;
+    }
+    grad->tail(ac.act_dim()) = d_logstd - Eigen::VectorXd::Constant(ac.act_dim(), entropy_coef);
+  }
+  return out;
+}
+
 UpdateStats TrpoUpdate(const TrpoConfig& config, const TrainingBatch& batch, ActorCritic* ac,
-                       Adam* vf_adam, Rng* rng) {
+                       Adam* vf_adam, Rng* rng, TrpoWorkspace* ws, WorkerPool* pool) {
   SB_CHECK(vf_adam->num_params() == ac->vf().num_params(), "TRPO's value Adam must span vf");
   UpdateStats stats;
   if (batch.size() == 0) return stats;
+  TrpoWorkspace local;
+  if (ws == nullptr) ws = &local;
+  SizeChunks(batch, ws);
   const Eigen::VectorXd theta_old = ac->GetPolicyParams();
   Eigen::VectorXd g;
-  const double surrogate_before = TrpoSurrogate(*ac, batch, config.entropy_coef, &g);
-  double surrogate_after = surrogate_before;
+  const SurrogateKl before = TrpoSurrogateAndKl(*ac, batch, config.entropy_coef, &g, ws, pool);
+  double surrogate_after = before.surrogate;
+  double kl_after = before.kl;  // at theta_old (0 up to rounding)
   stats.step_accepted = false;
 
   // np.allclose(g, 0): every |g_i| <= 1e-8
   if (g.cwiseAbs().maxCoeff() > 1e-8) {
     const TrainingBatch sub = Subsample(batch, config.fvp_subsample);
-    Mlp::Workspace fisher_ws;
-    FisherForward(*ac, sub, &fisher_ws);
+    const int sub_rows = sub.worker_rows();
+    ParallelFor(pool, sub.num_workers(), [&](int c) {
+      ac->pi().Forward(sub.inputs.middleCols(c * sub_rows, sub_rows), &ws->chunks[c].fisher);
+    });
+    Eigen::VectorXd fv;
     const auto damped_fvp = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-      return FisherVectorProduct(*ac, v, sub.size(), &fisher_ws) + config.cg_damping * v;
+      ChunkedFisherProduct(*ac, sub, v, ws, pool, &fv);
+      return fv + config.cg_damping * v;
     };
     const Eigen::VectorXd step_dir = ConjugateGradient(damped_fvp, g, config.cg_iters);
     const double shs = 0.5 * step_dir.dot(damped_fvp(step_dir));
@@ -111,12 +240,15 @@ UpdateStats TrpoUpdate(const TrpoConfig& config, const TrainingBatch& batch, Act
       double step_size = 1.0;
       for (int k = 0; k < config.line_search_steps; ++k) {
         ac->SetPolicyParams(theta_old + step_size * full_step);
-        const double surrogate = TrpoSurrogate(*ac, batch, config.entropy_coef, nullptr);
-        const double kl = MeanKl(*ac, batch);
-        if (std::isfinite(surrogate) && std::isfinite(kl) &&
-            kl <= config.kl_accept_factor * config.max_kl && surrogate - surrogate_before >= 0.0) {
+        // one forward pass gives both the surrogate and the KL
+        const SurrogateKl at =
+            TrpoSurrogateAndKl(*ac, batch, config.entropy_coef, nullptr, ws, pool);
+        if (std::isfinite(at.surrogate) && std::isfinite(at.kl) &&
+            at.kl <= config.kl_accept_factor * config.max_kl &&
+            at.surrogate - before.surrogate >= 0.0) {
           stats.step_accepted = true;
-          surrogate_after = surrogate;
+          surrogate_after = at.surrogate;
+          kl_after = at.kl;
           break;
         }
         step_size *= 0.5;
@@ -125,8 +257,9 @@ UpdateStats TrpoUpdate(const TrpoConfig& config, const TrainingBatch& batch, Act
     }
   }
 
-  FitValue(config, batch, ac, vf_adam, rng);
-  ComputeDiagnostics(*ac, batch, &stats);
+  FitValue(config, batch, ac, vf_adam, rng, ws, pool);
+  // the policy did not change since kl_after was measured
+  ComputeDiagnostics(*ac, batch, &kl_after, &ws->diagnostics, pool, &stats);
   stats.policy_loss = -surrogate_after;
   return stats;
 }

@@ -13,11 +13,20 @@
 // Fisher-vector products are exact: at theta = theta_old the Hessian of mean KL(pi_old || pi)
 // is F = mean_j J_j' diag(1/sigma^2) J_j on the mean network (J_j = dmu(s_j)/dtheta) plus 2 I on
 // logstd, evaluated with one forward-mode (Jvp) and one reverse-mode pass per product.
+//
+// Data parallelism (docs/learning_results.md, throughput): every full-batch pass (surrogate,
+// gradient, KL, Fisher products, value diagnostics) is split into one chunk per worker segment
+// and the chunks' sums are added in worker order, and each value-fit step computes each
+// worker's minibatch gradient separately and averages them in worker order (as MpiAdam). The
+// chunks run on a WorkerPool when one is given; the result is the same bits with or without it.
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "common/rng.h"
 #include "rl/actor_critic.h"
 #include "rl/adam.h"
+#include "rl/parallel_for.h"
 #include "rl/training_batch.h"
 
 namespace sb::rl {
@@ -69,9 +78,42 @@ Eigen::VectorXd FisherVectorProduct(const ActorCritic& ac, const Eigen::VectorXd
                                     int num_samples, Mlp::Workspace* ws);
 void FisherForward(const ActorCritic& ac, const TrainingBatch& batch, Mlp::Workspace* ws);
 
+// Buffers of one chunk (worker segment) of TRPO's passes; kept across iterations so that no
+// pass allocates once the sizes have been seen.
+struct TrpoChunk {
+  Mlp::Workspace pi;          // forward at the parameters being evaluated
+  Mlp::Workspace fisher;      // forward at theta_old on the chunk's Fisher subsample
+  Mlp::Workspace vf;          // value network (fit minibatches, diagnostics)
+  Eigen::MatrixXd d_mean;     // dL/dmean of the chunk, or the weighted J v
+  Eigen::VectorXd d_logstd;   // dL/dlogstd of the chunk
+  Eigen::VectorXd grad;       // the chunk's share of the gradient or of F v (pi's parameters)
+  Eigen::VectorXd vf_grad;    // the chunk's value minibatch gradient
+  Eigen::MatrixXd mb_inputs;  // the chunk's value minibatch
+  Eigen::VectorXd mb_returns;
+  Eigen::ArrayXd inv_std, var_old, inv_2var;  // per action dimension
+  double surrogate_sum = 0.0;                 // sum_j r_j A_j over the chunk
+  double kl_sum = 0.0;                        // sum_j KL_j over the chunk
+};
+struct TrpoWorkspace {
+  std::vector<TrpoChunk> chunks;  // one per worker segment
+  DiagnosticsWorkspace diagnostics;
+};
+
+struct SurrogateKl {
+  double surrogate = 0.0;  // L(theta)
+  double kl = 0.0;         // mean KL(pi_old || pi_theta)
+};
+// L and mean KL from one forward pass per chunk, plus grad (num_policy_params) if not null:
+// the same quantities as TrpoSurrogate and MeanKl, to rounding. pool may be null.
+SurrogateKl TrpoSurrogateAndKl(const ActorCritic& ac, const TrainingBatch& batch,
+                               double entropy_coef, Eigen::VectorXd* grad, TrpoWorkspace* ws,
+                               WorkerPool* pool);
+
 // One TRPO iteration on batch (advantages already normalised): policy step, then the value
-// fit with vf_adam (spanning ac.vf().num_params()) and rng for the minibatch shuffles.
+// fit with vf_adam (spanning ac.vf().num_params()) and rng for the minibatch shuffles. ws and
+// pool may be null (then a local workspace, serially; the same result).
 UpdateStats TrpoUpdate(const TrpoConfig& config, const TrainingBatch& batch, ActorCritic* ac,
-                       Adam* vf_adam, Rng* rng);
+                       Adam* vf_adam, Rng* rng, TrpoWorkspace* ws = nullptr,
+                       WorkerPool* pool = nullptr);
 
 }  // namespace sb::rl

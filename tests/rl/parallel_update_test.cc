@@ -1,0 +1,215 @@
+// The data-parallel update (rl/parallel_for.h): the pool runs every task once, the fused
+// surrogate + KL pass equals the separate ones, and the chunked passes give the same bits with
+// and without a pool (and from run to run), and equal the serial formulas to rounding.
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "point_mass_env.h"
+#include "rl/gaussian.h"
+#include "rl/parallel_for.h"
+#include "rl/ppo.h"
+#include "rl/training_batch.h"
+#include "rl/trpo.h"
+
+namespace sb::rl {
+namespace {
+
+ActorCritic Policy(uint64_t seed) {
+  testing::PointMassEnv env;
+  NetworkConfig c;
+  c.hidden_size = 7;
+  Rng rng(seed);
+  ActorCritic ac(env.spec(), DefaultInputGroups(env.spec()), c, &rng);
+  ac.mutable_logstd() << 0.2, -0.3;
+  for (int i = 0; i < ac.pi().W(2).size(); ++i)
+    ac.mutable_pi().mutable_W(2).data()[i] = rng.Uniform(-1, 1);
+  return ac;
+}
+
+// W segments of `rows` rows each, old policy = ac, ratios != 1 after a parameter change.
+TrainingBatch Batch(const ActorCritic& ac, int workers, int rows, Rng* rng) {
+  const int n = workers * rows;
+  Eigen::MatrixXd obs(ac.obs_dim(), n), actions(ac.act_dim(), n);
+  for (int k = 0; k < obs.size(); ++k) obs.data()[k] = rng->Uniform(-2.0, 2.0);
+  for (int k = 0; k < actions.size(); ++k) actions.data()[k] = rng->Normal();
+  Eigen::VectorXd adv(n), ret(n);
+  for (int j = 0; j < n; ++j) {
+    adv[j] = rng->Uniform(-1.0, 1.0);
+    ret[j] = rng->Uniform(-1.0, 1.0);
+  }
+  return MakeTrainingBatch(ac, obs, actions, adv, ret, rows, nullptr);
+}
+
+void Perturb(ActorCritic* ac, Rng* rng) {
+  Eigen::VectorXd theta = ac->GetPolicyParams();
+  for (int i = 0; i < theta.size(); ++i) theta[i] += 0.05 * rng->Uniform(-1.0, 1.0);
+  ac->SetPolicyParams(theta);
+}
+
+double RelErr(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
+}
+
+TEST_CASE("worker pool: every task runs once; the lowest failing task's exception is rethrown") {
+  WorkerPool pool(3);
+  CHECK(pool.num_threads() == 3);
+  for (int round = 0; round < 50; ++round) {
+    std::vector<std::atomic<int>> hits(round % 7 + 1);
+    pool.Run(static_cast<int>(hits.size()), [&](int i) { hits[i].fetch_add(1); });
+    for (const auto& h : hits) CHECK(h.load() == 1);
+  }
+  std::vector<int> out(10, 0);
+  ParallelFor(&pool, 10, [&](int i) { out[i] = i * i; });
+  for (int i = 0; i < 10; ++i) CHECK(out[i] == i * i);
+  ParallelFor(nullptr, 10, [&](int i) { out[i] = -i; });  // serial fallback
+  CHECK(out[9] == -9);
+  CHECK_THROWS_WITH(pool.Run(6,
+                             [](int i) {
+                               if (i == 2 || i == 4) throw std::runtime_error(std::to_string(i));
+                             }),
+                    "2");
+  // still usable after a failure
+  int sum = 0;
+  std::vector<int> part(4, 0);
+  pool.Run(4, [&](int i) { part[i] = i + 1; });
+  for (int p : part) sum += p;
+  CHECK(sum == 10);
+}
+
+TEST_CASE("trpo: the fused surrogate + KL pass equals TrpoSurrogate and MeanKl (W = 1 and 3)") {
+  for (int workers : {1, 3}) {
+    CAPTURE(workers);
+    ActorCritic ac = Policy(5);
+    Rng rng(6);
+    const TrainingBatch b = Batch(ac, workers, 40, &rng);
+    Perturb(&ac, &rng);
+    Eigen::VectorXd g_sep, g_fused;
+    const double surrogate = TrpoSurrogate(ac, b, 0.01, &g_sep);
+    const double kl = MeanKl(ac, b);
+    TrpoWorkspace ws;
+    const SurrogateKl fused = TrpoSurrogateAndKl(ac, b, 0.01, &g_fused, &ws, nullptr);
+    CHECK(fused.surrogate == doctest::Approx(surrogate).epsilon(1e-12));
+    CHECK(fused.kl == doctest::Approx(kl).epsilon(1e-12));
+    CHECK(kl > 1e-4);
+    CHECK(RelErr(g_fused, g_sep) < 1e-12);
+    // without the gradient: the same surrogate and KL, bit for bit
+    const SurrogateKl no_grad = TrpoSurrogateAndKl(ac, b, 0.01, nullptr, &ws, nullptr);
+    CHECK(no_grad.surrogate == fused.surrogate);
+    CHECK(no_grad.kl == fused.kl);
+  }
+}
+
+TEST_CASE("trpo: chunked passes and a whole update give the same bits with and without a pool") {
+  ActorCritic ac = Policy(7);
+  Rng rng(8);
+  const TrainingBatch b = Batch(ac, 2, 300, &rng);
+  WorkerPool pool(2);
+
+  ActorCritic moved = ac;
+  Perturb(&moved, &rng);
+  TrpoWorkspace ws1, ws2;
+  Eigen::VectorXd g1, g2;
+  const SurrogateKl a = TrpoSurrogateAndKl(moved, b, 0.0, &g1, &ws1, nullptr);
+  const SurrogateKl p = TrpoSurrogateAndKl(moved, b, 0.0, &g2, &ws2, &pool);
+  CHECK(a.surrogate == p.surrogate);
+  CHECK(a.kl == p.kl);
+  CHECK(g1 == g2);
+
+  TrpoConfig config;
+  UpdateStats stats[3];
+  ActorCritic after[3] = {ac, ac, ac};
+  for (int run = 0; run < 3; ++run) {
+    Adam adam(ac.vf().num_params(), config.vf_adam);
+    Rng update_rng(9);
+    TrpoWorkspace ws;
+    stats[run] =
+        TrpoUpdate(config, b, &after[run], &adam, &update_rng, &ws, run == 0 ? nullptr : &pool);
+  }
+  CHECK(stats[0].step_accepted);
+  for (int run = 1; run < 3; ++run) {
+    CHECK(after[run].GetParams() == after[0].GetParams());
+    CHECK(stats[run].kl == stats[0].kl);
+    CHECK(stats[run].policy_loss == stats[0].policy_loss);
+    CHECK(stats[run].value_loss == stats[0].value_loss);
+    CHECK(stats[run].explained_variance == stats[0].explained_variance);
+  }
+  // the reported KL is the line search's, which a fresh diagnostics pass reproduces
+  UpdateStats fresh;
+  ComputeDiagnostics(after[0], b, &fresh);
+  CHECK(stats[0].kl == doctest::Approx(fresh.kl).epsilon(1e-12));
+  CHECK(stats[0].value_loss == doctest::Approx(fresh.value_loss).epsilon(1e-12));
+  CHECK(stats[0].explained_variance == doctest::Approx(fresh.explained_variance).epsilon(1e-12));
+  CHECK(stats[0].entropy == fresh.entropy);
+}
+
+TEST_CASE("ppo: an update gives the same bits with and without a pool; diagnostics match") {
+  ActorCritic ac = Policy(11);
+  Rng rng(12);
+  const TrainingBatch b = Batch(ac, 2, 200, &rng);
+  WorkerPool pool(2);
+  PpoConfig config;
+  config.epochs = 3;
+  UpdateStats stats[2];
+  ActorCritic after[2] = {ac, ac};
+  for (int run = 0; run < 2; ++run) {
+    Adam adam(ac.num_params(), config.adam);
+    Rng update_rng(13);
+    PpoUpdateWorkspace ws;
+    stats[run] =
+        PpoUpdate(config, 1.0, b, &after[run], &adam, &update_rng, &ws, run == 0 ? nullptr : &pool);
+    CHECK(adam.t() == 3 * (200 / 64));
+  }
+  CHECK(after[1].GetParams() == after[0].GetParams());
+  CHECK(after[0].GetParams() != ac.GetParams());
+  CHECK(stats[1].policy_loss == stats[0].policy_loss);
+  CHECK(stats[1].clipfrac == stats[0].clipfrac);
+  CHECK(stats[1].kl == stats[0].kl);
+  UpdateStats fresh;
+  ComputeDiagnostics(after[0], b, &fresh);
+  CHECK(stats[0].kl == doctest::Approx(fresh.kl).epsilon(1e-12));
+  CHECK(stats[0].value_loss == doctest::Approx(fresh.value_loss).epsilon(1e-12));
+}
+
+TEST_CASE("training batch: the chunked MakeTrainingBatch equals the whole-batch one") {
+  ActorCritic ac = Policy(14);
+  Rng rng(15);
+  const int n = 3 * 50;
+  Eigen::MatrixXd obs(ac.obs_dim(), n), actions(ac.act_dim(), n);
+  for (int k = 0; k < obs.size(); ++k) obs.data()[k] = rng.Uniform(-2.0, 2.0);
+  for (int k = 0; k < actions.size(); ++k) actions.data()[k] = rng.Normal();
+  const Eigen::VectorXd adv = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+  const Eigen::VectorXd ret = Eigen::VectorXd::LinSpaced(n, 2.0, 0.0);
+  ac.mutable_normalizer().Update(obs);
+  const TrainingBatch whole = MakeTrainingBatch(ac, obs, actions, adv, ret);
+  WorkerPool pool(2);
+  const TrainingBatch serial = MakeTrainingBatch(ac, obs, actions, adv, ret, 50, nullptr);
+  const TrainingBatch pooled = MakeTrainingBatch(ac, obs, actions, adv, ret, 50, &pool);
+  CHECK(serial.rows_per_worker == 50);
+  CHECK(serial.inputs == whole.inputs);
+  CHECK(serial.actions == whole.actions);
+  CHECK(RelErr(Eigen::Map<const Eigen::VectorXd>(serial.old_mean.data(), serial.old_mean.size()),
+               Eigen::Map<const Eigen::VectorXd>(whole.old_mean.data(), whole.old_mean.size())) <
+        1e-14);
+  CHECK(RelErr(serial.old_logp, whole.old_logp) < 1e-14);
+  CHECK(pooled.inputs == serial.inputs);
+  CHECK(pooled.old_mean == serial.old_mean);
+  CHECK(pooled.old_logp == serial.old_logp);
+  // the chunked diagnostics equal the serial ones, and are the same bits with the pool
+  UpdateStats s1, s2, s3;
+  ComputeDiagnostics(ac, serial, &s1);
+  DiagnosticsWorkspace d1, d2;
+  ComputeDiagnostics(ac, serial, nullptr, &d1, nullptr, &s2);
+  ComputeDiagnostics(ac, serial, nullptr, &d2, &pool, &s3);
+  CHECK(s2.value_loss == doctest::Approx(s1.value_loss).epsilon(1e-12));
+  CHECK(s2.explained_variance == doctest::Approx(s1.explained_variance).epsilon(1e-12));
+  CHECK(std::abs(s2.kl - s1.kl) < 1e-15);
+  CHECK(s3.value_loss == s2.value_loss);
+  CHECK(s3.kl == s2.kl);
+}
+
+}  // namespace
+}  // namespace sb::rl
