@@ -35,14 +35,14 @@ driver_log=$RUNS_DIR/primitives_driver.log
 
 # name task algo env-steps min-speed max-speed (speeds in m/s; "-" = no speed criterion)
 # Order: Patrol's primitives first (forward, backward, balance: the cheapest complex task to
-# complete), then jump (walker-hurdle; it did not reach its criterion in 10 M steps under v1, so
-# it gets 20 M), the PPO comparison, then crawl (obstacle course).
+# complete), the PPO comparison on forward, then jump (walker-hurdle; it did not reach its
+# criterion in 10 M steps under v1, so it gets 20 M), then crawl (obstacle course).
 RUNS=(
   "walker-forward-trpo walker-forward trpo 10000000 2 -"
   "walker-backward-trpo walker-backward trpo 10000000 - -2"
   "walker-balance-trpo walker-balance trpo 10000000 - -"
-  "walker-jump-trpo walker-jump trpo 20000000 - -"
   "walker-forward-ppo walker-forward ppo 10000000 2 -"
+  "walker-jump-trpo walker-jump trpo 20000000 - -"
   "walker-crawl-trpo walker-crawl trpo 10000000 - -"
   "jaco-pick-trpo jaco-pick trpo 10000000 - -"
   "jaco-catch-trpo jaco-catch trpo 10000000 - -"

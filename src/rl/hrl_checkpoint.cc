@@ -8,7 +8,7 @@
 //   pp.<p>.initiation.{rows,crc}                 checked on load (the set comes from its file)
 //   buf.<p>.{success,failure}.{size,head,data}, buf.<p>.success.labels
 //                                                float32 rows as raw little-endian bytes
-//   rng.update, rng.predictor, worker.<w>.rng, counters.{iteration,env_steps,wall_s}
+//   rng.update, rng.predictor.<p>, worker.<w>.rng, counters.{iteration,env_steps,wall_s}
 #include <bit>
 #include <cstring>
 
@@ -207,7 +207,8 @@ void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) cons
     out.PutString(P("buf", i, "failure.data"), FloatsToBytes(f.data()));
   }
   out.PutU64s("rng.update", RngToU64s(update_rng_.GetState()));
-  out.PutU64s("rng.predictor", RngToU64s(predictor_rng_.GetState()));
+  for (size_t p = 0; p < predictor_rngs_.size(); ++p)
+    out.PutU64s("rng.predictor." + std::to_string(p), RngToU64s(predictor_rngs_[p].GetState()));
   for (const auto& w : workers_)
     out.PutU64s("worker." + std::to_string(w->index) + ".rng", RngToU64s(w->rng.GetState()));
   out.PutInt("counters.iteration", iteration_);
@@ -268,7 +269,9 @@ void HrlTrainer::LoadCheckpoint(const std::string& path) {
                                           {}, nf, in.GetInt(P("buf", i, "failure.head")));
   }
   const Rng::State update = RngFromU64s(in.GetU64s("rng.update", 6));
-  const Rng::State predictor = RngFromU64s(in.GetU64s("rng.predictor", 6));
+  std::vector<Rng::State> predictor_rngs;
+  for (size_t p = 0; p < predictor_rngs_.size(); ++p)
+    predictor_rngs.push_back(RngFromU64s(in.GetU64s("rng.predictor." + std::to_string(p), 6)));
   std::vector<Rng::State> worker_rngs;
   for (const auto& w : workers_)
     worker_rngs.push_back(
@@ -285,7 +288,8 @@ void HrlTrainer::LoadCheckpoint(const std::string& path) {
   predictor_adam_ = std::move(predictor_adam);
   buffers_ = std::move(buffers);
   update_rng_.SetState(update);
-  predictor_rng_.SetState(predictor);
+  for (size_t p = 0; p < predictor_rngs_.size(); ++p)
+    predictor_rngs_[p].SetState(predictor_rngs[p]);
   for (size_t w = 0; w < workers_.size(); ++w) workers_[w]->rng.SetState(worker_rngs[w]);
   iteration_ = static_cast<int>(iteration);
   env_steps_ = env_steps;

@@ -1,6 +1,7 @@
 #include "rl/hrl_trainer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -47,11 +48,36 @@ std::vector<std::string> TransitionInputGroups(const env::EnvSpec& complex_spec,
   return out;
 }
 
+namespace {
+
+// Runs independent tasks on up to `threads` threads (the caller's included); rethrows the first
+// task's exception, in task order, after all have finished.
+void RunConcurrently(int threads, const std::vector<std::function<void()>>& tasks) {
+  const int n = static_cast<int>(tasks.size());
+  std::vector<std::exception_ptr> errors(n);
+  std::atomic<int> next{0};
+  const auto drain = [&]() {
+    for (int i = next++; i < n; i = next++) {
+      try {
+        tasks[i]();
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(threads, n); ++t) pool.emplace_back(drain);
+  drain();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace
+
 HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
                        const std::vector<Eigen::MatrixXd>& initiation_sets)
-    : config_(config),
-      update_rng_(MixSeed(config.seed, kUpdateStream)),
-      predictor_rng_(MixSeed(config.seed, kPredictorStream)) {
+    : config_(config), update_rng_(MixSeed(config.seed, kUpdateStream)) {
   config_.Validate();
   method_ = config_.Method();
 
@@ -92,6 +118,7 @@ HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
                          " values is longer than the task's (" + std::to_string(spec_.obs_dim) +
                          ")");
       predictors_.emplace_back(n, config_.proximity, &init_rng);
+      predictor_rngs_.emplace_back(MixSeed(MixSeed(config_.seed, kPredictorStream), p));
       predictor_adam_.push_back(MakeProximityAdam(predictors_.back(), config_.proximity));
       buffers_.emplace_back(n, config_.buffer_capacity);
       const Eigen::MatrixXd none(n, 0);
@@ -260,12 +287,11 @@ HrlIterationStats HrlTrainer::RunIteration() {
     ps.predictor_loss = ps.mean_p_success = ps.mean_p_failure = kNaN;
   }
 
-  // The predictors and the transition policies train on disjoint state with their own RNG
-  // streams (this iteration's rewards were computed at collection), so with W > 1 the two
-  // phases run on two threads and give the same bits as one after the other.
-  const auto train_predictors = [&]() {
-    if (!UsesPredictors(method_)) return;
-    for (int p = 0; p < K; ++p) {
+  // Each predictor and the transition policies train on disjoint state with their own RNG
+  // streams (this iteration's rewards were computed at collection), so they run as independent
+  // tasks on W threads and give the same bits in any order.
+  const auto train_predictor = [&](int p) {
+    {
       PrimitiveIterationStats& ps = stats.primitives[p];
       ProximityPredictor& pred = predictors_[p];
       if (!pred_states[p].empty()) {
@@ -276,7 +302,7 @@ HrlIterationStats HrlTrainer::RunIteration() {
       ps.success_buffer = buffers_[p].success().size();
       ps.failure_buffer = buffers_[p].failure().size();
       ps.initiation_set = buffers_[p].initiation().size();
-      if (!buffers_[p].CanSample() || config_.proximity.steps == 0) continue;
+      if (!buffers_[p].CanSample() || config_.proximity.steps == 0) return;
       const int n = config_.proximity.batch_size * W;
       const std::vector<ParamSegment> tensors = pred.net().Tensors();
       ProximityPredictor::Workspace ws;
@@ -285,8 +311,8 @@ HrlIterationStats HrlTrainer::RunIteration() {
       Eigen::VectorXd theta = pred.net().params();
       double loss = 0.0, fs = 0.0, ff = 0.0;
       for (int s = 0; s < config_.proximity.steps; ++s) {
-        buffers_[p].SampleFailure(n, &predictor_rng_, &Xf);
-        buffers_[p].SampleSuccess(n, &predictor_rng_, &Xs, &v);
+        buffers_[p].SampleFailure(n, &predictor_rngs_[p], &Xf);
+        buffers_[p].SampleSuccess(n, &predictor_rngs_[p], &Xs, &v);
         const ProximityLossTerms t = ProximityLoss(pred, Xs, v, Xf, &ws, &grad);
         predictor_adam_[p].Step(grad, config_.proximity.learning_rate, tensors, theta);
         pred.mutable_net().SetParams(theta);
@@ -331,28 +357,10 @@ HrlIterationStats HrlTrainer::RunIteration() {
     }
   };
 
-  if (W > 1) {
-    std::exception_ptr predictor_error;
-    std::thread predictor_thread([&]() {
-      try {
-        train_predictors();
-      } catch (...) {
-        predictor_error = std::current_exception();
-      }
-    });
-    std::exception_ptr transition_error;
-    try {
-      train_transitions();
-    } catch (...) {
-      transition_error = std::current_exception();
-    }
-    predictor_thread.join();
-    if (predictor_error) std::rethrow_exception(predictor_error);
-    if (transition_error) std::rethrow_exception(transition_error);
-  } else {
-    train_predictors();
-    train_transitions();
-  }
+  std::vector<std::function<void()>> tasks = {train_transitions};
+  if (UsesPredictors(method_))
+    for (int p = 0; p < K; ++p) tasks.push_back([&train_predictor, p]() { train_predictor(p); });
+  RunConcurrently(W, tasks);
 
   ++iteration_;
   env_steps_ += steps;

@@ -12,9 +12,9 @@
 //      (transition_ppo.h).
 // Everything random comes from explicit streams: worker w's episodes and transition sampling
 // from Rng(MixSeed(seed, w)), network initialisation from MixSeed(seed, kInitStream), PPO
-// shuffles from MixSeed(seed, kUpdateStream), buffer sampling from MixSeed(seed,
-// kPredictorStream); so a run is reproducible for a given (seed, W), and a checkpoint (which holds
-// every state, the buffers included) resumes it bit for bit.
+// shuffles from MixSeed(seed, kUpdateStream), predictor p's buffer sampling from
+// MixSeed(MixSeed(seed, kPredictorStream), p); so a run is reproducible for a given (seed, W), and
+// a checkpoint (which holds every state, the buffers included) resumes it bit for bit.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -122,7 +122,8 @@ class HrlTrainer {
   std::vector<ProximityBuffers> buffers_;
   std::vector<int64_t> initiation_rows_;
   std::vector<uint32_t> initiation_crc_;
-  Rng update_rng_, predictor_rng_;
+  Rng update_rng_;
+  std::vector<Rng> predictor_rngs_;  // one per primitive: the predictors train in parallel
   int iteration_ = 0;
   int64_t env_steps_ = 0;
   double wall_s_ = 0.0;
