@@ -3,12 +3,20 @@
 # and PPO iterations (collection + GAE + normaliser + update) with W = 1 and W = 2, next to the
 # raw single-thread env stepping rate of `skillbridge bench env`. Fresh runs from seed 1, the
 # reference's 10000 steps per worker per iteration; each configuration is run REPEATS times and
-# the median, min and max of env_steps_per_s (train-skill --json: steps / wall time of the call,
-# network initialisation and checkpoint writes included) are printed.
+# the median, min and max are printed of
+#   - env steps/s over whole iterations: env steps / train_wall_s_total of train-skill --json
+#     (the iterations' own wall time: no process start, network initialisation or checkpoint
+#     writes), its ratio to the raw rate, and W = 2 / W = 1;
+#   - CPU per env step (user + sys of the process, /usr/bin/time, all threads), start-up
+#     removed by subtracting a 1-iteration run: (cpu(ITERS) - cpu(1)) / ((ITERS - 1) W steps),
+#     and the learner overhead 1 - raw_cpu_per_step / train_cpu_per_step with raw_cpu_per_step
+#     = 1 / raw rate (the raw bench is one thread, so on an idle core its wall time is its CPU).
+# The wall-clock figures are only meaningful on an idle machine (2 cores for W = 2); the CPU
+# figures much less depend on the load.
 #
 #   scripts/bench_train.sh [task]      (env: SB, ITERS=3, REPEATS=3, STEPS_PER_WORKER=10000,
 #                                       ALGOS="trpo ppo", OUT=bench_train.csv)
-# Prints the load average before and after: the figures are only comparable on a quiet machine.
+# About 2 minutes on an idle 2-core machine with the defaults.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/../build-skills/skillbridge}
@@ -18,6 +26,8 @@ REPEATS=${REPEATS:-3}
 STEPS_PER_WORKER=${STEPS_PER_WORKER:-10000}
 ALGOS=${ALGOS:-trpo ppo}
 OUT=${OUT:-bench_train.csv}
+[ "$ITERS" -ge 2 ] || { echo "ITERS must be >= 2 (a 1-iteration run is subtracted)" >&2; exit 2; }
+[ -x /usr/bin/time ] || { echo "needs /usr/bin/time (Debian package: time)" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -29,34 +39,53 @@ median_min_max() {
   python3 -c '
 import statistics, sys
 x = sorted(float(v) for v in sys.argv[1:])
-print(f"{statistics.median(x):.0f} {x[0]:.0f} {x[-1]:.0f}")' "$@"
+print(f"{statistics.median(x):.6g} {x[0]:.6g} {x[-1]:.6g}")' "$@"
+}
+json_field() { python3 -c 'import json,sys; print(json.loads(sys.argv[1])[sys.argv[2]])' "$1" "$2"; }
+
+# runs train-skill; prints "<env steps/s over iterations> <cpu seconds>"
+train() {
+  local algo=$1 w=$2 iters=$3 dir=$4 json cpu
+  json=$(/usr/bin/time -o "$dir.time" -f "%U %S" "$SB" train-skill --task "$task" --algo "$algo" \
+    --workers "$w" --seed 1 --run "$dir" \
+    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$iters" --json --quiet)
+  cpu=$(awk '{print $1 + $2}' "$dir.time")
+  python3 -c 'import json,sys; j=json.loads(sys.argv[1]); print(j["env_steps"] / j["train_wall_s_total"], sys.argv[2])' "$json" "$cpu"
 }
 
 raw=$("$SB" bench env --task "$task" --steps 5000 --repeats 5 --json)
-raw_rate=$(python3 -c 'import json,sys; print(round(json.loads(sys.argv[1])["env_steps_per_s"]))' "$raw")
-echo "raw env stepping (bench env, 1 thread, smooth-noise actions): $raw_rate env steps/s"
-echo "config,workers,median_steps_per_s,min,max,ratio_to_raw" >"$OUT"
-echo "raw,1,$raw_rate,,,1.00" >>"$OUT"
+raw_rate=$(json_field "$raw" env_steps_per_s)
+raw_us=$(python3 -c "print(1e6 / $raw_rate)")
+printf 'raw env stepping (bench env, 1 thread, smooth-noise actions): %.0f env steps/s, %.1f us/step\n' \
+  "$raw_rate" "$raw_us"
+echo "config,workers,median_steps_per_s,min,max,ratio_to_raw,cpu_us_per_step,cpu_overhead" >"$OUT"
+printf 'raw,1,%.0f,,,1.00,%.1f,\n' "$raw_rate" "$raw_us" >>"$OUT"
 
 declare -A median
 for algo in $ALGOS; do
   for w in 1 2; do
-    rates=()
+    rates=() cpus=()
     for r in $(seq 1 "$REPEATS"); do
-      dir=$tmp/$algo-w$w-$r
-      json=$("$SB" train-skill --task "$task" --algo "$algo" --workers "$w" --seed 1 \
-        --run "$dir" --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS" --json --quiet)
-      rates+=("$(python3 -c 'import json,sys; print(json.loads(sys.argv[1])["env_steps_per_s"])' "$json")")
+      read -r rate cpu <<<"$(train "$algo" "$w" "$ITERS" "$tmp/$algo-w$w-$r")"
+      rates+=("$rate")
+      cpus+=("$cpu")
     done
+    read -r _ cpu1 <<<"$(train "$algo" "$w" 1 "$tmp/$algo-w$w-one")"
     read -r med lo hi <<<"$(median_min_max "${rates[@]}")"
+    read -r cpu_med _ _ <<<"$(median_min_max "${cpus[@]}")"
     median[$algo-$w]=$med
-    ratio=$(python3 -c "print(f'{$med / $raw_rate:.2f}')")
-    echo "$algo W=$w: $med env steps/s (min $lo, max $hi), ${ratio}x the raw env rate"
-    echo "$algo,$w,$med,$lo,$hi,$ratio" >>"$OUT"
+    read -r ratio us overhead <<<"$(python3 -c "
+us = 1e6 * ($cpu_med - $cpu1) / (($ITERS - 1) * $w * $STEPS_PER_WORKER)
+over = f'{100 * (1 - $raw_us / us):.0f}' if us > 0 else 'n/a'  # too short to resolve
+print(f'{$med / $raw_rate:.2f} {us:.1f} {over}')")"
+    printf '%s W=%s: %.0f env steps/s over iterations (min %.0f, max %.0f), %sx the raw rate; CPU %s us/step (%s%% over raw)\n' \
+      "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" "$overhead"
+    printf '%s,%s,%.0f,%.0f,%.0f,%s,%s,%s\n' "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" \
+      "$overhead" >>"$OUT"
   done
   python3 -c "
 m1, m2, raw = ${median[$algo-1]}, ${median[$algo-2]}, $raw_rate
-print(f'$algo: learner overhead at W=1 {100 * (1 - m1 / raw):.0f}% of the raw rate; W=2 / W=1 = {m2 / m1:.2f}x')"
+print(f'$algo: wall-clock learner overhead at W=1 {100 * (1 - m1 / raw):.0f}% of the raw rate (target < 25%); W=2 / W=1 = {m2 / m1:.2f}x (target >= 1.8x)')"
 done
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "table: $OUT"

@@ -1,8 +1,13 @@
 // The data-parallel update (rl/parallel_for.h): the pool runs every task once, the fused
 // surrogate + KL pass equals the separate ones, and the chunked passes give the same bits with
 // and without a pool (and from run to run), and equal the serial formulas to rounding.
+#include <array>
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <ctime>
+
+#include <time.h>
 #include <stdexcept>
 #include <vector>
 
@@ -209,6 +214,57 @@ TEST_CASE("training batch: the chunked MakeTrainingBatch equals the whole-batch 
   CHECK(std::abs(s2.kl - s1.kl) < 1e-15);
   CHECK(s3.value_loss == s2.value_loss);
   CHECK(s3.kl == s2.kl);
+}
+
+// Walker-sized networks (17 inputs, 6 actions, 2 x 32 tanh) and a W = 2 batch of 2 x 10000 rows:
+// wall and process CPU time of a TRPO and a PPO update with and without a pool of 2 threads
+// (the results are the same bits). Run by hand: test_rl -tc="bench: update*" -ns.
+TEST_CASE("bench: update with and without a pool (walker sizes, W = 2)" * doctest::skip()) {
+  env::EnvSpec spec;
+  spec.task = "bench";
+  spec.obs_dim = 17;
+  spec.act_dim = 6;
+  spec.obs_groups = {{"obs", 0, 17}};
+  Rng init(1);
+  const ActorCritic ac(spec, {"obs"}, NetworkConfig{}, &init);
+  Rng rng(2);
+  const TrainingBatch b = Batch(ac, 2, 10000, &rng);
+  WorkerPool pool(2);
+  const auto thread_cpu = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
+  // wall, process CPU (all threads), and CPU of this (the calling) thread
+  const auto time = [&](auto&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    const double m0 = thread_cpu();
+    f();
+    const double main = thread_cpu() - m0;
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::array<double, 3>{wall, cpu, main};
+  };
+  for (int rep = 0; rep < 3; ++rep) {
+    for (WorkerPool* p : {static_cast<WorkerPool*>(nullptr), &pool}) {
+      ActorCritic trpo_ac = ac, ppo_ac = ac;
+      TrpoConfig tc;
+      Adam vf_adam(ac.vf().num_params(), tc.vf_adam);
+      Rng r1(3), r2(3);
+      TrpoWorkspace tws;
+      const auto t = time([&] { TrpoUpdate(tc, b, &trpo_ac, &vf_adam, &r1, &tws, p); });
+      PpoConfig pc;
+      Adam adam(ac.num_params(), pc.adam);
+      PpoUpdateWorkspace pws;
+      const auto q = time([&] { PpoUpdate(pc, 1.0, b, &ppo_ac, &adam, &r2, &pws, p); });
+      MESSAGE((p ? "pool of 2" : "serial   ")
+              << ": TRPO update " << t[0] << " s wall, " << t[1] << " s CPU, " << t[2]
+              << " s CPU on the calling thread; PPO update " << q[0] << " s wall, " << q[1]
+              << " s CPU, " << q[2] << " s on the calling thread");
+    }
+  }
 }
 
 }  // namespace
