@@ -170,7 +170,7 @@ void Mlp::Backward(const Eigen::Ref<const Eigen::MatrixXd>& dY, Workspace* ws,
            "dY must match the last forward pass");
   const int L = num_layers();
   // delta[l+1] holds dLoss/d(pre-activation of layer l)
-  ws->delta[L] = dY;
+  if (dY.data() != ws->delta[L].data()) ws->delta[L] = dY;  // callers may pass delta[L] itself
   for (int l = L - 1; l >= 0; --l) {
     Eigen::MatrixXd& d = ws->delta[l + 1];
     MultiplyByDerivative(activations_[l], ws->a[l + 1], &d);

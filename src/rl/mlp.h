@@ -81,7 +81,8 @@ class Mlp {
   // which stay in ws until the next call.
   const Eigen::MatrixXd& Forward(const Eigen::Ref<const Eigen::MatrixXd>& X, Workspace* ws) const;
   // After Forward on ws: given dY = dLoss/dOutputs (output_size x B), writes dLoss/dparams into
-  // grad (num_params) and, if dX is not null, dLoss/dX (input_size x B) into *dX.
+  // grad (num_params) and, if dX is not null, dLoss/dX (input_size x B) into *dX. dY may be
+  // ws->delta.back() itself (it is copied there otherwise).
   void Backward(const Eigen::Ref<const Eigen::MatrixXd>& dY, Workspace* ws,
                 Eigen::Ref<Eigen::VectorXd> grad, Eigen::MatrixXd* dX = nullptr) const;
   // After Forward on ws: the directional derivative of the outputs along the parameter

@@ -8,51 +8,75 @@
 
 namespace sb::rl {
 
+namespace {
+constexpr double kLog2Pi = 1.8378770664093454836;  // log(2 pi), as rl/gaussian.cc
+}  // namespace
+
 PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
                      double entropy_coef, double value_coef, PpoWorkspace* ws,
                      Eigen::VectorXd* grad) {
   const int B = mb.size();
   SB_CHECK(B > 0, "PPO loss on an empty minibatch");
+  SB_CHECK(mb.actions.rows() == ac.act_dim() && mb.actions.cols() == B,
+           "PPO loss: actions do not match the minibatch");
   const double inv_b = 1.0 / B;
   PpoLossTerms out;
 
-  // policy: clipped surrogate
+  // policy: clipped surrogate, log pi and its derivatives as rl/gaussian.cc, one column at a
+  // time into buffers of ws (no allocation once ws has seen this minibatch size):
+  // z = (a - mu) / sigma, log pi = -z.z / 2 - d log(2 pi) / 2 - sum log sigma,
+  // dlog pi / dmu = z / sigma, dlog pi / dlogstd = z^2 - 1
   const Eigen::MatrixXd& mean = ac.pi().Forward(mb.inputs, &ws->pi);
-  const Eigen::VectorXd logp = GaussianLogProb(mean, ac.logstd(), mb.actions);
-  Eigen::VectorXd d_logp(B);  // dL/dlog pi per column
+  const Eigen::VectorXd& ls = ac.logstd();
+  const int d = ac.act_dim();
+  ws->inv_std = (-ls.array()).exp();
+  const double logp_const = -0.5 * d * kLog2Pi - ls.sum();
+  if (grad != nullptr) {
+    ws->d_mean.resize(d, B);
+    ws->d_ls.setZero(d);
+  }
   int clipped = 0;
   for (int j = 0; j < B; ++j) {
-    const double r = std::exp(logp[j] - mb.old_logp[j]);
+    double quad = 0.0;
+    for (int i = 0; i < d; ++i) {
+      const double z = (mb.actions(i, j) - mean(i, j)) * ws->inv_std[i];
+      quad += z * z;
+    }
+    const double r = std::exp(-0.5 * quad + logp_const - mb.old_logp[j]);
     const double a = mb.advantages[j];
     const double surr1 = r * a;
     const double surr2 = std::clamp(r, 1.0 - clip, 1.0 + clip) * a;
     out.policy -= std::min(surr1, surr2) * inv_b;
+    if (std::abs(r - 1.0) > clip) ++clipped;
+    if (grad == nullptr) continue;
     // the min takes surr1 (gradient r A) unless the clipped term is smaller, which happens only
     // when r is outside the clip range, where the clipped term is flat
-    d_logp[j] = surr1 <= surr2 ? -r * a * inv_b : 0.0;
-    if (std::abs(r - 1.0) > clip) ++clipped;
+    const double d_logp = surr1 <= surr2 ? -r * a * inv_b : 0.0;  // dL/dlog pi of column j
+    for (int i = 0; i < d; ++i) {
+      const double z = (mb.actions(i, j) - mean(i, j)) * ws->inv_std[i];
+      ws->d_mean(i, j) = z * ws->inv_std[i] * d_logp;
+      ws->d_ls[i] += (z * z - 1.0) * d_logp;
+    }
   }
   out.clipfrac = static_cast<double>(clipped) * inv_b;
-  out.entropy = GaussianEntropy(ac.logstd());
+  out.entropy = GaussianEntropy(ls);
 
   // value
   const Eigen::MatrixXd& v = ac.vf().Forward(mb.inputs, &ws->vf);
-  const Eigen::RowVectorXd err = v.row(0) - mb.returns.transpose();
-  out.value = err.squaredNorm() * inv_b;
+  ws->err = v.row(0) - mb.returns.transpose();
+  out.value = ws->err.squaredNorm() * inv_b;
   out.total = out.policy - entropy_coef * out.entropy + value_coef * out.value;
   if (grad == nullptr) return out;
 
-  // backward: dL/dmean and dL/dlogstd through log pi, then through the networks
-  GaussianLogProbGrad(mean, ac.logstd(), mb.actions, &ws->d_mean, &ws->d_logstd);
-  ws->d_mean = ws->d_mean * d_logp.asDiagonal();
-  const Eigen::VectorXd d_ls =
-      ws->d_logstd * d_logp - Eigen::VectorXd::Constant(ac.act_dim(), entropy_coef);
+  // backward through the networks
+  ws->d_ls.array() -= entropy_coef;
   ws->grad_pi.resize(ac.pi().num_params());
   ws->grad_vf.resize(ac.vf().num_params());
   ac.pi().Backward(ws->d_mean, &ws->pi, ws->grad_pi);
-  ac.vf().Backward((2.0 * value_coef * inv_b) * err, &ws->vf, ws->grad_vf);
+  ws->err *= 2.0 * value_coef * inv_b;
+  ac.vf().Backward(ws->err, &ws->vf, ws->grad_vf);
   grad->resize(ac.num_params());
-  *grad << ws->grad_pi, d_ls, ws->grad_vf;
+  *grad << ws->grad_pi, ws->d_ls, ws->grad_vf;
   return out;
 }
 

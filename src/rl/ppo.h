@@ -58,6 +58,9 @@ struct PpoWorkspace {
   Mlp::Workspace pi, vf;
   Eigen::MatrixXd d_mean, d_logstd;
   Eigen::VectorXd grad_pi, grad_vf;
+  Eigen::ArrayXd inv_std;  // (act_dim)
+  Eigen::VectorXd d_ls;    // (act_dim) dL/dlogstd
+  Eigen::MatrixXd err;     // (1 x B) V - R, then dL/dV
 };
 
 // The loss above on one minibatch at ac's current parameters. If grad is not null it receives

@@ -99,7 +99,8 @@ IterationStats Trainer::RunIteration() {
 
   // normalisers, the old policy, the update
   ac_.mutable_normalizer().Update(obs);
-  const TrainingBatch batch = MakeTrainingBatch(ac_, obs, actions, advantages, returns, T, pool);
+  const TrainingBatch batch =
+      MakeTrainingBatch(ac_, obs, actions, advantages, returns, T, pool, &update_.batch);
   if (ppo)
     stats.update =
         PpoUpdate(config_.ppo, stats.lrmult, batch, &ac_, &adam_, &update_rng_, &update_.ppo, pool);

@@ -39,7 +39,8 @@ TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Ei
                                 const Eigen::Ref<const Eigen::MatrixXd>& actions,
                                 const Eigen::Ref<const Eigen::VectorXd>& advantages,
                                 const Eigen::Ref<const Eigen::VectorXd>& returns,
-                                int rows_per_worker, WorkerPool* pool) {
+                                int rows_per_worker, WorkerPool* pool,
+                                std::vector<Mlp::Workspace>* ws) {
   SB_CHECK(obs.cols() == actions.cols() && obs.cols() == advantages.size() &&
                obs.cols() == returns.size(),
            "training batch: column counts differ");
@@ -56,12 +57,14 @@ TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Ei
   b.returns = returns;
   b.old_logstd = ac.logstd();
   const int R = rows_per_worker;
+  std::vector<Mlp::Workspace> local;
+  if (ws == nullptr) ws = &local;
+  ws->resize(n / R);
   ParallelFor(pool, n / R, [&](int c) {
     const int at = c * R;
     auto inputs = b.inputs.middleCols(at, R);
     for (int j = 0; j < R; ++j) ac.normalizer().Normalize(obs.col(at + j), inputs.col(j));
-    Mlp::Workspace ws;
-    b.old_mean.middleCols(at, R) = ac.pi().Forward(inputs, &ws);
+    b.old_mean.middleCols(at, R) = ac.pi().Forward(inputs, &(*ws)[c]);
     b.old_logp.segment(at, R) =
         GaussianLogProb(b.old_mean.middleCols(at, R), b.old_logstd, b.actions.middleCols(at, R));
   });

@@ -40,12 +40,14 @@ TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Ei
                                 const Eigen::Ref<const Eigen::VectorXd>& advantages,
                                 const Eigen::Ref<const Eigen::VectorXd>& returns);
 // The same, with rows_per_worker set and the normalisation and old-policy pass split into one
-// chunk per worker segment on pool (may be null): the same bits with or without the pool.
+// chunk per worker segment on pool (may be null): the same bits with or without the pool. ws
+// (may be null) keeps one forward workspace per chunk across calls.
 TrainingBatch MakeTrainingBatch(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& obs,
                                 const Eigen::Ref<const Eigen::MatrixXd>& actions,
                                 const Eigen::Ref<const Eigen::VectorXd>& advantages,
                                 const Eigen::Ref<const Eigen::VectorXd>& returns,
-                                int rows_per_worker, WorkerPool* pool);
+                                int rows_per_worker, WorkerPool* pool,
+                                std::vector<Mlp::Workspace>* ws = nullptr);
 
 // Fisher-Yates with Rng::UniformInt, so the permutation is the same on every platform.
 std::vector<int> RandomPermutation(int n, Rng* rng);

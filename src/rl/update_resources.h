@@ -4,6 +4,7 @@
 // per worker, the update's chunked passes), and the buffers of those passes, so that the
 // update allocates its large buffers once.
 #include <memory>
+#include <vector>
 
 #include "rl/parallel_for.h"
 #include "rl/ppo.h"
@@ -12,7 +13,8 @@
 namespace sb::rl {
 
 struct UpdateResources {
-  std::unique_ptr<WorkerPool> pool;  // null for W = 1
+  std::unique_ptr<WorkerPool> pool;   // null for W = 1
+  std::vector<Mlp::Workspace> batch;  // MakeTrainingBatch's, one per worker
   TrpoWorkspace trpo;
   PpoUpdateWorkspace ppo;
 };

@@ -11,12 +11,17 @@ double ValueLoss(const Mlp& vf, const Eigen::Ref<const Eigen::MatrixXd>& X,
            "value loss: need a scalar network and one target per column");
   const double n = static_cast<double>(R.size());
   const Eigen::MatrixXd& v = vf.Forward(X, ws);
-  const Eigen::RowVectorXd err = v.row(0) - R.transpose();
+  // V - R in the workspace's output-gradient buffer (Backward reads dY from there), so that a
+  // call of a size already seen allocates nothing
+  Eigen::MatrixXd& err = ws->delta.back();
+  err = v.row(0) - R.transpose();
+  const double loss = err.squaredNorm() / n;
   if (grad != nullptr) {
     grad->resize(vf.num_params());
-    vf.Backward((2.0 / n) * err, ws, *grad);
+    err *= 2.0 / n;
+    vf.Backward(err, ws, *grad);
   }
-  return err.squaredNorm() / n;
+  return loss;
 }
 
 }  // namespace sb::rl

@@ -13,12 +13,14 @@
 
 #include <doctest/doctest.h>
 
+#include "alloc_counter.h"
 #include "point_mass_env.h"
 #include "rl/gaussian.h"
 #include "rl/parallel_for.h"
 #include "rl/ppo.h"
 #include "rl/training_batch.h"
 #include "rl/trpo.h"
+#include "rl/value_loss.h"
 
 namespace sb::rl {
 namespace {
@@ -214,6 +216,29 @@ TEST_CASE("training batch: the chunked MakeTrainingBatch equals the whole-batch 
   CHECK(std::abs(s2.kl - s1.kl) < 1e-15);
   CHECK(s3.value_loss == s2.value_loss);
   CHECK(s3.kl == s2.kl);
+}
+
+TEST_CASE("value loss, PPO loss and the fused TRPO pass allocate nothing once sized") {
+  ActorCritic ac = Policy(16);
+  Rng rng(17);
+  const TrainingBatch b = Batch(ac, 1, 64, &rng);
+  Mlp::Workspace vws;
+  PpoWorkspace pws;
+  TrpoWorkspace tws;
+  Eigen::VectorXd vgrad, pgrad;
+  double sum = ValueLoss(ac.vf(), b.inputs, b.returns, &vws, &vgrad);
+  sum += PpoLoss(ac, b, 0.2, 0.01, 1.0, &pws, &pgrad).total;
+  sum += TrpoSurrogateAndKl(ac, b, 0.0, nullptr, &tws, nullptr).surrogate;
+  testing::g_malloc_count = 0;
+  testing::g_counting = true;
+  for (int k = 0; k < 5; ++k) {
+    sum += ValueLoss(ac.vf(), b.inputs, b.returns, &vws, &vgrad);
+    sum += PpoLoss(ac, b, 0.2, 0.01, 1.0, &pws, &pgrad).total;
+    sum += TrpoSurrogateAndKl(ac, b, 0.0, nullptr, &tws, nullptr).surrogate;
+  }
+  testing::g_counting = false;
+  CHECK(std::isfinite(sum));
+  CHECK(testing::g_malloc_count.load() == 0);
 }
 
 // Walker-sized networks (17 inputs, 6 actions, 2 x 32 tanh) and a W = 2 batch of 2 x 10000 rows:
