@@ -8,6 +8,7 @@
 
 #include "app/camera_arg.h"
 #include "app/sheet_collector.h"
+#include "app/trained_run_driver.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "render/ffmpeg_encoder.h"
@@ -59,20 +60,58 @@ int StepsPerFrame(double fps, double dt) {
   return std::max(1, static_cast<int>(std::lround(1.0 / (fps * dt))));
 }
 
+namespace {
+
+bool RendersTrainedRun(const RenderEpisodeConfig& c) { return !c.run.empty() || !c.method.empty(); }
+
+TrainedRunArgs TrainedRunArgsOf(const RenderEpisodeConfig& c) {
+  return {.run = c.run,
+          .method = c.method,
+          .task = c.task,
+          .skills = c.skills,
+          .checkpoint = c.checkpoint,
+          .sampled = c.sampled,
+          .no_noise = c.no_noise};
+}
+
+FixedPolicy PolicyOf(const RenderEpisodeConfig& c) {
+  return ParseFixedPolicy(c.policy.empty() ? "zero" : c.policy);
+}
+
+tasks::TaskOptions FixedTaskOptions(const RenderEpisodeConfig& c) {
+  return tasks::MakeTaskOptions(c.reward.empty() ? "sparse" : c.reward, c.sets, c.no_noise);
+}
+
+}  // namespace
+
 void CheckDriverConfig(const RenderEpisodeConfig& c) {
-  // issue 6 hooks: refuse loudly rather than render something else
-  if (!c.method.empty() && c.run.empty())
-    throw InputError("--method: value '" + c.method +
-                     "': needs --run DIR, a trained run (transition-policy training, issue 6)");
-  if (!c.run.empty())
-    throw InputError("--run: value '" + c.run +
-                     "': rendering a trained run needs the trained-policy loader of issue 6, "
-                     "which this build does not have yet; only --policy zero|random can be "
-                     "rendered now");
-  ParseFixedPolicy(c.policy);
+  if (RendersTrainedRun(c)) {
+    const std::string what = c.run.empty() ? "--method " + c.method : "--run " + c.run;
+    if (!c.policy.empty())
+      throw InputError("--policy: value '" + c.policy + "': " + what +
+                       " renders trained policies; --policy is for untrained runs");
+    if (!c.reward.empty())
+      throw InputError("--reward: value '" + c.reward + "': " + what +
+                       " uses the run's reward (its config.toml; HRL runs: sparse)");
+    if (!c.sets.empty())
+      throw InputError("--set: value '" + c.sets.front() + "': " + what +
+                       " uses the run's task configuration (its config.toml)");
+    ResolveTrainedRun(TrainedRunArgsOf(c));
+    return;
+  }
+  if (!c.skills.empty())
+    throw InputError("--skills: value '" + c.skills + "': needs --method no-tp");
+  if (!c.checkpoint.empty())
+    throw InputError("--checkpoint: value '" + c.checkpoint + "': needs --run DIR");
+  if (c.sampled) throw InputError("--sampled: needs --run DIR (a trained policy)");
+  if (c.task.empty()) throw InputError("--task: missing (or pass --run DIR, a trained run)");
+  PolicyOf(c);
   const tasks::TaskEntry& entry = tasks::FindTask(c.task);  // "unknown task (closest: ...)"
-  const tasks::TaskOptions options = tasks::MakeTaskOptions(c.reward, c.sets, c.no_noise);
-  entry.spec(options);  // rejects unknown --set keys and bad values
+  entry.spec(FixedTaskOptions(c));  // rejects unknown --set keys and bad values
+}
+
+std::string RenderedTask(const RenderEpisodeConfig& c) {
+  return RendersTrainedRun(c) ? ResolveTrainedRun(TrainedRunArgsOf(c)).task : c.task;
 }
 
 void CheckOutputConfig(const RenderEpisodeConfig& c, const std::string& robot) {
@@ -108,15 +147,13 @@ void CheckOutputConfig(const RenderEpisodeConfig& c, const std::string& robot) {
 
 void CheckRenderConfig(const RenderEpisodeConfig& c) {
   CheckDriverConfig(c);
-  const tasks::TaskOptions options = tasks::MakeTaskOptions(c.reward, c.sets, c.no_noise);
-  CheckOutputConfig(c, tasks::FindTask(c.task).spec(options).robot);
+  CheckOutputConfig(c, tasks::FindTask(RenderedTask(c)).robot);
 }
 
 std::unique_ptr<EpisodeDriver> MakeEpisodeDriver(const RenderEpisodeConfig& c) {
-  // issue 6: `if (!c.run.empty()) return MakeTrainedRunDriver(c.run, c.method, ...);`
-  return std::make_unique<FixedPolicyDriver>(
-      tasks::MakeTask(c.task, tasks::MakeTaskOptions(c.reward, c.sets, c.no_noise)),
-      ParseFixedPolicy(c.policy));
+  if (RendersTrainedRun(c)) return MakeTrainedRunDriver(TrainedRunArgsOf(c));
+  return std::make_unique<FixedPolicyDriver>(tasks::MakeTask(c.task, FixedTaskOptions(c)),
+                                             PolicyOf(c));
 }
 
 render::OverlayState MakeFrameOverlay(const StepAnnotation& annotation, int step, int successes,
@@ -211,8 +248,12 @@ RenderSummary RenderEpisodes(const RenderEpisodeConfig& c, EpisodeDriver* driver
         }
         if (want_sheet) {
           std::string label = "ep" + std::to_string(ep) + " s" + std::to_string(step) + " ";
+          // a switch names both sides; "tp:x" is the transition heading for x
+          const auto brief = [](const StepAnnotation& a) {
+            return (a.in_transition ? "tp:" : "") + a.controller;
+          };
           label += switched
-                       ? previous.controller + ">" + annotation.controller
+                       ? brief(previous) + ">" + brief(annotation)
                        : render::ControllerCaption(annotation.controller, annotation.in_transition);
           sheet->Add(frame, std::move(label), switched);
         }
@@ -223,6 +264,7 @@ RenderSummary RenderEpisodes(const RenderEpisodeConfig& c, EpisodeDriver* driver
       }
       previous = annotation;
       if (over) break;
+      if (c.cancelled && c.cancelled()) throw RenderCancelled();  // the writers discard
       const env::StepResult r = driver->Step();
       ++step;
       record.episode_return += r.reward;

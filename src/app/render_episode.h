@@ -7,8 +7,10 @@
 //   CheckRenderConfig(c);                    // every input check, before any work
 //   RenderSummary s = RenderEpisodes(c, &std::cout);
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,9 +21,9 @@
 namespace sb::app {
 
 struct RenderEpisodeConfig {
-  std::string task;               // registered task name
-  std::string policy = "zero";    // zero | random (FixedPolicyDriver)
-  std::string reward = "sparse";  // complex tasks: sparse | dense
+  std::string task;               // registered task name; with run: empty = the run's
+  std::string policy;             // zero | random (FixedPolicyDriver); empty = zero
+  std::string reward;             // complex tasks: sparse | dense; empty = sparse
   std::vector<std::string> sets;  // --set key=value[,key=value] config overrides
   bool no_noise = false;          // TaskOptions::randomize = false
   int episodes = 1;               // >= 1; episode i uses seed + i, all in one video
@@ -39,10 +41,23 @@ struct RenderEpisodeConfig {
   int supersample = 2;            // RenderOptions::supersample, 1..4
   int crf = 20;                   // x264 quality
   std::string ffmpeg = "ffmpeg";  // the encoder program (tests inject a missing one)
-  // Issue 6 (trained runs): a run directory and the method to evaluate from it. Not available
-  // yet; CheckRenderConfig rejects them with a message saying so.
+  // Trained runs (app/trained_run_driver.h): a run directory of kind "skill" or "hrl", rendered
+  // with its own task configuration (so policy, reward and sets must stay empty), and the
+  // method, which must be the run's (empty: the run's). method "no-tp" without a run runs the
+  // primitives of `skills` back to back.
   std::string run;
   std::string method;
+  std::string skills;      // no-tp without a run; empty = robots/<robot>/skills
+  std::string checkpoint;  // with run: empty = run/latest.sbck
+  bool sampled = false;    // trained runs: sample actions / transitions (default: mean, argmax)
+  // Polled once per env step; when it returns true, RenderEpisodes throws RenderCancelled and
+  // leaves no MP4 or contact sheet behind (PNG stills already written stay). Empty: never.
+  std::function<bool()> cancelled;
+};
+
+// Thrown by RenderEpisodes when config.cancelled() turned true.
+struct RenderCancelled : std::runtime_error {
+  RenderCancelled() : std::runtime_error("render cancelled") {}
 };
 
 // Env steps per video frame for a task step dt (s): max(1, round(1 / (fps * dt))).
@@ -51,16 +66,20 @@ int StepsPerFrame(double fps, double dt);
 // Every check that can fail, each as an InputError naming the option and value, without building
 // a task, starting ffmpeg or creating a file: CheckDriverConfig, then CheckOutputConfig.
 void CheckRenderConfig(const RenderEpisodeConfig& config);
-// What chooses the episodes: --run/--method (refused until issue 6), policy, task name, reward,
-// --set keys and values (by building the task's spec).
+// What chooses the episodes: a trained run (ResolveTrainedRun: kind, --task and --method agree
+// with it; no --policy, --reward or --set), or the fixed policy, task name, reward, --set keys
+// and values (by building the task's spec).
 void CheckDriverConfig(const RenderEpisodeConfig& config);
 // What is drawn and written: counts, sizes, supersample, the camera string (for robot, used by
 // "auto"), the output names, fps and crf, ffmpeg on PATH, and that the output and contact-sheet
 // paths can be written.
 void CheckOutputConfig(const RenderEpisodeConfig& config, const std::string& robot);
 
-// The driver for a checked config: today the fixed-policy driver. (Issue 6 adds the trained-run
-// driver here, selected by config.run and config.method.)
+// The task a checked config renders: config.task, or the run's.
+std::string RenderedTask(const RenderEpisodeConfig& config);
+
+// The driver for a checked config: MakeTrainedRunDriver for run or method, else the
+// fixed-policy driver.
 std::unique_ptr<EpisodeDriver> MakeEpisodeDriver(const RenderEpisodeConfig& config);
 
 // The overlay of one frame: the controller caption ("transition -> x" in a transition), step and
@@ -95,9 +114,9 @@ struct RenderSummary {
 // episode and a final line.
 RenderSummary RenderEpisodes(const RenderEpisodeConfig& config, std::ostream* log = nullptr);
 
-// The same with a driver the caller made (how issue 6's trained-run driver plugs in): only the
-// output fields of config are used (CheckOutputConfig); task, policy, reward, sets, run and method
-// are the driver's business. driver must outlive the call.
+// The same with a driver the caller made (the training videos' drivers on model snapshots):
+// only the output fields of config (and cancelled) are used (CheckOutputConfig); task, policy,
+// reward, sets, run and method are the driver's business. driver must outlive the call.
 RenderSummary RenderEpisodes(const RenderEpisodeConfig& config, EpisodeDriver* driver,
                              std::ostream* log = nullptr);
 

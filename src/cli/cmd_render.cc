@@ -1,5 +1,7 @@
 // skillbridge render: whole episodes of a task as an H.264 MP4 with the controller overlay,
-// optionally PNG stills and a contact sheet (src/app/render_episode.h does the work).
+// optionally PNG stills and a contact sheet (src/app/render_episode.h does the work). Untrained
+// (--policy zero|random), a trained run (--run DIR: a train-skill run, or an HRL run through its
+// composite controller, app/trained_run_driver.h), or --method no-tp from a skills directory.
 #include <iostream>
 
 #include "app/render_episode.h"
@@ -11,10 +13,12 @@ void AddRenderCommand(CLI::App& app) {
   auto c = std::make_shared<app::RenderEpisodeConfig>();
   auto* cmd = app.add_subcommand(
       "render", "Render episodes of a task to MP4 (controller, step and success overlay)");
-  cmd->add_option("--task", c->task, "Task name (see `skillbridge tasks`)")->required();
-  cmd->add_option("--policy", c->policy, "zero | random (uniform in the action bounds)")
-      ->capture_default_str();
-  cmd->add_option("--reward", c->reward, "Complex tasks: sparse | dense")->capture_default_str();
+  cmd->add_option("--task", c->task,
+                  "Task name (see `skillbridge tasks`); with --run: optional, must be the run's");
+  cmd->add_option("--policy", c->policy,
+                  "Untrained: zero | random (uniform in the action bounds); default zero");
+  cmd->add_option("--reward", c->reward,
+                  "Complex tasks, untrained: sparse | dense (default sparse)");
   cmd->add_option("--set", c->sets, "Config override key=value[,key=value] (repeatable)");
   cmd->add_flag("--no-noise", c->no_noise,
                 "Start from the model's default pose: no noise, no random pre-steps or forces");
@@ -43,10 +47,19 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--supersample", c->supersample, "Anti-aliasing factor, 1..4")
       ->capture_default_str();
   cmd->add_option("--crf", c->crf, "x264 quality, 0 (lossless) .. 51")->capture_default_str();
-  // issue 6 hooks: accepted by the parser so that the error says what is missing
-  cmd->add_option("--run", c->run, "Trained run directory (needs issue 6: not available yet)");
+  cmd->add_option("--run", c->run,
+                  "Trained run directory: a train-skill run (kind skill) or a `train` run (kind "
+                  "hrl, rendered through its composite controller)");
   cmd->add_option("--method", c->method,
-                  "Method to evaluate from --run (needs issue 6: not available yet)");
+                  "The run's method (checked against it): trpo | ppo | tp-dense | tp-sparse | "
+                  "tp-task | no-tp; no-tp without --run: the primitives of --skills back to back");
+  cmd->add_option("--skills", c->skills,
+                  "--method no-tp without --run: skills directory (default robots/<robot>/skills)");
+  cmd->add_option("--checkpoint", c->checkpoint,
+                  "With --run: checkpoint (default DIR/latest.sbck)");
+  cmd->add_flag("--sampled", c->sampled,
+                "Trained runs: sample actions (skill) or transitions (hrl) instead of the mean "
+                "and the argmax termination");
   cmd->callback([c] { app::RenderEpisodes(*c, &std::cout); });
 }
 

@@ -7,6 +7,9 @@
 //   --method ppo | trpo: the flat baselines, which are `train-skill` on the complex task with
 //     --reward dense; this command re-executes the binary as that command, so both run the same
 //     code (PPO with the reference scripts' learning rate 3e-4).
+// --video-every K: every K iterations one evaluation episode of the current transition policies
+// (deterministic) through the composite controller into DIR/videos/iter_NNNNN.mp4, recorded on a
+// background thread (app/training_video.h; passed on to train-skill for ppo | trpo).
 // SIGINT/SIGTERM finish the iteration in progress, write a checkpoint and exit 0; --resume
 // continues from DIR/latest.sbck (buffers included unless the run was started with
 // --no-buffers-in-checkpoint, in which case they restart empty).
@@ -21,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/training_video.h"
 #include "cli/commands.h"
 #include "cli/eval_hrl.h"
 #include "common/atomic_file.h"
@@ -51,6 +55,7 @@ struct TrainArgs {
   int max_iterations = -1;
   bool quiet = false;
   bool json = false;
+  int video_every = 0;  // iterations between evaluation videos; 0 = none
 };
 
 // The stop flag lives in RunHrlTrain's frame; the handler reaches it through this pointer, set
@@ -102,6 +107,8 @@ class StopSignals {
     argv.insert(argv.end(), {"--max-iterations", std::to_string(args.max_iterations)});
   if (args.quiet) argv.push_back("--quiet");
   if (args.json) argv.push_back("--json");
+  if (args.video_every != 0)
+    argv.insert(argv.end(), {"--video-every", std::to_string(args.video_every)});
   std::vector<char*> c;
   for (std::string& a : argv) c.push_back(a.data());
   c.push_back(nullptr);
@@ -185,6 +192,11 @@ void RunHrlTrain(const TrainArgs& args) {
     }
   }
 
+  // ffmpeg and DIR/videos are checked before the primitives load or anything is written
+  app::TrainingVideoRecorder video({.every = args.video_every,
+                                    .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
+                                    .seed = config.hrl.seed},
+                                   args.quiet ? nullptr : &std::cerr);
   // the primitives (and their initiation sets) once; each worker gets its own env and wrappers
   const bool predictors = rl::UsesPredictors(config.hrl.Method());
   const LoadedSkills skills = LoadSkillsFor(spec, config.skills_dir, predictors);
@@ -227,11 +239,25 @@ void RunHrlTrain(const TrainArgs& args) {
                      .on_iteration =
                          [&](const rl::HrlIterationStats& s) {
                            last = s;
+                           video.OnIteration(s.iteration, [&] {
+                             return app::SnapshotHrlModels(trainer, config.task, skills);
+                           });
                            if (!args.quiet)
                              std::cerr << rl::HrlSummaryLine(s) << "\n" << std::flush;
                          },
                      .stop = &stop,
                      .max_iterations = args.max_iterations});
+  if (video.enabled()) {
+    if (!args.quiet && video.busy())
+      std::cerr << "train: " << (stop.load() ? "discarding" : "finishing")
+                << " the video in progress\n";
+    stop.load() ? video.Cancel() : video.Finish();
+    const app::TrainingVideoRecorder::Stats v = video.stats();
+    if (!args.quiet)
+      std::cerr << "train: videos in " << video.options().dir << ": " << v.written << " written, "
+                << v.skipped << " skipped (recorder busy), " << v.failed << " failed, "
+                << v.cancelled << " discarded\n";
+  }
   if (!args.quiet)
     std::cerr << "train: " << (stop.load() ? "stopped by signal" : "done") << " after "
               << trainer.iteration() << " iterations, " << trainer.env_steps()
@@ -289,6 +315,12 @@ void AddTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
   cmd->add_flag("--json", args->json, "One JSON summary on stdout at the end");
+  cmd->add_option("--video-every", args->video_every,
+                  "Every K iterations record one evaluation episode (deterministic, 320x240) into "
+                  "DIR/videos/iter_NNNNN.mp4 in the background; bare --video-every: K = " +
+                      std::to_string(app::kDefaultVideoEvery) + "; absent or 0: no videos")
+      ->expected(0, 1)
+      ->default_str(std::to_string(app::kDefaultVideoEvery));
   cmd->callback([args] { RunTrain(*args); });
 }
 

@@ -4,7 +4,9 @@
 // latest.sbck. SIGINT/SIGTERM set the trainer's stop flag: the iteration in progress finishes, a
 // checkpoint is written and the command exits 0. --resume continues from latest.sbck and refuses
 // a configuration that differs from the run's, naming the key (except a larger max_iters for a
-// TRPO run, which extends it).
+// TRPO run, which extends it). --video-every K records an evaluation episode of the current
+// policy into DIR/videos/iter_NNNNN.mp4 every K iterations on a background thread
+// (app/training_video.h); SIGINT/SIGTERM discard the video in progress.
 #include <signal.h>
 
 #include <atomic>
@@ -17,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/training_video.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -45,6 +48,7 @@ struct TrainSkillArgs {
   int checkpoint_every = 0;  // 0 = the config's save_every
   int max_iterations = -1;   // this invocation only (benchmarks); -1 = no limit
   bool quiet = false;
+  int video_every = 0;  // iterations between evaluation videos; 0 = none
 };
 
 // The stop flag lives in RunTrainSkill's frame; the handler reaches it through this pointer,
@@ -193,6 +197,11 @@ void RunTrainSkill(const TrainSkillArgs& args) {
                        "value vs this command's):" + text);
     }
   }
+  // ffmpeg and DIR/videos are checked before anything is written
+  app::TrainingVideoRecorder video({.every = args.video_every,
+                                    .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
+                                    .seed = config.trainer.seed},
+                                   args.quiet ? nullptr : &std::cerr);
   fs::create_directories(args.run_dir);
   if (!fs::exists(config_path) || extend) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
 
@@ -225,8 +234,13 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   const int64_t start_steps = trainer.env_steps();
   const auto t0 = std::chrono::steady_clock::now();
   rl::IterationStats last;
+  const std::string caption =
+      tasks::FindTask(config.task).complex ? "flat " + config.trainer.algorithm : config.task;
   const auto on_iteration = [&](const rl::IterationStats& s) {
     last = s;
+    video.OnIteration(s.iteration, [&] {
+      return app::SnapshotPolicy(trainer.policy(), config.task, options, caption);
+    });
     if (args.quiet) return;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -247,6 +261,17 @@ void RunTrainSkill(const TrainSkillArgs& args) {
                                .max_iterations = args.max_iterations});
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const int64_t steps_now = trainer.env_steps() - start_steps;
+  if (video.enabled()) {
+    if (!args.quiet && video.busy())
+      std::cerr << "train-skill: " << (stop.load() ? "discarding" : "finishing")
+                << " the video in progress\n";
+    stop.load() ? video.Cancel() : video.Finish();
+    const app::TrainingVideoRecorder::Stats v = video.stats();
+    if (!args.quiet)
+      std::cerr << "train-skill: videos in " << video.options().dir << ": " << v.written
+                << " written, " << v.skipped << " skipped (recorder busy), " << v.failed
+                << " failed, " << v.cancelled << " discarded\n";
+  }
   if (!args.quiet)
     std::cerr << "train-skill: " << (stop.load() ? "stopped by signal" : "done") << " after "
               << trainer.iteration() << " iterations, " << trainer.env_steps()
@@ -303,6 +328,12 @@ void AddTrainSkillCommand(CLI::App& app) {
                   "Run at most this many iterations in this call (-1: no limit)")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
+  cmd->add_option("--video-every", args->video_every,
+                  "Every K iterations record one evaluation episode (mean actions, 320x240) into "
+                  "DIR/videos/iter_NNNNN.mp4 in the background; bare --video-every: K = " +
+                      std::to_string(app::kDefaultVideoEvery) + "; absent or 0: no videos")
+      ->expected(0, 1)
+      ->default_str(std::to_string(app::kDefaultVideoEvery));
   cmd->callback([args] { RunTrainSkill(*args); });
 }
 

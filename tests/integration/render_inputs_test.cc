@@ -47,7 +47,8 @@ TEST_CASE("bad render inputs are rejected before any file is created") {
        "must end in .png"},
       {"contact sheet directory missing",
        [](auto* c, auto& d) { c->contact_sheet = d + "/none/s.png"; }, "does not exist"},
-      {"--run before issue 6", [](auto* c, auto& d) { c->run = d; }, "needs the trained-policy"},
+      {"--run of a directory that is not a run", [](auto* c, auto& d) { c->run = d; },
+       "config.toml: missing"},
       {"--method without --run", [](auto* c, auto&) { c->method = "tp"; }, "needs --run DIR"},
   };
   for (const BadCase& bad : cases) {

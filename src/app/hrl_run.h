@@ -1,0 +1,77 @@
+#pragma once
+// HRL run directories (`skillbridge train --method tp-*|no-tp`) and what it takes to run their
+// episodes: the frozen primitives, one env with its primitives, the models and a controller. The
+// evaluator (`skillbridge eval --run DIR`, cli/eval_hrl.h), the renderer and the training videos
+// all load runs through here.
+//
+// A run directory holds
+//   config.toml   kind = "hrl", task, skills (the skills directory the primitives come from),
+//                 then every HrlConfig field (rl/hrl_config.h Visit order)
+//   latest.sbck, checkpoint_NNNNN.sbck   HrlTrainer checkpoints (rl/hrl_checkpoint.cc)
+//   progress.csv  one line per iteration (rl/hrl_log.h)
+//   videos/       iter_NNNNN.mp4 (train --video-every, app/training_video.h)
+// The complex task always runs with its sparse reward (the paper's setting).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/rng.h"
+#include "env/env.h"
+#include "rl/actor_critic.h"
+#include "rl/composite_rollout.h"
+#include "rl/hrl_config.h"
+#include "rl/hrl_trainer.h"
+#include "tasks/task_options.h"
+
+namespace sb::app {
+
+inline constexpr char kHrlKind[] = "hrl";
+
+struct HrlRunConfig {
+  std::string task;
+  std::string skills_dir;
+  rl::HrlConfig hrl;
+};
+std::string FormatHrlRunConfig(const HrlRunConfig& config);
+// Reads dir/config.toml (kind must be "hrl"); InputError naming file, line and key otherwise.
+HrlRunConfig ReadHrlRunConfig(const std::string& dir);
+
+// The frozen primitives of a complex task, loaded once from a skills directory
+// (rl/skill_library.h), with their initiation sets when asked for and present.
+struct LoadedSkills {
+  std::vector<env::EnvSpec> specs;  // the primitives' own env specs, in spec.primitives order
+  std::vector<std::shared_ptr<const rl::ActorCritic>> policies;
+  std::vector<Eigen::MatrixXd> initiation_sets;  // (obs_dim x N), N = 0 when there is none
+  std::vector<std::string> notes;                // what was loaded from where, for the log
+};
+// Throws InputError naming the skill when one is missing or does not fit the complex task (its
+// observation must be a prefix of the task's: same groups at the same offsets, algorithms.md 2.3).
+LoadedSkills LoadSkillsFor(const env::EnvSpec& complex_spec, const std::string& skills_dir,
+                           bool with_initiation_sets);
+// One worker's env (sparse reward unless options say otherwise) and primitives.
+rl::CompositeWorkerParts MakeHrlWorkerParts(const std::string& task, const LoadedSkills& skills,
+                                            const tasks::TaskOptions& options = {});
+
+// Everything needed to run episodes of a trained HRL run (evaluation, rendering): the env and
+// primitives, the models, the options, and a controller on them.
+struct HrlEpisodeRig {
+  rl::CompositeWorkerParts parts;
+  rl::HrlModelSet models;
+  rl::CompositeOptions options;
+  Rng rng;  // the controller's transition sampling
+  std::unique_ptr<rl::CompositeController> controller;
+  // Rebuilds the controller on parts, models and options (after a change of options).
+  void MakeController();
+};
+// checkpoint empty = run_dir/latest.sbck. options: the env's (sparse reward by default).
+std::unique_ptr<HrlEpisodeRig> LoadHrlEpisodeRig(const std::string& run_dir,
+                                                 const std::string& checkpoint, uint64_t seed,
+                                                 const tasks::TaskOptions& options = {});
+// The composite options a run's configuration implies (method, decision limit, when
+// transitions run); deterministic_transitions stays false.
+rl::CompositeOptions CompositeOptionsOf(const rl::HrlConfig& config);
+
+}  // namespace sb::app

@@ -1,0 +1,111 @@
+#pragma once
+// Episode drivers for trained policies, for `skillbridge render --run DIR` and the training
+// videos (app/training_video.h):
+//   PolicyDriver     one trained policy on its task (a `train-skill` run, kind "skill": a
+//                    primitive skill, or a flat ppo/trpo baseline on a complex task);
+//   CompositeDriver  the composite controller of an HRL run (kind "hrl"): the task's meta-policy
+//                    picks primitives, transition policies bridge them; the annotation names the
+//                    primitive or "transition -> <primitive>" and carries the target's proximity
+//                    P(s) during transitions.
+// Both act deterministically (mean action; argmax termination) unless told to sample. Every
+// random draw of an episode comes from the episode seed: the env's reset from the seed itself,
+// sampled actions from Rng(MixSeed(seed, kActionStream)).
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "app/episode_driver.h"
+#include "app/hrl_run.h"
+#include "common/rng.h"
+#include "env/env.h"
+#include "rl/actor_critic.h"
+#include "rl/composite_rollout.h"
+#include "rl/hrl_trainer.h"
+
+namespace sb::app {
+
+inline constexpr uint64_t kActionStream = 0xac7;
+
+class PolicyDriver : public EpisodeDriver {
+ public:
+  // env must be a tasks::SimulatedTask (InputError naming the task otherwise). controller: the
+  // overlay's caption (the skill's task name, or "flat ppo").
+  PolicyDriver(std::unique_ptr<env::Env> env, std::shared_ptr<const rl::ActorCritic> policy,
+               bool deterministic, std::string controller, std::string description);
+
+  const env::EnvSpec& spec() const override { return env_->spec(); }
+  const physics::Simulation& simulation() const override { return *simulation_; }
+  void Reset(uint64_t seed) override;
+  env::StepResult Step() override;
+  const StepAnnotation& annotation() const override { return annotation_; }
+  int elapsed_steps() const override { return env_->elapsed_steps(); }
+  std::string description() const override { return description_; }
+
+ private:
+  std::unique_ptr<env::Env> env_;
+  const physics::Simulation* simulation_ = nullptr;
+  std::shared_ptr<const rl::ActorCritic> policy_;
+  bool deterministic_;
+  std::string description_;
+  Rng rng_;
+  rl::ActorCritic::ActWorkspace ws_;
+  Eigen::VectorXd obs_, action_;
+  StepAnnotation annotation_;
+};
+
+class CompositeDriver : public EpisodeDriver {
+ public:
+  // parts.env must be a tasks::SimulatedTask. models: transitions and predictors as the method
+  // needs them (empty for no-tp). options.deterministic_transitions chooses mean/argmax.
+  CompositeDriver(rl::CompositeWorkerParts parts, rl::HrlModelSet models,
+                  const rl::CompositeOptions& options, std::string description);
+
+  const env::EnvSpec& spec() const override { return parts_.env->spec(); }
+  const physics::Simulation& simulation() const override { return *simulation_; }
+  void Reset(uint64_t seed) override;
+  env::StepResult Step() override;
+  const StepAnnotation& annotation() const override { return annotation_; }
+  int elapsed_steps() const override { return parts_.env->elapsed_steps(); }
+  std::string description() const override { return description_; }
+  const rl::CompositeController& controller() const { return *controller_; }
+
+ private:
+  void Annotate();
+
+  rl::CompositeWorkerParts parts_;
+  rl::HrlModelSet models_;
+  const physics::Simulation* simulation_ = nullptr;
+  std::string description_;
+  Rng rng_;
+  std::unique_ptr<rl::CompositeController> controller_;
+  StepAnnotation annotation_;
+};
+
+// What to render from a run directory, or (method no-tp, no run) from a skills directory.
+struct TrainedRunArgs {
+  std::string run{};         // a run directory (config.toml kind "skill" or "hrl"); may be empty
+                             // only with method "no-tp"
+  std::string method{};      // empty: the run's; otherwise must be the run's (trpo | ppo for a
+                             // skill run; tp-dense | tp-sparse | tp-task | no-tp for an HRL run)
+  std::string task{};        // empty: the run's; otherwise must be the run's
+  std::string skills{};      // no-tp without a run: the primitives (default robots/<robot>/skills)
+  std::string checkpoint{};  // empty: run/latest.sbck
+  bool sampled = false;      // sample actions / transitions instead of the mean / argmax
+  bool no_noise = false;     // TaskOptions::randomize = false
+};
+
+struct ResolvedRun {
+  std::string kind;  // "skill" | "hrl" | "skills" (no-tp from a skills directory)
+  std::string task;
+  std::string method;
+};
+// Reads the run's config.toml and checks args against it, each failure an InputError naming
+// the option, its value and the run's: --method contradicting the run's method, --task another
+// task than the run's, --skills with a run, --checkpoint without one, a missing or unknown run.
+ResolvedRun ResolveTrainedRun(const TrainedRunArgs& args);
+// ResolveTrainedRun, then loads the policies and models.
+std::unique_ptr<EpisodeDriver> MakeTrainedRunDriver(const TrainedRunArgs& args);
+
+}  // namespace sb::app

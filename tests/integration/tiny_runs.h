@@ -1,0 +1,78 @@
+#pragma once
+// Tiny trained runs on real tasks for the rendering and training-video tests: untrained (or
+// barely trained) networks saved the way `skillbridge train-skill` and `skillbridge train` save
+// them, so the loaders, drivers and overlays run on the real file formats in well under a second.
+#include <filesystem>
+#include <string>
+
+#include "app/hrl_run.h"
+#include "common/atomic_file.h"
+#include "rl/hrl_trainer.h"
+#include "rl/skill_library.h"
+#include "rl/trainer.h"
+#include "tasks/registry.h"
+
+namespace sb::testing {
+
+inline rl::TrainerConfig TinyTrainerConfig() {
+  rl::TrainerConfig c;
+  c.num_workers = 1;
+  c.steps_per_worker = 120;
+  c.max_iters = 4;
+  c.save_every = 2;
+  c.seed = 3;
+  c.network.hidden_size = 8;
+  return c;
+}
+
+// A skill directory for `task` (config.toml + latest.sbck of an untrained policy) in skills_dir.
+inline std::string WriteTinySkill(const std::string& skills_dir, const std::string& task) {
+  const std::string dir = rl::SkillDir(skills_dir, task);
+  std::filesystem::create_directories(dir);
+  rl::RunConfig rc;
+  rc.task = task;
+  rc.trainer = TinyTrainerConfig();
+  WriteFileAtomic(dir + "/" + rl::kRunConfigFile, rl::FormatRunConfig(rc));
+  rl::Trainer trainer(rc.trainer, [&](int) { return tasks::MakeTask(task); });
+  trainer.SaveCheckpoint(dir + "/" + rl::kLatestCheckpointFile);
+  return dir;
+}
+
+// Skills for every primitive of a complex task.
+inline void WriteTinySkillsFor(const std::string& skills_dir, const std::string& complex_task) {
+  for (const std::string& p : tasks::FindTask(complex_task).spec({}).primitives)
+    WriteTinySkill(skills_dir, p);
+}
+
+inline rl::HrlConfig TinyHrlConfig(const std::string& method) {
+  rl::HrlConfig c;
+  c.method = method;
+  c.seed = 4;
+  c.num_workers = 1;
+  c.steps_per_worker = 60;
+  c.max_iters = 3;
+  c.save_every = 0;
+  c.buffer_capacity = 2000;
+  c.proximity.steps = 5;
+  c.transition_at_start = true;  // the first meta-step is a transition: overlays see one at once
+  c.transition.network.hidden_size = 8;
+  return c;
+}
+
+// An HRL run directory (config.toml + latest.sbck of untrained transition policies and
+// predictors) of `method` on complex_task over the skills in skills_dir.
+inline void WriteTinyHrlRun(const std::string& run_dir, const std::string& complex_task,
+                            const std::string& skills_dir, const std::string& method) {
+  std::filesystem::create_directories(run_dir);
+  app::HrlRunConfig config{
+      .task = complex_task, .skills_dir = skills_dir, .hrl = TinyHrlConfig(method)};
+  const env::EnvSpec spec = tasks::FindTask(complex_task).spec({});
+  const app::LoadedSkills skills = app::LoadSkillsFor(spec, skills_dir, false);
+  rl::HrlTrainer trainer(
+      config.hrl, [&](int) { return app::MakeHrlWorkerParts(complex_task, skills); },
+      std::vector<Eigen::MatrixXd>{});
+  WriteFileAtomic(run_dir + "/" + rl::kRunConfigFile, app::FormatHrlRunConfig(config));
+  trainer.SaveCheckpoint(run_dir + "/" + rl::kLatestCheckpointFile);
+}
+
+}  // namespace sb::testing
