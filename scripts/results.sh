@@ -15,7 +15,8 @@
 # Environment: SB (skillbridge binary, default ../build/skillbridge; pin a copy so a rebuild
 # cannot change a run under way), RESULTS_DIR (default <repo>/runs/results), STEPS (8000000),
 # WORKERS (2), SEED (1), CHUNK (25), METHODS (default "tp-dense no-tp tp-sparse tp-task trpo ppo"),
-# SKILLS (default robots/<robot>/skills).
+# SKILLS (default robots/<robot>/skills), DRIVER (a name, default main: drivers with different
+# names and disjoint METHODS run side by side; results do not depend on it).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/../build/skillbridge}
@@ -25,6 +26,8 @@ WORKERS=${WORKERS:-2}
 SEED=${SEED:-1}
 CHUNK=${CHUNK:-25}
 METHODS=${METHODS:-tp-dense no-tp tp-sparse tp-task trpo ppo}
+# Debian's python3 has python3-matplotlib (scripts/setup.sh); a python3 earlier in PATH may not
+PYTHON=${PYTHON:-$([[ -x /usr/bin/python3 ]] && echo /usr/bin/python3 || echo python3)}
 EVAL_EPISODES=50
 EVAL_SEED=1000
 
@@ -34,8 +37,10 @@ robot=walker2d
 [[ $task == jaco-* ]] && robot=jaco
 SKILLS=${SKILLS:-$root/robots/$robot/skills}
 task_dir=$RESULTS_DIR/$task
-driver_pid_file=$task_dir/driver.pid
-driver_log=$task_dir/driver.log
+# DRIVER names a driver, so that two can run side by side on disjoint METHODS
+DRIVER=${DRIVER:-main}
+driver_pid_file=$task_dir/driver-$DRIVER.pid
+driver_log=$task_dir/driver-$DRIVER.log
 
 alive() { [[ -f $1 ]] && kill -0 "$(cat "$1")" 2>/dev/null; }
 log() { echo "$(date '+%F %T') $*"; }
@@ -89,7 +94,7 @@ driver() {
     train_method "$method"
     [[ $? -eq 1 ]] && { log "driver stops at $method"; break; }
   done
-  python3 "$root/scripts/results_report.py" "$task_dir" && log "report written"
+  "$PYTHON" "$root/scripts/results_report.py" "$task_dir" && log "report written"
   log "driver $$ finished"
   rm -f "$driver_pid_file"
 }
@@ -103,7 +108,7 @@ case $cmd in
     fi
     [[ -x $SB ]] || { echo "results.sh: no skillbridge binary at $SB (set SB=...)" >&2; exit 1; }
     rm -f "$task_dir/STOP"
-    METHODS=$METHODS nohup setsid bash "$0" --driver "$task" >>"$driver_log" 2>&1 </dev/null &
+    METHODS=$METHODS DRIVER=$DRIVER nohup setsid bash "$0" --driver "$task" >>"$driver_log" 2>&1 </dev/null &
     echo $! >"$driver_pid_file"
     echo "driver started (pid $!), log $driver_log"
     ;;
@@ -126,6 +131,6 @@ case $cmd in
     done
     echo "stop requested"
     ;;
-  report) python3 "$root/scripts/results_report.py" "$task_dir" ;;
+  report) "$PYTHON" "$root/scripts/results_report.py" "$task_dir" ;;
   *) echo "usage: $0 start|status|stop|report [TASK]" >&2; exit 2 ;;
 esac

@@ -15,9 +15,11 @@ import json
 import os
 import sys
 
-ORDER = ["trpo", "ppo", "no-tp", "tp-task", "tp-sparse", "tp-dense"]
+# tp-dense-long: the tp-dense run resumed with a larger budget (scripts/results.sh extend)
+ORDER = ["trpo", "ppo", "no-tp", "tp-task", "tp-sparse", "tp-dense", "tp-dense-long"]
 LABEL = {"trpo": "TRPO", "ppo": "PPO", "no-tp": "Without TP", "tp-task": "TP-Task",
-         "tp-sparse": "TP-Sparse", "tp-dense": "TP-Dense (ours)"}
+         "tp-sparse": "TP-Sparse", "tp-dense": "TP-Dense (ours)",
+         "tp-dense-long": "TP-Dense (ours), longer budget"}
 REWARD = {"trpo": "dense", "ppo": "dense"}
 
 
@@ -50,6 +52,7 @@ def main():
           f"training wall |")
     print("|---|---|---|---|---|---|")
     curves = {}
+    no_tp_mean = None
     for m in methods:
         d = os.path.join(args.task_dir, m)
         rows = read_progress(os.path.join(d, "progress.csv"))
@@ -66,6 +69,8 @@ def main():
                 ev = json.load(f)
             cell = f"**{ev['mean_successes']:.2f} ± {ev.get('std_successes', float('nan')):.2f}**"
             episodes = ev["episodes"]
+            if m == "no-tp":
+                no_tp_mean = ev["mean_successes"]
         else:
             cell, episodes = "(not evaluated yet)", "-"
         budget = "none (evaluation only)" if m == "no-tp" else f"{steps / 1e6:.2f} M"
@@ -86,6 +91,9 @@ def main():
               max(1, sum(1 for v in y[max(0, i - k + 1):i + 1] if v == v)) for i in range(len(y))]
         label = LABEL[m] + (" (episodes with a success)" if col == "success_rate" else "")
         ax.plot([v / 1e6 for v in x], ys, label=label)
+    if no_tp_mean is not None:
+        ax.axhline(no_tp_mean, color="gray", linestyle="--",
+                   label="Without TP (evaluation, nothing trained)")
     ax.set_xlabel("env steps (millions)")
     ax.set_ylabel("success count of training episodes")
     ax.set_title(f"{task}: training curves (10-iteration moving average)")
