@@ -11,12 +11,14 @@
 #     removed by subtracting a 1-iteration run: (cpu(ITERS) - cpu(1)) / ((ITERS - 1) W steps),
 #     and the learner overhead 1 - raw_cpu_per_step / train_cpu_per_step with raw_cpu_per_step
 #     = 1 / raw rate (the raw bench is one thread, so on an idle core its wall time is its CPU).
-# The wall-clock figures are only meaningful on an idle machine (2 cores for W = 2); the CPU
-# figures much less depend on the load.
+# Every figure needs an idle machine (2 free cores for W = 2): under load the raw rate, a wall
+# rate, understates the raw CPU rate, and the CPU overhead comes out too low (even negative).
+# At W = 2 the CPU per step counts both threads (it shows the cost of the parallel update, not
+# the speed-up).
 #
 #   scripts/bench_train.sh [task]      (env: SB, ITERS=3, REPEATS=3, STEPS_PER_WORKER=10000,
 #                                       ALGOS="trpo ppo", OUT=bench_train.csv)
-# About 2 minutes on an idle 2-core machine with the defaults.
+# Estimated at about 2 minutes on an idle 2-core machine with the defaults (16 short runs).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/../build-skills/skillbridge}
@@ -78,7 +80,7 @@ for algo in $ALGOS; do
 us = 1e6 * ($cpu_med - $cpu1) / (($ITERS - 1) * $w * $STEPS_PER_WORKER)
 over = f'{100 * (1 - $raw_us / us):.0f}' if us > 0 else 'n/a'  # too short to resolve
 print(f'{$med / $raw_rate:.2f} {us:.1f} {over}')")"
-    printf '%s W=%s: %.0f env steps/s over iterations (min %.0f, max %.0f), %sx the raw rate; CPU %s us/step (%s%% over raw)\n' \
+    printf '%s W=%s: %.0f env steps/s over iterations (min %.0f, max %.0f), %sx the raw rate; CPU %s us/step (CPU learner overhead %s%%)\n' \
       "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" "$overhead"
     printf '%s,%s,%.0f,%.0f,%.0f,%s,%s,%s\n' "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" \
       "$overhead" >>"$OUT"
