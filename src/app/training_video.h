@@ -41,15 +41,17 @@ inline constexpr uint64_t kVideoStream = 0x71de0;
 inline constexpr char kVideoDir[] = "videos";
 
 struct TrainingVideoOptions {
-  int every = 0;                  // iterations between videos (iteration % every == 0); 0 = off
-  std::string dir;                // where the videos go (<run>/videos); created
-  uint64_t seed = 0;              // the run's seed
-  int width = 320;                // px, even
-  int height = 240;               // px, even
-  double fps = 30.0;              // Hz; walker (dt 0.008 s): a frame every 4 env steps, real time
-  int supersample = 1;            // 1..4
-  int crf = 26;                   // x264 quality
-  int max_steps = 0;              // per video episode; 0 = the task's limit
+  int every = 0;        // iterations between videos (iteration % every == 0); 0 = off
+  std::string dir;      // where the videos go (<run>/videos); created
+  uint64_t seed = 0;    // the run's seed
+  int width = 320;      // px, even
+  int height = 240;     // px, even
+  double fps = 15.0;    // Hz; walker (dt 0.008 s): a frame every 8 env steps, real time
+  int supersample = 1;  // 1..4
+  int crf = 26;         // x264 quality
+  // per video episode (0 = the task's limit): the cost is per frame, and walker-patrol's
+  // 10000-step episodes would cost ~10x a walker-forward video (docs/render_notes.md)
+  int max_steps = 2000;
   std::string camera = "auto";    // app/camera_arg.h
   std::string ffmpeg = "ffmpeg";  // encoder program (tests inject a missing one)
   // niceness added to the recorder thread (and its ffmpeg); 0 by default, as a niced recorder on
