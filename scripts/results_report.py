@@ -78,6 +78,27 @@ def main():
         print(f"| {LABEL[m]} | {REWARD.get(m, 'sparse')} | {cell} | {episodes} | {budget} | "
               f"{wall_s} |")
 
+    # per-primitive transition statistics of the HRL methods' evaluations
+    hrl = [m for m in methods if m.startswith("tp-")]
+    evals = {}
+    for m in hrl:
+        path = os.path.join(args.task_dir, m, "eval.json")
+        if os.path.exists(path):
+            with open(path) as f:
+                evals[m] = json.load(f)
+    if evals:
+        print("\n| method | transition to | transitions (50 episodes) | success | mean length "
+              "(env steps) | final P(s) |")
+        print("|---|---|---|---|---|---|")
+        fmt = lambda x, spec: "-" if x is None else format(x, spec)
+        for m, ev in evals.items():
+            for t in ev.get("transitions", []):
+                if t["transitions"] == 0:
+                    continue
+                print(f"| {LABEL[m]} | {t['primitive']} | {t['transitions']} | "
+                      f"{fmt(t['success_rate'], '.2f')} | {fmt(t['mean_length'], '.1f')} | "
+                      f"{fmt(t['mean_final_proximity'], '.2f')} |")
+
     if not curves:
         return
     import matplotlib
