@@ -56,6 +56,7 @@ struct TrainArgs {
   bool quiet = false;
   bool json = false;
   int video_every = 0;  // iterations between evaluation videos; 0 = none
+  int video_max_steps = app::TrainingVideoOptions{}.max_steps;  // per video; 0 = whole episode
 };
 
 // The stop flag lives in RunHrlTrain's frame; the handler reaches it through this pointer, set
@@ -108,7 +109,8 @@ class StopSignals {
   if (args.quiet) argv.push_back("--quiet");
   if (args.json) argv.push_back("--json");
   if (args.video_every != 0)
-    argv.insert(argv.end(), {"--video-every", std::to_string(args.video_every)});
+    argv.insert(argv.end(), {"--video-every", std::to_string(args.video_every), "--video-max-steps",
+                             std::to_string(args.video_max_steps)});
   std::vector<char*> c;
   for (std::string& a : argv) c.push_back(a.data());
   c.push_back(nullptr);
@@ -195,7 +197,8 @@ void RunHrlTrain(const TrainArgs& args) {
   // ffmpeg and DIR/videos are checked before the primitives load or anything is written
   app::TrainingVideoRecorder video({.every = args.video_every,
                                     .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
-                                    .seed = config.hrl.seed},
+                                    .seed = config.hrl.seed,
+                                    .max_steps = args.video_max_steps},
                                    args.quiet ? nullptr : &std::cerr);
   // the primitives (and their initiation sets) once; each worker gets its own env and wrappers
   const bool predictors = rl::UsesPredictors(config.hrl.Method());
@@ -321,6 +324,10 @@ void AddTrainCommand(CLI::App& app) {
                       std::to_string(app::kDefaultVideoEvery) + "; absent or 0: no videos")
       ->expected(0, 1)
       ->default_str(std::to_string(app::kDefaultVideoEvery));
+  cmd->add_option("--video-max-steps", args->video_max_steps,
+                  "Env steps per training video at most (0: the whole episode)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { RunTrain(*args); });
 }
 

@@ -49,6 +49,7 @@ struct TrainSkillArgs {
   int max_iterations = -1;   // this invocation only (benchmarks); -1 = no limit
   bool quiet = false;
   int video_every = 0;  // iterations between evaluation videos; 0 = none
+  int video_max_steps = app::TrainingVideoOptions{}.max_steps;  // per video; 0 = whole episode
 };
 
 // The stop flag lives in RunTrainSkill's frame; the handler reaches it through this pointer,
@@ -200,7 +201,8 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   // ffmpeg and DIR/videos are checked before anything is written
   app::TrainingVideoRecorder video({.every = args.video_every,
                                     .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
-                                    .seed = config.trainer.seed},
+                                    .seed = config.trainer.seed,
+                                    .max_steps = args.video_max_steps},
                                    args.quiet ? nullptr : &std::cerr);
   fs::create_directories(args.run_dir);
   if (!fs::exists(config_path) || extend) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
@@ -334,6 +336,10 @@ void AddTrainSkillCommand(CLI::App& app) {
                       std::to_string(app::kDefaultVideoEvery) + "; absent or 0: no videos")
       ->expected(0, 1)
       ->default_str(std::to_string(app::kDefaultVideoEvery));
+  cmd->add_option("--video-max-steps", args->video_max_steps,
+                  "Env steps per training video at most (0: the whole episode)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { RunTrainSkill(*args); });
 }
 
