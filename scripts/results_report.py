@@ -111,7 +111,9 @@ def main():
         ys = [sum(v for v in y[max(0, i - k + 1):i + 1] if v == v) /
               max(1, sum(1 for v in y[max(0, i - k + 1):i + 1] if v == v)) for i in range(len(y))]
         label = LABEL[m] + (" (episodes with a success)" if col == "success_rate" else "")
-        ax.plot([v / 1e6 for v in x], ys, label=label)
+        # the extended run repeats tp-dense's first iterations: draw it under, dotted
+        style = dict(linestyle=":", zorder=1) if m == "tp-dense-long" else dict(zorder=2)
+        ax.plot([v / 1e6 for v in x], ys, label=label, **style)
     if no_tp_mean is not None:
         ax.axhline(no_tp_mean, color="gray", linestyle="--",
                    label="Without TP (evaluation, nothing trained)")
