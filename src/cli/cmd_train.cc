@@ -27,6 +27,7 @@
 #include "app/training_video.h"
 #include "cli/commands.h"
 #include "cli/eval_hrl.h"
+#include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "env/config_parse.h"
@@ -55,8 +56,7 @@ struct TrainArgs {
   int max_iterations = -1;
   bool quiet = false;
   bool json = false;
-  int video_every = 0;  // iterations between evaluation videos; 0 = none
-  int video_max_steps = app::TrainingVideoOptions{}.max_steps;  // per video; 0 = whole episode
+  VideoArgs video;
 };
 
 // The stop flag lives in RunHrlTrain's frame; the handler reaches it through this pointer, set
@@ -108,9 +108,9 @@ class StopSignals {
     argv.insert(argv.end(), {"--max-iterations", std::to_string(args.max_iterations)});
   if (args.quiet) argv.push_back("--quiet");
   if (args.json) argv.push_back("--json");
-  if (args.video_every != 0)
-    argv.insert(argv.end(), {"--video-every", std::to_string(args.video_every), "--video-max-steps",
-                             std::to_string(args.video_max_steps)});
+  if (args.video.every != 0)
+    argv.insert(argv.end(), {"--video-every", std::to_string(args.video.every), "--video-max-steps",
+                             std::to_string(args.video.max_steps)});
   std::vector<char*> c;
   for (std::string& a : argv) c.push_back(a.data());
   c.push_back(nullptr);
@@ -195,10 +195,10 @@ void RunHrlTrain(const TrainArgs& args) {
   }
 
   // ffmpeg and DIR/videos are checked before the primitives load or anything is written
-  app::TrainingVideoRecorder video({.every = args.video_every,
+  app::TrainingVideoRecorder video({.every = args.video.every,
                                     .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
                                     .seed = config.hrl.seed,
-                                    .max_steps = args.video_max_steps},
+                                    .max_steps = args.video.max_steps},
                                    args.quiet ? nullptr : &std::cerr);
   // the primitives (and their initiation sets) once; each worker gets its own env and wrappers
   const bool predictors = rl::UsesPredictors(config.hrl.Method());
@@ -318,16 +318,7 @@ void AddTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
   cmd->add_flag("--json", args->json, "One JSON summary on stdout at the end");
-  cmd->add_option("--video-every", args->video_every,
-                  "Every K iterations record one evaluation episode (deterministic, 320x240) into "
-                  "DIR/videos/iter_NNNNN.mp4 in the background; bare --video-every: K = " +
-                      std::to_string(app::kDefaultVideoEvery) + "; absent or 0: no videos")
-      ->expected(0, 1)
-      ->default_str(std::to_string(app::kDefaultVideoEvery));
-  cmd->add_option("--video-max-steps", args->video_max_steps,
-                  "Env steps per training video at most (0: the whole episode)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  AddVideoOptions(cmd, &args->video, "deterministic");
   cmd->callback([args] { RunTrain(*args); });
 }
 

@@ -21,6 +21,7 @@
 
 #include "app/training_video.h"
 #include "cli/commands.h"
+#include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "rl/skill_library.h"
@@ -48,8 +49,7 @@ struct TrainSkillArgs {
   int checkpoint_every = 0;  // 0 = the config's save_every
   int max_iterations = -1;   // this invocation only (benchmarks); -1 = no limit
   bool quiet = false;
-  int video_every = 0;  // iterations between evaluation videos; 0 = none
-  int video_max_steps = app::TrainingVideoOptions{}.max_steps;  // per video; 0 = whole episode
+  VideoArgs video;
 };
 
 // The stop flag lives in RunTrainSkill's frame; the handler reaches it through this pointer,
@@ -199,10 +199,10 @@ void RunTrainSkill(const TrainSkillArgs& args) {
     }
   }
   // ffmpeg and DIR/videos are checked before anything is written
-  app::TrainingVideoRecorder video({.every = args.video_every,
+  app::TrainingVideoRecorder video({.every = args.video.every,
                                     .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
                                     .seed = config.trainer.seed,
-                                    .max_steps = args.video_max_steps},
+                                    .max_steps = args.video.max_steps},
                                    args.quiet ? nullptr : &std::cerr);
   fs::create_directories(args.run_dir);
   if (!fs::exists(config_path) || extend) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
@@ -330,16 +330,7 @@ void AddTrainSkillCommand(CLI::App& app) {
                   "Run at most this many iterations in this call (-1: no limit)")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
-  cmd->add_option("--video-every", args->video_every,
-                  "Every K iterations record one evaluation episode (mean actions, 320x240) into "
-                  "DIR/videos/iter_NNNNN.mp4 in the background; bare --video-every: K = " +
-                      std::to_string(app::kDefaultVideoEvery) + "; absent or 0: no videos")
-      ->expected(0, 1)
-      ->default_str(std::to_string(app::kDefaultVideoEvery));
-  cmd->add_option("--video-max-steps", args->video_max_steps,
-                  "Env steps per training video at most (0: the whole episode)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  AddVideoOptions(cmd, &args->video, "mean actions");
   cmd->callback([args] { RunTrainSkill(*args); });
 }
 

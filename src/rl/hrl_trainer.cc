@@ -1,7 +1,6 @@
 #include "rl/hrl_trainer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -48,38 +47,12 @@ std::vector<std::string> TransitionInputGroups(const env::EnvSpec& complex_spec,
   return out;
 }
 
-namespace {
-
-// Runs independent tasks on up to `threads` threads (the caller's included); rethrows the first
-// task's exception, in task order, after all have finished.
-void RunConcurrently(int threads, const std::vector<std::function<void()>>& tasks) {
-  const int n = static_cast<int>(tasks.size());
-  std::vector<std::exception_ptr> errors(n);
-  std::atomic<int> next{0};
-  const auto drain = [&]() {
-    for (int i = next++; i < n; i = next++) {
-      try {
-        tasks[i]();
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(threads, n); ++t) pool.emplace_back(drain);
-  drain();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
-}  // namespace
-
 HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
                        const std::vector<Eigen::MatrixXd>& initiation_sets)
     : config_(config), update_rng_(MixSeed(config.seed, kUpdateStream)) {
   config_.Validate();
   method_ = config_.Method();
+  if (config_.num_workers > 1) pool_ = std::make_unique<WorkerPool>(config_.num_workers);
 
   // workers, each with its own env, primitives and stream
   for (int w = 0; w < config_.num_workers; ++w) {
@@ -357,10 +330,13 @@ HrlIterationStats HrlTrainer::RunIteration() {
     }
   };
 
-  std::vector<std::function<void()>> tasks = {train_transitions};
-  if (UsesPredictors(method_))
-    for (int p = 0; p < K; ++p) tasks.push_back([&train_predictor, p]() { train_predictor(p); });
-  RunConcurrently(W, tasks);
+  const int num_tasks = 1 + (UsesPredictors(method_) ? K : 0);
+  ParallelFor(pool_.get(), num_tasks, [&](int task) {
+    if (task == 0)
+      train_transitions();
+    else
+      train_predictor(task - 1);
+  });
 
   ++iteration_;
   env_steps_ += steps;

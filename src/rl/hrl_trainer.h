@@ -31,6 +31,7 @@
 #include "rl/composite_rollout.h"
 #include "rl/hrl_config.h"
 #include "rl/hrl_log.h"
+#include "rl/parallel_for.h"
 #include "rl/proximity_buffers.h"
 #include "rl/proximity_predictor.h"
 #include "rl/transition_policy.h"
@@ -123,7 +124,8 @@ class HrlTrainer {
   std::vector<int64_t> initiation_rows_;
   std::vector<uint32_t> initiation_crc_;
   Rng update_rng_;
-  std::vector<Rng> predictor_rngs_;  // one per primitive: the predictors train in parallel
+  std::vector<Rng> predictor_rngs_;   // one per primitive: the predictors train in parallel
+  std::unique_ptr<WorkerPool> pool_;  // W threads for the update's tasks; none when W = 1
   int iteration_ = 0;
   int64_t env_steps_ = 0;
   double wall_s_ = 0.0;
