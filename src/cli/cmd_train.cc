@@ -13,7 +13,6 @@
 // SIGINT/SIGTERM finish the iteration in progress, write a checkpoint and exit 0; --resume
 // continues from DIR/latest.sbck (buffers included unless the run was started with
 // --no-buffers-in-checkpoint, in which case they restart empty).
-#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -27,6 +26,7 @@
 #include "app/training_video.h"
 #include "cli/commands.h"
 #include "cli/eval_hrl.h"
+#include "cli/stop_signals.h"
 #include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -57,36 +57,6 @@ struct TrainArgs {
   bool quiet = false;
   bool json = false;
   VideoArgs video;
-};
-
-// The stop flag lives in RunHrlTrain's frame; the handler reaches it through this pointer, set
-// only while that frame is alive.
-std::atomic<std::atomic<bool>*> g_train_stop{nullptr};
-
-extern "C" void HandleTrainStop(int) {
-  if (std::atomic<bool>* flag = g_train_stop.load()) flag->store(true);
-}
-
-class StopSignals {
- public:
-  explicit StopSignals(std::atomic<bool>* flag) {
-    g_train_stop.store(flag);
-    struct sigaction sa {};
-    sa.sa_handler = HandleTrainStop;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;  // a second signal kills
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-    g_train_stop.store(nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
 };
 
 // ppo | trpo: become `skillbridge train-skill ... --reward dense`.
@@ -235,7 +205,7 @@ void RunHrlTrain(const TrainArgs& args) {
     for (const std::string& n : skills.notes) std::cerr << "  " << n << "\n";
   }
   std::atomic<bool> stop{false};
-  StopSignals signals(&stop);
+  ScopedStopSignals signals(&stop);
   rl::HrlIterationStats last;
   int ran = 0;
   ran = trainer.Run({.out_dir = args.run_dir,

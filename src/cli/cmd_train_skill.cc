@@ -7,7 +7,6 @@
 // TRPO run, which extends it). --video-every K records an evaluation episode of the current
 // policy into DIR/videos/iter_NNNNN.mp4 every K iterations on a background thread
 // (app/training_video.h); SIGINT/SIGTERM discard the video in progress.
-#include <signal.h>
 
 #include <atomic>
 #include <chrono>
@@ -21,6 +20,7 @@
 
 #include "app/training_video.h"
 #include "cli/commands.h"
+#include "cli/stop_signals.h"
 #include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -50,42 +50,6 @@ struct TrainSkillArgs {
   int max_iterations = -1;   // this invocation only (benchmarks); -1 = no limit
   bool quiet = false;
   VideoArgs video;
-};
-
-// The stop flag lives in RunTrainSkill's frame; the handler reaches it through this pointer,
-// which is set only while that frame is alive (ScopedStopSignals). Nothing else reads it.
-std::atomic<std::atomic<bool>*> g_stop_target{nullptr};
-static_assert(std::atomic<std::atomic<bool>*>::is_always_lock_free);
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void HandleStopSignal(int) {
-  if (std::atomic<bool>* flag = g_stop_target.load()) flag->store(true);
-}
-
-// Installs SIGINT/SIGTERM handlers that set *flag, and restores the previous ones on exit. A
-// second signal gets the default action (SA_RESETHAND), so a stuck run can still be killed.
-class ScopedStopSignals {
- public:
-  explicit ScopedStopSignals(std::atomic<bool>* flag) {
-    g_stop_target.store(flag);
-    struct sigaction sa {};
-    sa.sa_handler = HandleStopSignal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~ScopedStopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-    g_stop_target.store(nullptr);
-  }
-  ScopedStopSignals(const ScopedStopSignals&) = delete;
-  ScopedStopSignals& operator=(const ScopedStopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
 };
 
 // Applies one "key = value" item: trainer fields, or task.<key> task overrides.
