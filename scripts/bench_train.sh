@@ -60,6 +60,16 @@ raw_rate=$(json_field "$raw" env_steps_per_s)
 raw_us=$(python3 -c "print(1e6 / $raw_rate)")
 printf 'raw env stepping (bench env, 1 thread, smooth-noise actions): %.0f env steps/s, %.1f us/step\n' \
   "$raw_rate" "$raw_us"
+# what two cores of this machine give two independent env processes: the ceiling for W = 2
+"$SB" bench env --task "$task" --steps 5000 --repeats 5 --json >"$tmp/pair1.json" &
+pair_pid=$!
+"$SB" bench env --task "$task" --steps 5000 --repeats 5 --json >"$tmp/pair2.json"
+wait "$pair_pid"
+pair=$(python3 -c '
+import json, sys
+a, b = (json.load(open(f))["env_steps_per_s"] for f in sys.argv[2:])
+print(f"{(a + b) / float(sys.argv[1]):.2f}")' "$raw_rate" "$tmp/pair1.json" "$tmp/pair2.json")
+echo "two bench env processes at once: ${pair}x the single rate (the machine's own two-core scaling)"
 echo "config,workers,median_steps_per_s,min,max,ratio_to_raw,cpu_us_per_step,cpu_overhead" >"$OUT"
 printf 'raw,1,%.0f,,,1.00,%.1f,\n' "$raw_rate" "$raw_us" >>"$OUT"
 
