@@ -5,6 +5,7 @@
 // own output slot, and the caller reduces the slots in task order afterwards. Which thread runs
 // which task is fixed too (task i on thread i mod num_threads, the calling thread being thread
 // 0), but the results do not depend on it: a pool of any size, or none, gives the same bits.
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -43,13 +44,21 @@ class WorkerPool {
   // Runs tasks t, t + num_threads(), ... of the current job; records the first failure.
   void RunShare(int thread);
   void Loop(int thread);
+  // Returns the generation of the next job after `seen` (or any value once stop_ is set).
+  uint64_t WaitForJob(uint64_t seen);
 
   std::vector<std::thread> threads_;
+  // why spin first: an update hands the pool one job per minibatch (over a thousand per PPO
+  // iteration) with a few microseconds between them; waking a helper through the kernel costs
+  // tens of microseconds on a busy virtual machine, so helpers and the caller poll an atomic
+  // for a short while (kSpin) before they block on the condition variables
   std::mutex mu_;
   std::condition_variable start_cv_, done_cv_;
-  uint64_t generation_ = 0;  // job counter (guarded by mu_)
-  int pending_ = 0;          // helpers still running the current job (guarded by mu_)
-  bool stop_ = false;
+  std::atomic<uint64_t> generation_{0};  // job counter; bumped under mu_ to publish a job
+  std::atomic<int> pending_{0};          // helpers still running the current job
+  std::atomic<bool> stop_{false};
+  int sleeping_helpers_ = 0;     // blocked in start_cv_ (guarded by mu_)
+  bool caller_waiting_ = false;  // blocked in done_cv_ (guarded by mu_)
   // the current job (written before generation_ is bumped, read after)
   Invoke invoke_ = nullptr;
   void* ctx_ = nullptr;

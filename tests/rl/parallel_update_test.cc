@@ -9,6 +9,7 @@
 
 #include <time.h>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -85,6 +86,28 @@ TEST_CASE("worker pool: every task runs once; the lowest failing task's exceptio
   pool.Run(4, [&](int i) { part[i] = i + 1; });
   for (int p : part) sum += p;
   CHECK(sum == 10);
+}
+
+TEST_CASE("worker pool: jobs handed over while helpers spin, after they block, and slow tasks") {
+  WorkerPool pool(2);
+  std::atomic<int> total{0};
+  // back to back: helpers are still polling when the next job comes
+  for (int round = 0; round < 2000; ++round) pool.Run(2, [&](int) { total.fetch_add(1); });
+  CHECK(total.load() == 4000);
+  // after a pause longer than the polling window: helpers are blocked and must be woken
+  for (int round = 0; round < 5; ++round) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    pool.Run(2, [&](int) { total.fetch_add(1); });
+  }
+  CHECK(total.load() == 4010);
+  // the helper's task outlasts the caller's polling: the caller blocks and is woken
+  std::vector<int> out(2, 0);
+  pool.Run(2, [&](int i) {
+    if (i == 1) std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    out[i] = i + 1;
+  });
+  CHECK(out[0] == 1);
+  CHECK(out[1] == 2);
 }
 
 TEST_CASE("trpo: the fused surrogate + KL pass equals TrpoSurrogate and MeanKl (W = 1 and 3)") {
