@@ -45,14 +45,19 @@ print(f"{statistics.median(x):.6g} {x[0]:.6g} {x[-1]:.6g}")' "$@"
 }
 json_field() { python3 -c 'import json,sys; print(json.loads(sys.argv[1])[sys.argv[2]])' "$1" "$2"; }
 
-# runs train-skill; prints "<env steps/s over iterations> <cpu seconds>"
+# runs train-skill; prints "<env steps/s over iterations> <cpu seconds> <collection share of the
+# iterations' wall time>"
 train() {
   local algo=$1 w=$2 iters=$3 dir=$4 json cpu
   json=$(/usr/bin/time -o "$dir.time" -f "%U %S" "$SB" train-skill --task "$task" --algo "$algo" \
     --workers "$w" --seed 1 --run "$dir" \
     --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$iters" --json --quiet)
   cpu=$(awk '{print $1 + $2}' "$dir.time")
-  python3 -c 'import json,sys; j=json.loads(sys.argv[1]); print(j["env_steps"] / j["train_wall_s_total"], sys.argv[2])' "$json" "$cpu"
+  python3 -c '
+import json, sys
+j = json.loads(sys.argv[1])
+print(j["env_steps"] / j["train_wall_s_total"], sys.argv[2],
+      j["collect_wall_s_this_call"] / j["iterations_wall_s_this_call"])' "$json" "$cpu"
 }
 
 raw=$("$SB" bench env --task "$task" --steps 5000 --repeats 5 --json)
@@ -76,22 +81,24 @@ printf 'raw,1,%.0f,,,1.00,%.1f,\n' "$raw_rate" "$raw_us" >>"$OUT"
 declare -A median
 for algo in $ALGOS; do
   for w in 1 2; do
-    rates=() cpus=()
+    rates=() cpus=() shares=()
     for r in $(seq 1 "$REPEATS"); do
-      read -r rate cpu <<<"$(train "$algo" "$w" "$ITERS" "$tmp/$algo-w$w-$r")"
+      read -r rate cpu share <<<"$(train "$algo" "$w" "$ITERS" "$tmp/$algo-w$w-$r")"
       rates+=("$rate")
       cpus+=("$cpu")
+      shares+=("$share")
     done
-    read -r _ cpu1 <<<"$(train "$algo" "$w" 1 "$tmp/$algo-w$w-one")"
+    read -r _ cpu1 _ <<<"$(train "$algo" "$w" 1 "$tmp/$algo-w$w-one")"
     read -r med lo hi <<<"$(median_min_max "${rates[@]}")"
     read -r cpu_med _ _ <<<"$(median_min_max "${cpus[@]}")"
+    read -r share_med _ _ <<<"$(median_min_max "${shares[@]}")"
     median[$algo-$w]=$med
     read -r ratio us overhead <<<"$(python3 -c "
 us = 1e6 * ($cpu_med - $cpu1) / (($ITERS - 1) * $w * $STEPS_PER_WORKER)
 over = f'{100 * (1 - $raw_us / us):.0f}' if us > 0 else 'n/a'  # too short to resolve
 print(f'{$med / $raw_rate:.2f} {us:.1f} {over}')")"
-    printf '%s W=%s: %.0f env steps/s over iterations (min %.0f, max %.0f), %sx the raw rate; CPU %s us/step (CPU learner overhead %s%%)\n' \
-      "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" "$overhead"
+    printf '%s W=%s: %.0f env steps/s over iterations (min %.0f, max %.0f), %sx the raw rate; CPU %s us/step (CPU learner overhead %s%%); collection %.0f%% of the wall time\n' \
+      "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" "$overhead" "$(python3 -c "print(100 * $share_med)")"
     printf '%s,%s,%.0f,%.0f,%.0f,%s,%s,%s\n' "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" \
       "$overhead" >>"$OUT"
   done

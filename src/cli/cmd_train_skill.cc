@@ -200,10 +200,14 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   const int64_t start_steps = trainer.env_steps();
   const auto t0 = std::chrono::steady_clock::now();
   rl::IterationStats last;
+  // this call's iteration wall time, and the part of it spent collecting rollouts
+  double iterations_s = 0.0, collect_s = 0.0;
   const std::string caption =
       tasks::FindTask(config.task).complex ? "flat " + config.trainer.algorithm : config.task;
   const auto on_iteration = [&](const rl::IterationStats& s) {
     last = s;
+    iterations_s += s.iteration_s;
+    collect_s += s.collect_s;
     video.OnIteration(s.iteration, [&] {
       return app::SnapshotPolicy(trainer.policy(), config.task, options, caption);
     });
@@ -252,6 +256,8 @@ void RunTrainSkill(const TrainSkillArgs& args) {
                                 {"env_steps_this_call", steps_now},
                                 {"wall_s", wall},
                                 {"train_wall_s_total", last.wall_s},
+                                {"iterations_wall_s_this_call", iterations_s},
+                                {"collect_wall_s_this_call", collect_s},
                                 {"env_steps_per_s", wall > 0 ? steps_now / wall : 0.0},
                                 {"success_rate", NumberOrNull(ran > 0 ? last.success_rate : NAN)},
                                 {"mean_return", NumberOrNull(ran > 0 ? last.mean_return : NAN)},

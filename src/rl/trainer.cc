@@ -57,6 +57,7 @@ IterationStats Trainer::RunIteration() {
   // collect, one segment per worker, in worker order
   std::vector<Segment> segments;
   CollectParallel(ac_, config_.steps_per_worker, workers_, &segments);
+  stats.collect_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // GAE per worker, then concatenate in worker order (one pool task per worker)
   const int T = config_.steps_per_worker;
@@ -111,6 +112,7 @@ IterationStats Trainer::RunIteration() {
   env_steps_ += N;
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   wall_s_ += dt;
+  stats.iteration_s = dt;
   stats.iteration = iteration_;
   stats.env_steps = env_steps_;
   stats.wall_s = wall_s_;

@@ -20,6 +20,8 @@ struct IterationStats {
   double mean_successes = 0.0;  // mean success count per episode (NaN if none)
   double lrmult = 1.0;
   int physics_diverged = 0;  // steps whose env reported a physics blow-up
+  double iteration_s = 0.0;  // this iteration's wall time (not in the CSV: wall_s sums them)
+  double collect_s = 0.0;    // the part of it spent collecting rollouts (not in the CSV)
   UpdateStats update;
 };
 
