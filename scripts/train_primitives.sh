@@ -19,7 +19,8 @@
 # committed by the script), and its initiation sets collected (collect_sets below).
 #
 # Environment: SB (the skillbridge binary; default build-skills/skillbridge next to the repo),
-# RUNS_DIR (default <repo>/runs), CHUNK (25), EVAL_EPISODES (30), WORKERS (2).
+# RUNS_DIR (default <repo>/runs), CHUNK (25), EVAL_EPISODES (30), WORKERS (2), ONLY (run names
+# to train, space-separated; default all of RUNS in order).
 # SB must simulate the tasks as the checkpoints were written: a resume replays each worker's
 # episode in progress and refuses (train-skill exits non-zero, the driver stops and logs it)
 # if the task version or the replayed observation differs.
@@ -33,21 +34,26 @@ WORKERS=${WORKERS:-2}
 driver_pid_file=$RUNS_DIR/primitives_driver.pid
 driver_log=$RUNS_DIR/primitives_driver.log
 
-# name task algo env-steps min-speed max-speed (speeds in m/s; "-" = no speed criterion)
+# name task algo env-steps min-speed max-speed role [settings]
+# (speeds in m/s, "-" = no speed criterion; role "skill" installs a reached run into
+# robots/<robot>/skills/<task>, "compare" only records REACHED: a learning-speed comparison must
+# not replace the skill; settings: a train-skill --set list, e.g. ppo.learning_rate=3e-4)
 # Order: Patrol's primitives first (forward, backward, balance: the cheapest complex task to
-# complete), the PPO comparison on forward, then jump (walker-hurdle; it did not reach its
+# complete), the PPO comparisons on forward (the reference's default lr 1e-4, then
+# the 3e-4 of its flat-PPO scripts, algorithms.md 3.5), then jump (walker-hurdle; it did not reach its
 # criterion in 10 M steps under v1, so it gets 20 M), then crawl (obstacle course).
 RUNS=(
-  "walker-forward-trpo walker-forward trpo 10000000 2 -"
-  "walker-backward-trpo walker-backward trpo 10000000 - -2"
-  "walker-balance-trpo walker-balance trpo 10000000 - -"
-  "walker-forward-ppo walker-forward ppo 10000000 2 -"
-  "walker-jump-trpo walker-jump trpo 20000000 - -"
-  "walker-crawl-trpo walker-crawl trpo 10000000 - -"
-  "jaco-pick-trpo jaco-pick trpo 10000000 - -"
-  "jaco-catch-trpo jaco-catch trpo 10000000 - -"
-  "jaco-toss-trpo jaco-toss trpo 10000000 - -"
-  "jaco-hit-trpo jaco-hit trpo 10000000 - -"
+  "walker-forward-trpo walker-forward trpo 10000000 2 - skill"
+  "walker-backward-trpo walker-backward trpo 10000000 - -2 skill"
+  "walker-balance-trpo walker-balance trpo 10000000 - - skill"
+  "walker-forward-ppo walker-forward ppo 10000000 2 - compare"
+  "walker-forward-ppo-lr3e-4 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4"
+  "walker-jump-trpo walker-jump trpo 20000000 - - skill"
+  "walker-crawl-trpo walker-crawl trpo 10000000 - - skill"
+  "jaco-pick-trpo jaco-pick trpo 10000000 - - skill"
+  "jaco-catch-trpo jaco-catch trpo 10000000 - - skill"
+  "jaco-toss-trpo jaco-toss trpo 10000000 - - skill"
+  "jaco-hit-trpo jaco-hit trpo 10000000 - - skill"
 )
 
 alive() { [[ -f $1 ]] && kill -0 "$(cat "$1")" 2>/dev/null; }
@@ -67,8 +73,10 @@ print("ok" if ok else "no")' "$1" "$2"
 }
 
 train_one() {
-  local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6
+  local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6 role=$7 settings=${8:-}
   local dir=$RUNS_DIR/$name
+  local set_args=()
+  [[ -n $settings ]] && set_args=(--set "$settings")
   [[ -f $dir/REACHED ]] && return 0
   # a run that used up its steps is done unless RUNS now gives it more (TRPO runs extend)
   [[ -f $dir/DONE && $(cut -d' ' -f1 "$dir/DONE") == "steps=$steps" ]] && return 0
@@ -79,7 +87,7 @@ train_one() {
     [[ -f $dir/config.toml ]] && resume=(--resume)
     nice -n 10 "$SB" train-skill --task "$task" --algo "$algo" --steps "$steps" \
       --workers "$WORKERS" --seed 1 --run "$dir" --checkpoint-every 5 \
-      --max-iterations "$CHUNK" --json "${resume[@]}" >>"$dir/chunks.jsonl" 2>>"$dir/train.log" &
+      --max-iterations "$CHUNK" --json "${resume[@]}" "${set_args[@]}" >>"$dir/chunks.jsonl" 2>>"$dir/train.log" &
     local child=$!
     echo "$child" >"$dir/pid"
     wait "$child"
@@ -98,12 +106,20 @@ train_one() {
     [[ $stopped == True ]] && return 1
     local eval_json
     eval_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --json)
-    echo "{\"env_steps\": $env_steps, \"eval\": $eval_json}" >>"$dir/evals.jsonl"
+    # the mean action as well (not the criterion, which samples as the skill will in HRL):
+    # learning-speed comparisons report both
+    local det_json
+    det_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --deterministic --json)
+    echo "{\"env_steps\": $env_steps, \"eval\": $eval_json, \"eval_deterministic\": $det_json}" >>"$dir/evals.jsonl"
     log "$name: $env_steps env steps: $eval_json"
     if [[ $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
       local wall
       wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
       echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall, \"eval\": $eval_json}" >"$dir/REACHED"
+      if [[ $role != skill ]]; then
+        log "$name: criterion reached at $env_steps env steps (comparison run: not installed)"
+        return 0
+      fi
       local robot=walker2d
       [[ $task == jaco-* ]] && robot=jaco
       local skill=$root/robots/$robot/skills/$task
@@ -147,9 +163,10 @@ driver() {
   trap 'if [[ -n ${current:-} && -f $current/pid ]]; then kill -TERM "$(cat "$current/pid")"; fi' TERM INT
   log "driver $$ started (SB=$SB)"
   for spec in "${RUNS[@]}"; do
-    read -r name task algo steps lo hi <<<"$spec"
+    read -r name task algo steps lo hi role settings <<<"$spec"
+    [[ -n ${ONLY:-} && " $ONLY " != *" $name "* ]] && continue
     current=$RUNS_DIR/$name
-    train_one "$name" "$task" "$algo" "$steps" "$lo" "$hi"
+    train_one "$name" "$task" "$algo" "$steps" "$lo" "$hi" "$role" "$settings"
     [[ $? -eq 1 ]] && { log "driver stops at $name"; break; }
   done
   log "driver $$ finished"
