@@ -3,16 +3,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <exception>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <thread>
 
 #include "common/error.h"
 #include "rl/checkpoint.h"
+#include "rl/run_dir.h"
 #include "rl/trainer_config.h"
 #include "rl/training_batch.h"
 #include "rl/transition_labels.h"
@@ -350,28 +349,15 @@ HrlIterationStats HrlTrainer::RunIteration() {
 }
 
 int HrlTrainer::Run(const RunOptions& options) {
-  namespace fs = std::filesystem;
   std::ofstream csv;
   if (!options.out_dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(options.out_dir, ec);
-    if (!fs::is_directory(options.out_dir))
-      throw InputError(options.out_dir + ": cannot create the output directory");
-    const std::string path = options.out_dir + "/progress.csv";
-    const bool fresh = !fs::exists(path) || fs::file_size(path) == 0;
-    csv.open(path, std::ios::app);
-    if (!csv) throw InputError(path + ": cannot open for appending");
-    if (fresh) {
-      std::vector<std::string> names;
-      for (const env::EnvSpec& s : primitive_specs_) names.push_back(s.task);
-      csv << HrlCsvHeader(names) << "\n" << std::flush;
-    }
+    std::vector<std::string> names;
+    for (const env::EnvSpec& s : primitive_specs_) names.push_back(s.task);
+    csv = OpenProgressCsv(options.out_dir, HrlCsvHeader(names));
   }
   const auto save = [&]() {
     if (options.out_dir.empty()) return;
-    char name[64];
-    std::snprintf(name, sizeof(name), "/checkpoint_%05d.sbck", iteration_);
-    SaveCheckpoint(options.out_dir + name, /*with_buffers=*/false);
+    SaveCheckpoint(NumberedCheckpointPath(options.out_dir, iteration_), /*with_buffers=*/false);
     SaveCheckpoint(options.out_dir + "/latest.sbck");
   };
   int ran = 0;

@@ -2,14 +2,13 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 
 #include "common/error.h"
 #include "rl/gae.h"
 #include "rl/ppo.h"
+#include "rl/run_dir.h"
 #include "rl/training_batch.h"
 #include "rl/trpo.h"
 
@@ -121,24 +120,11 @@ IterationStats Trainer::RunIteration() {
 }
 
 int Trainer::Run(const RunOptions& options) {
-  namespace fs = std::filesystem;
   std::ofstream csv;
-  if (!options.out_dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(options.out_dir, ec);
-    if (!fs::is_directory(options.out_dir))
-      throw InputError(options.out_dir + ": cannot create the output directory");
-    const std::string csv_path = options.out_dir + "/progress.csv";
-    const bool fresh = !fs::exists(csv_path) || fs::file_size(csv_path) == 0;
-    csv.open(csv_path, std::ios::app);
-    if (!csv) throw InputError(csv_path + ": cannot open for appending");
-    if (fresh) csv << CsvHeader() << "\n" << std::flush;
-  }
+  if (!options.out_dir.empty()) csv = OpenProgressCsv(options.out_dir, CsvHeader());
   const auto save = [&]() {
     if (options.out_dir.empty()) return;
-    char name[64];
-    std::snprintf(name, sizeof(name), "/checkpoint_%05d.sbck", iteration_);
-    SaveCheckpoint(options.out_dir + name);
+    SaveCheckpoint(NumberedCheckpointPath(options.out_dir, iteration_));
     SaveCheckpoint(options.out_dir + "/latest.sbck");
   };
   int ran = 0;

@@ -280,6 +280,21 @@ TEST_CASE("trainer: Run writes the CSV log and checkpoints, honours the stop fla
   seen = 3;
   CHECK(again.Run(options) == 2);
   CHECK(again.iteration() == 5);
+
+  // a progress.csv with other columns is refused before anything is appended
+  const std::string other = TempDir("run_other_header");
+  {
+    std::ofstream f(other + "/progress.csv");
+    f << "iteration,env_steps,something_else\n1,64,0\n";
+  }
+  const auto size_before = std::filesystem::file_size(other + "/progress.csv");
+  Trainer fresh(c, PointMass());
+  Trainer::RunOptions to_other;
+  to_other.out_dir = other;
+  CHECK_THROWS_WITH_AS(fresh.Run(to_other), doctest::Contains("progress.csv: its header"),
+                       InputError);
+  CHECK(fresh.iteration() == 0);
+  CHECK(std::filesystem::file_size(other + "/progress.csv") == size_before);
 }
 
 TEST_CASE(
