@@ -11,6 +11,17 @@ endif()
 # why: no -ffast-math; bit-reproducibility needs IEEE semantics (docs/physics.md).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# why OFF: the x86-64 baseline build gives the same bits on every x86-64 machine. ON compiles
+# for this CPU (-march=native: AVX2/AVX-512 and FMA), which halves the network update's time,
+# with numbers reproducible only between builds for the same CPU (docs/benchmarks.md).
+option(SKILLBRIDGE_NATIVE "compile for this machine's CPU (-march=native); not bit-portable" OFF)
+if(SKILLBRIDGE_NATIVE)
+  # GCC 12 warns falsely inside its own AVX-512 intrinsics under Eigen
+  add_compile_options(-march=native -Wno-maybe-uninitialized)
+  set(SB_BUILD_FLAVOR native)
+else()
+  set(SB_BUILD_FLAVOR portable)
+endif()
 
 find_package(PkgConfig REQUIRED)
 # Bullet's double-precision build, as PyBullet uses; the pc file adds -DBT_USE_DOUBLE_PRECISION.

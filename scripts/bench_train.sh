@@ -18,7 +18,9 @@
 #
 #   scripts/bench_train.sh [task]      (env: SB, ITERS=3, REPEATS=3, STEPS_PER_WORKER=10000,
 #                                       ALGOS="trpo ppo", OUT=bench_train.csv)
-# Estimated at about 2 minutes on an idle 2-core machine with the defaults (16 short runs).
+# Also printed: two W = 1 runs at once as separate processes, the machine's own ceiling for W = 2
+# (the same work with no barrier between the workers and no shared update).
+# Estimated at about 2.5 minutes on an idle 2-core machine with the defaults (20 short runs).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/../build-skills/skillbridge}
@@ -34,6 +36,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 echo "bench train: task $task, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $REPEATS repeats"
+echo "binary: $SB ($("$SB" --version))"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
@@ -102,9 +105,16 @@ print(f'{$med / $raw_rate:.2f} {us:.1f} {over}')")"
     printf '%s,%s,%.0f,%.0f,%.0f,%s,%s,%s\n' "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" \
       "$overhead" >>"$OUT"
   done
+  # the same work as two processes: two W = 1 runs at once (seeds 1 and 2), the ceiling for W = 2
+  # on this machine (no barrier between the workers, no shared update)
+  ( train "$algo" 1 "$ITERS" "$tmp/$algo-pair-a" >"$tmp/$algo-pair-a.out" ) &
+  pair_job=$!
+  train "$algo" 1 "$ITERS" "$tmp/$algo-pair-b" >"$tmp/$algo-pair-b.out"
+  wait "$pair_job"
+  pair_sum=$(awk '{s += $1} END {print s}' "$tmp/$algo-pair-a.out" "$tmp/$algo-pair-b.out")
   python3 -c "
-m1, m2, raw = ${median[$algo-1]}, ${median[$algo-2]}, $raw_rate
-print(f'$algo: wall-clock learner overhead at W=1 {100 * (1 - m1 / raw):.0f}% of the raw rate (target < 25%); W=2 / W=1 = {m2 / m1:.2f}x (target >= 1.8x)')"
+m1, m2, raw, pair = ${median[$algo-1]}, ${median[$algo-2]}, $raw_rate, $pair_sum
+print(f'$algo: wall-clock learner overhead at W=1 {100 * (1 - m1 / raw):.0f}% of the raw rate (target < 25%); W=2 / W=1 = {m2 / m1:.2f}x (target >= 1.8x); two W=1 processes at once: {pair / m1:.2f}x, so W=2 reaches {100 * m2 / pair:.0f}% of that ceiling')"
 done
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "table: $OUT"

@@ -10,7 +10,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"skillbridge: composing robot skills with learned transition policies, on Bullet"};
-  app.set_version_flag("--version", std::string("skillbridge ") + sb::kVersion);
+  app.set_version_flag("--version", std::string("skillbridge ") + sb::kVersion + " (" +
+                                        sb::kBuildFlavor + " build)");
   app.require_subcommand(1);
   sb::cli::AddRobotsCommand(app);
   sb::cli::AddBenchCommand(app);
