@@ -43,6 +43,7 @@ struct TrainSkillArgs {
   std::string run_dir;
   std::string config_file;
   bool resume = false;
+  std::string init_from;  // warm start: a checkpoint whose policy the new run starts from
   std::string reward = "sparse";
   std::vector<std::string> sets;  // trainer or task.<key> overrides
   bool json = false;
@@ -132,7 +133,8 @@ nlohmann::json NumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json
 void RunTrainSkill(const TrainSkillArgs& args) {
   if (args.algo != "trpo" && args.algo != "ppo")
     throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
-  const rl::RunConfig config = ResolveConfig(args);
+  rl::RunConfig config = ResolveConfig(args);
+  config.init_from = args.init_from;
   const tasks::TaskOptions options = OptionsOf(config);
   // an unknown task or task key fails here, before the run directory is touched
   tasks::MakeTask(config.task, options);
@@ -144,9 +146,15 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   if (!args.resume && (has_checkpoint || fs::exists(config_path)))
     throw InputError(args.run_dir + ": already holds a run; pass --resume to continue it, or " +
                      "choose another --run directory");
+  if (!args.init_from.empty() && args.resume && has_checkpoint)
+    throw InputError("--init-from: " + args.run_dir + " already has a checkpoint; a resumed run " +
+                     "continues from its own (drop --init-from)");
+  if (!args.init_from.empty() && !fs::exists(args.init_from))
+    throw InputError("--init-from: " + args.init_from + ": no such checkpoint");
   bool extend = false;
   if (args.resume && fs::exists(config_path)) {
     rl::RunConfig stored = rl::ReadRunConfig(args.run_dir);
+    if (config.init_from.empty()) config.init_from = stored.init_from;
     // TRPO ignores max_iters apart from stopping (lrmult scales only PPO's lr and clip), so a
     // TRPO run may be extended; for PPO it changes the schedule and must match.
     if (stored.trainer.algorithm == "trpo" && config.trainer.algorithm == "trpo" &&
@@ -168,17 +176,18 @@ void RunTrainSkill(const TrainSkillArgs& args) {
                                     .seed = config.trainer.seed,
                                     .max_steps = args.video.max_steps},
                                    args.quiet ? nullptr : &std::cerr);
-  fs::create_directories(args.run_dir);
-  if (!fs::exists(config_path) || extend) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
-
   rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
   if (args.resume && has_checkpoint) {
     trainer.LoadCheckpoint(latest);
     TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
-  } else if (fs::exists(args.run_dir + "/progress.csv")) {
+  } else {
+    // validated before the run directory gets its config, so a refused warm start leaves none
+    if (!config.init_from.empty()) trainer.InitPolicyFrom(config.init_from);
     // a run killed before its first checkpoint: start its log again
-    fs::remove(args.run_dir + "/progress.csv");
+    if (fs::exists(args.run_dir + "/progress.csv")) fs::remove(args.run_dir + "/progress.csv");
   }
+  fs::create_directories(args.run_dir);
+  if (!fs::exists(config_path) || extend) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
   const env::EnvSpec& spec = trainer.spec();
   const int64_t per_iter =
       static_cast<int64_t>(config.trainer.num_workers) * config.trainer.steps_per_worker;
@@ -289,6 +298,9 @@ void AddTrainSkillCommand(CLI::App& app) {
                   "TOML file of trainer keys (trainer_config.h) and task.<key> task overrides");
   cmd->add_flag("--resume", args->resume,
                 "Continue from DIR/latest.sbck (the configuration must be the run's)");
+  cmd->add_option("--init-from", args->init_from,
+                  "Warm start: the new run's first policy, value net and normaliser from this "
+                  "checkpoint (a skill's latest.sbck or any run's; same task and networks)");
   cmd->add_option("--reward", args->reward, "Complex tasks: sparse | dense (flat baselines)")
       ->capture_default_str();
   cmd->add_option("--set", args->sets, "Override key=value[,key=value] (trainer or task.<key>)");

@@ -46,6 +46,7 @@ std::string FormatRunConfig(const RunConfig& config) {
   out << "reward = " << Quote(config.reward) << "\n";
   for (const auto& o : config.task_overrides)
     out << kTaskPrefix << o.key << " = " << Quote(o.value) << "\n";
+  if (!config.init_from.empty()) out << "init_from = " << Quote(config.init_from) << "\n";
   for (const auto& [key, value] : ConfigToStrings(config.trainer))
     out << key << " = " << (IsTextField(key) ? Quote(value) : value) << "\n";
   return out.str();
@@ -65,6 +66,8 @@ RunConfig ParseRunConfig(const std::string& source, const std::string& text) {
         throw InputError(where + ": key 'reward': value '" + item.value +
                          "': expected 'sparse' or 'dense'");
       config.reward = item.value;
+    } else if (item.key == "init_from") {
+      config.init_from = item.value;
     } else if (item.key.rfind(kTaskPrefix, 0) == 0) {
       env::ConfigOverride o = item;
       o.key = item.key.substr(sizeof(kTaskPrefix) - 1);

@@ -37,6 +37,9 @@ struct RunConfig {
   std::string reward = "sparse";                    // sparse | dense
   std::vector<env::ConfigOverride> task_overrides;  // keys without the "task." prefix
   TrainerConfig trainer;
+  // the checkpoint a warm-started run took its first policy from (train-skill --init-from);
+  // empty for a run from scratch. Recorded, not compared on resume.
+  std::string init_from;
 };
 
 // The config.toml text (every field, trainer fields in Visit order, a comment header).

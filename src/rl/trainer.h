@@ -65,6 +65,12 @@ class Trainer {
   // frozen primitive. Throws InputError naming the file and field unless the checkpoint was
   // written for spec's task, version and observation layout.
   static ActorCritic LoadPolicy(const std::string& path, const env::EnvSpec& spec);
+  // A warm start: before the first iteration, takes the policy, value network and normaliser
+  // statistics of another run's checkpoint (any algorithm or worker count) for this task.
+  // Optimiser moments and RNG streams stay fresh. Throws InputError naming the file and field
+  // when the checkpoint is for another task, version or observation layout, or its networks or
+  // input groups are not this configuration's.
+  void InitPolicyFrom(const std::string& path);
 
  private:
   double LrMult() const;

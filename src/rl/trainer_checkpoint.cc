@@ -172,6 +172,25 @@ ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spe
   return ac;
 }
 
+void Trainer::InitPolicyFrom(const std::string& path) {
+  SB_CHECK(iteration_ == 0, "a warm start must come before the first iteration");
+  ActorCritic loaded = LoadPolicy(path, spec_);
+  const auto fail = [&](const std::string& field, const std::string& what) {
+    throw InputError(path + ": field '" + field + "': " + what +
+                     " (--init-from needs the network settings of this run)");
+  };
+  if (loaded.input_groups() != ac_.input_groups())
+    fail("policy.input_groups", "not this run's input groups");
+  if (loaded.pi().layer_sizes() != ac_.pi().layer_sizes())
+    fail("policy.pi.layer_sizes", "not this run's policy network");
+  if (loaded.vf().layer_sizes() != ac_.vf().layer_sizes())
+    fail("policy.vf.layer_sizes", "not this run's value network");
+  if (ActivationNames(loaded.pi()) != ActivationNames(ac_.pi()) ||
+      ActivationNames(loaded.vf()) != ActivationNames(ac_.vf()))
+    fail("policy.pi.activations", "not this run's activations");
+  ac_ = std::move(loaded);
+}
+
 void Trainer::LoadCheckpoint(const std::string& path) {
   const CheckpointReader in = CheckpointReader::Open(path);
   // what the checkpoint is for: it must match this trainer exactly

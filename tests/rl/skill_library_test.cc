@@ -84,6 +84,14 @@ TEST_CASE("skill library: config.toml round-trips every field") {
   CHECK(back.trainer.input_groups == "joint,goal");
   CHECK(RunConfigDifferences(rc, back).empty());
   CHECK(ConfigToStrings(back.trainer) == ConfigToStrings(rc.trainer));
+  CHECK(back.init_from.empty());
+  CHECK(text.find("init_from") == std::string::npos);  // written only for a warm start
+  // a warm start's source is recorded and read back, and not a difference on resume
+  RunConfig warm = rc;
+  warm.init_from = "robots/walker2d/skills/walker-forward/latest.sbck";
+  const RunConfig warm_back = ParseRunConfig("config.toml", FormatRunConfig(warm));
+  CHECK(warm_back.init_from == warm.init_from);
+  CHECK(RunConfigDifferences(rc, warm_back).empty());
 }
 
 TEST_CASE("skill library: differences name each differing key with both values") {

@@ -434,5 +434,29 @@ TEST_CASE("trainer config: the defaults are the reference's (algorithms.md 3.6, 
   CHECK(c.trpo.vf_adam.beta1 == 0.9);
 }
 
+TEST_CASE("trainer: InitPolicyFrom warm-starts a fresh run from another run's policy") {
+  const std::string dir = TempDir("warm");
+  Trainer donor(SmallConfig("trpo", 2, 100), PointMass());
+  donor.RunIteration();
+  donor.SaveCheckpoint(dir + "/donor.sbck");
+  // another algorithm and worker count: only the policy, value net and normaliser are taken
+  Trainer warm(SmallConfig("ppo", 1, 100), PointMass());
+  warm.InitPolicyFrom(dir + "/donor.sbck");
+  CHECK(warm.policy().GetParams() == donor.policy().GetParams());
+  CHECK(warm.policy().normalizer().stats()[0].count() ==
+        donor.policy().normalizer().stats()[0].count());
+  CHECK(warm.iteration() == 0);
+  warm.RunIteration();  // trains on from there
+  CHECK(warm.policy().GetParams() != donor.policy().GetParams());
+  // other network settings: refused, naming the field, and the trainer keeps its own policy
+  TrainerConfig narrow = SmallConfig("ppo", 1, 100);
+  narrow.network.hidden_size = 16;
+  Trainer other(narrow, PointMass());
+  const Eigen::VectorXd before = other.policy().GetParams();
+  CHECK_THROWS_WITH_AS(other.InitPolicyFrom(dir + "/donor.sbck"),
+                       doctest::Contains("field 'policy.pi.layer_sizes'"), InputError);
+  CHECK(other.policy().GetParams() == before);
+}
+
 }  // namespace
 }  // namespace sb::rl
