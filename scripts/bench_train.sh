@@ -2,119 +2,136 @@
 # Training throughput on a task (default walker-forward): env steps per second over whole TRPO
 # and PPO iterations (collection + GAE + normaliser + update) with W = 1 and W = 2, next to the
 # raw single-thread env stepping rate of `skillbridge bench env`. Fresh runs from seed 1, the
-# reference's 10000 steps per worker per iteration; each configuration is run REPEATS times and
-# the median, min and max are printed of
-#   - env steps/s over whole iterations: env steps / train_wall_s_total of train-skill --json
-#     (the iterations' own wall time: no process start, network initialisation or checkpoint
-#     writes), its ratio to the raw rate, and W = 2 / W = 1;
-#   - CPU per env step (user + sys of the process, /usr/bin/time, all threads), start-up
-#     removed by subtracting a 1-iteration run: (cpu(ITERS) - cpu(1)) / ((ITERS - 1) W steps),
-#     and the learner overhead 1 - raw_cpu_per_step / train_cpu_per_step with raw_cpu_per_step
-#     = 1 / raw rate (the raw bench is one thread, so on an idle core its wall time is its CPU).
-# Every figure needs an idle machine (2 free cores for W = 2): under load the raw rate, a wall
-# rate, understates the raw CPU rate, and the CPU overhead comes out too low (even negative).
-# At W = 2 the CPU per step counts both threads (it shows the cost of the parallel update, not
-# the speed-up).
+# reference's 10000 steps per worker per iteration.
 #
-#   scripts/bench_train.sh [task]      (env: SB, ITERS=3, REPEATS=3, STEPS_PER_WORKER=10000,
-#                                       ALGOS="trpo ppo", OUT=bench_train.csv)
-# Also printed: two W = 1 runs at once as separate processes, the machine's own ceiling for W = 2
-# (the same work with no barrier between the workers and no shared update).
-# Estimated at about 2.5 minutes on an idle 2-core machine with the defaults (20 short runs).
+# The host's speed can drift by a quarter from one minute to the next (a shared virtual
+# machine), so the work runs in REPEATS rounds; each round measures, back to back, the raw rate
+# and per algorithm a W = 1 run, a W = 2 run and two W = 1 runs at once (separate processes:
+# the same work with no barrier between the workers and no shared update, the machine's own
+# ceiling for W = 2). Every ratio is taken within a round and the median over rounds printed:
+#   - learner overhead at W = 1: 1 - rate(W = 1) / raw rate;
+#   - W = 2 / W = 1, and W = 2 / (two W = 1 processes);
+#   - the share of the iterations' wall time spent collecting rollouts;
+# rates are env steps / the iterations' own wall time (train_wall_s_total of train-skill --json:
+# no process start, network initialisation or checkpoint writes). Once per configuration, the
+# CPU per env step (user + sys, /usr/bin/time, all threads) with start-up removed by
+# subtracting a 1-iteration run: (cpu(ITERS) - cpu(1)) / ((ITERS - 1) W steps); at W = 2 it
+# counts both threads (the cost of the parallel update, not the speed-up).
+# Every figure needs an otherwise idle machine (2 free cores for W = 2).
+#
+#   scripts/bench_train.sh [task]      (env: SB, ITERS=3, REPEATS=5, STEPS_PER_WORKER=10000,
+#                                       ALGOS="trpo ppo", OUT=bench_train.csv, INIT)
+# INIT=<checkpoint> warm-starts every run from a trained policy (train-skill --init-from), e.g.
+# robots/walker2d/skills/walker-forward/latest.sbck: the regime most of a training run spends
+# its time in (1000-step episodes, few resets) instead of the first iterations of a fresh run
+# (episodes of ~27 steps, where resets dominate).
+# Estimated at about 3 minutes on an idle 2-core machine with the defaults.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/../build-skills/skillbridge}
 task=${1:-walker-forward}
 ITERS=${ITERS:-3}
-REPEATS=${REPEATS:-3}
+REPEATS=${REPEATS:-5}
 STEPS_PER_WORKER=${STEPS_PER_WORKER:-10000}
 ALGOS=${ALGOS:-trpo ppo}
 OUT=${OUT:-bench_train.csv}
+INIT=${INIT:-}
+init_args=()
+[ -n "$INIT" ] && init_args=(--init-from "$INIT")
 [ "$ITERS" -ge 2 ] || { echo "ITERS must be >= 2 (a 1-iteration run is subtracted)" >&2; exit 2; }
 [ -x /usr/bin/time ] || { echo "needs /usr/bin/time (Debian package: time)" >&2; exit 2; }
+[ -x "$SB" ] || { echo "no skillbridge binary at $SB (set SB=...)" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-echo "bench train: task $task, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $REPEATS repeats"
+echo "bench train: task $task, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $REPEATS rounds, ${INIT:+warm start from $INIT}${INIT:-fresh runs}"
 echo "binary: $SB ($("$SB" --version))"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 
-median_min_max() {
-  python3 -c '
-import statistics, sys
-x = sorted(float(v) for v in sys.argv[1:])
-print(f"{statistics.median(x):.6g} {x[0]:.6g} {x[-1]:.6g}")' "$@"
+raw_rate() {
+  "$SB" bench env --task "$task" --steps 5000 --repeats 3 --json |
+    python3 -c 'import json, sys; print(json.load(sys.stdin)["env_steps_per_s"])'
 }
-json_field() { python3 -c 'import json,sys; print(json.loads(sys.argv[1])[sys.argv[2]])' "$1" "$2"; }
 
-# runs train-skill; prints "<env steps/s over iterations> <cpu seconds> <collection share of the
-# iterations' wall time>"
+# train ALGO W ITERS SEED NAME: appends "<rate> <collection share> <cpu seconds>" to $tmp/NAME
 train() {
-  local algo=$1 w=$2 iters=$3 dir=$4 json cpu
+  local algo=$1 w=$2 iters=$3 seed=$4 name=$5 dir json
+  dir=$tmp/run-$name-$RANDOM$RANDOM
   json=$(/usr/bin/time -o "$dir.time" -f "%U %S" "$SB" train-skill --task "$task" --algo "$algo" \
-    --workers "$w" --seed 1 --run "$dir" \
-    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$iters" --json --quiet)
-  cpu=$(awk '{print $1 + $2}' "$dir.time")
+    --workers "$w" --seed "$seed" --run "$dir" \
+    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$iters" "${init_args[@]}" --json --quiet)
   python3 -c '
 import json, sys
 j = json.loads(sys.argv[1])
-print(j["env_steps"] / j["train_wall_s_total"], sys.argv[2],
-      j["collect_wall_s_this_call"] / j["iterations_wall_s_this_call"])' "$json" "$cpu"
+cpu = sum(float(v) for v in open(sys.argv[2]).read().split())
+print(j["env_steps"] / j["train_wall_s_total"],
+      j["collect_wall_s_this_call"] / j["iterations_wall_s_this_call"], cpu)' "$json" "$dir.time" \
+    >>"$tmp/$name"
+  rm -rf "$dir" "$dir.time"
 }
 
-raw=$("$SB" bench env --task "$task" --steps 5000 --repeats 5 --json)
-raw_rate=$(json_field "$raw" env_steps_per_s)
-raw_us=$(python3 -c "print(1e6 / $raw_rate)")
-printf 'raw env stepping (bench env, 1 thread, smooth-noise actions): %.0f env steps/s, %.1f us/step\n' \
-  "$raw_rate" "$raw_us"
-# what two cores of this machine give two independent env processes: the ceiling for W = 2
-"$SB" bench env --task "$task" --steps 5000 --repeats 5 --json >"$tmp/pair1.json" &
-pair_pid=$!
-"$SB" bench env --task "$task" --steps 5000 --repeats 5 --json >"$tmp/pair2.json"
-wait "$pair_pid"
-pair=$(python3 -c '
-import json, sys
-a, b = (json.load(open(f))["env_steps_per_s"] for f in sys.argv[2:])
-print(f"{(a + b) / float(sys.argv[1]):.2f}")' "$raw_rate" "$tmp/pair1.json" "$tmp/pair2.json")
-echo "two bench env processes at once: ${pair}x the single rate (the machine's own two-core scaling)"
-echo "config,workers,median_steps_per_s,min,max,ratio_to_raw,cpu_us_per_step,cpu_overhead" >"$OUT"
-printf 'raw,1,%.0f,,,1.00,%.1f,\n' "$raw_rate" "$raw_us" >>"$OUT"
-
-declare -A median
-for algo in $ALGOS; do
-  for w in 1 2; do
-    rates=() cpus=() shares=()
-    for r in $(seq 1 "$REPEATS"); do
-      read -r rate cpu share <<<"$(train "$algo" "$w" "$ITERS" "$tmp/$algo-w$w-$r")"
-      rates+=("$rate")
-      cpus+=("$cpu")
-      shares+=("$share")
-    done
-    read -r _ cpu1 _ <<<"$(train "$algo" "$w" 1 "$tmp/$algo-w$w-one")"
-    read -r med lo hi <<<"$(median_min_max "${rates[@]}")"
-    read -r cpu_med _ _ <<<"$(median_min_max "${cpus[@]}")"
-    read -r share_med _ _ <<<"$(median_min_max "${shares[@]}")"
-    median[$algo-$w]=$med
-    read -r ratio us overhead <<<"$(python3 -c "
-us = 1e6 * ($cpu_med - $cpu1) / (($ITERS - 1) * $w * $STEPS_PER_WORKER)
-over = f'{100 * (1 - $raw_us / us):.0f}' if us > 0 else 'n/a'  # too short to resolve
-print(f'{$med / $raw_rate:.2f} {us:.1f} {over}')")"
-    printf '%s W=%s: %.0f env steps/s over iterations (min %.0f, max %.0f), %sx the raw rate; CPU %s us/step (CPU learner overhead %s%%); collection %.0f%% of the wall time\n' \
-      "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" "$overhead" "$(python3 -c "print(100 * $share_med)")"
-    printf '%s,%s,%.0f,%.0f,%.0f,%s,%s,%s\n' "$algo" "$w" "$med" "$lo" "$hi" "$ratio" "$us" \
-      "$overhead" >>"$OUT"
+for r in $(seq 1 "$REPEATS"); do
+  raw_rate >>"$tmp/raw"
+  for algo in $ALGOS; do
+    train "$algo" 1 "$ITERS" 1 "$algo-w1"
+    train "$algo" 2 "$ITERS" 1 "$algo-w2"
+    train "$algo" 1 "$ITERS" 1 "$algo-pair-a" &
+    train "$algo" 1 "$ITERS" 2 "$algo-pair-b"
+    wait
   done
-  # the same work as two processes: two W = 1 runs at once (seeds 1 and 2), the ceiling for W = 2
-  # on this machine (no barrier between the workers, no shared update)
-  ( train "$algo" 1 "$ITERS" "$tmp/$algo-pair-a" >"$tmp/$algo-pair-a.out" ) &
-  pair_job=$!
-  train "$algo" 1 "$ITERS" "$tmp/$algo-pair-b" >"$tmp/$algo-pair-b.out"
-  wait "$pair_job"
-  pair_sum=$(awk '{s += $1} END {print s}' "$tmp/$algo-pair-a.out" "$tmp/$algo-pair-b.out")
-  python3 -c "
-m1, m2, raw, pair = ${median[$algo-1]}, ${median[$algo-2]}, $raw_rate, $pair_sum
-print(f'$algo: wall-clock learner overhead at W=1 {100 * (1 - m1 / raw):.0f}% of the raw rate (target < 25%); W=2 / W=1 = {m2 / m1:.2f}x (target >= 1.8x); two W=1 processes at once: {pair / m1:.2f}x, so W=2 reaches {100 * m2 / pair:.0f}% of that ceiling')"
+  echo "round $r/$REPEATS done (load $(cut -d' ' -f1 /proc/loadavg))"
 done
+for algo in $ALGOS; do
+  for w in 1 2; do train "$algo" "$w" 1 1 "$algo-w$w-one"; done
+done
+
+python3 - "$tmp" "$ALGOS" "$ITERS" "$STEPS_PER_WORKER" "$OUT" <<'EOF'
+import statistics, sys
+tmp, algos, iters, spw, out = sys.argv[1], sys.argv[2].split(), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+
+def rows(name):
+    return [[float(v) for v in line.split()] for line in open(f"{tmp}/{name}")]
+
+def med(xs):
+    return statistics.median(xs)
+
+def span(xs):
+    return f"{min(xs):.2f}-{max(xs):.2f}"
+
+raw = [r[0] for r in rows("raw")]
+print(f"raw env stepping (bench env, 1 thread, smooth-noise actions): median {med(raw):.0f} env steps/s "
+      f"(rounds: {min(raw):.0f}-{max(raw):.0f})")
+table = ["config,workers,median_steps_per_s,median_ratio,ratio_range,collection_share,cpu_us_per_step"]
+table.append(f"raw,1,{med(raw):.0f},1.00,,,{1e6 / med(raw):.1f}")
+for algo in algos:
+    w1, w2 = rows(f"{algo}-w1"), rows(f"{algo}-w2")
+    pair = [a[0] + b[0] for a, b in zip(rows(f"{algo}-pair-a"), rows(f"{algo}-pair-b"))]
+    cpu_us = {}
+    for w, runs in ((1, w1), (2, w2)):
+        one = rows(f"{algo}-w{w}-one")[0][2]
+        cpu_us[w] = 1e6 * (med([r[2] for r in runs]) - one) / ((iters - 1) * w * spw)
+    over = [1 - a[0] / x for a, x in zip(w1, raw)]
+    scale = [b[0] / a[0] for a, b in zip(w1, w2)]
+    ceiling = [p / a[0] for a, p in zip(w1, pair)]
+    of_ceiling = [b[0] / p for b, p in zip(w2, pair)]
+    print(f"{algo} W=1: {med([r[0] for r in w1]):.0f} env steps/s; learner overhead {100 * med(over):.0f}% "
+          f"of the raw rate (rounds {100 * min(over):.0f}-{100 * max(over):.0f}%; target < 25%); "
+          f"collection {100 * med([r[1] for r in w1]):.0f}% of the wall time; CPU {cpu_us[1]:.1f} us/step")
+    print(f"{algo} W=2: {med([r[0] for r in w2]):.0f} env steps/s; W=2 / W=1 = {med(scale):.2f}x "
+          f"(rounds {span(scale)}; target >= 1.8x); collection {100 * med([r[1] for r in w2]):.0f}%; "
+          f"CPU {cpu_us[2]:.1f} us/step (both threads)")
+    print(f"{algo} ceiling: two W=1 processes at once {med(ceiling):.2f}x one (rounds {span(ceiling)}); "
+          f"W=2 reaches {100 * med(of_ceiling):.0f}% of it")
+    table.append(f"{algo},1,{med([r[0] for r in w1]):.0f},{1 - med(over):.2f},{span([1 - o for o in over])},"
+                 f"{med([r[1] for r in w1]):.2f},{cpu_us[1]:.1f}")
+    table.append(f"{algo},2,{med([r[0] for r in w2]):.0f},{med(scale):.2f},{span(scale)},"
+                 f"{med([r[1] for r in w2]):.2f},{cpu_us[2]:.1f}")
+    table.append(f"{algo}-pair,2,{med(pair):.0f},{med(ceiling):.2f},{span(ceiling)},,")
+with open(out + ".tmp", "w") as f:
+    f.write("\n".join(table) + "\n")
+import os
+os.replace(out + ".tmp", out)
+EOF
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "table: $OUT"
+echo "table: $OUT (ratio: to the raw rate for W = 1, to W = 1 for W = 2 and the pair)"
