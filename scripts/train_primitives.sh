@@ -35,6 +35,7 @@ driver_pid_file=$RUNS_DIR/primitives_driver.pid
 driver_log=$RUNS_DIR/primitives_driver.log
 
 # name task algo env-steps min-speed max-speed role [settings]
+# (the seed is 1 unless the settings give another: --set overrides --seed)
 # (speeds in m/s, "-" = no speed criterion; role "skill" installs a reached run into
 # robots/<robot>/skills/<task>, "compare" only records REACHED: a learning-speed comparison must
 # not replace the skill; settings: a train-skill --set list, e.g. ppo.learning_rate=3e-4)
@@ -48,6 +49,10 @@ RUNS=(
   "walker-balance-trpo walker-balance trpo 10000000 - - skill"
   "walker-forward-ppo walker-forward ppo 10000000 2 - compare"
   "walker-forward-ppo-lr3e-4 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4"
+  "walker-forward-trpo-s2 walker-forward trpo 10000000 2 - compare seed=2"
+  "walker-forward-trpo-s3 walker-forward trpo 10000000 2 - compare seed=3"
+  "walker-forward-ppo-lr3e-4-s2 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=2"
+  "walker-forward-ppo-lr3e-4-s3 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=3"
   "walker-jump-trpo walker-jump trpo 20000000 - - skill"
   "walker-crawl-trpo walker-crawl trpo 10000000 - - skill"
   "jaco-pick-trpo jaco-pick trpo 10000000 - - skill"
