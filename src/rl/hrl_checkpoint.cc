@@ -14,24 +14,12 @@
 
 #include "common/error.h"
 #include "rl/checkpoint.h"
+#include "rl/checkpoint_fields.h"
 #include "rl/hrl_trainer.h"
 
 namespace sb::rl {
 
 namespace {
-
-std::vector<uint64_t> RngToU64s(const Rng::State& s) {
-  return {
-      s.s[0], s.s[1], s.s[2], s.s[3], std::bit_cast<uint64_t>(s.spare), s.has_spare ? 1ULL : 0ULL};
-}
-
-Rng::State RngFromU64s(const std::vector<uint64_t>& v) {
-  Rng::State s{};
-  for (int i = 0; i < 4; ++i) s.s[i] = v[i];
-  s.spare = std::bit_cast<double>(v[4]);
-  s.has_spare = v[5] != 0;
-  return s;
-}
 
 std::string FloatsToBytes(const std::vector<float>& v) {
   static_assert(std::endian::native == std::endian::little, "checkpoints are little-endian");
@@ -53,40 +41,12 @@ std::string P(const char* prefix, int p, const char* field) {
   return std::string(prefix) + "." + std::to_string(p) + "." + field;
 }
 
-void PutSpec(const env::EnvSpec& spec, CheckpointWriter* out) {
-  out->PutString("task", spec.task);
-  out->PutInt("task_version", spec.version);
-  out->PutInt("obs_dim", spec.obs_dim);
-  out->PutInt("act_dim", spec.act_dim);
-  std::vector<std::string> names;
-  std::vector<int64_t> starts, sizes;
-  for (const auto& g : spec.obs_groups) {
-    names.push_back(g.name);
-    starts.push_back(g.start);
-    sizes.push_back(g.size);
-  }
-  out->PutStrings("obs_groups.names", names);
-  out->PutInts("obs_groups.starts", starts);
-  out->PutInts("obs_groups.sizes", sizes);
-}
-
 void ExpectSpec(const CheckpointReader& in, const env::EnvSpec& spec,
                 const std::vector<env::EnvSpec>& prims) {
   in.ExpectString("kind", "hrl-trainer");
-  in.ExpectString("task", spec.task);
-  in.ExpectInts("task_version", {spec.version});
-  in.ExpectInts("obs_dim", {spec.obs_dim});
-  in.ExpectInts("act_dim", {spec.act_dim});
-  std::vector<std::string> names, pnames;
-  std::vector<int64_t> starts, sizes, pdims;
-  for (const auto& g : spec.obs_groups) {
-    names.push_back(g.name);
-    starts.push_back(g.start);
-    sizes.push_back(g.size);
-  }
-  in.ExpectStrings("obs_groups.names", names);
-  in.ExpectInts("obs_groups.starts", starts);
-  in.ExpectInts("obs_groups.sizes", sizes);
+  ExpectEnvLayout(in, spec);
+  std::vector<std::string> pnames;
+  std::vector<int64_t> pdims;
   for (const auto& s : prims) {
     pnames.push_back(s.task);
     pdims.push_back(s.obs_dim);
@@ -154,7 +114,7 @@ void GetPredictor(const CheckpointReader& in, int p, ProximityPredictor* pp) {
 void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) const {
   CheckpointWriter out;
   out.PutString("kind", "hrl-trainer");
-  PutSpec(spec_, &out);
+  PutEnvLayout(spec_, &out);
   std::vector<std::string> pnames;
   std::vector<int64_t> pdims;
   for (const auto& s : primitive_specs_) {
@@ -206,11 +166,11 @@ void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) cons
     out.PutInt(P("buf", i, "failure.head"), f.head());
     out.PutString(P("buf", i, "failure.data"), FloatsToBytes(f.data()));
   }
-  out.PutU64s("rng.update", RngToU64s(update_rng_.GetState()));
+  PutRngState("rng.update", update_rng_.GetState(), &out);
   for (size_t p = 0; p < predictor_rngs_.size(); ++p)
-    out.PutU64s("rng.predictor." + std::to_string(p), RngToU64s(predictor_rngs_[p].GetState()));
+    PutRngState("rng.predictor." + std::to_string(p), predictor_rngs_[p].GetState(), &out);
   for (const auto& w : workers_)
-    out.PutU64s("worker." + std::to_string(w->index) + ".rng", RngToU64s(w->rng.GetState()));
+    PutRngState("worker." + std::to_string(w->index) + ".rng", w->rng.GetState(), &out);
   out.PutInt("counters.iteration", iteration_);
   out.PutInt("counters.env_steps", env_steps_);
   out.PutDouble("counters.wall_s", wall_s_);
@@ -268,14 +228,13 @@ void HrlTrainer::LoadCheckpoint(const std::string& path) {
     buffers[p].mutable_failure().SetState(BytesToFloats(in, P("buf", i, "failure.data"), nf * d),
                                           {}, nf, in.GetInt(P("buf", i, "failure.head")));
   }
-  const Rng::State update = RngFromU64s(in.GetU64s("rng.update", 6));
+  const Rng::State update = GetRngState(in, "rng.update");
   std::vector<Rng::State> predictor_rngs;
   for (size_t p = 0; p < predictor_rngs_.size(); ++p)
-    predictor_rngs.push_back(RngFromU64s(in.GetU64s("rng.predictor." + std::to_string(p), 6)));
+    predictor_rngs.push_back(GetRngState(in, "rng.predictor." + std::to_string(p)));
   std::vector<Rng::State> worker_rngs;
   for (const auto& w : workers_)
-    worker_rngs.push_back(
-        RngFromU64s(in.GetU64s("worker." + std::to_string(w->index) + ".rng", 6)));
+    worker_rngs.push_back(GetRngState(in, "worker." + std::to_string(w->index) + ".rng"));
   const int64_t iteration = in.GetInt("counters.iteration");
   const int64_t env_steps = in.GetInt("counters.env_steps");
   const double wall_s = in.GetDouble("counters.wall_s");

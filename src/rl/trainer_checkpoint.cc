@@ -7,28 +7,15 @@
 //   rng.update                         xoshiro state s0..s3, spare normal bits, has_spare
 //   worker.<w>.{rng,started,episode_seed,actions,episode,obs}
 //   counters.{iteration,env_steps,wall_s}
-#include <bit>
 
 #include "common/error.h"
 #include "rl/checkpoint.h"
+#include "rl/checkpoint_fields.h"
 #include "rl/trainer.h"
 
 namespace sb::rl {
 
 namespace {
-
-std::vector<uint64_t> RngToU64s(const Rng::State& s) {
-  return {
-      s.s[0], s.s[1], s.s[2], s.s[3], std::bit_cast<uint64_t>(s.spare), s.has_spare ? 1ULL : 0ULL};
-}
-
-Rng::State RngFromU64s(const std::vector<uint64_t>& v) {
-  Rng::State s{};
-  for (int i = 0; i < 4; ++i) s.s[i] = v[i];
-  s.spare = std::bit_cast<double>(v[4]);
-  s.has_spare = v[5] != 0;
-  return s;
-}
 
 std::vector<int64_t> ToI64(const std::vector<int>& v) { return {v.begin(), v.end()}; }
 
@@ -47,21 +34,8 @@ std::string WorkerKey(int w, const char* field) {
 void Trainer::SaveCheckpoint(const std::string& path) const {
   CheckpointWriter out;
   out.PutString("kind", "rl-trainer");
-  out.PutString("task", spec_.task);
-  out.PutInt("task_version", spec_.version);
+  PutEnvLayout(spec_, &out);
   out.PutString("robot", spec_.robot);
-  out.PutInt("obs_dim", spec_.obs_dim);
-  out.PutInt("act_dim", spec_.act_dim);
-  std::vector<std::string> group_names;
-  std::vector<int64_t> starts, sizes;
-  for (const auto& g : spec_.obs_groups) {
-    group_names.push_back(g.name);
-    starts.push_back(g.start);
-    sizes.push_back(g.size);
-  }
-  out.PutStrings("obs_groups.names", group_names);
-  out.PutInts("obs_groups.starts", starts);
-  out.PutInts("obs_groups.sizes", sizes);
 
   std::vector<std::string> keys, values;
   for (const auto& [k, v] : ConfigToStrings(config_)) {
@@ -92,12 +66,12 @@ void Trainer::SaveCheckpoint(const std::string& path) const {
   out.PutDoubles("optimizer.m", adam_.m());
   out.PutDoubles("optimizer.v", adam_.v());
   out.PutInt("optimizer.t", adam_.t());
-  out.PutU64s("rng.update", RngToU64s(update_rng_.GetState()));
+  PutRngState("rng.update", update_rng_.GetState(), &out);
 
   for (const auto& w : workers_) {
     const RolloutWorker::State s = w->GetState();
     const int i = w->index();
-    out.PutU64s(WorkerKey(i, "rng"), RngToU64s(s.rng));
+    PutRngState(WorkerKey(i, "rng"), s.rng, &out);
     out.PutInt(WorkerKey(i, "started"), s.started ? 1 : 0);
     out.PutU64s(WorkerKey(i, "episode_seed"), {s.episode_seed});
     out.PutDoubles(WorkerKey(i, "actions"), s.actions);
@@ -132,20 +106,7 @@ namespace {
 // The checkpoint must have been written for this task, version and observation layout.
 void ExpectSpec(const CheckpointReader& in, const env::EnvSpec& spec) {
   in.ExpectString("kind", "rl-trainer");
-  in.ExpectString("task", spec.task);
-  in.ExpectInts("task_version", {spec.version});
-  in.ExpectInts("obs_dim", {spec.obs_dim});
-  in.ExpectInts("act_dim", {spec.act_dim});
-  std::vector<std::string> group_names;
-  std::vector<int64_t> starts, sizes;
-  for (const auto& g : spec.obs_groups) {
-    group_names.push_back(g.name);
-    starts.push_back(g.start);
-    sizes.push_back(g.size);
-  }
-  in.ExpectStrings("obs_groups.names", group_names);
-  in.ExpectInts("obs_groups.starts", starts);
-  in.ExpectInts("obs_groups.sizes", sizes);
+  ExpectEnvLayout(in, spec);
 }
 
 }  // namespace
@@ -222,12 +183,12 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   const Eigen::VectorXd m = in.GetDoubles("optimizer.m", adam_.num_params());
   const Eigen::VectorXd v = in.GetDoubles("optimizer.v", adam_.num_params());
   const int64_t t = in.GetInt("optimizer.t");
-  const Rng::State update_rng = RngFromU64s(in.GetU64s("rng.update", 6));
+  const Rng::State update_rng = GetRngState(in, "rng.update");
   std::vector<RolloutWorker::State> worker_states;
   for (const auto& w : workers_) {
     const int i = w->index();
     RolloutWorker::State s;
-    s.rng = RngFromU64s(in.GetU64s(WorkerKey(i, "rng"), 6));
+    s.rng = GetRngState(in, WorkerKey(i, "rng"));
     s.started = in.GetInt(WorkerKey(i, "started")) != 0;
     s.episode_seed = in.GetU64s(WorkerKey(i, "episode_seed"), 1)[0];
     const Eigen::VectorXd actions = in.GetDoubles(WorkerKey(i, "actions"));

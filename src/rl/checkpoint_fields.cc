@@ -1,0 +1,63 @@
+#include "rl/checkpoint_fields.h"
+
+#include <bit>
+#include <vector>
+
+namespace sb::rl {
+
+namespace {
+
+struct GroupColumns {
+  std::vector<std::string> names;
+  std::vector<int64_t> starts, sizes;
+};
+
+GroupColumns Columns(const env::EnvSpec& spec) {
+  GroupColumns c;
+  for (const auto& g : spec.obs_groups) {
+    c.names.push_back(g.name);
+    c.starts.push_back(g.start);
+    c.sizes.push_back(g.size);
+  }
+  return c;
+}
+
+}  // namespace
+
+void PutEnvLayout(const env::EnvSpec& spec, CheckpointWriter* out) {
+  out->PutString("task", spec.task);
+  out->PutInt("task_version", spec.version);
+  out->PutInt("obs_dim", spec.obs_dim);
+  out->PutInt("act_dim", spec.act_dim);
+  const GroupColumns c = Columns(spec);
+  out->PutStrings("obs_groups.names", c.names);
+  out->PutInts("obs_groups.starts", c.starts);
+  out->PutInts("obs_groups.sizes", c.sizes);
+}
+
+void ExpectEnvLayout(const CheckpointReader& in, const env::EnvSpec& spec) {
+  in.ExpectString("task", spec.task);
+  in.ExpectInts("task_version", {spec.version});
+  in.ExpectInts("obs_dim", {spec.obs_dim});
+  in.ExpectInts("act_dim", {spec.act_dim});
+  const GroupColumns c = Columns(spec);
+  in.ExpectStrings("obs_groups.names", c.names);
+  in.ExpectInts("obs_groups.starts", c.starts);
+  in.ExpectInts("obs_groups.sizes", c.sizes);
+}
+
+void PutRngState(const std::string& name, const Rng::State& s, CheckpointWriter* out) {
+  out->PutU64s(name, {s.s[0], s.s[1], s.s[2], s.s[3], std::bit_cast<uint64_t>(s.spare),
+                      s.has_spare ? 1ULL : 0ULL});
+}
+
+Rng::State GetRngState(const CheckpointReader& in, const std::string& name) {
+  const std::vector<uint64_t> v = in.GetU64s(name, 6);
+  Rng::State s{};
+  for (int i = 0; i < 4; ++i) s.s[i] = v[i];
+  s.spare = std::bit_cast<double>(v[4]);
+  s.has_spare = v[5] != 0;
+  return s;
+}
+
+}  // namespace sb::rl

@@ -1,0 +1,21 @@
+#pragma once
+// Fields that several checkpoint kinds share (the trainer's and the HRL trainer's), written and
+// checked in one place so that the two kinds name and lay them out alike.
+#include <string>
+
+#include "common/rng.h"
+#include "env/env.h"
+#include "rl/checkpoint.h"
+
+namespace sb::rl {
+
+// task, task_version, obs_dim, act_dim, obs_groups.{names,starts,sizes}
+void PutEnvLayout(const env::EnvSpec& spec, CheckpointWriter* out);
+// Throws InputError naming the file and the first field that is not spec's.
+void ExpectEnvLayout(const CheckpointReader& in, const env::EnvSpec& spec);
+
+// An Rng's whole state as 6 u64: xoshiro s0..s3, the spare normal's bits, has_spare.
+void PutRngState(const std::string& name, const Rng::State& state, CheckpointWriter* out);
+Rng::State GetRngState(const CheckpointReader& in, const std::string& name);
+
+}  // namespace sb::rl
