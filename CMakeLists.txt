@@ -11,6 +11,9 @@ endif()
 # why: no -ffast-math; bit-reproducibility needs IEEE semantics (docs/physics.md).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# why: GCC contracts a * b + c into an FMA where the target has one (C++ defaults to
+# -ffp-contract=fast); off, an expression rounds the same in every build flavour
+add_compile_options(-ffp-contract=off)
 # why OFF: the x86-64 baseline build gives the same bits on every x86-64 machine. ON compiles
 # for this CPU (-march=native: AVX2/AVX-512 and FMA), which halves the network update's time,
 # with numbers reproducible only between builds for the same CPU (docs/benchmarks.md).

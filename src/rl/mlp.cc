@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "common/error.h"
+#include "rl/fast_tanh.h"
 
 namespace sb::rl {
 
@@ -29,10 +30,9 @@ void Apply(Activation act, Eigen::MatrixXd* z) {
     case Activation::kIdentity:
       return;
     case Activation::kTanh:
-      // why: tanh = 1 - 2 / (exp(2z) + 1) with Eigen's vectorised exp is ~3x faster than
-      // glibc's scalar tanh, which dominated training time, and does not depend on the libm
-      // version; the absolute error stays below ~4e-16 (relative error grows only as z -> 0).
-      z->array() = 1.0 - 2.0 / ((2.0 * z->array()).exp() + 1.0);
+      // why not std::tanh: glibc's scalar tanh is ~3x slower and its bits depend on the libm
+      // version (rl/fast_tanh.h)
+      TanhInPlace(z->data(), z->size());
       return;
     case Activation::kRelu:
       z->array() = z->array().max(0.0);
