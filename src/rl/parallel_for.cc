@@ -8,6 +8,8 @@ namespace sb::rl {
 
 WorkerPool::WorkerPool(int num_threads) {
   SB_CHECK(num_threads >= 1, "a worker pool needs at least one thread, got " << num_threads);
+  const unsigned cores = std::thread::hardware_concurrency();
+  spin_ = cores == 0 || static_cast<unsigned>(num_threads) <= cores;
   error_.resize(num_threads);
   error_task_.assign(num_threads, -1);
   threads_.reserve(num_threads - 1);
@@ -35,9 +37,10 @@ inline void CpuRelax() {
 #endif
 }
 
-// Polls done() for kSpin; returns whether it became true.
+// Polls done() for kSpin when spin is set; returns whether it became true.
 template <class Done>
-bool SpinUntil(Done done) {
+bool SpinUntil(bool spin, Done done) {
+  if (!spin) return done();
   const auto deadline = std::chrono::steady_clock::now() + kSpin;
   for (int k = 0;; ++k) {
     if (done()) return true;
@@ -66,7 +69,7 @@ uint64_t WorkerPool::WaitForJob(uint64_t seen) {
     return stop_.load(std::memory_order_acquire) ||
            generation_.load(std::memory_order_acquire) != seen;
   };
-  if (!SpinUntil(ready)) {
+  if (!SpinUntil(spin_, ready)) {
     std::unique_lock<std::mutex> lock(mu_);
     ++sleeping_helpers_;
     start_cv_.wait(lock, ready);
@@ -107,7 +110,7 @@ void WorkerPool::RunErased(int num_tasks, Invoke invoke, void* ctx) {
   }
   RunShare(0);
   const auto done = [&] { return pending_.load(std::memory_order_acquire) == 0; };
-  if (!SpinUntil(done)) {
+  if (!SpinUntil(spin_, done)) {
     std::unique_lock<std::mutex> lock(mu_);
     caller_waiting_ = true;
     done_cv_.wait(lock, done);

@@ -57,6 +57,9 @@ class WorkerPool {
   std::atomic<uint64_t> generation_{0};  // job counter; bumped under mu_ to publish a job
   std::atomic<int> pending_{0};          // helpers still running the current job
   std::atomic<bool> stop_{false};
+  // polling only pays when every thread has a core: with more threads than cores a polling
+  // thread takes the core from one that has work
+  bool spin_ = true;
   int sleeping_helpers_ = 0;     // blocked in start_cv_ (guarded by mu_)
   bool caller_waiting_ = false;  // blocked in done_cv_ (guarded by mu_)
   // the current job (written before generation_ is bumped, read after)
