@@ -43,7 +43,8 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # complete), the PPO comparisons on forward (the reference's default lr 1e-4, then
 # the 3e-4 of its flat-PPO scripts, algorithms.md 3.5), then jump (walker-hurdle; it did not reach its
 # criterion in 10 M steps under v1, so it gets 20 M; under v2 it found no success in 20 M, and is
-# tried again with the reference's batch, 4 workers x 10000 steps, for 40 M), then crawl
+# tried again with the reference's batch, 4 workers x 10000 steps: 0.17 at 40 M, extended to
+# 100 M), then crawl
 # (obstacle course).
 RUNS=(
   "walker-forward-trpo walker-forward trpo 10000000 2 - skill"
@@ -56,7 +57,7 @@ RUNS=(
   "walker-forward-ppo-lr3e-4-s2 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=2"
   "walker-forward-ppo-lr3e-4-s3 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=3"
   "walker-jump-trpo walker-jump trpo 20000000 - - skill"
-  "walker-jump-trpo-w4 walker-jump trpo 40000000 - - skill num_workers=4"
+  "walker-jump-trpo-w4 walker-jump trpo 100000000 - - skill num_workers=4"
   "walker-crawl-trpo walker-crawl trpo 10000000 - - skill"
   "jaco-pick-trpo jaco-pick trpo 10000000 - - skill"
   "jaco-catch-trpo jaco-catch trpo 10000000 - - skill"
