@@ -87,7 +87,7 @@ for algo in $ALGOS; do
 done
 
 python3 - "$tmp" "$ALGOS" "$ITERS" "$STEPS_PER_WORKER" "$OUT" <<'EOF'
-import statistics, sys
+import os, statistics, sys
 tmp, algos, iters, spw, out = sys.argv[1], sys.argv[2].split(), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
 
 def rows(name):
@@ -130,7 +130,6 @@ for algo in algos:
     table.append(f"{algo}-pair,2,{med(pair):.0f},{med(ceiling):.2f},{span(ceiling)},,")
 with open(out + ".tmp", "w") as f:
     f.write("\n".join(table) + "\n")
-import os
 os.replace(out + ".tmp", out)
 EOF
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
