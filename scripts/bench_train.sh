@@ -9,8 +9,10 @@
 # and per algorithm a W = 1 run, a W = 2 run and two W = 1 runs at once (separate processes:
 # the same work with no barrier between the workers and no shared update, the machine's own
 # ceiling for W = 2). Every ratio is taken within a round and the median over rounds printed:
-#   - learner overhead at W = 1: 1 - rate(W = 1) / raw rate;
-#   - W = 2 / W = 1, and W = 2 / (two W = 1 processes);
+#   - learner overhead at W = 1: 1 - rate(W = 1) / raw rate, with the default update threads
+#     (PPO's W = 1 update splits into a policy and a value task on two threads) and with
+#     update_threads = 1 (the whole run on one core);
+#   - W = 2 / W = 1 for both W = 1 runs, and W = 2 / (two W = 1 processes on one core each);
 #   - the share of the iterations' wall time spent collecting rollouts;
 # rates are env steps / the iterations' own wall time (train_wall_s_total of train-skill --json:
 # no process start, network initialisation or checkpoint writes). Once per configuration, the
@@ -25,7 +27,7 @@
 # robots/walker2d/skills/walker-forward/latest.sbck: the regime most of a training run spends
 # its time in (1000-step episodes, few resets) instead of the first iterations of a fresh run
 # (episodes of ~27 steps, where resets dominate).
-# Estimated at about 3 minutes on an idle 2-core machine with the defaults.
+# Estimated at about 4 minutes on an idle 2-core machine with the defaults.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/../build-skills/skillbridge}
@@ -54,13 +56,14 @@ raw_rate() {
     python3 -c 'import json, sys; print(json.load(sys.stdin)["env_steps_per_s"])'
 }
 
-# train ALGO W ITERS SEED NAME: appends "<rate> <collection share> <cpu seconds>" to $tmp/NAME
+# train ALGO W ITERS SEED NAME [SETTINGS]: appends "<rate> <collection share> <cpu seconds>" to
+# $tmp/NAME; SETTINGS are extra --set key=value pairs
 train() {
-  local algo=$1 w=$2 iters=$3 seed=$4 name=$5 dir json
+  local algo=$1 w=$2 iters=$3 seed=$4 name=$5 extra=${6:+,$6} dir json
   dir=$tmp/run-$name-$RANDOM$RANDOM
   json=$(/usr/bin/time -o "$dir.time" -f "%U %S" "$SB" train-skill --task "$task" --algo "$algo" \
     --workers "$w" --seed "$seed" --run "$dir" \
-    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$iters" "${init_args[@]}" --json --quiet)
+    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$iters$extra" "${init_args[@]}" --json --quiet)
   python3 -c '
 import json, sys
 j = json.loads(sys.argv[1])
@@ -75,9 +78,12 @@ for r in $(seq 1 "$REPEATS"); do
   raw_rate >>"$tmp/raw"
   for algo in $ALGOS; do
     train "$algo" 1 "$ITERS" 1 "$algo-w1"
+    # PPO's W = 1 update runs on two threads by default; the same run on one core, the unit the
+    # scaling of the rollout workers is measured against
+    train "$algo" 1 "$ITERS" 1 "$algo-w1-1t" update_threads=1
     train "$algo" 2 "$ITERS" 1 "$algo-w2"
-    train "$algo" 1 "$ITERS" 1 "$algo-pair-a" &
-    train "$algo" 1 "$ITERS" 2 "$algo-pair-b"
+    train "$algo" 1 "$ITERS" 1 "$algo-pair-a" update_threads=1 &
+    train "$algo" 1 "$ITERS" 2 "$algo-pair-b" update_threads=1
     wait
   done
   echo "round $r/$REPEATS done (load $(cut -d' ' -f1 /proc/loadavg))"
@@ -105,26 +111,33 @@ print(f"raw env stepping (bench env, 1 thread, smooth-noise actions): median {me
 table = ["config,workers,median_steps_per_s,median_ratio,ratio_range,collection_share,cpu_us_per_step"]
 table.append(f"raw,1,{med(raw):.0f},1.00,,,{1e6 / med(raw):.1f}")
 for algo in algos:
-    w1, w2 = rows(f"{algo}-w1"), rows(f"{algo}-w2")
+    w1, w1t, w2 = rows(f"{algo}-w1"), rows(f"{algo}-w1-1t"), rows(f"{algo}-w2")
     pair = [a[0] + b[0] for a, b in zip(rows(f"{algo}-pair-a"), rows(f"{algo}-pair-b"))]
     cpu_us = {}
     for w, runs in ((1, w1), (2, w2)):
         one = rows(f"{algo}-w{w}-one")[0][2]
         cpu_us[w] = 1e6 * (med([r[2] for r in runs]) - one) / ((iters - 1) * w * spw)
     over = [1 - a[0] / x for a, x in zip(w1, raw)]
+    over1 = [1 - a[0] / x for a, x in zip(w1t, raw)]
     scale = [b[0] / a[0] for a, b in zip(w1, w2)]
-    ceiling = [p / a[0] for a, p in zip(w1, pair)]
+    scale1 = [b[0] / a[0] for a, b in zip(w1t, w2)]
+    ceiling = [p / a[0] for a, p in zip(w1t, pair)]
     of_ceiling = [b[0] / p for b, p in zip(w2, pair)]
     print(f"{algo} W=1: {med([r[0] for r in w1]):.0f} env steps/s; learner overhead {100 * med(over):.0f}% "
           f"of the raw rate (rounds {100 * min(over):.0f}-{100 * max(over):.0f}%; target < 25%); "
           f"collection {100 * med([r[1] for r in w1]):.0f}% of the wall time; CPU {cpu_us[1]:.1f} us/step")
+    print(f"{algo} W=1, update_threads=1: {med([r[0] for r in w1t]):.0f} env steps/s; learner overhead "
+          f"{100 * med(over1):.0f}% (rounds {100 * min(over1):.0f}-{100 * max(over1):.0f}%)")
     print(f"{algo} W=2: {med([r[0] for r in w2]):.0f} env steps/s; W=2 / W=1 = {med(scale):.2f}x "
-          f"(rounds {span(scale)}; target >= 1.8x); collection {100 * med([r[1] for r in w2]):.0f}%; "
+          f"(rounds {span(scale)}; target >= 1.8x), / W=1 on one core = {med(scale1):.2f}x "
+          f"(rounds {span(scale1)}); collection {100 * med([r[1] for r in w2]):.0f}%; "
           f"CPU {cpu_us[2]:.1f} us/step (both threads)")
-    print(f"{algo} ceiling: two W=1 processes at once {med(ceiling):.2f}x one (rounds {span(ceiling)}); "
-          f"W=2 reaches {100 * med(of_ceiling):.0f}% of it")
+    print(f"{algo} ceiling: two W=1 processes (update_threads=1) at once {med(ceiling):.2f}x one "
+          f"(rounds {span(ceiling)}); W=2 reaches {100 * med(of_ceiling):.0f}% of it")
     table.append(f"{algo},1,{med([r[0] for r in w1]):.0f},{1 - med(over):.2f},{span([1 - o for o in over])},"
                  f"{med([r[1] for r in w1]):.2f},{cpu_us[1]:.1f}")
+    table.append(f"{algo}-1t,1,{med([r[0] for r in w1t]):.0f},{1 - med(over1):.2f},"
+                 f"{span([1 - o for o in over1])},{med([r[1] for r in w1t]):.2f},")
     table.append(f"{algo},2,{med([r[0] for r in w2]):.0f},{med(scale):.2f},{span(scale)},"
                  f"{med([r[1] for r in w2]):.2f},{cpu_us[2]:.1f}")
     table.append(f"{algo}-pair,2,{med(pair):.0f},{med(ceiling):.2f},{span(ceiling)},,")
@@ -133,4 +146,4 @@ with open(out + ".tmp", "w") as f:
 os.replace(out + ".tmp", out)
 EOF
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "table: $OUT (ratio: to the raw rate for W = 1, to W = 1 for W = 2 and the pair)"
+echo "table: $OUT (ratio: to the raw rate for W = 1, to W = 1 for W = 2 and to W = 1 on one core for the pair)"

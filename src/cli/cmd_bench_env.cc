@@ -1,9 +1,11 @@
 // skillbridge bench env: env steps per second of a task under precomputed smooth-noise actions
 // (never constant), next to the raw physics rate of the same robot on a bare floor from the same
 // run (bench physics' loop, expressed per env step = 4 substeps).
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -27,8 +29,53 @@ struct BenchEnvArgs {
   int warmup = 200;  // env steps before timing
   uint64_t seed = 1;
   std::string reward = "sparse";
+  int threads = 1;  // > 1: that many envs stepped at once, one per thread
   bool json = false;
 };
+
+// One repeat on one env: warm-up, then the timed steps; returns seconds, counts resets.
+double TimeSteps(env::Env* env, const std::vector<Eigen::VectorXd>& actions, int warmup, int steps,
+                 uint64_t episode_seed, int* resets) {
+  env->Reset(episode_seed);
+  for (int i = 0; i < warmup; ++i) {
+    const env::StepResult s = env->Step(actions[i]);
+    if (s.terminated || s.truncated) env->Reset(++episode_seed);
+  }
+  *resets = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = warmup; i < warmup + steps; ++i) {
+    const env::StepResult s = env->Step(actions[i]);
+    if (s.terminated || s.truncated) {
+      env->Reset(++episode_seed);  // inside the timed loop, as a learner would see it
+      ++*resets;
+    }
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Env steps per second of `threads` envs stepped at once in one process (each its own env and
+// episode seeds), per repeat: all threads' steps over the slowest thread's time, as a training
+// iteration's barrier sees them.
+std::vector<double> ThreadedRates(const BenchEnvArgs& args,
+                                  const std::vector<Eigen::VectorXd>& actions) {
+  std::vector<std::unique_ptr<env::Env>> envs;
+  for (int t = 0; t < args.threads; ++t)
+    envs.push_back(tasks::MakeTask(args.task, tasks::MakeTaskOptions(args.reward, {}, false)));
+  std::vector<double> rates;
+  for (int r = 0; r < args.repeats; ++r) {
+    std::vector<double> seconds(args.threads);
+    std::vector<int> resets(args.threads);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < args.threads; ++t)
+      pool.emplace_back([&, t] {
+        const uint64_t seed = args.seed * 1000 + static_cast<uint64_t>(r) * 100 + 50 * t;
+        seconds[t] = TimeSteps(envs[t].get(), actions, args.warmup, args.steps, seed, &resets[t]);
+      });
+    for (std::thread& th : pool) th.join();
+    rates.push_back(args.threads * args.steps / *std::max_element(seconds.begin(), seconds.end()));
+  }
+  return rates;
+}
 
 void RunBenchEnv(const BenchEnvArgs& args) {
   auto env = tasks::MakeTask(args.task, tasks::MakeTaskOptions(args.reward, {}, false));
@@ -38,26 +85,12 @@ void RunBenchEnv(const BenchEnvArgs& args) {
   std::vector<double> rates;
   int resets = 0;
   for (int r = 0; r < args.repeats; ++r) {
-    uint64_t episode_seed = args.seed * 1000 + static_cast<uint64_t>(r) * 100;
-    env->Reset(episode_seed);
-    for (int i = 0; i < args.warmup; ++i) {
-      const env::StepResult s = env->Step(actions[i]);
-      if (s.terminated || s.truncated) env->Reset(++episode_seed);
-    }
-    resets = 0;
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = args.warmup; i < args.warmup + args.steps; ++i) {
-      const env::StepResult s = env->Step(actions[i]);
-      if (s.terminated || s.truncated) {
-        env->Reset(++episode_seed);  // inside the timed loop, as a learner would see it
-        ++resets;
-      }
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    rates.push_back(args.steps / seconds);
+    const uint64_t episode_seed = args.seed * 1000 + static_cast<uint64_t>(r) * 100;
+    rates.push_back(args.steps /
+                    TimeSteps(env.get(), actions, args.warmup, args.steps, episode_seed, &resets));
   }
   const Spread env_rate = SpreadOf(rates);
+  const Spread threaded = args.threads > 1 ? SpreadOf(ThreadedRates(args, actions)) : env_rate;
 
   PhysicsBenchConfig pc;
   pc.substeps = args.steps * kSubstepsPerEnvStep;
@@ -87,8 +120,12 @@ void RunBenchEnv(const BenchEnvArgs& args) {
                      {"resets_in_last_repeat", resets},
                      {"steps", args.steps},
                      {"repeats", args.repeats},
-                     {"threads", 1},
+                     {"threads", args.threads},
                      {"precision", "double"}};
+    if (args.threads > 1) {
+      j["threaded_env_steps_per_s"] = threaded.median;
+      j["threaded_over_one_thread"] = threaded.median / env_rate.median;
+    }
     if (jaco_baseline) AddJacoBaseline(jaco, &j);
     std::cout << j.dump() << "\n";
     return;
@@ -103,6 +140,11 @@ void RunBenchEnv(const BenchEnvArgs& args) {
             << phys.substeps_per_s_median << " substeps/s / 4; bare robot on a floor)\n"
             << std::setprecision(2) << "  env / physics          "
             << env_rate.median / physics_env_rate << "\n";
+  if (args.threads > 1)
+    std::cout << std::setprecision(0) << "  " << args.threads << " threads at once    "
+              << threaded.median << " env steps/s in all  (min " << threaded.min << ", max "
+              << threaded.max << "; slowest thread's time) = " << std::setprecision(2)
+              << threaded.median / env_rate.median << " x one thread\n";
   if (jaco_baseline) PrintJacoBaseline(jaco, std::cout);
 }
 
@@ -122,6 +164,10 @@ void AddBenchEnvCommand(CLI::App& bench) {
   cmd->add_option("--seed", args->seed, "Seed of the action noise and episodes")
       ->capture_default_str();
   cmd->add_option("--reward", args->reward, "Complex tasks: sparse | dense")->capture_default_str();
+  cmd->add_option("--threads", args->threads,
+                  "Also step this many envs at once, one per thread (in-process scaling)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", args->json, "One JSON object");
   cmd->callback([args] { RunBenchEnv(*args); });
 }

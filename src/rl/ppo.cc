@@ -10,11 +10,10 @@ namespace sb::rl {
 
 namespace {
 constexpr double kLog2Pi = 1.8378770664093454836;  // log(2 pi), as rl/gaussian.cc
-}  // namespace
 
-PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
-                     double entropy_coef, double value_coef, PpoWorkspace* ws,
-                     Eigen::VectorXd* grad) {
+// grad null: the loss only
+PpoLossTerms PolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
+                        double entropy_coef, PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd>* grad) {
   const int B = mb.size();
   SB_CHECK(B > 0, "PPO loss on an empty minibatch");
   SB_CHECK(mb.actions.rows() == ac.act_dim() && mb.actions.cols() == B,
@@ -22,8 +21,8 @@ PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip
   const double inv_b = 1.0 / B;
   PpoLossTerms out;
 
-  // policy: clipped surrogate, log pi and its derivatives as rl/gaussian.cc, one column at a
-  // time into buffers of ws (no allocation once ws has seen this minibatch size):
+  // clipped surrogate, log pi and its derivatives as rl/gaussian.cc, one column at a time into
+  // buffers of ws (no allocation once ws has seen this minibatch size):
   // z = (a - mu) / sigma, log pi = -z.z / 2 - d log(2 pi) / 2 - sum log sigma,
   // dlog pi / dmu = z / sigma, dlog pi / dlogstd = z^2 - 1
   const Eigen::MatrixXd& mean = ac.pi().Forward(mb.inputs, &ws->pi);
@@ -60,23 +59,81 @@ PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip
   }
   out.clipfrac = static_cast<double>(clipped) * inv_b;
   out.entropy = GaussianEntropy(ls);
-
-  // value
-  const Eigen::MatrixXd& v = ac.vf().Forward(mb.inputs, &ws->vf);
-  ws->err = v.row(0) - mb.returns.transpose();
-  out.value = ws->err.squaredNorm() * inv_b;
-  out.total = out.policy - entropy_coef * out.entropy + value_coef * out.value;
+  out.total = out.policy - entropy_coef * out.entropy;
   if (grad == nullptr) return out;
 
-  // backward through the networks
+  const int np = ac.pi().num_params();
+  SB_CHECK(grad->size() == np + d, "PPO policy gradient: expected " << np + d << " entries");
   ws->d_ls.array() -= entropy_coef;
-  ws->grad_pi.resize(ac.pi().num_params());
-  ws->grad_vf.resize(ac.vf().num_params());
-  ac.pi().Backward(ws->d_mean, &ws->pi, ws->grad_pi);
+  ac.pi().Backward(ws->d_mean, &ws->pi, grad->head(np));
+  grad->tail(d) = ws->d_ls;
+  return out;
+}
+
+double ValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                 const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
+                 PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd>* grad) {
+  const int B = static_cast<int>(inputs.cols());
+  SB_CHECK(B > 0 && returns.size() == B, "PPO value loss: inputs and returns do not match");
+  const double inv_b = 1.0 / B;
+  const Eigen::MatrixXd& v = ac.vf().Forward(inputs, &ws->vf);
+  ws->err = v.row(0) - returns.transpose();
+  const double value = ws->err.squaredNorm() * inv_b;
+  if (grad == nullptr) return value;
   ws->err *= 2.0 * value_coef * inv_b;
-  ac.vf().Backward(ws->err, &ws->vf, ws->grad_vf);
-  grad->resize(ac.num_params());
-  *grad << ws->grad_pi, ws->d_ls, ws->grad_vf;
+  ac.vf().Backward(ws->err, &ws->vf, *grad);
+  return value;
+}
+
+// The columns order[begin, begin + count) of the batch's inputs and returns: the value loss's
+// share of a minibatch, gathered apart from the policy's so that the two run concurrently.
+void GatherValueTargets(const TrainingBatch& batch, const std::vector<int>& order, int begin,
+                        int count, Eigen::MatrixXd* inputs, Eigen::VectorXd* returns) {
+  inputs->resize(batch.inputs.rows(), count);
+  returns->resize(count);
+  for (int k = 0; k < count; ++k) {
+    const int j = order[begin + k];
+    inputs->col(k) = batch.inputs.col(j);
+    (*returns)[k] = batch.returns[j];
+  }
+}
+
+}  // namespace
+
+PpoLossTerms PpoPolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
+                           double entropy_coef, PpoWorkspace* ws) {
+  return PolicyLoss(ac, mb, clip, entropy_coef, ws, nullptr);
+}
+PpoLossTerms PpoPolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
+                           double entropy_coef, PpoWorkspace* ws,
+                           Eigen::Ref<Eigen::VectorXd> grad) {
+  return PolicyLoss(ac, mb, clip, entropy_coef, ws, &grad);
+}
+double PpoValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                    const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
+                    PpoWorkspace* ws) {
+  return ValueLoss(ac, inputs, returns, value_coef, ws, nullptr);
+}
+double PpoValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                    const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
+                    PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd> grad) {
+  return ValueLoss(ac, inputs, returns, value_coef, ws, &grad);
+}
+
+PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
+                     double entropy_coef, double value_coef, PpoWorkspace* ws,
+                     Eigen::VectorXd* grad) {
+  PpoLossTerms out;
+  if (grad == nullptr) {
+    out = PpoPolicyLoss(ac, mb, clip, entropy_coef, ws);
+    out.value = PpoValueLoss(ac, mb.inputs, mb.returns, value_coef, ws);
+  } else {
+    grad->resize(ac.num_params());
+    out = PpoPolicyLoss(ac, mb, clip, entropy_coef, ws, grad->head(ac.num_policy_params()));
+    out.value =
+        PpoValueLoss(ac, mb.inputs, mb.returns, value_coef, ws, grad->tail(ac.vf().num_params()));
+  }
+  out.total = out.policy - entropy_coef * out.entropy + value_coef * out.value;
   return out;
 }
 
@@ -91,6 +148,8 @@ UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatc
   if (ws == nullptr) ws = &local;
   const int workers = batch.num_workers();
   if (static_cast<int>(ws->chunks.size()) != workers) ws->chunks.resize(workers);
+  const int policy_size = ac->num_policy_params(), value_size = ac->vf().num_params();
+  for (PpoChunk& c : ws->chunks) c.grad.resize(ac->num_params());
   const double clip = config.clip_param * lrmult;
   const double lr = config.learning_rate * lrmult;
   const std::vector<ParamSegment> tensors = ac->Tensors();
@@ -101,11 +160,23 @@ UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatc
     const EpochOrder epoch_order = ShuffleEpoch(batch, config.minibatch_size, rng);
     const int rows = epoch_order.rows_per_minibatch / workers;
     for (int k = 0; k < epoch_order.num_minibatches; ++k) {
-      ParallelFor(pool, workers, [&](int w) {
+      // two tasks per worker chunk, the policy's loss and gradient and the value function's
+      // (independent halves of the parameter vector); ordered so that with two threads each
+      // thread gets one of each kind for every two chunks
+      ParallelFor(pool, 2 * workers, [&](int t) {
+        const int w = t / 2;
+        const bool policy_part = ((t ^ w) & 1) == 0;
         PpoChunk& c = ws->chunks[w];
-        GatherMinibatch(batch, epoch_order.order, k * epoch_order.rows_per_minibatch + w * rows,
-                        rows, &c.mb);
-        c.terms = PpoLoss(*ac, c.mb, clip, config.entropy_coef, config.value_coef, &c.ws, &c.grad);
+        const int begin = k * epoch_order.rows_per_minibatch + w * rows;
+        if (policy_part) {
+          GatherMinibatch(batch, epoch_order.order, begin, rows, &c.mb);
+          c.terms =
+              PpoPolicyLoss(*ac, c.mb, clip, config.entropy_coef, &c.ws, c.grad.head(policy_size));
+        } else {
+          GatherValueTargets(batch, epoch_order.order, begin, rows, &c.vf_inputs, &c.vf_returns);
+          c.value = PpoValueLoss(*ac, c.vf_inputs, c.vf_returns, config.value_coef, &c.ws,
+                                 c.grad.tail(value_size));
+        }
       });
       // the mean over workers, in worker order
       grad = ws->chunks[0].grad;

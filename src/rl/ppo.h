@@ -54,16 +54,33 @@ struct PpoLossTerms {
 };
 
 // Buffers for PpoLoss; reused across minibatches.
+// The policy part uses pi, d_mean, inv_std and d_ls; the value part vf and err.
 struct PpoWorkspace {
   Mlp::Workspace pi, vf;
-  Eigen::MatrixXd d_mean, d_logstd;
-  Eigen::VectorXd grad_pi, grad_vf;
+  Eigen::MatrixXd d_mean;
   Eigen::ArrayXd inv_std;  // (act_dim)
   Eigen::VectorXd d_ls;    // (act_dim) dL/dlogstd
   Eigen::MatrixXd err;     // (1 x B) V - R, then dL/dV
 };
 
-// The loss above on one minibatch at ac's current parameters. If grad is not null it receives
+// The policy's part of the loss (clipped surrogate - entropy_coef H; total holds that, value 0)
+// and, with grad, its gradient with respect to the policy parameters (pi's W/b, then logstd:
+// ActorCritic::num_policy_params() entries).
+PpoLossTerms PpoPolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
+                           double entropy_coef, PpoWorkspace* ws);
+PpoLossTerms PpoPolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
+                           double entropy_coef, PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd> grad);
+// The value part, mean (V - R)^2 (unscaled), and, with grad, the gradient of value_coef times it
+// with respect to the value network's parameters. It touches only ws->vf and ws->err, so it may
+// run concurrently with PpoPolicyLoss on the same workspace.
+double PpoValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                    const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
+                    PpoWorkspace* ws);
+double PpoValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
+                    const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
+                    PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd> grad);
+
+// The whole loss above on one minibatch at ac's current parameters. If grad is not null it receives
 // dL/d(all parameters) in ActorCritic's "all parameters" layout.
 PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
                      double entropy_coef, double value_coef, PpoWorkspace* ws,
@@ -72,9 +89,12 @@ PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip
 // One worker's share of a minibatch step, and the buffers for it (kept across iterations).
 struct PpoChunk {
   PpoWorkspace ws;
-  TrainingBatch mb;  // the worker's rows of the minibatch
-  Eigen::VectorXd grad;
-  PpoLossTerms terms;
+  TrainingBatch mb;           // the worker's rows of the minibatch (policy part)
+  Eigen::MatrixXd vf_inputs;  // the same rows' inputs and returns (value part)
+  Eigen::VectorXd vf_returns;
+  Eigen::VectorXd grad;  // all parameters: the policy part writes the head, value the tail
+  PpoLossTerms terms;    // the policy part's
+  double value = 0.0;    // the value part's mean (V - R)^2
 };
 struct PpoUpdateWorkspace {
   std::vector<PpoChunk> chunks;  // one per worker segment
@@ -83,8 +103,9 @@ struct PpoUpdateWorkspace {
 
 // One PPO update on batch (advantages already normalised). adam must span ac.num_params().
 // Each minibatch step computes every worker's loss and gradient on that worker's rows (one
-// chunk each, on pool when given) and averages them in worker order, as MpiAdam does; ws and
-// pool may be null (a local workspace, serially: the same result).
+// chunk each, split into a policy task and a value task, on pool when given) and averages them
+// in worker order, as MpiAdam does; ws and pool may be null (a local workspace, serially: the
+// same result). With W = 1 a pool of two threads still halves the update's critical path.
 UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatch& batch,
                       ActorCritic* ac, Adam* adam, Rng* rng, PpoUpdateWorkspace* ws = nullptr,
                       WorkerPool* pool = nullptr);

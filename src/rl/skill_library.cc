@@ -110,7 +110,9 @@ std::vector<std::string> RunConfigDifferences(const RunConfig& a, const RunConfi
   compare("task.*", OverridesText(a.task_overrides), OverridesText(b.task_overrides));
   const auto fa = ConfigToStrings(a.trainer), fb = ConfigToStrings(b.trainer);
   SB_CHECK(fa.size() == fb.size(), "config field lists differ in length");
-  for (size_t i = 0; i < fa.size(); ++i) compare(fa[i].first, fa[i].second, fb[i].second);
+  // update_threads changes the speed, never the numbers
+  for (size_t i = 0; i < fa.size(); ++i)
+    if (fa[i].first != "update_threads") compare(fa[i].first, fa[i].second, fb[i].second);
   return out;
 }
 

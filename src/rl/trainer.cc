@@ -1,9 +1,11 @@
 #include "rl/trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <thread>
 
 #include "common/error.h"
 #include "rl/gae.h"
@@ -19,6 +21,14 @@ namespace {
 std::vector<std::string> InputGroups(const TrainerConfig& c, const env::EnvSpec& spec) {
   if (!c.input_groups.empty()) return SplitList(c.input_groups);
   return DefaultInputGroups(spec, SplitList(c.exclude_groups));
+}
+
+// why a pool at W = 1 too: PPO's update splits each minibatch into a policy and a value task, so
+// a second core halves most of its critical path (TRPO's W = 1 update has no such split)
+int UpdateThreads(const TrainerConfig& c) {
+  if (c.update_threads > 0) return c.update_threads;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(c.num_workers, c.algorithm == "ppo" ? std::min(2, cores) : 1);
 }
 
 }  // namespace
@@ -39,7 +49,8 @@ Trainer::Trainer(const TrainerConfig& config, const EnvFactory& factory)
     adam_ = Adam(ac_.num_params(), config_.ppo.adam);
   else
     adam_ = Adam(ac_.vf().num_params(), config_.trpo.vf_adam);
-  if (config_.num_workers > 1) update_.pool = std::make_unique<WorkerPool>(config_.num_workers);
+  if (const int threads = UpdateThreads(config_); threads > 1)
+    update_.pool = std::make_unique<WorkerPool>(threads);
 }
 
 double Trainer::LrMult() const {

@@ -17,6 +17,8 @@ void TrainerConfig::Validate() const {
   if (max_iters < 0) fail("max_iters", std::to_string(max_iters), "must be >= 0");
   if (!(gamma >= 0.0 && gamma <= 1.0)) fail("gamma", ConfigValueToText(gamma), "must be in [0, 1]");
   if (save_every < 0) fail("save_every", std::to_string(save_every), "must be >= 0");
+  if (update_threads < 0)
+    fail("update_threads", std::to_string(update_threads), "must be >= 0 (0 = automatic)");
   if (ppo.minibatch_size < 1)
     fail("ppo.minibatch_size", std::to_string(ppo.minibatch_size), "must be >= 1");
   if (ppo.epochs < 0) fail("ppo.epochs", std::to_string(ppo.epochs), "must be >= 0");

@@ -24,6 +24,10 @@ struct TrainerConfig {
   std::string input_groups;          // comma-separated, in feeding order; empty = alphabetical
   std::string exclude_groups = "acc";  // dropped from the default input groups
   int save_every = 100;                // iterations between checkpoints (0 = only at the end)
+  // threads of the update (the caller's included); 0 = W, or 2 for PPO at W = 1 on a machine
+  // with two cores or more. The results do not depend on it (rl/parallel_for.h), so a resumed
+  // run may change it; 1 keeps a W = 1 run on one core (e.g. many runs side by side).
+  int update_threads = 0;
   NetworkConfig network;
   PpoConfig ppo;
   TrpoConfig trpo;
@@ -41,6 +45,7 @@ struct TrainerConfig {
     v("input_groups", input_groups);
     v("exclude_groups", exclude_groups);
     v("save_every", save_every);
+    v("update_threads", update_threads);
     VisitNested(v, "network.", network);
     VisitNested(v, "ppo.", ppo);
     VisitNested(v, "trpo.", trpo);

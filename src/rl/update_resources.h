@@ -1,8 +1,8 @@
 #pragma once
 // What a Trainer keeps for its updates from one iteration to the next: a pool of W threads
-// (the caller's included) for the data-parallel parts of an iteration (GAE and batch assembly
-// per worker, the update's chunked passes), and the buffers of those passes, so that the
-// update allocates its large buffers once.
+// (the caller's included; two for PPO at W = 1 on a machine with two cores) for the data-parallel
+// parts of an iteration (GAE and batch assembly per worker, the update's chunked passes), and the
+// buffers of those passes, so that the update allocates its large buffers once.
 #include <memory>
 #include <vector>
 
@@ -13,7 +13,7 @@
 namespace sb::rl {
 
 struct UpdateResources {
-  std::unique_ptr<WorkerPool> pool;   // null for W = 1
+  std::unique_ptr<WorkerPool> pool;   // null for a single thread
   std::vector<Mlp::Workspace> batch;  // MakeTrainingBatch's, one per worker
   TrpoWorkspace trpo;
   PpoUpdateWorkspace ppo;

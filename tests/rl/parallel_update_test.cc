@@ -177,31 +177,59 @@ TEST_CASE("trpo: chunked passes and a whole update give the same bits with and w
 }
 
 TEST_CASE("ppo: an update gives the same bits with and without a pool; diagnostics match") {
-  ActorCritic ac = Policy(11);
-  Rng rng(12);
-  const TrainingBatch b = Batch(ac, 2, 200, &rng);
-  WorkerPool pool(2);
-  PpoConfig config;
-  config.epochs = 3;
-  UpdateStats stats[2];
-  ActorCritic after[2] = {ac, ac};
-  for (int run = 0; run < 2; ++run) {
-    Adam adam(ac.num_params(), config.adam);
-    Rng update_rng(13);
-    PpoUpdateWorkspace ws;
-    stats[run] =
-        PpoUpdate(config, 1.0, b, &after[run], &adam, &update_rng, &ws, run == 0 ? nullptr : &pool);
-    CHECK(adam.t() == 3 * (200 / 64));
+  // W = 1 too: its policy and value tasks run on the two threads
+  for (const int workers : {1, 2, 3}) {
+    CAPTURE(workers);
+    ActorCritic ac = Policy(11);
+    Rng rng(12);
+    const TrainingBatch b = Batch(ac, workers, 200, &rng);
+    WorkerPool pool(2);
+    PpoConfig config;
+    config.epochs = 3;
+    config.entropy_coef = 0.01;
+    UpdateStats stats[2];
+    ActorCritic after[2] = {ac, ac};
+    for (int run = 0; run < 2; ++run) {
+      Adam adam(ac.num_params(), config.adam);
+      Rng update_rng(13);
+      PpoUpdateWorkspace ws;
+      stats[run] = PpoUpdate(config, 1.0, b, &after[run], &adam, &update_rng, &ws,
+                             run == 0 ? nullptr : &pool);
+      CHECK(adam.t() == 3 * (200 / 64));
+    }
+    CHECK(after[1].GetParams() == after[0].GetParams());
+    CHECK(after[0].GetParams() != ac.GetParams());
+    CHECK(after[0].vf().params() != ac.vf().params());
+    CHECK(stats[1].policy_loss == stats[0].policy_loss);
+    CHECK(stats[1].clipfrac == stats[0].clipfrac);
+    CHECK(stats[1].kl == stats[0].kl);
+    UpdateStats fresh;
+    ComputeDiagnostics(after[0], b, &fresh);
+    CHECK(stats[0].kl == doctest::Approx(fresh.kl).epsilon(1e-12));
+    CHECK(stats[0].value_loss == doctest::Approx(fresh.value_loss).epsilon(1e-12));
   }
-  CHECK(after[1].GetParams() == after[0].GetParams());
-  CHECK(after[0].GetParams() != ac.GetParams());
-  CHECK(stats[1].policy_loss == stats[0].policy_loss);
-  CHECK(stats[1].clipfrac == stats[0].clipfrac);
-  CHECK(stats[1].kl == stats[0].kl);
-  UpdateStats fresh;
-  ComputeDiagnostics(after[0], b, &fresh);
-  CHECK(stats[0].kl == doctest::Approx(fresh.kl).epsilon(1e-12));
-  CHECK(stats[0].value_loss == doctest::Approx(fresh.value_loss).epsilon(1e-12));
+}
+
+TEST_CASE("ppo: the policy and value parts make up the whole loss and gradient, bit for bit") {
+  ActorCritic ac = Policy(16);
+  Rng rng(17);
+  TrainingBatch b = Batch(ac, 1, 40, &rng);
+  Perturb(&ac, &rng);
+  PpoWorkspace whole_ws, part_ws;
+  Eigen::VectorXd whole;
+  const PpoLossTerms terms = PpoLoss(ac, b, 0.2, 0.01, 0.5, &whole_ws, &whole);
+  Eigen::VectorXd parts(ac.num_params());
+  const PpoLossTerms policy =
+      PpoPolicyLoss(ac, b, 0.2, 0.01, &part_ws, parts.head(ac.num_policy_params()));
+  const double value =
+      PpoValueLoss(ac, b.inputs, b.returns, 0.5, &part_ws, parts.tail(ac.vf().num_params()));
+  CHECK(parts == whole);
+  CHECK(policy.policy == terms.policy);
+  CHECK(policy.clipfrac == terms.clipfrac);
+  CHECK(value == terms.value);
+  CHECK(PpoPolicyLoss(ac, b, 0.2, 0.01, &part_ws).total == policy.total);
+  CHECK(PpoValueLoss(ac, b.inputs, b.returns, 0.5, &part_ws) == value);
+  CHECK(policy.total + 0.5 * value == doctest::Approx(terms.total).epsilon(1e-15));
 }
 
 TEST_CASE("training batch: the chunked MakeTrainingBatch equals the whole-batch one") {
@@ -264,10 +292,10 @@ TEST_CASE("value loss, PPO loss and the fused TRPO pass allocate nothing once si
   CHECK(testing::g_malloc_count.load() == 0);
 }
 
-// Walker-sized networks (17 inputs, 6 actions, 2 x 32 tanh) and a W = 2 batch of 2 x 10000 rows:
-// wall and process CPU time of a TRPO and a PPO update with and without a pool of 2 threads
-// (the results are the same bits). Run by hand: test_rl -tc="bench: update*" -ns.
-TEST_CASE("bench: update with and without a pool (walker sizes, W = 2)" * doctest::skip()) {
+// Walker-sized networks (17 inputs, 6 actions, 2 x 32 tanh) and batches of W x 10000 rows, W = 1
+// and 2: wall and process CPU time of a TRPO and a PPO update with and without a pool of 2
+// threads (the results are the same bits). Run by hand: test_rl -tc="bench: update*" -ns.
+TEST_CASE("bench: update with and without a pool (walker sizes, W = 1, 2)" * doctest::skip()) {
   env::EnvSpec spec;
   spec.task = "bench";
   spec.obs_dim = 17;
@@ -275,8 +303,6 @@ TEST_CASE("bench: update with and without a pool (walker sizes, W = 2)" * doctes
   spec.obs_groups = {{"obs", 0, 17}};
   Rng init(1);
   const ActorCritic ac(spec, {"obs"}, NetworkConfig{}, &init);
-  Rng rng(2);
-  const TrainingBatch b = Batch(ac, 2, 10000, &rng);
   WorkerPool pool(2);
   const auto thread_cpu = [] {
     timespec ts{};
@@ -295,7 +321,10 @@ TEST_CASE("bench: update with and without a pool (walker sizes, W = 2)" * doctes
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return std::array<double, 3>{wall, cpu, main};
   };
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < 6; ++rep) {
+    const int workers = 1 + rep % 2;
+    Rng rng(2);
+    const TrainingBatch b = Batch(ac, workers, 10000, &rng);
     for (WorkerPool* p : {static_cast<WorkerPool*>(nullptr), &pool}) {
       ActorCritic trpo_ac = ac, ppo_ac = ac;
       TrpoConfig tc;
@@ -307,10 +336,10 @@ TEST_CASE("bench: update with and without a pool (walker sizes, W = 2)" * doctes
       Adam adam(ac.num_params(), pc.adam);
       PpoUpdateWorkspace pws;
       const auto q = time([&] { PpoUpdate(pc, 1.0, b, &ppo_ac, &adam, &r2, &pws, p); });
-      MESSAGE((p ? "pool of 2" : "serial   ")
-              << ": TRPO update " << t[0] << " s wall, " << t[1] << " s CPU, " << t[2]
-              << " s CPU on the calling thread; PPO update " << q[0] << " s wall, " << q[1]
-              << " s CPU, " << q[2] << " s on the calling thread");
+      MESSAGE("W = " << workers << ", " << (p ? "pool of 2" : "serial   ") << ": TRPO update "
+                     << t[0] << " s wall, " << t[1] << " s CPU, " << t[2]
+                     << " s CPU on the calling thread; PPO update " << q[0] << " s wall, " << q[1]
+                     << " s CPU, " << q[2] << " s on the calling thread");
     }
   }
 }

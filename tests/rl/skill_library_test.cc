@@ -109,6 +109,9 @@ TEST_CASE("skill library: differences name each differing key with both values")
   c.task_overrides.pop_back();
   CHECK(RunConfigDifferences(a, c) ==
         std::vector<std::string>{"task.*: 'goal_radius=0.25,x_vel_limit=3' vs 'goal_radius=0.25'"});
+  RunConfig d = a;  // the update's thread count changes the speed only: a resume may change it
+  d.trainer.update_threads = 1;
+  CHECK(RunConfigDifferences(a, d).empty());
 }
 
 TEST_CASE("skill library: bad config files are InputErrors naming line and key") {

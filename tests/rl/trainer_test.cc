@@ -145,6 +145,22 @@ TEST_CASE("trainer: (seed, W = 2) twice gives bit-identical runs; another seed d
   }
 }
 
+TEST_CASE("trainer: the number of update threads changes nothing but the speed") {
+  for (const char* algorithm : {"ppo", "trpo"}) {
+    for (const int workers : {1, 2}) {
+      CAPTURE(algorithm);
+      CAPTURE(workers);
+      TrainerConfig c = SmallConfig(algorithm, workers, 300);
+      c.update_threads = 1;
+      const RunRecord one = RunFor(c, 3);
+      for (const int threads : {0, 2, 3}) {
+        c.update_threads = threads;
+        CheckSame(RunFor(c, 3), one);
+      }
+    }
+  }
+}
+
 TEST_CASE("trainer: resume from a checkpoint continues bit-identically (W = 1 and 2)") {
   const std::string dir = TempDir("resume");
   for (const std::string algorithm : {"ppo", "trpo"})
