@@ -8,8 +8,10 @@
 # machine), so the work runs in REPEATS rounds; each round measures, back to back, the raw rate
 # and per algorithm a W = 1 run, a W = 2 run and two W = 1 runs at once (separate processes:
 # the same work with no barrier between the workers and no shared update, the machine's own
-# ceiling for W = 2). Every ratio is taken within a round and the median over rounds printed:
-#   - learner overhead at W = 1: 1 - rate(W = 1) / raw rate, with the default update threads
+# ceiling for W = 2), and the raw rate just before and just after each W = 1 run. Every ratio is
+# taken within a round and the median over rounds printed:
+#   - learner overhead at W = 1: 1 - rate(W = 1) / raw rate (the mean of the two around it),
+#     with the default update threads
 #     (PPO's W = 1 update splits into a policy and a value task on two threads) and with
 #     update_threads = 1 (the whole run on one core);
 #   - W = 2 / W = 1 for both W = 1 runs, and W = 2 / (two W = 1 processes on one core each);
@@ -27,7 +29,7 @@
 # robots/walker2d/skills/walker-forward/latest.sbck: the regime most of a training run spends
 # its time in (1000-step episodes, few resets) instead of the first iterations of a fresh run
 # (episodes of ~27 steps, where resets dominate).
-# Estimated at about 4 minutes on an idle 2-core machine with the defaults.
+# Estimated at about 6 minutes on an idle 2-core machine with the defaults.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/../build-skills/skillbridge}
@@ -74,13 +76,21 @@ print(j["env_steps"] / j["train_wall_s_total"],
   rm -rf "$dir" "$dir.time"
 }
 
+# bracketed NAME ARGS...: a train run with the raw rate measured just before and just after it
+# (the host's speed drifts within a minute), "<before> <after>" appended to $tmp/raw-NAME
+bracketed() {
+  local name=$5 before
+  before=$(raw_rate)
+  train "$@"
+  echo "$before $(raw_rate)" >>"$tmp/raw-$name"
+}
+
 for r in $(seq 1 "$REPEATS"); do
-  raw_rate >>"$tmp/raw"
   for algo in $ALGOS; do
-    train "$algo" 1 "$ITERS" 1 "$algo-w1"
+    bracketed "$algo" 1 "$ITERS" 1 "$algo-w1"
     # PPO's W = 1 update runs on two threads by default; the same run on one core, the unit the
     # scaling of the rollout workers is measured against
-    train "$algo" 1 "$ITERS" 1 "$algo-w1-1t" update_threads=1
+    bracketed "$algo" 1 "$ITERS" 1 "$algo-w1-1t" update_threads=1
     train "$algo" 2 "$ITERS" 1 "$algo-w2"
     train "$algo" 1 "$ITERS" 1 "$algo-pair-a" update_threads=1 &
     train "$algo" 1 "$ITERS" 2 "$algo-pair-b" update_threads=1
@@ -105,7 +115,9 @@ def med(xs):
 def span(xs):
     return f"{min(xs):.2f}-{max(xs):.2f}"
 
-raw = [r[0] for r in rows("raw")]
+raw_of = {name: [(r[0] + r[1]) / 2 for r in rows(f"raw-{name}")]
+          for algo in algos for name in (f"{algo}-w1", f"{algo}-w1-1t")}
+raw = [r for rs in raw_of.values() for r in rs]
 print(f"raw env stepping (bench env, 1 thread, smooth-noise actions): median {med(raw):.0f} env steps/s "
       f"(rounds: {min(raw):.0f}-{max(raw):.0f})")
 table = ["config,workers,median_steps_per_s,median_ratio,ratio_range,collection_share,cpu_us_per_step"]
@@ -117,8 +129,8 @@ for algo in algos:
     for w, runs in ((1, w1), (2, w2)):
         one = rows(f"{algo}-w{w}-one")[0][2]
         cpu_us[w] = 1e6 * (med([r[2] for r in runs]) - one) / ((iters - 1) * w * spw)
-    over = [1 - a[0] / x for a, x in zip(w1, raw)]
-    over1 = [1 - a[0] / x for a, x in zip(w1t, raw)]
+    over = [1 - a[0] / x for a, x in zip(w1, raw_of[f"{algo}-w1"])]
+    over1 = [1 - a[0] / x for a, x in zip(w1t, raw_of[f"{algo}-w1-1t"])]
     scale = [b[0] / a[0] for a, b in zip(w1, w2)]
     scale1 = [b[0] / a[0] for a, b in zip(w1t, w2)]
     ceiling = [p / a[0] for a, p in zip(w1t, pair)]

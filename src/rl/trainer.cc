@@ -23,12 +23,12 @@ std::vector<std::string> InputGroups(const TrainerConfig& c, const env::EnvSpec&
   return DefaultInputGroups(spec, SplitList(c.exclude_groups));
 }
 
-// why a pool at W = 1 too: PPO's update splits each minibatch into a policy and a value task, so
-// a second core halves most of its critical path (TRPO's W = 1 update has no such split)
+// why a pool at W = 1 too: both updates split into a policy part and a value part that can run
+// side by side (PPO per minibatch, TRPO the whole step against the whole value fit)
 int UpdateThreads(const TrainerConfig& c) {
   if (c.update_threads > 0) return c.update_threads;
   const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  return std::max(c.num_workers, c.algorithm == "ppo" ? std::min(2, cores) : 1);
+  return std::max(c.num_workers, std::min(2, cores));
 }
 
 }  // namespace

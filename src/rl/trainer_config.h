@@ -24,8 +24,8 @@ struct TrainerConfig {
   std::string input_groups;          // comma-separated, in feeding order; empty = alphabetical
   std::string exclude_groups = "acc";  // dropped from the default input groups
   int save_every = 100;                // iterations between checkpoints (0 = only at the end)
-  // threads of the update (the caller's included); 0 = W, or 2 for PPO at W = 1 on a machine
-  // with two cores or more. The results do not depend on it (rl/parallel_for.h), so a resumed
+  // threads of the update (the caller's included); 0 = max(W, 2) on a machine with two cores or
+  // more, else W. The results do not depend on it (rl/parallel_for.h), so a resumed
   // run may change it; 1 keeps a W = 1 run on one core (e.g. many runs side by side).
   int update_threads = 0;
   NetworkConfig network;

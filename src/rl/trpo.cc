@@ -205,6 +205,54 @@ SurrogateKl TrpoSurrogateAndKl(const ActorCritic& ac, const TrainingBatch& batch
   return out;
 }
 
+namespace {
+
+// The natural-gradient step with its line search (algorithms.md 2): changes only ac's policy
+// parameters; sets stats->step_accepted and returns the surrogate and KL at the final ones.
+SurrogateKl PolicyStep(const TrpoConfig& config, const TrainingBatch& batch, ActorCritic* ac,
+                       TrpoWorkspace* ws, WorkerPool* pool, UpdateStats* stats) {
+  const Eigen::VectorXd theta_old = ac->GetPolicyParams();
+  Eigen::VectorXd g;
+  const SurrogateKl before = TrpoSurrogateAndKl(*ac, batch, config.entropy_coef, &g, ws, pool);
+  SurrogateKl after = before;  // KL at theta_old: 0 up to rounding
+  stats->step_accepted = false;
+
+  // np.allclose(g, 0): every |g_i| <= 1e-8
+  if (g.cwiseAbs().maxCoeff() <= 1e-8) return after;
+  const TrainingBatch sub = Subsample(batch, config.fvp_subsample);
+  const int sub_rows = sub.worker_rows();
+  ParallelFor(pool, sub.num_workers(), [&](int c) {
+    ac->pi().Forward(sub.inputs.middleCols(c * sub_rows, sub_rows), &ws->chunks[c].fisher);
+  });
+  Eigen::VectorXd fv;
+  const auto damped_fvp = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+    ChunkedFisherProduct(*ac, sub, v, ws, pool, &fv);
+    return fv + config.cg_damping * v;
+  };
+  const Eigen::VectorXd step_dir = ConjugateGradient(damped_fvp, g, config.cg_iters);
+  const double shs = 0.5 * step_dir.dot(damped_fvp(step_dir));
+  if (!(shs > 0.0 && std::isfinite(shs))) return after;
+  const double lagrange = std::sqrt(shs / config.max_kl);
+  const Eigen::VectorXd full_step = step_dir / lagrange;
+  double step_size = 1.0;
+  for (int k = 0; k < config.line_search_steps; ++k) {
+    ac->SetPolicyParams(theta_old + step_size * full_step);
+    // one forward pass gives both the surrogate and the KL
+    const SurrogateKl at = TrpoSurrogateAndKl(*ac, batch, config.entropy_coef, nullptr, ws, pool);
+    if (std::isfinite(at.surrogate) && std::isfinite(at.kl) &&
+        at.kl <= config.kl_accept_factor * config.max_kl &&
+        at.surrogate - before.surrogate >= 0.0) {
+      stats->step_accepted = true;
+      return at;
+    }
+    step_size *= 0.5;
+  }
+  ac->SetPolicyParams(theta_old);
+  return after;
+}
+
+}  // namespace
+
 UpdateStats TrpoUpdate(const TrpoConfig& config, const TrainingBatch& batch, ActorCritic* ac,
                        Adam* vf_adam, Rng* rng, TrpoWorkspace* ws, WorkerPool* pool) {
   SB_CHECK(vf_adam->num_params() == ac->vf().num_params(), "TRPO's value Adam must span vf");
@@ -213,54 +261,23 @@ UpdateStats TrpoUpdate(const TrpoConfig& config, const TrainingBatch& batch, Act
   TrpoWorkspace local;
   if (ws == nullptr) ws = &local;
   SizeChunks(batch, ws);
-  const Eigen::VectorXd theta_old = ac->GetPolicyParams();
-  Eigen::VectorXd g;
-  const SurrogateKl before = TrpoSurrogateAndKl(*ac, batch, config.entropy_coef, &g, ws, pool);
-  double surrogate_after = before.surrogate;
-  double kl_after = before.kl;  // at theta_old (0 up to rounding)
-  stats.step_accepted = false;
-
-  // np.allclose(g, 0): every |g_i| <= 1e-8
-  if (g.cwiseAbs().maxCoeff() > 1e-8) {
-    const TrainingBatch sub = Subsample(batch, config.fvp_subsample);
-    const int sub_rows = sub.worker_rows();
-    ParallelFor(pool, sub.num_workers(), [&](int c) {
-      ac->pi().Forward(sub.inputs.middleCols(c * sub_rows, sub_rows), &ws->chunks[c].fisher);
+  SurrogateKl after;
+  if (batch.num_workers() == 1 && pool != nullptr && pool->num_threads() > 1) {
+    // one worker segment leaves nothing to split within the passes, but the policy step and
+    // the value fit touch disjoint parameters and buffers (TrpoChunk), so they run side by side
+    pool->Run(2, [&](int part) {
+      if (part == 0)
+        after = PolicyStep(config, batch, ac, ws, nullptr, &stats);
+      else
+        FitValue(config, batch, ac, vf_adam, rng, ws, nullptr);
     });
-    Eigen::VectorXd fv;
-    const auto damped_fvp = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-      ChunkedFisherProduct(*ac, sub, v, ws, pool, &fv);
-      return fv + config.cg_damping * v;
-    };
-    const Eigen::VectorXd step_dir = ConjugateGradient(damped_fvp, g, config.cg_iters);
-    const double shs = 0.5 * step_dir.dot(damped_fvp(step_dir));
-    if (shs > 0.0 && std::isfinite(shs)) {
-      const double lagrange = std::sqrt(shs / config.max_kl);
-      const Eigen::VectorXd full_step = step_dir / lagrange;
-      double step_size = 1.0;
-      for (int k = 0; k < config.line_search_steps; ++k) {
-        ac->SetPolicyParams(theta_old + step_size * full_step);
-        // one forward pass gives both the surrogate and the KL
-        const SurrogateKl at =
-            TrpoSurrogateAndKl(*ac, batch, config.entropy_coef, nullptr, ws, pool);
-        if (std::isfinite(at.surrogate) && std::isfinite(at.kl) &&
-            at.kl <= config.kl_accept_factor * config.max_kl &&
-            at.surrogate - before.surrogate >= 0.0) {
-          stats.step_accepted = true;
-          surrogate_after = at.surrogate;
-          kl_after = at.kl;
-          break;
-        }
-        step_size *= 0.5;
-      }
-      if (!stats.step_accepted) ac->SetPolicyParams(theta_old);
-    }
+  } else {
+    after = PolicyStep(config, batch, ac, ws, pool, &stats);
+    FitValue(config, batch, ac, vf_adam, rng, ws, pool);
   }
-
-  FitValue(config, batch, ac, vf_adam, rng, ws, pool);
-  // the policy did not change since kl_after was measured
-  ComputeDiagnostics(*ac, batch, &kl_after, &ws->diagnostics, pool, &stats);
-  stats.policy_loss = -surrogate_after;
+  // the policy did not change since after.kl was measured
+  ComputeDiagnostics(*ac, batch, &after.kl, &ws->diagnostics, pool, &stats);
+  stats.policy_loss = -after.surrogate;
   return stats;
 }
 

@@ -19,6 +19,8 @@
 // and the chunks' sums are added in worker order, and each value-fit step computes each
 // worker's minibatch gradient separately and averages them in worker order (as MpiAdam). The
 // chunks run on a WorkerPool when one is given; the result is the same bits with or without it.
+// With a single worker segment the policy step and the value fit run side by side on the pool
+// instead (they touch disjoint parameters; the value fit alone draws from rng).
 #include <vector>
 
 #include <Eigen/Core>

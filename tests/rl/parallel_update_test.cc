@@ -149,31 +149,38 @@ TEST_CASE("trpo: chunked passes and a whole update give the same bits with and w
   CHECK(a.kl == p.kl);
   CHECK(g1 == g2);
 
-  TrpoConfig config;
-  UpdateStats stats[3];
-  ActorCritic after[3] = {ac, ac, ac};
-  for (int run = 0; run < 3; ++run) {
-    Adam adam(ac.vf().num_params(), config.vf_adam);
-    Rng update_rng(9);
-    TrpoWorkspace ws;
-    stats[run] =
-        TrpoUpdate(config, b, &after[run], &adam, &update_rng, &ws, run == 0 ? nullptr : &pool);
+  // W = 1 too: its policy step and value fit run side by side on the two threads
+  for (const int workers : {1, 2}) {
+    CAPTURE(workers);
+    const TrainingBatch batch = workers == 2 ? b : Batch(ac, 1, 500, &rng);
+    TrpoConfig config;
+    UpdateStats stats[3];
+    ActorCritic after[3] = {ac, ac, ac};
+    for (int run = 0; run < 3; ++run) {
+      Adam adam(ac.vf().num_params(), config.vf_adam);
+      Rng update_rng(9);
+      TrpoWorkspace ws;
+      stats[run] = TrpoUpdate(config, batch, &after[run], &adam, &update_rng, &ws,
+                              run == 0 ? nullptr : &pool);
+    }
+    CHECK(stats[0].step_accepted);
+    CHECK(after[0].GetPolicyParams() != ac.GetPolicyParams());
+    CHECK(after[0].vf().params() != ac.vf().params());
+    for (int run = 1; run < 3; ++run) {
+      CHECK(after[run].GetParams() == after[0].GetParams());
+      CHECK(stats[run].kl == stats[0].kl);
+      CHECK(stats[run].policy_loss == stats[0].policy_loss);
+      CHECK(stats[run].value_loss == stats[0].value_loss);
+      CHECK(stats[run].explained_variance == stats[0].explained_variance);
+    }
+    // the reported KL is the line search's, which a fresh diagnostics pass reproduces
+    UpdateStats fresh;
+    ComputeDiagnostics(after[0], batch, &fresh);
+    CHECK(stats[0].kl == doctest::Approx(fresh.kl).epsilon(1e-12));
+    CHECK(stats[0].value_loss == doctest::Approx(fresh.value_loss).epsilon(1e-12));
+    CHECK(stats[0].explained_variance == doctest::Approx(fresh.explained_variance).epsilon(1e-12));
+    CHECK(stats[0].entropy == fresh.entropy);
   }
-  CHECK(stats[0].step_accepted);
-  for (int run = 1; run < 3; ++run) {
-    CHECK(after[run].GetParams() == after[0].GetParams());
-    CHECK(stats[run].kl == stats[0].kl);
-    CHECK(stats[run].policy_loss == stats[0].policy_loss);
-    CHECK(stats[run].value_loss == stats[0].value_loss);
-    CHECK(stats[run].explained_variance == stats[0].explained_variance);
-  }
-  // the reported KL is the line search's, which a fresh diagnostics pass reproduces
-  UpdateStats fresh;
-  ComputeDiagnostics(after[0], b, &fresh);
-  CHECK(stats[0].kl == doctest::Approx(fresh.kl).epsilon(1e-12));
-  CHECK(stats[0].value_loss == doctest::Approx(fresh.value_loss).epsilon(1e-12));
-  CHECK(stats[0].explained_variance == doctest::Approx(fresh.explained_variance).epsilon(1e-12));
-  CHECK(stats[0].entropy == fresh.entropy);
 }
 
 TEST_CASE("ppo: an update gives the same bits with and without a pool; diagnostics match") {
