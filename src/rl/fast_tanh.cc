@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include <cstring>
+#include <limits>
 
 namespace sb::rl {
 
@@ -41,51 +39,91 @@ double TanhScalar(double x) {
   return std::copysign(t, x);
 }
 
-#if defined(__SSE2__)
+// the Vec8 helpers are always inlined, so no Vec8 crosses a call boundary whose ABI could differ
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace {
 
-inline __m128d TanhPacket(__m128d x) {
-  const __m128d sign_bit = _mm_set1_pd(-0.0);
-  const __m128d one = _mm_set1_pd(1.0);
-  // maxpd returns its second operand when either is NaN: NaN stays NaN
-  const __m128d y =
-      _mm_max_pd(_mm_set1_pd(kMinY), _mm_mul_pd(_mm_set1_pd(-2.0), _mm_andnot_pd(sign_bit, x)));
-  const __m128d magic = _mm_set1_pd(kRoundMagic);
-  const __m128d rounded = _mm_add_pd(_mm_mul_pd(y, _mm_set1_pd(kLog2e)), magic);
-  const __m128d k = _mm_sub_pd(rounded, magic);
-  __m128d r = _mm_sub_pd(y, _mm_mul_pd(k, _mm_set1_pd(kLn2Hi)));
-  r = _mm_sub_pd(r, _mm_mul_pd(k, _mm_set1_pd(kLn2Lo)));
-  const __m128d r2 = _mm_mul_pd(r, r);
-  __m128d p = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(kP0), r2), _mm_set1_pd(kP1));
-  p = _mm_mul_pd(_mm_add_pd(_mm_mul_pd(p, r2), _mm_set1_pd(kP2)), r);
-  __m128d q = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(kQ0), r2), _mm_set1_pd(kQ1));
-  q = _mm_add_pd(_mm_mul_pd(q, r2), _mm_set1_pd(kQ2));
-  q = _mm_add_pd(_mm_mul_pd(q, r2), _mm_set1_pd(kQ3));
+// 8 doubles, lowered lane by lane to each target's registers (as rl/small_gemm.cc)
+typedef double Vec8 __attribute__((vector_size(64)));
+typedef long long Vec8i __attribute__((vector_size(64)));
+
+inline __attribute__((always_inline)) Vec8 TanhPacket(Vec8 x) {
+  const Vec8i sign_bit = Vec8i{} + std::numeric_limits<long long>::min();  // -0.0's bits
+  const Vec8 ax = (Vec8)((Vec8i)x & ~sign_bit);
+  const Vec8 y0 = -2.0 * ax;
+  const Vec8 min_y = Vec8{} + kMinY;
+  // kMinY where it is larger, else y0: NaN stays NaN, as the scalar path's max
+  const Vec8 y = min_y > y0 ? min_y : y0;
+  const Vec8 magic = Vec8{} + kRoundMagic;
+  const Vec8 rounded = y * kLog2e + magic;
+  const Vec8 k = rounded - magic;
+  Vec8 r = y - k * kLn2Hi;
+  r = r - k * kLn2Lo;
+  const Vec8 r2 = r * r;
+  const Vec8 p = ((kP0 * r2 + kP1) * r2 + kP2) * r;
+  const Vec8 q = ((kQ0 * r2 + kQ1) * r2 + kQ2) * r2 + kQ3;
   // s = 2^k: `rounded` is magic + k exactly, so its bits minus magic's are k
-  const __m128i k_int = _mm_sub_epi64(_mm_castpd_si128(rounded), _mm_castpd_si128(magic));
-  const __m128d s =
-      _mm_castsi128_pd(_mm_slli_epi64(_mm_add_epi64(k_int, _mm_set1_epi64x(1023)), 52));
-  const __m128d one_minus_s = _mm_sub_pd(one, s), one_plus_s = _mm_add_pd(one, s);
-  const __m128d num = _mm_sub_pd(_mm_mul_pd(q, one_minus_s), _mm_mul_pd(p, one_plus_s));
-  const __m128d den = _mm_sub_pd(_mm_mul_pd(q, one_plus_s), _mm_mul_pd(p, one_minus_s));
-  return _mm_or_pd(_mm_div_pd(num, den), _mm_and_pd(x, sign_bit));
+  const Vec8i k_int = (Vec8i)rounded - (Vec8i)magic;
+  const Vec8 s = (Vec8)((k_int + 1023) << 52);
+  const Vec8 one_minus_s = 1.0 - s, one_plus_s = 1.0 + s;
+  const Vec8 num = q * one_minus_s - p * one_plus_s;
+  const Vec8 den = q * one_plus_s - p * one_minus_s;
+  return (Vec8)((Vec8i)(num / den) | ((Vec8i)x & sign_bit));
 }
+
+inline __attribute__((always_inline)) void TanhBody(double* data, std::ptrdiff_t n) {
+  std::ptrdiff_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    Vec8 v;
+    std::memcpy(&v, data + i, sizeof(v));
+    v = TanhPacket(v);
+    std::memcpy(data + i, &v, sizeof(v));
+  }
+  for (; i < n; ++i) data[i] = TanhScalar(data[i]);
+}
+
+void TanhBaseline(double* data, std::ptrdiff_t n) { TanhBody(data, n); }
+#if defined(__x86_64__)
+__attribute__((target("avx2"))) void TanhAvx2(double* data, std::ptrdiff_t n) { TanhBody(data, n); }
+__attribute__((target("avx512f"))) void TanhAvx512(double* data, std::ptrdiff_t n) {
+  TanhBody(data, n);
+}
+#endif
 
 }  // namespace
 
-void TanhInPlace(double* data, std::ptrdiff_t n) {
-  std::ptrdiff_t i = 0;
-  for (; i + 2 <= n; i += 2) _mm_storeu_pd(data + i, TanhPacket(_mm_loadu_pd(data + i)));
-  if (i < n) data[i] = TanhScalar(data[i]);
-}
-
-#else
-
-void TanhInPlace(double* data, std::ptrdiff_t n) {
-  for (std::ptrdiff_t i = 0; i < n; ++i) data[i] = TanhScalar(data[i]);
-}
-
+void TanhInPlaceAt(SimdLevel level, double* data, std::ptrdiff_t n) {
+  RequireSimdLevel(level);
+  switch (level) {
+#if defined(__x86_64__)
+    case SimdLevel::kAvx512:
+      TanhAvx512(data, n);
+      return;
+    case SimdLevel::kAvx2:
+      TanhAvx2(data, n);
+      return;
 #endif
+    default:
+      TanhBaseline(data, n);
+      return;
+  }
+}
+
+void TanhInPlace(double* data, std::ptrdiff_t n) {
+  switch (ActiveSimdLevel()) {
+#if defined(__x86_64__)
+    case SimdLevel::kAvx512:
+      TanhAvx512(data, n);
+      return;
+    case SimdLevel::kAvx2:
+      TanhAvx2(data, n);
+      return;
+#endif
+    default:
+      TanhBaseline(data, n);
+      return;
+  }
+}
 
 }  // namespace sb::rl

@@ -9,17 +9,22 @@
 // tanh(+-0) = +-0, saturates to +-1 from |x| = 22, NaN stays NaN.
 //
 // Why not Eigen's exp: 1 - 2 / (exp(2x) + 1) costs two divisions and a floor emulated in SSE2,
-// twice this kernel's time, and loses relative accuracy as x -> 0. The SSE2 path and the
-// portable scalar path give the same bits (IEEE operations in the same order).
+// twice this kernel's time, and loses relative accuracy as x -> 0. The vector paths (one per
+// rl/simd_level.h level, 8 values at a time) and the scalar path give the same bits (IEEE
+// operations in the same order).
 #include <cstddef>
+
+#include "rl/simd_level.h"
 
 namespace sb::rl {
 
-// data[i] = tanh(data[i]) for i in [0, n).
+// data[i] = tanh(data[i]) for i in [0, n), at ActiveSimdLevel().
 void TanhInPlace(double* data, std::ptrdiff_t n);
+// The same at a given level (tests, benchmarks); throws if the CPU lacks it.
+void TanhInPlaceAt(SimdLevel level, double* data, std::ptrdiff_t n);
 
 // The same function one value at a time, by the portable path (no SIMD): for tests and for
-// targets without SSE2.
+// the values past the last block of 8.
 double TanhScalar(double x);
 
 }  // namespace sb::rl

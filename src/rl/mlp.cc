@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "rl/fast_tanh.h"
+#include "rl/small_gemm.h"
 
 namespace sb::rl {
 
@@ -38,6 +39,25 @@ void Apply(Activation act, Eigen::MatrixXd* z) {
       z->array() = z->array().max(0.0);
       return;
   }
+}
+
+// C (= or +=) X Y for column-major Eigen matrices X (m x k) and Y (k x n) with contiguous
+// columns; Y may be given transposed (y_transposed: y holds Y^T, n x k).
+void Product(const double* x, int m, int k, std::ptrdiff_t ldx, const double* y, int n,
+             bool y_transposed, double* c, bool accumulate) {
+  GemmArgs a;
+  a.m = m;
+  a.n = n;
+  a.k = k;
+  a.x = x;
+  a.ldx = ldx;
+  a.y = y;
+  a.y_row_stride = y_transposed ? n : 1;
+  a.y_col_stride = y_transposed ? 1 : k;
+  a.c = c;
+  a.ldc = m;
+  a.accumulate = accumulate;
+  SmallGemm(a);
 }
 
 }  // namespace
@@ -140,6 +160,7 @@ void Mlp::ResizeWorkspace(int batch, Workspace* ws) const {
     ws->a.assign(n, Eigen::MatrixXd());
     ws->delta.assign(n, Eigen::MatrixXd());
     ws->tangent.assign(n, Eigen::MatrixXd());
+    ws->w_t.assign(n, Eigen::MatrixXd());
   }
   // only the activations: Backward and Jvp size delta and tangent on first use, so a
   // forward-only workspace holds a third of the memory
@@ -156,7 +177,9 @@ const Eigen::MatrixXd& Mlp::Forward(const Eigen::Ref<const Eigen::MatrixXd>& X,
   ws->a[0] = X;
   for (int l = 0; l < num_layers(); ++l) {
     Eigen::MatrixXd& z = ws->a[l + 1];
-    z.noalias() = W(l) * ws->a[l];
+    const int out = layer_sizes_[l + 1], in = layer_sizes_[l];
+    Product(params_.data() + WeightOffset(l), out, in, out, ws->a[l].data(),
+            static_cast<int>(z.cols()), false, z.data(), false);
     z.colwise() += b(l);
     Apply(activations_[l], &z);
   }
@@ -171,14 +194,21 @@ void Mlp::Backward(const Eigen::Ref<const Eigen::MatrixXd>& dY, Workspace* ws,
   const int L = num_layers();
   // delta[l+1] holds dLoss/d(pre-activation of layer l)
   if (dY.data() != ws->delta[L].data()) ws->delta[L] = dY;  // callers may pass delta[L] itself
+  const int B = static_cast<int>(dY.cols());
   for (int l = L - 1; l >= 0; --l) {
     Eigen::MatrixXd& d = ws->delta[l + 1];
+    const int out = layer_sizes_[l + 1], in = layer_sizes_[l];
     MultiplyByDerivative(activations_[l], ws->a[l + 1], &d);
-    WIn(*this, l, grad).noalias() = d * ws->a[l].transpose();
+    // dW = d a^T: the sum over the batch's columns
+    Product(d.data(), out, B, out, ws->a[l].data(), in, true, grad.data() + WeightOffset(l), false);
     BIn(*this, l, grad) = d.rowwise().sum();
-    if (l > 0) ws->delta[l].noalias() = W(l).transpose() * d;
+    if (l == 0 && dX == nullptr) break;
+    Eigen::MatrixXd& w_t = ws->w_t[l];
+    w_t = W(l).transpose();
+    Eigen::MatrixXd& below = l > 0 ? ws->delta[l] : *dX;
+    below.resize(in, B);
+    Product(w_t.data(), in, out, in, d.data(), B, false, below.data(), false);
   }
-  if (dX != nullptr) dX->noalias() = W(0).transpose() * ws->delta[1];
 }
 
 const Eigen::MatrixXd& Mlp::Jvp(const Eigen::Ref<const Eigen::VectorXd>& dparams,
@@ -192,8 +222,13 @@ const Eigen::MatrixXd& Mlp::Jvp(const Eigen::Ref<const Eigen::VectorXd>& dparams
                                          layer_sizes_[l]);
     Eigen::Map<const Eigen::VectorXd> db(base + BiasOffset(l), layer_sizes_[l + 1]);
     Eigen::MatrixXd& t = ws->tangent[l + 1];
-    t.noalias() = dW * ws->a[l];
-    if (l > 0) t.noalias() += W(l) * ws->tangent[l];
+    const int out = layer_sizes_[l + 1], in = layer_sizes_[l];
+    const int B = static_cast<int>(ws->a[l].cols());
+    t.resize(out, B);
+    Product(dW.data(), out, in, out, ws->a[l].data(), B, false, t.data(), false);
+    if (l > 0)
+      Product(params_.data() + WeightOffset(l), out, in, out, ws->tangent[l].data(), B, false,
+              t.data(), true);
     t.colwise() += db;
     MultiplyByDerivative(activations_[l], ws->a[l + 1], &t);
   }

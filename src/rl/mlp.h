@@ -37,6 +37,7 @@ class Mlp {
     std::vector<Eigen::MatrixXd> a;        // a[0] the input, a[l+1] layer l's output (size x B)
     std::vector<Eigen::MatrixXd> delta;    // backward: dLoss/d(pre-activation) of layer l
     std::vector<Eigen::MatrixXd> tangent;  // forward mode: d a[l] along a parameter direction
+    std::vector<Eigen::MatrixXd> w_t;      // backward: W_l transposed (rl/small_gemm.h's layout)
   };
 
   Mlp() = default;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -50,10 +51,23 @@ TEST_CASE("fast tanh: zeros keep their sign, large values saturate, NaN stays Na
   CHECK(std::isnan(v[9]));
 }
 
-TEST_CASE("fast tanh: the block path and the scalar path give the same bits") {
+TEST_CASE("fast tanh: every vector level and the scalar path give the same bits") {
   Rng rng(9);
-  std::vector<double> x(100000);
+  std::vector<double> x(100003);  // not a multiple of 8: the tail takes the scalar path
   for (double& v : x) v = rng.Uniform(-25.0, 25.0) * std::pow(10.0, rng.Uniform(-8.0, 0.0));
+  x[5] = std::numeric_limits<double>::quiet_NaN();
+  x[6] = -0.0;
+  x[7] = std::numeric_limits<double>::infinity();
+  for (const SimdLevel level : {SimdLevel::kBaseline, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!SimdLevelSupported(level)) continue;
+    CAPTURE(std::string(SimdLevelName(level)));
+    std::vector<double> y = x;
+    TanhInPlaceAt(level, y.data(), static_cast<std::ptrdiff_t>(y.size()));
+    int differ = 0;
+    for (size_t i = 0; i < x.size(); ++i)
+      if (!SameBits(y[i], TanhScalar(x[i]))) ++differ;
+    CHECK(differ == 0);
+  }
   std::vector<double> y = x;
   TanhInPlace(y.data(), static_cast<std::ptrdiff_t>(y.size()));
   int differ = 0;
