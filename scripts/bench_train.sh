@@ -16,6 +16,9 @@
 #     update_threads = 1 (the whole run on one core);
 #   - W = 2 / W = 1 for both W = 1 runs, and W = 2 / (two W = 1 processes on one core each);
 #   - the share of the iterations' wall time spent collecting rollouts;
+#   - env stepping alone on two threads of one process (bench env --threads 2), over the slowest
+#     thread's time (what a synchronous W = 2 collection can reach) and as the sum of the two
+#     threads' own rates (what two processes reach);
 # rates are env steps / the iterations' own wall time (train_wall_s_total of train-skill --json:
 # no process start, network initialisation or checkpoint writes). Once per configuration, the
 # CPU per env step (user + sys, /usr/bin/time, all threads) with start-up removed by
@@ -58,6 +61,14 @@ raw_rate() {
     python3 -c 'import json, sys; print(json.load(sys.stdin)["env_steps_per_s"])'
 }
 
+# env stepping alone on two threads of one process, as "<one thread> <two threads, slowest
+# thread's time> <sum of the two threads' rates>": what a synchronous W = 2 can reach at best
+threads_rate() {
+  "$SB" bench env --task "$task" --steps 10000 --repeats 3 --threads 2 --json |
+    python3 -c 'import json, sys; j = json.load(sys.stdin)
+print(j["env_steps_per_s"], j["threaded_env_steps_per_s"], j["threaded_sum_of_thread_rates"])'
+}
+
 # train ALGO W ITERS SEED NAME [SETTINGS]: appends "<rate> <collection share> <cpu seconds>" to
 # $tmp/NAME; SETTINGS are extra --set key=value pairs
 train() {
@@ -86,6 +97,7 @@ bracketed() {
 }
 
 for r in $(seq 1 "$REPEATS"); do
+  threads_rate >>"$tmp/threads"
   for algo in $ALGOS; do
     bracketed "$algo" 1 "$ITERS" 1 "$algo-w1"
     # PPO's W = 1 update runs on two threads by default; the same run on one core, the unit the
@@ -120,6 +132,12 @@ raw_of = {name: [(r[0] + r[1]) / 2 for r in rows(f"raw-{name}")]
 raw = [r for rs in raw_of.values() for r in rs]
 print(f"raw env stepping (bench env, 1 thread, smooth-noise actions): median {med(raw):.0f} env steps/s "
       f"(rounds: {min(raw):.0f}-{max(raw):.0f})")
+thr = rows("threads")
+sync = [t[1] / t[0] for t in thr]
+free = [t[2] / t[0] for t in thr]
+print(f"env stepping on two threads of one process: {med(sync):.2f}x one thread with a barrier "
+      f"(rounds {span(sync)}), {med(free):.2f}x as the sum of the threads' own rates "
+      f"(rounds {span(free)})")
 table = ["config,workers,median_steps_per_s,median_ratio,ratio_range,collection_share,cpu_us_per_step"]
 table.append(f"raw,1,{med(raw):.0f},1.00,,,{1e6 / med(raw):.1f}")
 for algo in algos:

@@ -53,15 +53,19 @@ double TimeSteps(env::Env* env, const std::vector<Eigen::VectorXd>& actions, int
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+struct ThreadedRates {
+  std::vector<double> slowest;  // all threads' steps over the slowest thread's time (a barrier)
+  std::vector<double> sum;      // the sum of the threads' own rates (no barrier)
+};
+
 // Env steps per second of `threads` envs stepped at once in one process (each its own env and
-// episode seeds), per repeat: all threads' steps over the slowest thread's time, as a training
-// iteration's barrier sees them.
-std::vector<double> ThreadedRates(const BenchEnvArgs& args,
-                                  const std::vector<Eigen::VectorXd>& actions) {
+// episode seeds), per repeat.
+ThreadedRates MeasureThreaded(const BenchEnvArgs& args,
+                              const std::vector<Eigen::VectorXd>& actions) {
   std::vector<std::unique_ptr<env::Env>> envs;
   for (int t = 0; t < args.threads; ++t)
     envs.push_back(tasks::MakeTask(args.task, tasks::MakeTaskOptions(args.reward, {}, false)));
-  std::vector<double> rates;
+  ThreadedRates rates;
   for (int r = 0; r < args.repeats; ++r) {
     std::vector<double> seconds(args.threads);
     std::vector<int> resets(args.threads);
@@ -72,7 +76,11 @@ std::vector<double> ThreadedRates(const BenchEnvArgs& args,
         seconds[t] = TimeSteps(envs[t].get(), actions, args.warmup, args.steps, seed, &resets[t]);
       });
     for (std::thread& th : pool) th.join();
-    rates.push_back(args.threads * args.steps / *std::max_element(seconds.begin(), seconds.end()));
+    rates.slowest.push_back(args.threads * args.steps /
+                            *std::max_element(seconds.begin(), seconds.end()));
+    double sum = 0.0;
+    for (const double s : seconds) sum += args.steps / s;
+    rates.sum.push_back(sum);
   }
   return rates;
 }
@@ -90,7 +98,10 @@ void RunBenchEnv(const BenchEnvArgs& args) {
                     TimeSteps(env.get(), actions, args.warmup, args.steps, episode_seed, &resets));
   }
   const Spread env_rate = SpreadOf(rates);
-  const Spread threaded = args.threads > 1 ? SpreadOf(ThreadedRates(args, actions)) : env_rate;
+  const ThreadedRates threaded_rates =
+      args.threads > 1 ? MeasureThreaded(args, actions) : ThreadedRates{rates, rates};
+  const Spread threaded = SpreadOf(threaded_rates.slowest);
+  const Spread threaded_sum = SpreadOf(threaded_rates.sum);
 
   PhysicsBenchConfig pc;
   pc.substeps = args.steps * kSubstepsPerEnvStep;
@@ -125,6 +136,7 @@ void RunBenchEnv(const BenchEnvArgs& args) {
     if (args.threads > 1) {
       j["threaded_env_steps_per_s"] = threaded.median;
       j["threaded_over_one_thread"] = threaded.median / env_rate.median;
+      j["threaded_sum_of_thread_rates"] = threaded_sum.median;
     }
     if (jaco_baseline) AddJacoBaseline(jaco, &j);
     std::cout << j.dump() << "\n";
@@ -144,7 +156,8 @@ void RunBenchEnv(const BenchEnvArgs& args) {
     std::cout << std::setprecision(0) << "  " << args.threads << " threads at once    "
               << threaded.median << " env steps/s in all  (min " << threaded.min << ", max "
               << threaded.max << "; slowest thread's time) = " << std::setprecision(2)
-              << threaded.median / env_rate.median << " x one thread\n";
+              << threaded.median / env_rate.median << " x one thread; the threads' own rates add "
+              << std::setprecision(0) << "up to " << threaded_sum.median << "\n";
   if (jaco_baseline) PrintJacoBaseline(jaco, std::cout);
 }
 
