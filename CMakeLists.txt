@@ -14,9 +14,10 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # why: GCC contracts a * b + c into an FMA where the target has one (C++ defaults to
 # -ffp-contract=fast); off, an expression rounds the same in every build flavour
 add_compile_options(-ffp-contract=off)
-# why OFF: the x86-64 baseline build gives the same bits on every x86-64 machine. ON compiles
-# for this CPU (-march=native: AVX2/AVX-512 and FMA), which halves the network update's time,
-# with numbers reproducible only between builds for the same CPU (docs/benchmarks.md).
+# why OFF: the x86-64 baseline build gives the same bits on every x86-64 machine, and the
+# networks' kernels pick the CPU's vector width at run time anyway (rl/simd_level.h). ON
+# compiles everything for this CPU (-march=native), with numbers reproducible only between
+# builds for the same CPU and no measurable gain since those kernels (docs/benchmarks.md).
 option(SKILLBRIDGE_NATIVE "compile for this machine's CPU (-march=native); not bit-portable" OFF)
 if(SKILLBRIDGE_NATIVE)
   # GCC 12 warns falsely inside its own AVX-512 intrinsics under Eigen

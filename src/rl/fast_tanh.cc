@@ -91,10 +91,7 @@ __attribute__((target("avx512f"))) void TanhAvx512(double* data, std::ptrdiff_t 
 }
 #endif
 
-}  // namespace
-
-void TanhInPlaceAt(SimdLevel level, double* data, std::ptrdiff_t n) {
-  RequireSimdLevel(level);
+void Dispatch(SimdLevel level, double* data, std::ptrdiff_t n) {
   switch (level) {
 #if defined(__x86_64__)
     case SimdLevel::kAvx512:
@@ -110,20 +107,13 @@ void TanhInPlaceAt(SimdLevel level, double* data, std::ptrdiff_t n) {
   }
 }
 
-void TanhInPlace(double* data, std::ptrdiff_t n) {
-  switch (ActiveSimdLevel()) {
-#if defined(__x86_64__)
-    case SimdLevel::kAvx512:
-      TanhAvx512(data, n);
-      return;
-    case SimdLevel::kAvx2:
-      TanhAvx2(data, n);
-      return;
-#endif
-    default:
-      TanhBaseline(data, n);
-      return;
-  }
+}  // namespace
+
+void TanhInPlaceAt(SimdLevel level, double* data, std::ptrdiff_t n) {
+  RequireSimdLevel(level);
+  Dispatch(level, data, n);
 }
+
+void TanhInPlace(double* data, std::ptrdiff_t n) { Dispatch(ActiveSimdLevel(), data, n); }
 
 }  // namespace sb::rl

@@ -100,11 +100,7 @@ __attribute__((target("avx2"))) void GemmAvx2(const GemmArgs& a) { GemmBody(a); 
 __attribute__((target("avx512f"))) void GemmAvx512(const GemmArgs& a) { GemmBody(a); }
 #endif
 
-}  // namespace
-
-void SmallGemmAt(SimdLevel level, const GemmArgs& args) {
-  SB_CHECK(args.m >= 0 && args.n >= 0 && args.k >= 0, "SmallGemm: negative size");
-  RequireSimdLevel(level);
+void Dispatch(SimdLevel level, const GemmArgs& args) {
   switch (level) {
 #if defined(__x86_64__)
     case SimdLevel::kAvx512:
@@ -120,20 +116,14 @@ void SmallGemmAt(SimdLevel level, const GemmArgs& args) {
   }
 }
 
-void SmallGemm(const GemmArgs& args) {
-  switch (ActiveSimdLevel()) {
-#if defined(__x86_64__)
-    case SimdLevel::kAvx512:
-      GemmAvx512(args);
-      return;
-    case SimdLevel::kAvx2:
-      GemmAvx2(args);
-      return;
-#endif
-    default:
-      GemmBaseline(args);
-      return;
-  }
+}  // namespace
+
+void SmallGemmAt(SimdLevel level, const GemmArgs& args) {
+  SB_CHECK(args.m >= 0 && args.n >= 0 && args.k >= 0, "SmallGemm: negative size");
+  RequireSimdLevel(level);
+  Dispatch(level, args);
 }
+
+void SmallGemm(const GemmArgs& args) { Dispatch(ActiveSimdLevel(), args); }
 
 }  // namespace sb::rl
