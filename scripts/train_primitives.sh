@@ -45,8 +45,8 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # criterion in 10 M steps under v1, so it gets 20 M; under v2 it found no success in 20 M, and is
 # tried again with the reference's batch, 4 workers x 10000 steps: 0.17 at 40 M, extended to
 # 100 M), then crawl
-# (obstacle course). The "-kernels" runs repeat seed 1 of TRPO and PPO on walker-forward with a
-# binary from commit 221e59c on (the networks' kernels change the last bits of every run).
+# (obstacle course). The "-kernels" runs repeat seeds 1-3 of TRPO and PPO on walker-forward with
+# a binary from commit 221e59c on (the networks' kernels change the last bits of every run).
 RUNS=(
   "walker-forward-trpo walker-forward trpo 10000000 2 - skill"
   "walker-backward-trpo walker-backward trpo 10000000 - -2 skill"
@@ -59,6 +59,10 @@ RUNS=(
   "walker-forward-ppo-lr3e-4-s3 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=3"
   "walker-forward-trpo-kernels walker-forward trpo 10000000 2 - compare"
   "walker-forward-ppo-lr3e-4-kernels walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4"
+  "walker-forward-trpo-kernels-s2 walker-forward trpo 10000000 2 - compare seed=2"
+  "walker-forward-ppo-lr3e-4-kernels-s2 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=2"
+  "walker-forward-trpo-kernels-s3 walker-forward trpo 10000000 2 - compare seed=3"
+  "walker-forward-ppo-lr3e-4-kernels-s3 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=3"
   "walker-jump-trpo walker-jump trpo 20000000 - - skill"
   "walker-jump-trpo-w4 walker-jump trpo 100000000 - - skill num_workers=4"
   "walker-crawl-trpo walker-crawl trpo 10000000 - - skill"
