@@ -46,7 +46,8 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # tried again with the reference's batch, 4 workers x 10000 steps: 0.17 at 40 M, extended to
 # 100 M), then crawl
 # (obstacle course). The "-kernels" runs repeat seeds 1-3 of TRPO and PPO on walker-forward with
-# a binary from commit 221e59c on (the networks' kernels change the last bits of every run).
+# a binary from commit 221e59c on (the networks' kernels change the last bits of every run);
+# "-w4-kernels" the same for TRPO with the reference's 4 workers x 10000 steps.
 RUNS=(
   "walker-forward-trpo walker-forward trpo 10000000 2 - skill"
   "walker-backward-trpo walker-backward trpo 10000000 - -2 skill"
@@ -63,6 +64,9 @@ RUNS=(
   "walker-forward-ppo-lr3e-4-kernels-s2 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=2"
   "walker-forward-trpo-kernels-s3 walker-forward trpo 10000000 2 - compare seed=3"
   "walker-forward-ppo-lr3e-4-kernels-s3 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=3"
+  "walker-forward-trpo-w4-kernels walker-forward trpo 10000000 2 - compare num_workers=4"
+  "walker-forward-trpo-w4-kernels-s2 walker-forward trpo 10000000 2 - compare num_workers=4,seed=2"
+  "walker-forward-trpo-w4-kernels-s3 walker-forward trpo 10000000 2 - compare num_workers=4,seed=3"
   "walker-jump-trpo walker-jump trpo 20000000 - - skill"
   "walker-jump-trpo-w4 walker-jump trpo 100000000 - - skill num_workers=4"
   "walker-crawl-trpo walker-crawl trpo 10000000 - - skill"
