@@ -48,8 +48,8 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # (obstacle course). The "-kernels" runs repeat seeds 1-3 of TRPO and PPO on walker-forward with
 # a binary from commit 221e59c on (the networks' kernels change the last bits of every run);
 # "-w4-kernels" the same for TRPO with the reference's 4 workers x 10000 steps. TRPO seeds 4-5
-# ran once with the binary of 802545a (before the kernels; "-s4", "-s5") and once after
-# ("-kernels-s4", "-kernels-s5"): do the kernels change how often TRPO reaches the criterion?
+# (and 6-7) ran once with the binary of 802545a (before the kernels; "-s4" ...) and once after
+# ("-kernels-s4" ...): do the kernels change how often TRPO reaches the criterion?
 RUNS=(
   "walker-forward-trpo walker-forward trpo 10000000 2 - skill"
   "walker-backward-trpo walker-backward trpo 10000000 - -2 skill"
@@ -70,6 +70,10 @@ RUNS=(
   "walker-forward-trpo-s5 walker-forward trpo 10000000 2 - compare seed=5"
   "walker-forward-trpo-kernels-s4 walker-forward trpo 10000000 2 - compare seed=4"
   "walker-forward-trpo-kernels-s5 walker-forward trpo 10000000 2 - compare seed=5"
+  "walker-forward-trpo-s6 walker-forward trpo 10000000 2 - compare seed=6"
+  "walker-forward-trpo-s7 walker-forward trpo 10000000 2 - compare seed=7"
+  "walker-forward-trpo-kernels-s6 walker-forward trpo 10000000 2 - compare seed=6"
+  "walker-forward-trpo-kernels-s7 walker-forward trpo 10000000 2 - compare seed=7"
   "walker-forward-trpo-w4-kernels walker-forward trpo 10000000 2 - compare num_workers=4"
   "walker-forward-trpo-w4-kernels-s2 walker-forward trpo 10000000 2 - compare num_workers=4,seed=2"
   "walker-forward-trpo-w4-kernels-s3 walker-forward trpo 10000000 2 - compare num_workers=4,seed=3"
