@@ -52,6 +52,6 @@ int main() {
 }
 CC
 g++ -std=c++20 -O2 -DNDEBUG -ffp-contract=off -I/usr/include/eigen3 -I"$root/src" \
-  "$tmp/bench.cc" "$root/src/rl/fast_tanh.cc" -o "$tmp/bench"
+  "$tmp/bench.cc" "$root/src/rl/fast_tanh.cc" "$root/src/rl/simd_level.cc" -o "$tmp/bench"
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
 "$tmp/bench"
