@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "rl/gaussian.h"
+#include "rl/value_loss.h"
 
 namespace sb::rl {
 
@@ -70,34 +71,6 @@ PpoLossTerms PolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, double c
   return out;
 }
 
-double ValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
-                 const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
-                 PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd>* grad) {
-  const int B = static_cast<int>(inputs.cols());
-  SB_CHECK(B > 0 && returns.size() == B, "PPO value loss: inputs and returns do not match");
-  const double inv_b = 1.0 / B;
-  const Eigen::MatrixXd& v = ac.vf().Forward(inputs, &ws->vf);
-  ws->err = v.row(0) - returns.transpose();
-  const double value = ws->err.squaredNorm() * inv_b;
-  if (grad == nullptr) return value;
-  ws->err *= 2.0 * value_coef * inv_b;
-  ac.vf().Backward(ws->err, &ws->vf, *grad);
-  return value;
-}
-
-// The columns order[begin, begin + count) of the batch's inputs and returns: the value loss's
-// share of a minibatch, gathered apart from the policy's so that the two run concurrently.
-void GatherValueTargets(const TrainingBatch& batch, const std::vector<int>& order, int begin,
-                        int count, Eigen::MatrixXd* inputs, Eigen::VectorXd* returns) {
-  inputs->resize(batch.inputs.rows(), count);
-  returns->resize(count);
-  for (int k = 0; k < count; ++k) {
-    const int j = order[begin + k];
-    inputs->col(k) = batch.inputs.col(j);
-    (*returns)[k] = batch.returns[j];
-  }
-}
-
 }  // namespace
 
 PpoLossTerms PpoPolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
@@ -110,14 +83,13 @@ PpoLossTerms PpoPolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, doubl
   return PolicyLoss(ac, mb, clip, entropy_coef, ws, &grad);
 }
 double PpoValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
-                    const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
-                    PpoWorkspace* ws) {
-  return ValueLoss(ac, inputs, returns, value_coef, ws, nullptr);
+                    const Eigen::Ref<const Eigen::VectorXd>& returns, PpoWorkspace* ws) {
+  return ValueLoss(ac.vf(), inputs, returns, &ws->vf, nullptr);
 }
 double PpoValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
                     const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
                     PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd> grad) {
-  return ValueLoss(ac, inputs, returns, value_coef, ws, &grad);
+  return ValueLoss(ac.vf(), inputs, returns, value_coef, &ws->vf, grad);
 }
 
 PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
@@ -126,7 +98,7 @@ PpoLossTerms PpoLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip
   PpoLossTerms out;
   if (grad == nullptr) {
     out = PpoPolicyLoss(ac, mb, clip, entropy_coef, ws);
-    out.value = PpoValueLoss(ac, mb.inputs, mb.returns, value_coef, ws);
+    out.value = PpoValueLoss(ac, mb.inputs, mb.returns, ws);
   } else {
     grad->resize(ac.num_params());
     out = PpoPolicyLoss(ac, mb, clip, entropy_coef, ws, grad->head(ac.num_policy_params()));
@@ -173,9 +145,10 @@ UpdateStats PpoUpdate(const PpoConfig& config, double lrmult, const TrainingBatc
           c.terms =
               PpoPolicyLoss(*ac, c.mb, clip, config.entropy_coef, &c.ws, c.grad.head(policy_size));
         } else {
-          GatherValueTargets(batch, epoch_order.order, begin, rows, &c.vf_inputs, &c.vf_returns);
-          c.value = PpoValueLoss(*ac, c.vf_inputs, c.vf_returns, config.value_coef, &c.ws,
-                                 c.grad.tail(value_size));
+          GatherValueTargets(batch, epoch_order.order.data() + begin, rows, &c.vf_inputs,
+                             &c.vf_returns);
+          PpoValueLoss(*ac, c.vf_inputs, c.vf_returns, config.value_coef, &c.ws,
+                       c.grad.tail(value_size));
         }
       });
       // the mean over workers, in worker order

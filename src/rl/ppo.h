@@ -54,13 +54,12 @@ struct PpoLossTerms {
 };
 
 // Buffers for PpoLoss; reused across minibatches.
-// The policy part uses pi, d_mean, inv_std and d_ls; the value part vf and err.
+// The policy part uses pi, d_mean, inv_std and d_ls; the value part (rl/value_loss.h) only vf.
 struct PpoWorkspace {
   Mlp::Workspace pi, vf;
   Eigen::MatrixXd d_mean;
   Eigen::ArrayXd inv_std;  // (act_dim)
   Eigen::VectorXd d_ls;    // (act_dim) dL/dlogstd
-  Eigen::MatrixXd err;     // (1 x B) V - R, then dL/dV
 };
 
 // The policy's part of the loss (clipped surrogate - entropy_coef H; total holds that, value 0)
@@ -71,11 +70,10 @@ PpoLossTerms PpoPolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, doubl
 PpoLossTerms PpoPolicyLoss(const ActorCritic& ac, const TrainingBatch& mb, double clip,
                            double entropy_coef, PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd> grad);
 // The value part, mean (V - R)^2 (unscaled), and, with grad, the gradient of value_coef times it
-// with respect to the value network's parameters. It touches only ws->vf and ws->err, so it may
-// run concurrently with PpoPolicyLoss on the same workspace.
+// with respect to the value network's parameters (rl/value_loss.h). It touches only ws->vf, so
+// it may run concurrently with PpoPolicyLoss on the same workspace.
 double PpoValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
-                    const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
-                    PpoWorkspace* ws);
+                    const Eigen::Ref<const Eigen::VectorXd>& returns, PpoWorkspace* ws);
 double PpoValueLoss(const ActorCritic& ac, const Eigen::Ref<const Eigen::MatrixXd>& inputs,
                     const Eigen::Ref<const Eigen::VectorXd>& returns, double value_coef,
                     PpoWorkspace* ws, Eigen::Ref<Eigen::VectorXd> grad);

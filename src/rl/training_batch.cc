@@ -120,6 +120,16 @@ void GatherMinibatch(const TrainingBatch& batch, const std::vector<int>& order, 
   out->old_logstd = batch.old_logstd;
 }
 
+void GatherValueTargets(const TrainingBatch& batch, const int* rows, int count,
+                        Eigen::MatrixXd* inputs, Eigen::VectorXd* returns) {
+  inputs->resize(batch.inputs.rows(), count);
+  returns->resize(count);
+  for (int k = 0; k < count; ++k) {
+    inputs->col(k) = batch.inputs.col(rows[k]);
+    (*returns)[k] = batch.returns[rows[k]];
+  }
+}
+
 TrainingBatch Subsample(const TrainingBatch& batch, int stride) {
   SB_CHECK(stride >= 1, "subsample stride must be >= 1");
   std::vector<int> order;

@@ -68,6 +68,11 @@ EpochOrder ShuffleEpoch(const TrainingBatch& batch, int minibatch_size, Rng* rng
 void GatherMinibatch(const TrainingBatch& batch, const std::vector<int>& order, int begin,
                      int count, TrainingBatch* out);
 
+// Only the inputs and returns of the rows rows[0 .. count): a value fit's minibatch (TRPO's, and
+// PPO's value task, gathered apart from the policy's so that the two run concurrently).
+void GatherValueTargets(const TrainingBatch& batch, const int* rows, int count,
+                        Eigen::MatrixXd* inputs, Eigen::VectorXd* returns);
+
 // Every `stride`-th row of each worker's segment, from its first (TRPO's Fisher subsample);
 // rows_per_worker is set to the rows taken from each worker when the batch has it set.
 TrainingBatch Subsample(const TrainingBatch& batch, int stride);

@@ -154,13 +154,8 @@ void FitValue(const TrpoConfig& config, const TrainingBatch& batch, ActorCritic*
     for (int k = 0; k < order.num_minibatches; ++k) {
       ParallelFor(pool, workers, [&](int w) {
         TrpoChunk& c = ws->chunks[w];
-        c.mb_inputs.resize(batch.inputs.rows(), rows);
-        c.mb_returns.resize(rows);
-        const int* idx = order.order.data() + k * order.rows_per_minibatch + w * rows;
-        for (int i = 0; i < rows; ++i) {
-          c.mb_inputs.col(i) = batch.inputs.col(idx[i]);
-          c.mb_returns[i] = batch.returns[idx[i]];
-        }
+        GatherValueTargets(batch, order.order.data() + k * order.rows_per_minibatch + w * rows,
+                           rows, &c.mb_inputs, &c.mb_returns);
         ValueLoss(ac->vf(), c.mb_inputs, c.mb_returns, &c.vf, &c.vf_grad);
       });
       grad = ws->chunks[0].vf_grad;

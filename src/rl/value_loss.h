@@ -12,5 +12,10 @@ namespace sb::rl {
 double ValueLoss(const Mlp& vf, const Eigen::Ref<const Eigen::MatrixXd>& X,
                  const Eigen::Ref<const Eigen::VectorXd>& R, Mlp::Workspace* ws,
                  Eigen::VectorXd* grad);
+// The same loss, with the gradient of scale * loss written into grad (vf.num_params() entries,
+// e.g. a segment of a larger parameter vector). Uses only ws.
+double ValueLoss(const Mlp& vf, const Eigen::Ref<const Eigen::MatrixXd>& X,
+                 const Eigen::Ref<const Eigen::VectorXd>& R, double scale, Mlp::Workspace* ws,
+                 Eigen::Ref<Eigen::VectorXd> grad);
 
 }  // namespace sb::rl

@@ -235,7 +235,7 @@ TEST_CASE("ppo: the policy and value parts make up the whole loss and gradient, 
   CHECK(policy.clipfrac == terms.clipfrac);
   CHECK(value == terms.value);
   CHECK(PpoPolicyLoss(ac, b, 0.2, 0.01, &part_ws).total == policy.total);
-  CHECK(PpoValueLoss(ac, b.inputs, b.returns, 0.5, &part_ws) == value);
+  CHECK(PpoValueLoss(ac, b.inputs, b.returns, &part_ws) == value);
   CHECK(policy.total + 0.5 * value == doctest::Approx(terms.total).epsilon(1e-15));
 }
 
