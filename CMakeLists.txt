@@ -39,9 +39,13 @@ find_package(CLI11 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # why: Debian's mujoco CMake package points at libqhull headers it does not depend on, so the
-# library is found directly. MuJoCo is only used by the side-by-side benchmarks.
+# library is found directly. MuJoCo serves the side-by-side benchmarks and the fidelity tests
+# against the reference scenes (src/fidelity); scripts/setup.sh installs it.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(MUJOCO_LIBRARY mujoco)
+if(NOT MUJOCO_INCLUDE_DIR OR NOT MUJOCO_LIBRARY)
+  message(FATAL_ERROR "MuJoCo (Debian libmujoco-dev) not found: run scripts/setup.sh")
+endif()
 find_package(Threads REQUIRED)
 
 set(SB_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
@@ -71,15 +75,14 @@ sb_library(sb_tasks tasks sb_env sb_physics)
 sb_library(sb_rl src/rl sb_env Threads::Threads)
 sb_library(sb_render render sb_common PkgConfig::OSMESA assimp::assimp Threads::Threads)
 sb_library(sb_app src/app sb_tasks sb_rl sb_render)
+sb_library(sb_fidelity src/fidelity sb_tasks ${MUJOCO_LIBRARY})
+target_include_directories(sb_fidelity PUBLIC ${MUJOCO_INCLUDE_DIR})
 
 file(GLOB _cli_srcs CONFIGURE_DEPENDS src/cli/*.cc)
 add_executable(skillbridge ${_cli_srcs})
-target_link_libraries(skillbridge PRIVATE sb_app sb_tasks sb_rl sb_render CLI11::CLI11 nlohmann_json::nlohmann_json)
-if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-  target_include_directories(skillbridge PRIVATE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(skillbridge PRIVATE ${MUJOCO_LIBRARY})
-  target_compile_definitions(skillbridge PRIVATE SB_HAVE_MUJOCO=1)
-endif()
+target_link_libraries(skillbridge PRIVATE sb_app sb_tasks sb_rl sb_render sb_fidelity CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(skillbridge PRIVATE SB_HAVE_MUJOCO=1)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,32 +1,34 @@
 #!/usr/bin/env bash
-# Trains the primitive skills (Walker2d, then Jaco) in the background, resumably
-# (docs/learning_results.md).
+# Brings the skill library (robots/<robot>/skills/<task>/) up to date in the background, resumably,
+# and runs the learning-speed comparisons on request (docs/learning_results.md).
 #
 #   scripts/train_primitives.sh [start]   start the driver unless it is already running
 #   scripts/train_primitives.sh status    one line per run: iteration, env steps, success, state
 #   scripts/train_primitives.sh stop      SIGTERM to the training process (it checkpoints and
 #                                         exits) and to the driver
 #
-# Idempotent: `start` resumes every run that has a checkpoint, starts those that do not, and
-# skips those marked done; running it while the driver is alive does nothing. The driver works
-# through RUNS one after the other (W = 2 each, `nice -n 10`): it trains in chunks of CHUNK
-# iterations (`train-skill --resume --max-iterations`), evaluates after each chunk
-# (`skillbridge eval`, EVAL_EPISODES sampled episodes under the training pushes) and stops a run
-# when its criterion holds (success rate >= 0.9, plus mean forward speed >= 2 m/s for forward and
-# <= -2 m/s for backward, the speeds Patrol accepts on arrival) or when it reaches --steps.
-# A reached run gets runs/<name>/REACHED (env steps, training wall time, the evaluation) and its
-# latest.sbck + config.toml + progress.csv copied to robots/<robot>/skills/<task>/ (not
-# committed by the script), and its initiation sets collected (collect_sets below).
+# Idempotent: `start` skips every skill whose reached.json is for the current task version,
+# resumes every run that has a checkpoint, starts those that do not, and skips those marked done;
+# running it while the driver is alive does nothing. Without ONLY it trains LIBRARY (one recipe
+# per skill); ONLY="<run> ..." names runs of LIBRARY or COMPARISONS. The driver works through
+# the runs one after the other (`nice -n 10`): it trains in chunks of CHUNK iterations
+# (`train-skill --resume --max-iterations`) and evaluates after each chunk (EVAL_EPISODES sampled
+# episodes under the training pushes, seed 7). When that check passes (success rate >= 0.9, plus
+# mean forward speed >= 2 m/s for forward and <= -2 m/s for backward, the speeds Patrol accepts
+# on arrival), 100 fresh episodes (seed 100) decide; if they pass too, the run gets REACHED and,
+# for a library run, its latest.sbck, config.toml and progress.csv are copied to
+# robots/<robot>/skills/<task>/ with reached.json (scripts/skill_reached.py: command, commit,
+# seed, env steps, training wall-clock, machine, the 100-episode figures) and small initiation
+# sets (collect_sets). The install is not committed by the script.
 #
-# Environment: SB (the skillbridge binary; default build-skills/skillbridge next to the repo),
-# RUNS_DIR (default <repo>/runs), CHUNK (25), EVAL_EPISODES (30), WORKERS (2), ONLY (run names
-# to train, space-separated; default all of RUNS in order).
+# Environment: SB (the skillbridge binary; default build/skillbridge), RUNS_DIR (default
+# <repo>/runs), CHUNK (25), EVAL_EPISODES (30), WORKERS (2), ONLY (run names, space-separated).
 # SB must simulate the tasks as the checkpoints were written: a resume replays each worker's
 # episode in progress and refuses (train-skill exits non-zero, the driver stops and logs it)
 # if the task version or the replayed observation differs.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-SB=${SB:-$root/../build-skills/skillbridge}
+SB=${SB:-$root/build/skillbridge}
 RUNS_DIR=${RUNS_DIR:-$root/runs}
 CHUNK=${CHUNK:-25}
 EVAL_EPISODES=${EVAL_EPISODES:-30}
@@ -34,23 +36,30 @@ WORKERS=${WORKERS:-2}
 driver_pid_file=$RUNS_DIR/primitives_driver.pid
 driver_log=$RUNS_DIR/primitives_driver.log
 
-# name task algo env-steps min-speed max-speed role [settings]
+# The library: one recipe per skill, under the current task versions (walker 3, jaco 2: the
+# joint-space armature and soft limits). Columns: name task algo env-steps min-speed max-speed
+# settings init-from ("-" = none; settings is a train-skill --set list, e.g. seed=2,num_workers=4;
+# init-from a checkpoint, relative to the repository, whose policy starts the run: the skill of
+# the previous task version, trained under the previous physics).
+LIBRARY=(
+  "v3-walker-forward walker-forward trpo 10000000 2 - - robots/walker2d/skills/walker-forward/latest.sbck"
+  "v3-walker-backward walker-backward trpo 10000000 - -2 - robots/walker2d/skills/walker-backward/latest.sbck"
+  "v3-walker-crawl walker-crawl trpo 10000000 - - - robots/walker2d/skills/walker-crawl/latest.sbck"
+  "v3-walker-balance walker-balance trpo 60000000 - - - robots/walker2d/skills/walker-balance/latest.sbck"
+  "v3-walker-jump walker-jump trpo 60000000 - - num_workers=4 -"
+  "v2-jaco-pick jaco-pick trpo 20000000 - - - -"
+  "v2-jaco-catch jaco-catch trpo 20000000 - - - -"
+  "v2-jaco-toss jaco-toss trpo 20000000 - - - -"
+  "v2-jaco-hit jaco-hit trpo 20000000 - - - -"
+)
+
+# The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
+# pinned in runs/bin/; run them with ONLY=). Columns: name task algo env-steps min-speed
+# max-speed role [settings]
 # (the seed is 1 unless the settings give another: --set overrides --seed)
-# (speeds in m/s, "-" = no speed criterion; role "skill" installs a reached run into
-# robots/<robot>/skills/<task>, "compare" only records REACHED: a learning-speed comparison must
-# not replace the skill; settings: a train-skill --set list, e.g. ppo.learning_rate=3e-4)
-# Order: Patrol's primitives first (forward, backward, balance: the cheapest complex task to
-# complete), the PPO comparisons on forward (the reference's default lr 1e-4, then
-# the 3e-4 of its flat-PPO scripts, algorithms.md 3.5), then jump (walker-hurdle; it did not reach its
-# criterion in 10 M steps under v1, so it gets 20 M; under v2 it found no success in 20 M, and is
-# tried again with the reference's batch, 4 workers x 10000 steps: 0.17 at 40 M, extended to
-# 100 M), then crawl
-# (obstacle course). The "-kernels" runs repeat seeds 1-3 of TRPO and PPO on walker-forward with
-# a binary from commit 221e59c on (the networks' kernels change the last bits of every run);
-# "-w4-kernels" the same for TRPO with the reference's 4 workers x 10000 steps. TRPO seeds 4-5
-# (and 6-7) ran once with the binary of 802545a (before the kernels; "-s4" ...) and once after
-# ("-kernels-s4" ...): do the kernels change how often TRPO reaches the criterion?
-RUNS=(
+# (speeds in m/s, "-" = no speed criterion; role "skill" installed a reached run, "compare" only
+# records REACHED: a learning-speed comparison must not replace the skill)
+COMPARISONS=(
   "walker-forward-trpo walker-forward trpo 10000000 2 - skill"
   "walker-backward-trpo walker-backward trpo 10000000 - -2 skill"
   "walker-balance-trpo walker-balance trpo 10000000 - - skill"
@@ -80,6 +89,7 @@ RUNS=(
   "walker-jump-trpo walker-jump trpo 20000000 - - skill"
   "walker-jump-trpo-w4 walker-jump trpo 100000000 - - skill num_workers=4"
   "walker-crawl-trpo walker-crawl trpo 10000000 - - skill"
+  "walker-balance-ppo-lr3e-4 walker-balance ppo 30000000 - - compare ppo.learning_rate=3e-4"
   "jaco-pick-trpo jaco-pick trpo 10000000 - - skill"
   "jaco-catch-trpo jaco-catch trpo 10000000 - - skill"
   "jaco-toss-trpo jaco-toss trpo 10000000 - - skill"
@@ -102,22 +112,56 @@ if hi != "-": ok = ok and v is not None and v <= float(hi)
 print("ok" if ok else "no")' "$1" "$2"
 }
 
+# The version of a registered task (skillbridge tasks --json).
+task_version() {
+  "$SB" tasks --json | python3 -c '
+import json, sys
+for t in json.load(sys.stdin):
+    if t["name"] == sys.argv[1]: print(t["version"])' "$1"
+}
+
+robot_of() { [[ $1 == jaco-* ]] && echo jaco || echo walker2d; }
+
+# A skill whose reached.json is for the task's current version needs no training.
+skill_current() {
+  local task=$1 file
+  file=$root/robots/$(robot_of "$task")/skills/$task/reached.json
+  [[ -f $file ]] || return 1
+  [[ $(python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("task_version", 0))' "$file") == "$(task_version "$task")" ]]
+}
+
+# train_one name task algo steps lo hi role settings init_from
 train_one() {
-  local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6 role=$7 settings=${8:-}
+  local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6 role=$7 settings=${8:--} init=${9:--}
   local dir=$RUNS_DIR/$name
   local set_args=()
-  [[ -n $settings ]] && set_args=(--set "$settings")
+  [[ $settings != - ]] && set_args=(--set "$settings")
   [[ -f $dir/REACHED ]] && return 0
-  # a run that used up its steps is done unless RUNS now gives it more (TRPO runs extend)
+  if [[ $role == skill ]] && skill_current "$task"; then
+    log "$name: robots/$(robot_of "$task")/skills/$task is current; skipped"
+    return 0
+  fi
+  # a run that used up its steps is done unless its table now gives it more (TRPO runs extend)
   [[ -f $dir/DONE && $(cut -d' ' -f1 "$dir/DONE") == "steps=$steps" ]] && return 0
   rm -f "$dir/DONE"
   mkdir -p "$dir"
+  local seed=1
+  [[ $settings =~ (^|,)seed=([0-9]+) ]] && seed=${BASH_REMATCH[2]}
+  local command="skillbridge train-skill --task $task --algo $algo --steps $steps --workers $WORKERS --seed 1 --run runs/$name --checkpoint-every 5"
+  [[ $settings != - ]] && command+=" --set $settings"
+  [[ $init != - ]] && command+=" --init-from $init"
+  command+=" (in chunks: --max-iterations $CHUNK --resume; scripts/train_primitives.sh)"
   while true; do
-    local resume=()
-    [[ -f $dir/config.toml ]] && resume=(--resume)
+    local resume=() init_args=()
+    if [[ -f $dir/config.toml ]]; then
+      resume=(--resume)
+    elif [[ $init != - ]]; then
+      init_args=(--init-from "$root/$init")
+    fi
     nice -n 10 "$SB" train-skill --task "$task" --algo "$algo" --steps "$steps" \
       --workers "$WORKERS" --seed 1 --run "$dir" --checkpoint-every 5 \
-      --max-iterations "$CHUNK" --json "${resume[@]}" "${set_args[@]}" >>"$dir/chunks.jsonl" 2>>"$dir/train.log" &
+      --max-iterations "$CHUNK" --json "${resume[@]}" "${init_args[@]}" "${set_args[@]}" \
+      >>"$dir/chunks.jsonl" 2>>"$dir/train.log" &
     local child=$!
     echo "$child" >"$dir/pid"
     wait "$child"
@@ -134,31 +178,39 @@ train_one() {
     ran=$(python3 -c 'import json,sys; d=json.loads(sys.argv[1]); print(d["iterations_this_call"], d["env_steps"], d["stopped_by_signal"])' "$last")
     read -r iters env_steps stopped <<<"$ran"
     [[ $stopped == True ]] && return 1
-    local eval_json
+    local eval_json det_json
     eval_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --json)
     # the mean action as well (not the criterion, which samples as the skill will in HRL):
     # learning-speed comparisons report both
-    local det_json
     det_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --deterministic --json)
     echo "{\"env_steps\": $env_steps, \"eval\": $eval_json, \"eval_deterministic\": $det_json}" >>"$dir/evals.jsonl"
     log "$name: $env_steps env steps: $eval_json"
     if [[ $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
-      local wall
-      wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
-      echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall, \"eval\": $eval_json}" >"$dir/REACHED"
-      if [[ $role != skill ]]; then
-        log "$name: criterion reached at $env_steps env steps (comparison run: not installed)"
+      # the check passed: 100 fresh episodes decide
+      local full_json full_det
+      full_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes 100 --seed 100 --json)
+      full_det=$(nice -n 10 "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json)
+      echo "{\"env_steps\": $env_steps, \"eval100\": $full_json, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
+      log "$name: 100 episodes at $env_steps env steps: $full_json"
+      if [[ $(criterion "$lo" "$hi" <<<"$full_json") == ok ]]; then
+        local wall
+        wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
+        echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall}" >"$dir/REACHED"
+        if [[ $role != skill ]]; then
+          log "$name: criterion reached at $env_steps env steps (comparison run: not installed)"
+          return 0
+        fi
+        local skill=$root/robots/$(robot_of "$task")/skills/$task
+        mkdir -p "$skill"
+        rm -f "$skill/not_reached.json"
+        cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
+        python3 "$root/scripts/skill_reached.py" "$skill/reached.json" "$dir" "$task" \
+          "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" "$command" \
+          "$full_json" "$full_det"
+        log "$name: criterion reached at $env_steps env steps; installed in $skill"
+        collect_sets "$name" "$task" "$dir" "$skill"
         return 0
       fi
-      local robot=walker2d
-      [[ $task == jaco-* ]] && robot=jaco
-      local skill=$root/robots/$robot/skills/$task
-      mkdir -p "$skill"
-      cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
-      cp "$dir/REACHED" "$skill/reached.json"
-      log "$name: criterion reached at $env_steps env steps; copied to $skill"
-      collect_sets "$name" "$task" "$dir" "$skill"
-      return 0
     fi
     if [[ $iters -eq 0 ]]; then
       echo "steps=$steps used up without reaching the criterion" >"$dir/DONE"
@@ -189,24 +241,41 @@ print(max(1, int(900000 / (portion * length * obs_dim * 4))))' "$task")
     log "$name: 1000-episode initiation set: $(tail -n 1 "$dir/collect.jsonl")"
 }
 
+# every table row as "name task algo steps lo hi role settings init"
+all_runs() {
+  for spec in "${LIBRARY[@]}"; do
+    read -r name task algo steps lo hi settings init <<<"$spec"
+    echo "$name $task $algo $steps $lo $hi skill $settings $init"
+  done
+  for spec in "${COMPARISONS[@]}"; do
+    read -r name task algo steps lo hi role settings <<<"$spec"
+    echo "$name $task $algo $steps $lo $hi $role ${settings:--} -"
+  done
+}
+
 driver() {
   trap 'if [[ -n ${current:-} && -f $current/pid ]]; then kill -TERM "$(cat "$current/pid")"; fi' TERM INT
   log "driver $$ started (SB=$SB)"
-  for spec in "${RUNS[@]}"; do
-    read -r name task algo steps lo hi role settings <<<"$spec"
-    [[ -n ${ONLY:-} && " $ONLY " != *" $name "* ]] && continue
+  local library_names=" "
+  for spec in "${LIBRARY[@]}"; do library_names+="${spec%% *} "; done
+  while read -r name task algo steps lo hi role settings init; do
+    if [[ -n ${ONLY:-} ]]; then
+      [[ " $ONLY " != *" $name "* ]] && continue
+    else
+      [[ $library_names != *" $name "* ]] && continue
+    fi
     current=$RUNS_DIR/$name
-    train_one "$name" "$task" "$algo" "$steps" "$lo" "$hi" "$role" "$settings"
+    train_one "$name" "$task" "$algo" "$steps" "$lo" "$hi" "$role" "$settings" "$init" </dev/null
     [[ $? -eq 1 ]] && { log "driver stops at $name"; break; }
-  done
+  done < <(all_runs)
   log "driver $$ finished"
   rm -f "$driver_pid_file"
 }
 
 status() {
-  for spec in "${RUNS[@]}"; do
-    read -r name _ <<<"$spec"
+  while read -r name task _; do
     local dir=$RUNS_DIR/$name state=pending
+    [[ -d $dir ]] || { [[ -n ${ALL:-} ]] || continue; }
     [[ -f $dir/config.toml ]] && state=started
     alive "$dir/pid" && state="running (pid $(cat "$dir/pid"))"
     [[ -f $dir/REACHED ]] && state="reached: $(cat "$dir/REACHED")"
@@ -214,7 +283,7 @@ status() {
     local it=""
     [[ -f $dir/progress.csv ]] && it=$(tail -n 1 "$dir/progress.csv" | cut -d, -f1,2,7 | tr , ' ')
     echo "$name [iteration env_steps success: $it] $state"
-  done
+  done < <(all_runs)
   alive "$driver_pid_file" && echo "driver: pid $(cat "$driver_pid_file")" || echo "driver: not running"
 }
 
@@ -235,10 +304,9 @@ case ${1:-start} in
   status) status ;;
   stop)
     touch "$RUNS_DIR/STOP"
-    for spec in "${RUNS[@]}"; do
-      read -r name _ <<<"$spec"
+    while read -r name _; do
       alive "$RUNS_DIR/$name/pid" && kill -TERM "$(cat "$RUNS_DIR/$name/pid")"
-    done
+    done < <(all_runs)
     echo "stop requested (the training process checkpoints and exits; the driver then stops)"
     ;;
   *) echo "usage: $0 [start|status|stop]" >&2; exit 2 ;;

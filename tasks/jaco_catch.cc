@@ -17,7 +17,7 @@ namespace sb::tasks {
 
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 const Eigen::Vector3d kThrowStart(0.0, 2.0, 1.5);
 
 template <class Config>

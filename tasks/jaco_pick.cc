@@ -19,7 +19,7 @@ namespace sb::tasks {
 
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 template <class Config>
 Config Resolve(const TaskOptions& options, const char* task) {

@@ -23,7 +23,7 @@ namespace sb::tasks {
 
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 const Eigen::Vector2d kTossSpot(0.4, 0.3);  // m, the ball's nominal start in x, y
 
 JacoServeConfig ResolveConfig(const TaskOptions& options) {

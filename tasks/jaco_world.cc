@@ -48,6 +48,7 @@ physics::SimConfig JacoSimConfig() {
   c.friction_anchors = true;
   c.deterministic_pairs = true;
   c.solver_iterations = 20;  // why: the grasp was tuned and tested at 20 (the walker runs 10)
+  c.implicit_damping = true;  // the Jaco scenes run MuJoCo's default Euler integrator
   return c;
 }
 

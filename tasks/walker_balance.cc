@@ -14,7 +14,7 @@ namespace sb::tasks {
 
 namespace {
 
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 
 WalkerBalanceConfig ResolveConfig(const TaskOptions& options) {
   WalkerBalanceConfig c;

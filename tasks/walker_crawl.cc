@@ -12,7 +12,7 @@ namespace sb::tasks {
 
 namespace {
 
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 
 WalkerCrawlConfig ResolveConfig(const TaskOptions& options) {
   WalkerCrawlConfig c;

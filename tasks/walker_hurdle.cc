@@ -24,7 +24,7 @@ int HurdleNextPrimitive(int stage, int* last_stage) {
 
 namespace {
 
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 constexpr double kCurbHalfThickness = 0.1;  // m
 constexpr double kSentinelX = 1000.0;       // m, the entry after the last curb
 constexpr double kSentinelHalfSize = 1.0;   // m

@@ -15,7 +15,7 @@ namespace sb::tasks {
 
 namespace {
 
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 constexpr double kCurbHalfThickness = 0.1;  // m
 
 WalkerJumpConfig ResolveConfig(const TaskOptions& options) {

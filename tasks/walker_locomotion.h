@@ -11,7 +11,7 @@
 
 namespace sb::tasks::internal {
 
-inline constexpr int kLocomotionVersion = 2;
+inline constexpr int kLocomotionVersion = 3;
 
 inline WalkerForwardConfig ResolveLocomotionConfig(const TaskOptions& options) {
   WalkerForwardConfig c;

@@ -32,7 +32,7 @@ std::array<ObstacleKind, 5> ObstacleKindsFromPermutation(const std::array<int, 5
 
 namespace {
 
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 constexpr int kNumSlots = 5;
 constexpr double kCurbHalfThickness = 0.1;  // m
 constexpr double kSentinelX = 100.0;        // m, the entry after the last obstacle

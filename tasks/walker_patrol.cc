@@ -23,7 +23,7 @@ int PatrolNextPrimitive(double direction, bool with_balance, bool* balance_perio
 
 namespace {
 
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 
 WalkerPatrolConfig ResolveConfig(const TaskOptions& options) {
   WalkerPatrolConfig c;

@@ -72,7 +72,7 @@ void RunBenchPhysics(const BenchPhysicsArgs& args) {
 }  // namespace
 
 void AddBenchCommand(CLI::App& app) {
-  auto* bench = app.add_subcommand("bench", "Throughput benchmarks (physics, env, train, render)");
+  auto* bench = app.add_subcommand("bench", "Benchmarks: throughput (physics, env, render) and fidelity against MuJoCo");
   bench->require_subcommand(1);
   auto args = std::make_shared<BenchPhysicsArgs>();
   auto* physics =
@@ -94,6 +94,7 @@ void AddBenchCommand(CLI::App& app) {
   physics->callback([args] { RunBenchPhysics(*args); });
   AddBenchEnvCommand(*bench);
   AddBenchRenderCommand(*bench);
+  AddBenchFidelityCommand(*bench);
 }
 
 }  // namespace sb::cli

@@ -300,7 +300,8 @@ void AddTrainSkillCommand(CLI::App& app) {
                 "Continue from DIR/latest.sbck (the configuration must be the run's)");
   cmd->add_option("--init-from", args->init_from,
                   "Warm start: the new run's first policy, value net and normaliser from this "
-                  "checkpoint (a skill's latest.sbck or any run's; same task and networks)");
+                  "checkpoint (a skill's latest.sbck or any run's; same task, any of its versions, "
+                  "same networks)");
   cmd->add_option("--reward", args->reward, "Complex tasks: sparse | dense (flat baselines)")
       ->capture_default_str();
   cmd->add_option("--set", args->sets, "Override key=value[,key=value] (trainer or task.<key>)");

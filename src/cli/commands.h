@@ -15,6 +15,8 @@ void AddBenchEnvCommand(CLI::App& bench);
 void AddRenderCommand(CLI::App& app);
 // `bench render` (cmd_bench_render.cc), added by AddBenchCommand.
 void AddBenchRenderCommand(CLI::App& bench);
+// `bench fidelity` (cmd_bench_fidelity.cc), added by AddBenchCommand.
+void AddBenchFidelityCommand(CLI::App& bench);
 // Skill training, evaluation and initiation sets (cmd_train_skill.cc, cmd_eval.cc, cmd_collect.cc).
 void AddTrainSkillCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);

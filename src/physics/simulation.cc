@@ -21,6 +21,7 @@
 #include <map>
 
 #include "common/error.h"
+#include "physics/joint_space_terms.h"
 #include "physics/mesh_loader.h"
 
 static_assert(sizeof(btScalar) == 8,
@@ -99,12 +100,13 @@ struct Simulation::Impl {
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btBroadphaseInterface> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<JointSpaceConstraintSolver> solver;
+  std::unique_ptr<JointSpaceDynamicsWorld> world;
   // Owned Bullet objects.
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::map<std::string, btCollisionShape*> hull_cache;
   std::unique_ptr<btMultiBody> multibody;
+  std::unique_ptr<JointSpaceTerms> joint_terms;  // null when no dof has a joint-space term
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> link_colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btCollisionObject>> static_objects;
@@ -146,9 +148,9 @@ struct Simulation::Impl {
     // why: the simple broadphase keeps proxies in insertion order, so pair order (and with it
     // the solver's order) depends only on the scene, never on history (docs/physics.md).
     broadphase = std::make_unique<btSimpleBroadphase>(256);
-    solver = std::make_unique<btMultiBodyConstraintSolver>();
-    world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(),
-                                                       solver.get(), collision_config.get());
+    solver = std::make_unique<JointSpaceConstraintSolver>();
+    world = std::make_unique<JointSpaceDynamicsWorld>(dispatcher.get(), broadphase.get(),
+                                                      solver.get(), collision_config.get());
     world->setGravity(ToBt(config.gravity));
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = config.solver_iterations;
@@ -363,16 +365,8 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
   s.X_IL.resize(num_links);
   for (int i = 0; i < num_links; ++i) s.X_IL[i] = model.links[i].X_LI.Inverse();
 
-  // why: Bullet has no armature; it is added to the child's inertia about the joint axis (exact
-  // when the axis is a principal axis, as for the walker; approximate for the Jaco,
-  // docs/physics.md).
   std::vector<Vec3> inertia(num_links);
   for (int i = 0; i < num_links; ++i) inertia[i] = model.links[i].inertia_diag;
-  for (const JointSpec& j : model.joints) {
-    if (j.armature <= 0 || j.type == JointType::kFixed || j.type == JointType::kPrismatic) continue;
-    const Vec3 axis_I = model.links[j.child_link].X_LI.q.conjugate() * j.axis_J;
-    inertia[j.child_link] += j.armature * axis_I.cwiseAbs2();
-  }
 
   const LinkSpec& root = model.links[0];
   const double base_mass = model.fixed_base ? 0.0 : root.mass;
@@ -430,13 +424,34 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
     const JointSpec& joint = model.joints[j];
     s.dofs.push_back(
         {j, s.link_to_bt[joint.child_link], joint.damping, joint.type == JointType::kPrismatic});
-    if (joint.limited) {
+    if (joint.limited && !s.config.soft_limits) {
       auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(
           s.multibody.get(), s.link_to_bt[joint.child_link], joint.lower, joint.upper);
       limit->setMaxAppliedImpulse(1e9);
       s.world->addMultiBodyConstraint(limit.get());
       s.limits.push_back(std::move(limit));
     }
+  }
+  // why: Bullet has no armature, implicit damping or soft limits; they act in joint space, as
+  // in MuJoCo (joint_space_terms.h).
+  std::vector<JointSpaceDof> terms;
+  for (const DofInfo& dof : s.dofs) {
+    const JointSpec& joint = model.joints[dof.joint];
+    JointSpaceDof d;
+    d.index = 6 + s.multibody->getLink(dof.bt_link).m_dofOffset;
+    d.link = dof.bt_link;
+    d.diagonal =
+        joint.armature + (s.config.implicit_damping ? s.config.substep * dof.damping : 0.0);
+    d.limited = joint.limited && s.config.soft_limits;
+    d.lower = joint.lower;
+    d.upper = joint.upper;
+    if (d.diagonal > 0 || d.limited) terms.push_back(d);
+  }
+  if (!terms.empty()) {
+    s.joint_terms =
+        std::make_unique<JointSpaceTerms>(s.multibody.get(), std::move(terms), s.config.substep);
+    s.world->SetTerms(s.joint_terms.get());
+    s.solver->SetTerms(s.joint_terms.get());
   }
   const int nu = model.nu();
   s.gear.resize(nu);

@@ -48,6 +48,14 @@ struct SimConfig {
   // contacts at about +-1e-9 m, so a strict "penetrating" test flickers (docs/physics.md).
   double contact_report_distance = 1e-4;  // m
   double divergence_limit = 1e5;          // |qvel| or |qpos| beyond this counts as divergence
+  // MuJoCo's Euler integrator treats joint damping implicitly: the step solves with
+  // M + armature + h * damping on the joint-space diagonal. false: explicit, as MuJoCo's RK4
+  // (the walker's reference). The damping torque -b qdot is applied either way (docs/physics.md).
+  bool implicit_damping = false;
+  // MuJoCo's soft joint limits (solref 0.02 1, solimp 0.9 0.95 0.001: its defaults, and the
+  // reference scenes'), which a joint can pass under load; false: Bullet's hard limit
+  // constraints (docs/physics.md).
+  bool soft_limits = true;
 };
 
 // Bodies of a simulation: robot links and scene objects share one index space.

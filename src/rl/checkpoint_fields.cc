@@ -35,9 +35,9 @@ void PutEnvLayout(const env::EnvSpec& spec, CheckpointWriter* out) {
   out->PutInts("obs_groups.sizes", c.sizes);
 }
 
-void ExpectEnvLayout(const CheckpointReader& in, const env::EnvSpec& spec) {
+void ExpectEnvLayout(const CheckpointReader& in, const env::EnvSpec& spec, bool any_version) {
   in.ExpectString("task", spec.task);
-  in.ExpectInts("task_version", {spec.version});
+  if (!any_version) in.ExpectInts("task_version", {spec.version});
   in.ExpectInts("obs_dim", {spec.obs_dim});
   in.ExpectInts("act_dim", {spec.act_dim});
   const GroupColumns c = Columns(spec);

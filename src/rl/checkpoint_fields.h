@@ -12,7 +12,10 @@ namespace sb::rl {
 // task, task_version, obs_dim, act_dim, obs_groups.{names,starts,sizes}
 void PutEnvLayout(const env::EnvSpec& spec, CheckpointWriter* out);
 // Throws InputError naming the file and the first field that is not spec's.
-void ExpectEnvLayout(const CheckpointReader& in, const env::EnvSpec& spec);
+// any_version: accept another version of the same task (a warm start across a physics change:
+// the layout must still match).
+void ExpectEnvLayout(const CheckpointReader& in, const env::EnvSpec& spec,
+                     bool any_version = false);
 
 // An Rng's whole state as 6 u64: xoshiro s0..s3, the spare normal's bits, has_spare.
 void PutRngState(const std::string& name, const Rng::State& state, CheckpointWriter* out);

@@ -64,7 +64,9 @@ class Trainer {
   // Only the policy (normalisers, networks, logstd) of a checkpoint, for evaluation or as a
   // frozen primitive. Throws InputError naming the file and field unless the checkpoint was
   // written for spec's task, version and observation layout.
-  static ActorCritic LoadPolicy(const std::string& path, const env::EnvSpec& spec);
+  // any_task_version: as ExpectEnvLayout's any_version (warm starts only).
+  static ActorCritic LoadPolicy(const std::string& path, const env::EnvSpec& spec,
+                                bool any_task_version = false);
   // A warm start: before the first iteration, takes the policy, value network and normaliser
   // statistics of another run's checkpoint (any algorithm or worker count) for this task.
   // Optimiser moments and RNG streams stay fresh. Throws InputError naming the file and field

@@ -104,16 +104,17 @@ TrainerConfig Trainer::ReadCheckpointConfig(const std::string& path) {
 namespace {
 
 // The checkpoint must have been written for this task, version and observation layout.
-void ExpectSpec(const CheckpointReader& in, const env::EnvSpec& spec) {
+void ExpectSpec(const CheckpointReader& in, const env::EnvSpec& spec, bool any_version = false) {
   in.ExpectString("kind", "rl-trainer");
-  ExpectEnvLayout(in, spec);
+  ExpectEnvLayout(in, spec, any_version);
 }
 
 }  // namespace
 
-ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spec) {
+ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spec,
+                                bool any_task_version) {
   const CheckpointReader in = CheckpointReader::Open(path);
-  ExpectSpec(in, spec);
+  ExpectSpec(in, spec, any_task_version);
   const TrainerConfig stored = ReadCheckpointConfig(path);
   Rng unused(0);
   ActorCritic ac(spec, in.GetStrings("policy.input_groups"), stored.network, &unused);
@@ -135,7 +136,9 @@ ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spe
 
 void Trainer::InitPolicyFrom(const std::string& path) {
   SB_CHECK(iteration_ == 0, "a warm start must come before the first iteration");
-  ActorCritic loaded = LoadPolicy(path, spec_);
+  // why: a warm start is only an initialisation, so a policy trained under an earlier version
+  // of the task (before a physics change) may start the run; the layout must still match
+  ActorCritic loaded = LoadPolicy(path, spec_, /*any_task_version=*/true);
   const auto fail = [&](const std::string& field, const std::string& what) {
     throw InputError(path + ": field '" + field + "': " + what +
                      " (--init-from needs the network settings of this run)");

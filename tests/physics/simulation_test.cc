@@ -116,8 +116,10 @@ TEST_CASE("a positive control accelerates the joint in +axis, with the documente
   CHECK(sim.ctrl()[0] == 1.0);
 }
 
-TEST_CASE("joint limits hold under a sustained torque") {
-  Simulation sim;
+TEST_CASE("hard joint limits hold under a sustained torque") {
+  sb::physics::SimConfig config;
+  config.soft_limits = false;
+  Simulation sim(config);
   sim.AddRobot(LoadUrdfString(kLimitedArmUrdf, "arm.urdf"));
   for (double direction : {1.0, -1.0}) {
     Eigen::VectorXd u(1);
@@ -127,6 +129,75 @@ TEST_CASE("joint limits hold under a sustained torque") {
     const double bound = direction > 0 ? 0.5 : -0.5;
     CHECK(std::abs(sim.qpos()[0] - bound) < 0.01);
     CHECK(std::abs(sim.qvel()[0]) < 0.05);
+  }
+}
+
+TEST_CASE("a soft joint limit settles where MuJoCo's soft constraint balances the torque") {
+  // At rest against the limit, the row's force f equals the torque tau and MuJoCo's
+  // (A + R) f = a_ref - J a0 leaves R f = -k d pos: the joint rests past the limit by
+  // A tau (1 - d) / (k d^2), with A = 1 / I, d = dmax = 0.95, k = 1 / (dmax^2 timeconst^2).
+  Simulation sim;  // soft limits are the default
+  sim.AddRobot(LoadUrdfString(kLimitedArmUrdf, "arm.urdf"));
+  const double inertia = 0.02 + 1.0 * 0.25 * 0.25 + 0.01;  // about the axis, with armature
+  const double tau = 5.0, d = 0.95, k = 1.0 / (d * d * 0.02 * 0.02);
+  const double overshoot = tau / inertia * (1.0 - d) / (k * d * d);
+  for (double direction : {1.0, -1.0}) {
+    Eigen::VectorXd u(1);
+    u << direction;
+    sim.SetControl(u);
+    for (int i = 0; i < 1500; ++i) REQUIRE(sim.Substep());
+    CHECK(std::abs(sim.qpos()[0] - direction * (0.5 + overshoot)) < 1e-6);
+    CHECK(std::abs(sim.qvel()[0]) < 1e-6);
+  }
+}
+
+// Two links in a row, hinges about y; zero gravity; armature on both joints set by the caller.
+std::string TwoLinkUrdf(double armature) {
+  std::string urdf = R"(<?xml version="1.0"?>
+<robot name="two" xmlns:skillbridge="https://skillbridge.dev/urdf">
+  <link name="world"/>
+  <link name="upper"><inertial><origin xyz="0.3 0 0"/><mass value="1.5"/>
+    <inertia ixx="0.002" ixy="0" ixz="0" iyy="0.05" iyz="0" izz="0.05"/></inertial></link>
+  <link name="lower"><inertial><origin xyz="0.2 0.05 0"/><mass value="0.4"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.006" iyz="0" izz="0.006"/></inertial></link>
+  <joint name="shoulder" type="continuous"><parent link="world"/><child link="upper"/>
+    <origin xyz="0 0 1"/><axis xyz="0 1 0"/><dynamics damping="0" skillbridge:armature="ARM"/>
+    <skillbridge:actuator gear="1" ctrl_range="-1 1"/></joint>
+  <joint name="elbow" type="continuous"><parent link="upper"/><child link="lower"/>
+    <origin xyz="0.6 0 0" rpy="0.3 0 0"/><axis xyz="0 1 0"/><dynamics damping="0" skillbridge:armature="ARM"/>
+    <skillbridge:actuator gear="1" ctrl_range="-1 1"/></joint>
+</robot>)";
+  urdf.replace(urdf.find("ARM"), 3, std::to_string(armature));
+  urdf.replace(urdf.find("ARM"), 3, std::to_string(armature));
+  return urdf;
+}
+
+// qacc from rest after one substep under the torque u (no gravity, no velocity terms).
+Eigen::Vector2d AccelerationFromRest(double armature, const Eigen::Vector2d& u) {
+  sb::physics::SimConfig config;
+  config.gravity = Vec3::Zero();
+  Simulation sim(config);
+  sim.AddRobot(LoadUrdfString(TwoLinkUrdf(armature), "two.urdf"));
+  sim.SetRobotState(Eigen::Vector2d(0.4, -0.9), Eigen::Vector2d::Zero());
+  sim.SetControl(u);
+  REQUIRE(sim.Substep());
+  return sim.qacc();
+}
+
+TEST_CASE("armature is MuJoCo's: M + diag(a) in joint space, with no coupling") {
+  // M from the chain without armature (its unit-torque accelerations are M^-1's columns), then
+  // qacc with armature must be (M + aI)^-1 u for any u.
+  Eigen::Matrix2d minv;
+  minv.col(0) = AccelerationFromRest(0.0, Eigen::Vector2d(1, 0));
+  minv.col(1) = AccelerationFromRest(0.0, Eigen::Vector2d(0, 1));
+  const Eigen::Matrix2d m = minv.inverse();
+  CHECK(std::abs(m(0, 1)) > 0.01);  // the links do couple: the test would see a coupled armature
+  const double a = 0.05;
+  for (const Eigen::Vector2d& u :
+       {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(0.3, -0.8)}) {
+    const Eigen::Vector2d expected = (m + a * Eigen::Matrix2d::Identity()).inverse() * u;
+    const Eigen::Vector2d got = AccelerationFromRest(a, u);
+    CHECK((got - expected).cwiseAbs().maxCoeff() < 1e-9 * expected.cwiseAbs().maxCoeff());
   }
 }
 

@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""Writes a skill's reached.json (docs/learning_results.md): how it was trained and how it did.
+
+Usage: skill_reached.py OUT RUN_DIR TASK TASK_VERSION ALGO SEED SETTINGS INIT_FROM COMMAND \
+           EVAL_JSON EVAL_DET_JSON
+Paths are written relative to the repository; eval JSON loses its machine-specific checkpoint path.
+"""
+import json
+import os
+import platform
+import subprocess
+import sys
+
+
+def repo_relative(path, root):
+    if not path or path == "-":
+        return None
+    return os.path.relpath(os.path.abspath(path), root)
+
+
+def machine():
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    mem_gib = None
+    try:
+        with open("/proc/meminfo") as f:
+            kb = int(f.readline().split()[1])
+            mem_gib = round(kb / 1024 / 1024)
+    except (OSError, ValueError, IndexError):
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "memory_gib": mem_gib}
+
+
+def commit(root):
+    def git(*args):
+        return subprocess.run(["git", "-C", root, *args], capture_output=True, text=True).stdout.strip()
+    return git("rev-parse", "HEAD"), git("status", "--porcelain", "--untracked-files=no") == ""
+
+
+def evaluation(text):
+    e = json.loads(text)
+    e.pop("checkpoint", None)
+    return e
+
+
+def main():
+    (out, run_dir, task, version, algo, seed, settings, init_from, command, ev, ev_det) = sys.argv[1:12]
+    root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+    with open(os.path.join(run_dir, "progress.csv")) as f:
+        header = f.readline().strip().split(",")
+        last = f.readlines()[-1].strip().split(",")
+    row = dict(zip(header, last))
+    sha, clean = commit(root)
+    doc = {
+        "task": task,
+        "task_version": int(version),
+        "algorithm": algo,
+        "seed": int(seed),
+        "settings": settings if settings not in ("", "-") else None,
+        "init_from": repo_relative(init_from, root),
+        "command": command,
+        "commit": sha,
+        "tree_clean": clean,
+        "env_steps": int(row["env_steps"]),
+        "iterations": int(row["iteration"]),
+        "train_wall_s": float(row["wall_s"]),
+        "machine": machine(),
+        "criterion": "success_rate >= 0.9 over 100 fresh episodes, sampled actions, "
+                     "with the training's randomisation (pushes, noise)",
+        "evaluation": evaluation(ev),
+        "evaluation_deterministic": evaluation(ev_det),
+    }
+    tmp = out + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(doc, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, out)
+
+
+if __name__ == "__main__":
+    main()
