@@ -33,8 +33,9 @@ void RunBenchFidelity(const BenchFidelityArgs& args) {
               << "its rms" << std::setw(12) << "mj limit+" << std::setw(12) << "bt limit+"
               << "\n";
   for (const fidelity::Robot robot : robots) {
+    fidelity::Comparison both(robot, dir);
     for (const fidelity::TorquePattern& p : fidelity::StandardPatterns(robot, args.steps)) {
-      const fidelity::PatternResult r = fidelity::Compare(robot, p, dir);
+      const fidelity::PatternResult r = both.Run(p);
       const std::string& worst = r.joint_names[r.worst_joint];
       if (args.json) {
         nlohmann::json j = {{"robot", r.robot},

@@ -45,6 +45,13 @@ class BulletSide {
       jaco_->ResetModel();
     }
   }
+  // back to the default pose (a reset is history-free: docs/physics.md, Determinism)
+  void Reset() {
+    if (walker_)
+      walker_->ResetModel();
+    else
+      jaco_->ResetModel();
+  }
   int nu() const { return robot_ == Robot::kWalker ? tasks::kWalkerNu : tasks::kJacoNu; }
   Eigen::VectorXd FullQpos() const { return walker_ ? walker_->sim().qpos() : jaco_->qpos(); }
   Eigen::VectorXd Joints() const { return FullQpos().head(kCompared); }
@@ -143,37 +150,57 @@ std::string ReferenceMjcfDir() {
   return dir;
 }
 
-PatternResult Compare(Robot robot, const TorquePattern& pattern, const std::string& mjcf_dir) {
+struct Comparison::Impl {
+  Robot robot;
+  std::string path;
+  std::unique_ptr<mjModel, MjDeleter> m;
+  std::unique_ptr<mjData, MjDeleter> d;
+  BulletSide ours;
+  Impl(Robot r, std::string p, mjModel* model)
+      : robot(r), path(std::move(p)), m(model), d(mj_makeData(model)), ours(r) {}
+};
+
+Comparison::Comparison(Robot robot, const std::string& mjcf_dir) {
   const std::string path = (std::filesystem::path(mjcf_dir) / SceneFile(robot)).string();
   char error[1000] = "";
-  std::unique_ptr<mjModel, MjDeleter> m(mj_loadXML(path.c_str(), nullptr, error, sizeof error));
-  if (!m) throw InputError(path + ": MuJoCo cannot load it: " + error);
-  std::unique_ptr<mjData, MjDeleter> d(mj_makeData(m.get()));
-
-  BulletSide ours(robot);
+  mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  if (!model) throw InputError(path + ": MuJoCo cannot load it: " + error);
+  impl_ = std::make_unique<Impl>(robot, path, model);
+  const mjModel* m = impl_->m.get();
+  const BulletSide& ours = impl_->ours;
   SB_CHECK(m->nu == ours.nu(), path << ": " << m->nu << " actuators, ours " << ours.nu());
   SB_CHECK(std::abs(m->opt.timestep - ours.substep()) < 1e-12,
            path << ": timestep " << m->opt.timestep << ", ours " << ours.substep());
+  SB_CHECK(ours.FullQpos().size() == m->nq,
+           path << ": nq " << m->nq << ", ours " << ours.FullQpos().size());
+}
+
+Comparison::~Comparison() = default;
+
+PatternResult Comparison::Run(const TorquePattern& pattern) {
+  const Robot robot = impl_->robot;
+  const mjModel* m = impl_->m.get();
+  mjData* d = impl_->d.get();
+  BulletSide& ours = impl_->ours;
   // the same start: our default pose, written into MuJoCo's layout (which it shares)
+  ours.Reset();
   const Eigen::VectorXd q0 = ours.FullQpos();
-  SB_CHECK(q0.size() == m->nq, path << ": nq " << m->nq << ", ours " << q0.size());
-  mj_resetData(m.get(), d.get());
+  mj_resetData(m, d);
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = q0[i];
-  mj_forward(m.get(), d.get());
+  mj_forward(m, d);
 
   PatternResult r;
   r.robot = RobotName(robot);
   r.pattern = pattern.name;
   r.env_steps = static_cast<int>(pattern.ctrl.size());
   for (int j = 0; j < kCompared; ++j)
-    r.joint_names.push_back(mj_id2name(m.get(), mjOBJ_JOINT, j)
-                                ? mj_id2name(m.get(), mjOBJ_JOINT, j)
-                                : "joint" + std::to_string(j));
+    r.joint_names.push_back(mj_id2name(m, mjOBJ_JOINT, j) ? mj_id2name(m, mjOBJ_JOINT, j)
+                                                          : "joint" + std::to_string(j));
   Eigen::VectorXd sum_sq = Eigen::VectorXd::Zero(kCompared);
   for (const Eigen::VectorXd& u : pattern.ctrl) {
     SB_CHECK(u.size() == m->nu, "pattern '" << pattern.name << "': " << u.size() << " controls");
     for (int a = 0; a < m->nu; ++a) d->ctrl[a] = u[a];
-    for (int s = 0; s < ours.substeps(); ++s) mj_step(m.get(), d.get());
+    for (int s = 0; s < ours.substeps(); ++s) mj_step(m, d);
     ours.Step(u);
     const Eigen::VectorXd diff =
         ours.Joints() - Eigen::Map<const Eigen::VectorXd>(d->qpos, kCompared);
@@ -192,6 +219,10 @@ PatternResult Compare(Robot robot, const TorquePattern& pattern, const std::stri
   r.worst_joint = static_cast<int>(std::max_element(r.joint_rms.begin(), r.joint_rms.end()) -
                                    r.joint_rms.begin());
   return r;
+}
+
+PatternResult Compare(Robot robot, const TorquePattern& pattern, const std::string& mjcf_dir) {
+  return Comparison(robot, mjcf_dir).Run(pattern);
 }
 
 }  // namespace sb::fidelity

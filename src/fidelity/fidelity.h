@@ -8,6 +8,7 @@
 // task's reset without noise: qpos0, zero velocity) and hold each env step's control for the
 // env step's substeps. The figure of merit is the root mean square of the joint differences over
 // every env step and compared joint (the walker's nine qpos, the Jaco's nine arm joints).
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,22 @@ struct PatternResult {
 // <repo>/../shared/reference/mjcf. Throws InputError naming the path if jaco_pick.xml or
 // walker_v1.xml is not there.
 std::string ReferenceMjcfDir();
+
+// Both engines' scenes for one robot, loaded once, for running many patterns.
+class Comparison {
+ public:
+  // Throws InputError if MuJoCo cannot load the scene (its message included).
+  Comparison(Robot robot, const std::string& mjcf_dir);
+  ~Comparison();
+  Comparison(const Comparison&) = delete;
+  Comparison& operator=(const Comparison&) = delete;
+  // Both from the default pose; LogicError for a pattern of the wrong size.
+  PatternResult Run(const TorquePattern& pattern);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Runs one pattern on both engines. Throws InputError if MuJoCo cannot load the scene (its
 // message included) and LogicError for a pattern of the wrong size.

@@ -14,9 +14,9 @@ namespace sb::fidelity {
 namespace {
 
 std::vector<PatternResult> RunAll(Robot robot) {
-  const std::string dir = ReferenceMjcfDir();
+  Comparison both(robot, ReferenceMjcfDir());
   std::vector<PatternResult> out;
-  for (const TorquePattern& p : StandardPatterns(robot)) out.push_back(Compare(robot, p, dir));
+  for (const TorquePattern& p : StandardPatterns(robot)) out.push_back(both.Run(p));
   return out;
 }
 
@@ -33,13 +33,12 @@ TEST_CASE("fidelity: the Jaco's nine joints follow jaco_pick.xml within 0.05 rad
 TEST_CASE("fidelity: without contact the Jaco's joint-space dynamics agree to 1e-3 rad") {
   // armature, implicit damping and the soft finger limits are MuJoCo's; what is left between
   // the engines is contact (the patterns whose hand reaches the floor)
-  const std::string dir = ReferenceMjcfDir();
-  for (const TorquePattern& p : StandardPatterns(Robot::kJaco)) {
-    if (p.name == "joint5" || p.name.rfind("random", 0) == 0) continue;  // these touch down
-    const PatternResult r = Compare(Robot::kJaco, p, dir);
-    INFO(p.name << ": rms " << r.rms);
+  for (const PatternResult& r : RunAll(Robot::kJaco)) {
+    const std::string& p_name = r.pattern;
+    if (p_name == "joint5" || p_name.rfind("random", 0) == 0) continue;  // these touch down
+    INFO(p_name << ": rms " << r.rms);
     CHECK(r.rms < 1e-2);
-    if (p.name != "all_full" && p.name != "fingers_close") CHECK(r.rms < 1e-3);
+    if (p_name != "all_full" && p_name != "fingers_close") CHECK(r.rms < 1e-3);
   }
 }
 
@@ -65,6 +64,16 @@ TEST_CASE("fidelity: soft limits let the walker's feet pass their range as MuJoC
   const PatternResult r = Compare(Robot::kWalker, feet, ReferenceMjcfDir());
   CHECK(r.mujoco_limit_overshoot > 0.2);  // MuJoCo passes the 0.785 rad limit
   CHECK(std::abs(r.bullet_limit_overshoot - r.mujoco_limit_overshoot) < 0.03);  // rad
+}
+
+TEST_CASE("fidelity: one loaded scene gives the same figures as a fresh one per pattern") {
+  const std::string dir = ReferenceMjcfDir();
+  Comparison both(Robot::kJaco, dir);
+  for (const TorquePattern& p : StandardPatterns(Robot::kJaco)) {
+    const PatternResult reused = both.Run(p), fresh = Compare(Robot::kJaco, p, dir);
+    CHECK(reused.rms == fresh.rms);
+    CHECK(reused.max_abs == fresh.max_abs);
+  }
 }
 
 TEST_CASE("fidelity: bad input") {
