@@ -38,19 +38,27 @@ driver_log=$RUNS_DIR/primitives_driver.log
 
 # The library: one recipe per skill, under the current task versions (walker 3, jaco 2: the
 # joint-space armature and soft limits). Columns: name task algo env-steps min-speed max-speed
-# settings init-from ("-" = none; settings is a train-skill --set list, e.g. seed=2,num_workers=4;
-# init-from a checkpoint, relative to the repository, whose policy starts the run: the skill of
-# the previous task version, trained under the previous physics).
+# role settings init-from. role "skill" installs the run into robots/<robot>/skills/<task> when
+# it reaches the criterion; "stage" is a step of a curriculum (it only records REACHED, and the
+# next row starts from it). settings: a train-skill --set list ("-" = none), e.g.
+# seed=2,num_workers=4 or task.curb_height=0.05; init-from: a checkpoint, relative to the
+# repository, whose policy starts the run ("-" = none): the skill of the previous task version
+# (trained under the previous physics), or the previous stage.
+# walker-jump's curriculum raises the curb's half-height 0.05 -> 0.1 -> 0.15 -> the reference's
+# 0.2 (the reset distribution of every stage is otherwise the reference's; docs/learning_results.md).
 LIBRARY=(
-  "v3-walker-forward walker-forward trpo 10000000 2 - - robots/walker2d/skills/walker-forward/latest.sbck"
-  "v3-walker-backward walker-backward trpo 10000000 - -2 - robots/walker2d/skills/walker-backward/latest.sbck"
-  "v3-walker-crawl walker-crawl trpo 10000000 - - - robots/walker2d/skills/walker-crawl/latest.sbck"
-  "v3-walker-balance walker-balance trpo 60000000 - - - robots/walker2d/skills/walker-balance/latest.sbck"
-  "v3-walker-jump walker-jump trpo 60000000 - - num_workers=4 -"
-  "v2-jaco-pick jaco-pick trpo 20000000 - - - -"
-  "v2-jaco-catch jaco-catch trpo 20000000 - - - -"
-  "v2-jaco-toss jaco-toss trpo 20000000 - - - -"
-  "v2-jaco-hit jaco-hit trpo 20000000 - - - -"
+  "v3-walker-forward walker-forward trpo 10000000 2 - skill - robots/walker2d/skills/walker-forward/latest.sbck"
+  "v3-walker-backward walker-backward trpo 10000000 - -2 skill - robots/walker2d/skills/walker-backward/latest.sbck"
+  "v3-walker-crawl walker-crawl trpo 10000000 - - skill - robots/walker2d/skills/walker-crawl/latest.sbck"
+  "v3-walker-jump-h05 walker-jump trpo 10000000 - - stage task.curb_height=0.05 -"
+  "v3-walker-jump-h10 walker-jump trpo 10000000 - - stage task.curb_height=0.1 runs/v3-walker-jump-h05/latest.sbck"
+  "v3-walker-jump-h15 walker-jump trpo 10000000 - - stage task.curb_height=0.15 runs/v3-walker-jump-h10/latest.sbck"
+  "v3-walker-jump walker-jump trpo 40000000 - - skill - runs/v3-walker-jump-h15/latest.sbck"
+  "v3-walker-balance walker-balance trpo 40000000 - - skill - robots/walker2d/skills/walker-balance/latest.sbck"
+  "v2-jaco-pick jaco-pick trpo 20000000 - - skill - -"
+  "v2-jaco-catch jaco-catch trpo 20000000 - - skill - -"
+  "v2-jaco-toss jaco-toss trpo 20000000 - - skill - -"
+  "v2-jaco-hit jaco-hit trpo 20000000 - - skill - -"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
@@ -243,10 +251,7 @@ print(max(1, int(900000 / (portion * length * obs_dim * 4))))' "$task")
 
 # every table row as "name task algo steps lo hi role settings init"
 all_runs() {
-  for spec in "${LIBRARY[@]}"; do
-    read -r name task algo steps lo hi settings init <<<"$spec"
-    echo "$name $task $algo $steps $lo $hi skill $settings $init"
-  done
+  for spec in "${LIBRARY[@]}"; do echo "$spec"; done
   for spec in "${COMPARISONS[@]}"; do
     read -r name task algo steps lo hi role settings <<<"$spec"
     echo "$name $task $algo $steps $lo $hi $role ${settings:--} -"
