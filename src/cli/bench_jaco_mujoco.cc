@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "common/error.h"
+#include "fidelity/fidelity.h"
 #include "physics/mjcf_export.h"
 #include "tasks/jaco_world.h"
 #include "tasks/registry.h"
@@ -128,20 +129,30 @@ class BulletScene {
   Eigen::VectorXd q0_;
 };
 
-// The MuJoCo scene, loaded from the exported MJCF.
+// A MuJoCo scene: the exported MJCF (xml text) or a scene file (path).
 class MujocoScene {
  public:
+  struct FromFile {
+    std::string path;
+  };
   MujocoScene(const std::string& xml, const Eigen::VectorXd& q0, int substeps)
       : q0_(q0), substeps_(substeps) {
     const std::string path =
         (std::filesystem::temp_directory_path() / "skillbridge_bench_jaco_scene.xml").string();
     std::ofstream(path) << xml;
+    Load(path);
+    std::remove(path.c_str());
+  }
+  MujocoScene(const FromFile& file, const Eigen::VectorXd& q0, int substeps)
+      : q0_(q0), substeps_(substeps) {
+    Load(file.path);
+  }
+  void Load(const std::string& path) {
     char error[1024] = "";
     m_ = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-    std::remove(path.c_str());
     if (!m_) throw InputError(std::string("bench env: MuJoCo rejected the Jaco scene: ") + error);
     d_ = mj_makeData(m_);
-    SB_CHECK(m_->nq == q0.size() && m_->nu == tasks::kJacoNu,
+    SB_CHECK(m_->nq == q0_.size() && m_->nu == tasks::kJacoNu,
              "bench env: exported Jaco scene has nq " << m_->nq << ", nu " << m_->nu);
   }
   ~MujocoScene() {
@@ -217,13 +228,27 @@ JacoBaseline BenchJacoBaseline(const std::string& task, const std::vector<Eigen:
   BulletScene bullet(scene, q0);
   const tasks::JacoWorld world(scene);
   MujocoScene mujoco(SceneMjcf(world, q0), q0, world.substeps());
+  // the authors' scene file, as the reference trains on it (mesh collision geometry)
+  std::unique_ptr<MujocoScene> reference;
+  try {
+    static const char* kFiles[] = {"jaco_pick.xml", "jaco_toss.xml", "jaco_hit.xml",
+                                   "jaco_serve.xml"};
+    b.reference_file = kFiles[static_cast<int>(tasks::JacoXmlOf(task))];
+    reference = std::make_unique<MujocoScene>(
+        MujocoScene::FromFile{fidelity::ReferenceMjcfDir() + "/" + b.reference_file}, q0,
+        world.substeps());
+  } catch (const InputError&) {
+    b.reference_file.clear();  // no reference files beside the repository: that row is left out
+  }
   // why: the repeats alternate between the engines so that load changes on a shared machine
   // hit both alike
   EnvScene env(task, seed);
-  std::vector<double> mj_rates, bt_rates, env_rates;
+  std::vector<double> mj_rates, bt_rates, env_rates, ref_rates;
   for (int r = 0; r < repeats; ++r) {
     double unused = 0;
     env_rates.push_back(TimeRepeat(env, actions, warmup, steps, episode, &unused));
+    if (reference)
+      ref_rates.push_back(TimeRepeat(*reference, actions, warmup, steps, episode, &unused));
     mj_rates.push_back(TimeRepeat(mujoco, actions, warmup, steps, episode, &b.mujoco_contacts));
     bt_rates.push_back(TimeRepeat(bullet, actions, warmup, steps, episode, &b.bullet_contacts));
   }
@@ -232,6 +257,7 @@ JacoBaseline BenchJacoBaseline(const std::string& task, const std::vector<Eigen:
   b.mujoco = SpreadOf(mj_rates);
   b.bullet_scene = SpreadOf(bt_rates);
   b.mujoco_warnings = mujoco.warnings();
+  if (reference) b.mujoco_reference = SpreadOf(ref_rates);
   b.mujoco_nq = mujoco.nq();
   b.mujoco_ngeom = mujoco.ngeom();
   return b;
@@ -257,6 +283,12 @@ void PrintJacoBaseline(const JacoBaseline& b, std::ostream& out) {
       << b.mujoco_warnings << " warnings\n"
       << std::setprecision(2) << "    task env / MuJoCo     " << b.env.median / b.mujoco.median
       << "\n    Bullet scene / MuJoCo " << b.bullet_scene.median / b.mujoco.median << "\n";
+  if (!b.reference_file.empty()) {
+    line(("MuJoCo " + b.reference_file).c_str(), b.mujoco_reference);
+    out << "  the authors' scene file (mesh collision)\n"
+        << std::setprecision(2) << "    task env / MuJoCo " << b.reference_file << " "
+        << b.env.median / b.mujoco_reference.median << "\n";
+  }
 }
 
 void AddJacoBaseline(const JacoBaseline& b, nlohmann::json* out) {
@@ -271,6 +303,11 @@ void AddJacoBaseline(const JacoBaseline& b, nlohmann::json* out) {
   (*out)["jaco_bullet_scene_contacts"] = b.bullet_contacts;
   (*out)["jaco_env_over_mujoco"] = b.env.median / b.mujoco.median;
   (*out)["jaco_bullet_scene_over_mujoco"] = b.bullet_scene.median / b.mujoco.median;
+  if (!b.reference_file.empty()) {
+    (*out)["jaco_mujoco_reference_file"] = b.reference_file;
+    (*out)["jaco_mujoco_reference_steps_per_cpu_s"] = b.mujoco_reference.median;
+    (*out)["jaco_env_over_mujoco_reference"] = b.env.median / b.mujoco_reference.median;
+  }
 }
 
 }  // namespace sb::cli

@@ -23,10 +23,14 @@ struct JacoBaseline {
   // env steps (4 substeps each) per thread-CPU second, over the repeats
   Spread env{0, 0, 0};           // the task env (Bullet)
   Spread bullet_scene{0, 0, 0};  // the Bullet scene alone (no task layer)
-  Spread mujoco{0, 0, 0};        // the MuJoCo scene
-  double mujoco_contacts = 0;    // mean active contacts per substep
-  double bullet_contacts = 0;    // mean active contacts after each env step's last substep
-  int mujoco_warnings = 0;       // MuJoCo warnings raised over all repeats (instabilities)
+  Spread mujoco{0, 0, 0};        // the MuJoCo scene (our model exported)
+  // MuJoCo on the authors' own scene file (mesh collision geometry), when
+  // ../shared/reference/mjcf is there (reference_file empty otherwise)
+  std::string reference_file;
+  Spread mujoco_reference{0, 0, 0};
+  double mujoco_contacts = 0;  // mean active contacts per substep
+  double bullet_contacts = 0;  // mean active contacts after each env step's last substep
+  int mujoco_warnings = 0;     // MuJoCo warnings raised over all repeats (instabilities)
   int mujoco_nq = 0, mujoco_ngeom = 0;
 };
 
