@@ -39,9 +39,17 @@ def machine():
 
 
 def commit(root):
+    """The commit the training binary was built from: SB_BINARY named skillbridge-<commit> (the
+    pinned binaries of runs/bin/), else the repository's HEAD and whether its tree was clean."""
+    binary = os.environ.get("SB_BINARY", "")
+    name = os.path.basename(binary)
+    if name.startswith("skillbridge-"):
+        return name[len("skillbridge-"):], True, repo_relative(binary, root)
+
     def git(*args):
         return subprocess.run(["git", "-C", root, *args], capture_output=True, text=True).stdout.strip()
-    return git("rev-parse", "HEAD"), git("status", "--porcelain", "--untracked-files=no") == ""
+    return (git("rev-parse", "HEAD"), git("status", "--porcelain", "--untracked-files=no") == "",
+            repo_relative(binary, root) if binary else None)
 
 
 def evaluation(text):
@@ -57,7 +65,7 @@ def main():
         header = f.readline().strip().split(",")
         last = f.readlines()[-1].strip().split(",")
     row = dict(zip(header, last))
-    sha, clean = commit(root)
+    sha, clean, binary = commit(root)
     doc = {
         "task": task,
         "task_version": int(version),
@@ -68,6 +76,7 @@ def main():
         "command": command,
         "commit": sha,
         "tree_clean": clean,
+        "binary": binary,
         "env_steps": int(row["env_steps"]),
         "iterations": int(row["iteration"]),
         "train_wall_s": float(row["wall_s"]),

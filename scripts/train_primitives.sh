@@ -164,7 +164,7 @@ train_one() {
     if [[ -f $dir/config.toml ]]; then
       resume=(--resume)
     elif [[ $init != - ]]; then
-      init_args=(--init-from "$root/$init")
+      init_args=(--init-from "$init")  # relative: config.toml records it as given
     fi
     nice -n 10 "$SB" train-skill --task "$task" --algo "$algo" --steps "$steps" \
       --workers "$WORKERS" --seed 1 --run "$dir" --checkpoint-every 5 \
@@ -212,7 +212,7 @@ train_one() {
         mkdir -p "$skill"
         rm -f "$skill/not_reached.json"
         cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
-        python3 "$root/scripts/skill_reached.py" "$skill/reached.json" "$dir" "$task" \
+        SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/reached.json" "$dir" "$task" \
           "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" "$command" \
           "$full_json" "$full_det"
         log "$name: criterion reached at $env_steps env steps; installed in $skill"
@@ -259,6 +259,7 @@ all_runs() {
 }
 
 driver() {
+  cd "$root" || exit 1
   trap 'if [[ -n ${current:-} && -f $current/pid ]]; then kill -TERM "$(cat "$current/pid")"; fi' TERM INT
   log "driver $$ started (SB=$SB)"
   local library_names=" "
