@@ -43,6 +43,20 @@ JointSpaceTerms::JointSpaceTerms(btMultiBody* body, std::vector<JointSpaceDof> d
   b_.resize(n_, n_);
   k_ = Eigen::MatrixXd::Identity(n_, n_);
   lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(n_);
+  mass_matrix_path_ = body->hasFixedBase();
+  for (int l = 0; l < body->getNumLinks(); ++l) {
+    const btMultibodyLink& link = body->getLink(l);
+    mass_matrix_path_ = mass_matrix_path_ && link.m_dofCount <= 1 &&
+                        (link.m_jointType == btMultibodyLink::eRevolute ||
+                         link.m_jointType == btMultibodyLink::ePrismatic ||
+                         link.m_jointType == btMultibodyLink::eFixed);
+  }
+  mass_.resize(n_, n_);
+  mass_plus_.resize(n_, n_);
+  jv_.resize(3, n_);
+  jw_.resize(3, n_);
+  llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
+  unit_n_ = Eigen::VectorXd::Zero(n_);
   rows_.reserve(2 * dofs_.size());
   w_.resize(n_, 2 * num_dofs);
   g_.resize(2 * num_dofs, 2 * num_dofs);
@@ -74,22 +88,88 @@ double JointSpaceTerms::Impedance(double pos) const {
   return std::clamp(dmin + y * (dmax - dmin), kMinImp, kMaxImp);
 }
 
-void JointSpaceTerms::CorrectSmoothStep() {
-  // M^-1 e_j for every dof with a term (the moving block).
-  for (size_t d = 0; d < dofs_.size(); ++d) {
-    unit_[dofs_[d].index] = 1.0;
-    body_->calcAccelerationDeltasMultiDof(unit_.data(), column_.data(), scratch_r_, scratch_v_);
-    unit_[dofs_[d].index] = 0.0;
-    minv_cols_.col(static_cast<int>(d)) = column_.segment(first_, n_);
+void JointSpaceTerms::ComputeMassMatrix() {
+  // why: explicit loops over the few joints on each link's path; Eigen's general products on
+  // 3 x n blocks go through its blocked GEMM, which costs more than the sums themselves
+  mass_.setZero();
+  const int num_links = body_->getNumLinks();
+  struct Column {
+    int index;
+    Eigen::Vector3d w, v;  // the joint's angular and linear COM-velocity Jacobian columns
+  };
+  Column chain[64];
+  for (int l = 0; l < num_links; ++l) {
+    const btMultibodyLink& link = body_->getLink(l);
+    const btTransform& X_WL = link.m_cachedWorldTransform;  // COM frame of the link
+    const btVector3 p_l = X_WL.getOrigin();
+    int depth = 0;
+    for (int k = l; k >= 0 && depth < 64; k = body_->getLink(k).m_parent) {
+      const btMultibodyLink& joint = body_->getLink(k);
+      if (joint.m_dofCount == 0) continue;
+      const btMatrix3x3& R = joint.m_cachedWorldTransform.getBasis();
+      const btVector3 w = R * joint.getAxisTop(0);
+      // the joint's motion at its own COM, carried to this link's COM
+      const btVector3 v =
+          R * joint.getAxisBottom(0) + w.cross(p_l - joint.m_cachedWorldTransform.getOrigin());
+      chain[depth++] = {6 + joint.m_dofOffset - first_, Eigen::Vector3d(w.x(), w.y(), w.z()),
+                        Eigen::Vector3d(v.x(), v.y(), v.z())};
+    }
+    const btMatrix3x3& R = X_WL.getBasis();
+    Eigen::Matrix3d rot;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) rot(i, j) = R[i][j];
+    const Eigen::Vector3d inertia(link.m_inertiaLocal.x(), link.m_inertiaLocal.y(),
+                                  link.m_inertiaLocal.z());
+    const Eigen::Matrix3d inertia_W = rot * inertia.asDiagonal() * rot.transpose();
+    for (int a = 0; a < depth; ++a) {
+      const Eigen::Vector3d iw = inertia_W * chain[a].w;
+      for (int b = 0; b <= a; ++b) {
+        const double m_ab = link.m_mass * chain[a].v.dot(chain[b].v) + iw.dot(chain[b].w);
+        mass_(chain[a].index, chain[b].index) += m_ab;
+        if (a != b) mass_(chain[b].index, chain[a].index) += m_ab;
+      }
+    }
   }
-  // B = I + M^-1 A; K = B^-1.
+}
+
+void JointSpaceTerms::WeightedColumn(int d, Eigen::Ref<Eigen::VectorXd> out) {
+  if (mass_matrix_path_) {
+    unit_n_[dofs_[d].index - first_] = 1.0;
+    out = llt_.solve(unit_n_);
+    unit_n_[dofs_[d].index - first_] = 0.0;
+  } else {
+    out.noalias() = k_ * minv_cols_.col(d);
+  }
+}
+
+void JointSpaceTerms::CorrectSmoothStep() {
+  if (mass_matrix_path_) {
+    // K = (M + A)^-1 M, and the Cholesky factors of M + A for the soft limits' columns
+    ComputeMassMatrix();
+    mass_plus_ = mass_;
+    for (const JointSpaceDof& d : dofs_)
+      mass_plus_(d.index - first_, d.index - first_) += d.diagonal;
+    llt_.compute(mass_plus_);
+    if (has_diagonal_) k_ = llt_.solve(mass_);
+  } else {
+    // M^-1 e_j for every dof with a term (the moving block); B = I + M^-1 A; K = B^-1
+    for (size_t d = 0; d < dofs_.size(); ++d) {
+      unit_[dofs_[d].index] = 1.0;
+      body_->calcAccelerationDeltasMultiDof(unit_.data(), column_.data(), scratch_r_, scratch_v_);
+      unit_[dofs_[d].index] = 0.0;
+      minv_cols_.col(static_cast<int>(d)) = column_.segment(first_, n_);
+    }
+    if (has_diagonal_) {
+      b_.setIdentity();
+      for (size_t d = 0; d < dofs_.size(); ++d)
+        if (dofs_[d].diagonal > 0)
+          b_.col(dofs_[d].index - first_) +=
+              dofs_[d].diagonal * minv_cols_.col(static_cast<int>(d));
+      lu_.compute(b_);
+      k_ = lu_.inverse();
+    }
+  }
   if (has_diagonal_) {
-    b_.setIdentity();
-    for (size_t d = 0; d < dofs_.size(); ++d)
-      if (dofs_[d].diagonal > 0)
-        b_.col(dofs_[d].index - first_) += dofs_[d].diagonal * minv_cols_.col(static_cast<int>(d));
-    lu_.compute(b_);
-    k_ = lu_.inverse();
     // The smooth step moved the velocities by dv = h M^-1 (tau - C); make it K dv.
     dv_ = Eigen::Map<const Eigen::VectorXd>(body_->getVelocityVector() + first_, n_) - v0_;
     column_.setZero();
@@ -111,9 +191,9 @@ void JointSpaceTerms::ApplySoftLimits() {
   }
   if (rows_.empty()) return;
   const int m = static_cast<int>(rows_.size());
-  // (M + A)^-1 e_j = K M^-1 e_j; the smooth acceleration a0 = (v - v0) / h after K.
+  // the columns (M + A)^-1 e_j; the smooth acceleration a0 = (v - v0) / h after K
   auto w = w_.leftCols(m);
-  for (int r = 0; r < m; ++r) w.col(r).noalias() = k_ * minv_cols_.col(rows_[r].dof);
+  for (int r = 0; r < m; ++r) WeightedColumn(rows_[r].dof, w.col(r));
   const Eigen::Map<const Eigen::VectorXd> v(body_->getVelocityVector() + first_, n_);
   const double dmax = std::clamp(soft_.dmax, kMinImp, kMaxImp);
   const double tc = std::max(soft_.timeconst, 2.0 * h_);  // MuJoCo's refsafe clamp

@@ -27,6 +27,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
 
@@ -68,6 +69,12 @@ class JointSpaceTerms {
  private:
   double Impedance(double pos) const;
   void ApplySoftLimits();
+  // M = sum over links of m J_v^T J_v + J_w^T I J_w, from the links' world frames of this
+  // configuration (btMultiBody::forwardKinematics' cache): one pass, where M^-1's columns by
+  // the articulated-body solve cost one pass per dof.
+  void ComputeMassMatrix();
+  // (M + A)^-1 e for the dof dofs_[d] (the moving block).
+  void WeightedColumn(int d, Eigen::Ref<Eigen::VectorXd> out);
 
   btMultiBody* body_;
   std::vector<JointSpaceDof> dofs_;
@@ -81,6 +88,12 @@ class JointSpaceTerms {
   Eigen::MatrixXd minv_cols_;  // (n_ x dofs): per dof in dofs_, the moving block of M^-1 e_index
   Eigen::MatrixXd b_, k_;      // (n_ x n_)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  // why: with a fixed base and one-dof joints, M itself is cheaper than n articulated-body
+  // passes; K = (M + A)^-1 M and (M + A)^-1 then come from one Cholesky factorisation
+  bool mass_matrix_path_ = false;
+  Eigen::MatrixXd mass_, mass_plus_, jv_, jw_;  // (n_ x n_), (3 x n_)
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd unit_n_;
   // soft limits: the violated rows of one substep (sized once)
   struct LimitRow {
     int dof;
