@@ -83,3 +83,5 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+# The Python module (docs/python.md); skipped with a message when pybind11-dev is missing.
+add_subdirectory(python)

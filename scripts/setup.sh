@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libbullet-extras-dev libeigen3-dev liburdfdom-dev libtinyxml-dev libassimp-dev
   libosmesa6-dev libcli11-dev doctest-dev nlohmann-json3-dev libstb-dev libmujoco-dev
-  ffmpeg python3 python3-matplotlib
+  ffmpeg python3 python3-matplotlib pybind11-dev python3-numpy python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,108 @@
+"""make_vec(): N envs of one task stepped in C++ threads, in Gymnasium's vector API with its
+default autoreset (AutoresetMode.NEXT_STEP): the step after a sub-env's episode ended ignores
+that sub-env's action and returns its next episode's first observation, reward 0, terminated and
+truncated False. Infos follow the vector convention: info[k] is an array over the sub-envs and
+info["_k"] marks the sub-envs that have k (False on autoreset steps)."""
+import numpy as np
+
+from . import _core
+from ._config import check_seed, config_items
+from ._core import InputError
+from ._gym import gymnasium
+from ._spaces import make_box
+from ._spec import spec_from_core
+
+if gymnasium is not None:
+    import gymnasium.vector
+
+    _VecBase = gymnasium.vector.VectorEnv
+    _NEXT_STEP = getattr(gymnasium.vector, "AutoresetMode", None)
+    _NEXT_STEP = _NEXT_STEP.NEXT_STEP if _NEXT_STEP is not None else "NextStep"
+else:
+    _VecBase = object
+    _NEXT_STEP = "NextStep"
+
+
+class SkillbridgeVecEnv(_VecBase):
+    """Sub-env i runs on thread i mod num_threads; the batches are the same bits for every
+    num_threads. reset(seed=s) seeds sub-env i with s + i (Gymnasium's rule)."""
+
+    def __init__(self, task, num_envs, num_threads=1, reward="sparse", config=None,
+                 randomize=True):
+        for name, value in (("num_envs", num_envs), ("num_threads", num_threads)):
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+                raise TypeError(f"{name}: {type(value).__name__}: expected an int")
+        self._core = _core.VecEnv(task, int(num_envs), int(num_threads), reward,
+                                  config_items(config), bool(randomize))
+        d = self._core.spec
+        kwargs = {"reward": reward, "config": dict(config or {}), "randomize": randomize}
+        self.spec = spec_from_core(d, reward, kwargs)
+        self.num_envs = int(num_envs)
+        self.num_threads = self._core.num_threads
+        self.single_observation_space = make_box(-np.inf, np.inf, (d["obs_dim"],))
+        self.single_action_space = make_box(d["act_low"], d["act_high"], (d["act_dim"],))
+        self.observation_space = make_box(-np.inf, np.inf, (self.num_envs, d["obs_dim"]))
+        self.action_space = make_box(d["act_low"], d["act_high"], (self.num_envs, d["act_dim"]))
+        self.metadata = {"autoreset_mode": _NEXT_STEP}
+        self.render_mode = None
+        self._terms = tuple(d["reward_terms"])
+
+    def reset(self, *, seed=None, options=None):
+        """seed: None (each sub-env's own stream), an int s (sub-env i gets s + i) or a list of
+        num_envs ints or Nones."""
+        if options:
+            raise InputError(f"reset: options {sorted(options)}: skillbridge envs take none")
+        if seed is None:
+            seeds = [None] * self.num_envs
+        elif isinstance(seed, (list, tuple)):
+            if len(seed) != self.num_envs:
+                raise InputError(f"reset: {len(seed)} seeds for {self.num_envs} sub-envs")
+            seeds = [check_seed(s, f"seed[{i}]") for i, s in enumerate(seed)]
+        else:
+            s = check_seed(seed)
+            if s + self.num_envs > 2**64:
+                raise InputError(f"seed: value {s}: seed + num_envs must be below 2**64")
+            seeds = [s + i for i in range(self.num_envs)]
+        return self._core.reset(seeds), {}
+
+    def step(self, actions):
+        obs, reward, terminated, truncated, success, diverged, reset, terms = self._core.step(
+            actions)
+        has = ~reset
+        terms_info = {name: terms[:, k] for k, name in enumerate(self._terms)}
+        terms_info.update({"_" + name: has for name in self._terms})
+        info = {
+            "reward_terms": terms_info,
+            "_reward_terms": has,
+            "success": success,
+            "_success": has,
+            "physics_diverged": diverged,
+            "_physics_diverged": has,
+        }
+        return obs, reward, terminated, truncated, info
+
+    def close(self, **kwargs):
+        self._core.close()
+
+    @property
+    def closed(self):
+        return self._core.closed
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *args):
+        self.close()
+        return False
+
+    def __repr__(self):
+        return f"<SkillbridgeVecEnv {self.spec.task} x{self.num_envs}, {self.num_threads} threads>"
+
+
+def make_vec(name, num_envs, num_threads=1, reward="sparse", config=None, **kwargs):
+    """num_envs envs of task `name` stepped on num_threads C++ threads (see SkillbridgeVecEnv)."""
+    return SkillbridgeVecEnv(name, num_envs, num_threads, reward=reward, config=config, **kwargs)

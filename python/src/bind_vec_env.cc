@@ -1,0 +1,107 @@
+// skillbridge._core.VecEnv: numpy batches in and out of VecEnv, the GIL released while the
+// sub-envs step on their threads. The output arrays are allocated here and filled in place.
+#include <atomic>
+#include <optional>
+
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "common/error.h"
+#include "vec_env.h"
+
+namespace sb::py {
+namespace {
+
+class PyVecEnv {
+ public:
+  PyVecEnv(const std::string& task, int num_envs, int num_threads, const MakeOptions& options)
+      : vec_(task, num_envs, num_threads, options),
+        actions_(static_cast<size_t>(num_envs) * vec_.spec().act_dim) {}
+
+  pyb::dict spec() const { return SpecToDict(vec_.spec(), vec_.reward_term_names()); }
+  int num_envs() const { return vec_.num_envs(); }
+  int num_threads() const { return vec_.num_threads(); }
+
+  // seeds: one per sub-env (None: its own stream).
+  pyb::array_t<double> Reset(const std::vector<std::optional<uint64_t>>& seeds) {
+    Busy busy(&busy_);
+    if (static_cast<int>(seeds.size()) != vec_.num_envs())
+      throw InputError("reset: " + std::to_string(seeds.size()) + " seeds for " +
+                       std::to_string(vec_.num_envs()) + " sub-envs");
+    pyb::array_t<double> obs({vec_.num_envs(), vec_.spec().obs_dim});
+    double* data = obs.mutable_data();
+    {
+      pyb::gil_scoped_release release;
+      vec_.Reset(seeds, data);
+    }
+    return obs;
+  }
+
+  // (obs, rewards, terminated, truncated, success, physics_diverged, autoreset, terms)
+  pyb::tuple Step(pyb::handle actions) {
+    Busy busy(&busy_);
+    const int n = vec_.num_envs(), obs_dim = vec_.spec().obs_dim;
+    const int k = static_cast<int>(vec_.reward_term_names().size());
+    CopyFloatArray(actions, {n, vec_.spec().act_dim}, "actions", actions_.data());
+    pyb::array_t<double> obs({n, obs_dim}), reward(n), terms({n, k});
+    pyb::array_t<bool> terminated(n), truncated(n), success(n), diverged(n), reset(n);
+    const VecStepOut out{obs.mutable_data(),      reward.mutable_data(),
+                         terminated.mutable_data(), truncated.mutable_data(),
+                         success.mutable_data(),  diverged.mutable_data(),
+                         reset.mutable_data(),    terms.mutable_data()};
+    {
+      pyb::gil_scoped_release release;
+      vec_.Step(actions_.data(), out);
+    }
+    return pyb::make_tuple(obs, reward, terminated, truncated, success, diverged, reset, terms);
+  }
+
+  void Close() {
+    Busy busy(&busy_);
+    vec_.Close();
+  }
+  bool closed() const { return vec_.closed(); }
+
+ private:
+  // why: the GIL is released while stepping; a second Python thread must not enter at once
+  struct Busy {
+    explicit Busy(std::atomic<bool>* b) : b_(b) {
+      if (b_->exchange(true))
+        throw pyb::value_error("the vector env is in use by another thread (one call at a time)");
+    }
+    ~Busy() { b_->store(false); }
+    Busy(const Busy&) = delete;
+    Busy& operator=(const Busy&) = delete;
+    std::atomic<bool>* b_;
+  };
+
+  VecEnv vec_;
+  std::vector<double> actions_;
+  std::atomic<bool> busy_{false};
+};
+
+}  // namespace
+
+void BindVecEnv(pyb::module_& m) {
+  pyb::class_<PyVecEnv>(m, "VecEnv")
+      .def(pyb::init([](const std::string& task, int num_envs, int num_threads,
+                        const std::string& reward,
+                        const std::vector<std::pair<std::string, std::string>>& config,
+                        bool randomize) {
+             return std::make_unique<PyVecEnv>(task, num_envs, num_threads,
+                                               MakeOptions{reward, config, randomize});
+           }),
+           pyb::arg("task"), pyb::arg("num_envs"), pyb::arg("num_threads") = 1,
+           pyb::arg("reward") = "sparse",
+           pyb::arg("config") = std::vector<std::pair<std::string, std::string>>{},
+           pyb::arg("randomize") = true)
+      .def_property_readonly("spec", &PyVecEnv::spec)
+      .def_property_readonly("num_envs", &PyVecEnv::num_envs)
+      .def_property_readonly("num_threads", &PyVecEnv::num_threads)
+      .def("reset", &PyVecEnv::Reset, pyb::arg("seeds"))
+      .def("step", &PyVecEnv::Step, pyb::arg("actions"))
+      .def("close", &PyVecEnv::Close)
+      .def_property_readonly("closed", &PyVecEnv::closed);
+}
+
+}  // namespace sb::py

@@ -1,0 +1,92 @@
+#include "vec_env.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace sb::py {
+
+VecEnv::VecEnv(const std::string& task, int num_envs, int num_threads,
+               const MakeOptions& options) {
+  if (num_envs < 1)
+    throw InputError("num_envs: value " + std::to_string(num_envs) + ": must be >= 1");
+  if (num_threads < 1)
+    throw InputError("num_threads: value " + std::to_string(num_threads) + ": must be >= 1");
+  for (int i = 0; i < num_envs; ++i) {
+    envs_.push_back(std::make_unique<EnvHandle>(task, options));
+    action_.emplace_back(envs_.back()->spec().act_dim);
+  }
+  term_names_ = envs_.front()->reward_term_names();
+  const int threads = std::min(num_threads, num_envs);
+  if (threads > 1) pool_ = std::make_unique<rl::WorkerPool>(threads);
+}
+
+void VecEnv::CheckOpen(const char* what) const {
+  if (closed_)
+    throw InputError(std::string(what) + ": the vector env of task '" + spec().task +
+                     "' is closed (make a new one)");
+}
+
+void VecEnv::Reset(const std::vector<std::optional<uint64_t>>& seeds, double* obs) {
+  CheckOpen("reset");
+  SB_CHECK(static_cast<int>(seeds.size()) == num_envs(), "one seed per sub-env");
+  const int obs_dim = spec().obs_dim;
+  rl::ParallelFor(pool_.get(), num_envs(), [&](int i) {
+    const Eigen::VectorXd& o = envs_[i]->Reset(seeds[i]);
+    std::copy(o.data(), o.data() + obs_dim, obs + static_cast<size_t>(i) * obs_dim);
+  });
+  started_ = true;
+}
+
+void VecEnv::Step(const double* actions, const VecStepOut& out) {
+  CheckOpen("step");
+  if (!started_) throw InputError("step: call reset() before the first step");
+  const int n = num_envs(), act_dim = spec().act_dim, obs_dim = spec().obs_dim;
+  const int num_terms = static_cast<int>(term_names_.size());
+  for (int i = 0; i < n; ++i) {
+    // an autoreset step ignores its action, so only the others must be finite
+    if (envs_[i]->episode_over()) continue;
+    for (int j = 0; j < act_dim; ++j)
+      if (!std::isfinite(actions[static_cast<size_t>(i) * act_dim + j]))
+        throw InputError("step: actions[" + std::to_string(i) + ", " + std::to_string(j) +
+                         "] is " + std::to_string(actions[static_cast<size_t>(i) * act_dim + j]) +
+                         ": actions must be finite (no sub-env was stepped)");
+  }
+  rl::ParallelFor(pool_.get(), n, [&](int i) {
+    EnvHandle& env = *envs_[i];
+    double* obs = out.obs + static_cast<size_t>(i) * obs_dim;
+    double* terms = out.terms + static_cast<size_t>(i) * num_terms;
+    if (env.episode_over()) {
+      const Eigen::VectorXd& o = env.Reset(std::nullopt);
+      std::copy(o.data(), o.data() + obs_dim, obs);
+      out.reward[i] = 0.0;
+      out.terminated[i] = out.truncated[i] = out.success[i] = out.diverged[i] = false;
+      out.reset[i] = true;
+      std::fill(terms, terms + num_terms, 0.0);
+      return;
+    }
+    Eigen::VectorXd& a = action_[i];
+    std::copy(actions + static_cast<size_t>(i) * act_dim,
+              actions + static_cast<size_t>(i + 1) * act_dim, a.data());
+    const env::StepResult& r = env.Step(a);
+    std::copy(r.obs.data(), r.obs.data() + obs_dim, obs);
+    out.reward[i] = r.reward;
+    out.terminated[i] = r.terminated;
+    out.truncated[i] = r.truncated;
+    out.success[i] = r.info.success;
+    out.diverged[i] = r.info.physics_diverged;
+    out.reset[i] = false;
+    SB_CHECK(static_cast<int>(r.info.reward_terms.size()) == num_terms,
+             "task " << spec().task << ": reward terms changed between steps");
+    for (int k = 0; k < num_terms; ++k) terms[k] = r.info.reward_terms[k].second;
+  });
+}
+
+void VecEnv::Close() {
+  for (auto& env : envs_) env->Close();
+  pool_.reset();
+  closed_ = true;
+}
+
+}  // namespace sb::py

@@ -1,0 +1,63 @@
+#pragma once
+// N environments of one task stepped together on a fixed pool of threads, with batches laid out
+// row-major in caller-owned buffers (the Python side hands numpy arrays' memory). Autoreset
+// follows Gymnasium's vector API default (AutoresetMode.NEXT_STEP): the step after a sub-env's
+// episode ended ignores its action, resets it (unseeded: the next seed of its own stream, see
+// env_handle.h) and returns the new episode's first observation with reward 0, terminated and
+// truncated false.
+//
+// Determinism: sub-env i owns its env and seed stream, and writes only row i of each output, so
+// the batches are the same bits for every thread count (env i runs on thread i mod T).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "env_handle.h"
+#include "rl/parallel_for.h"
+
+namespace sb::py {
+
+// Row-major output buffers of one Step (n = num_envs rows each); all required.
+struct VecStepOut {
+  double* obs = nullptr;       // n x obs_dim
+  double* reward = nullptr;    // n
+  bool* terminated = nullptr;  // n
+  bool* truncated = nullptr;   // n
+  bool* success = nullptr;     // n
+  bool* diverged = nullptr;    // n: info.physics_diverged
+  bool* reset = nullptr;       // n: this step was an autoreset (the action was ignored)
+  double* terms = nullptr;     // n x num_terms, reward_term_names() order
+};
+
+class VecEnv {
+ public:
+  VecEnv(const std::string& task, int num_envs, int num_threads, const MakeOptions& options);
+
+  int num_envs() const { return static_cast<int>(envs_.size()); }
+  int num_threads() const { return pool_ ? pool_->num_threads() : 1; }
+  const env::EnvSpec& spec() const { return envs_.front()->spec(); }
+  const std::vector<std::string>& reward_term_names() const { return term_names_; }
+
+  // Resets every sub-env; seeds has one entry per sub-env (nullopt: its own stream's next seed).
+  // Writes the n x obs_dim first observations.
+  void Reset(const std::vector<std::optional<uint64_t>>& seeds, double* obs);
+  // One step of every sub-env with actions (n x act_dim, row-major). Throws InputError before
+  // any sub-env moves when an action is not finite, or when closed or never reset.
+  void Step(const double* actions, const VecStepOut& out);
+  void Close();
+  bool closed() const { return closed_; }
+  uint64_t episode_seed(int i) const { return envs_[i]->episode_seed(); }
+
+ private:
+  void CheckOpen(const char* what) const;
+
+  std::vector<std::unique_ptr<EnvHandle>> envs_;
+  std::vector<std::string> term_names_;
+  std::unique_ptr<rl::WorkerPool> pool_;  // null for one thread
+  std::vector<Eigen::VectorXd> action_;   // per sub-env, reused
+  bool started_ = false, closed_ = false;
+};
+
+}  // namespace sb::py
