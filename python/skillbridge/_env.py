@@ -72,7 +72,8 @@ class SkillbridgeEnv(_EnvBase):
             raise InputError(f"render_mode: value {render_mode!r}: expected None or 'rgb_array'")
         items = config_items(config)
         self._core = _core.Env(task, reward, items, bool(randomize))
-        kwargs = {"reward": reward, "config": dict(config or {}), "randomize": randomize}
+        kwargs = {"task": task, "reward": reward, "config": dict(config or {}),
+                  "randomize": randomize}
         self.spec = spec_from_core(self._core.spec, reward, kwargs)
         self.observation_space = make_box(-np.inf, np.inf, (self.spec.obs_dim,))
         d = self._core.spec

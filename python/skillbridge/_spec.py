@@ -59,7 +59,7 @@ def spec_from_core(d, reward, kwargs):
     groups = {name: slice(start, start + size) for name, start, size in d["groups"]}
     return TaskSpec(
         id=f"skillbridge/{d['task']}-v{d['version']}",
-        entry_point="skillbridge:make",
+        entry_point="skillbridge:SkillbridgeEnv",
         max_episode_steps=d["max_episode_steps"],
         kwargs=dict(kwargs),
         task=d["task"],

@@ -35,7 +35,8 @@ class SkillbridgeVecEnv(_VecBase):
         self._core = _core.VecEnv(task, int(num_envs), int(num_threads), reward,
                                   config_items(config), bool(randomize))
         d = self._core.spec
-        kwargs = {"reward": reward, "config": dict(config or {}), "randomize": randomize}
+        kwargs = {"task": task, "reward": reward, "config": dict(config or {}),
+                  "randomize": randomize}
         self.spec = spec_from_core(d, reward, kwargs)
         self.num_envs = int(num_envs)
         self.num_threads = self._core.num_threads

@@ -124,4 +124,5 @@ PYBIND11_MODULE(_core, m) {
   py::BindEnv(m);
   py::BindVecEnv(m);
   py::BindPolicy(m);
+  py::BindBench(m);
 }
