@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "common/error.h"
 #include "tasks/registry.h"
 
 namespace sb::py {
@@ -39,8 +40,8 @@ double TimeCppLoop(const std::string& task, pyb::array_t<double, pyb::array::c_s
 }  // namespace
 
 void BindBench(pyb::module_& m) {
-  m.def("_time_cpp_loop", &TimeCppLoop, pyb::arg("task"), pyb::arg("actions"),
-        pyb::arg("warmup"), pyb::arg("seed"),
+  m.def("_time_cpp_loop", &TimeCppLoop, pyb::arg("task"), pyb::arg("actions"), pyb::arg("warmup"),
+        pyb::arg("seed"),
         "Seconds of bench env's C++ loop over actions[warmup:] (for scripts/bench_python.sh).");
 }
 

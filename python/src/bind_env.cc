@@ -18,10 +18,14 @@ namespace {
 
 const char* JointTypeName(physics::JointType type) {
   switch (type) {
-    case physics::JointType::kFixed: return "fixed";
-    case physics::JointType::kRevolute: return "revolute";
-    case physics::JointType::kContinuous: return "continuous";
-    case physics::JointType::kPrismatic: return "prismatic";
+    case physics::JointType::kFixed:
+      return "fixed";
+    case physics::JointType::kRevolute:
+      return "revolute";
+    case physics::JointType::kContinuous:
+      return "continuous";
+    case physics::JointType::kPrismatic:
+      return "prismatic";
   }
   return "unknown";
 }

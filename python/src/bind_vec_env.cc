@@ -45,10 +45,10 @@ class PyVecEnv {
     CopyFloatArray(actions, {n, vec_.spec().act_dim}, "actions", actions_.data());
     pyb::array_t<double> obs({n, obs_dim}), reward(n), terms({n, k});
     pyb::array_t<bool> terminated(n), truncated(n), success(n), diverged(n), reset(n);
-    const VecStepOut out{obs.mutable_data(),      reward.mutable_data(),
+    const VecStepOut out{obs.mutable_data(),        reward.mutable_data(),
                          terminated.mutable_data(), truncated.mutable_data(),
-                         success.mutable_data(),  diverged.mutable_data(),
-                         reset.mutable_data(),    terms.mutable_data()};
+                         success.mutable_data(),    diverged.mutable_data(),
+                         reset.mutable_data(),      terms.mutable_data()};
     {
       pyb::gil_scoped_release release;
       vec_.Step(actions_.data(), out);
@@ -84,13 +84,12 @@ class PyVecEnv {
 
 void BindVecEnv(pyb::module_& m) {
   pyb::class_<PyVecEnv>(m, "VecEnv")
-      .def(pyb::init([](const std::string& task, int num_envs, int num_threads,
-                        const std::string& reward,
-                        const std::vector<std::pair<std::string, std::string>>& config,
-                        bool randomize) {
-             return std::make_unique<PyVecEnv>(task, num_envs, num_threads,
-                                               MakeOptions{reward, config, randomize});
-           }),
+      .def(pyb::init(
+               [](const std::string& task, int num_envs, int num_threads, const std::string& reward,
+                  const std::vector<std::pair<std::string, std::string>>& config, bool randomize) {
+                 return std::make_unique<PyVecEnv>(task, num_envs, num_threads,
+                                                   MakeOptions{reward, config, randomize});
+               }),
            pyb::arg("task"), pyb::arg("num_envs"), pyb::arg("num_threads") = 1,
            pyb::arg("reward") = "sparse",
            pyb::arg("config") = std::vector<std::pair<std::string, std::string>>{},

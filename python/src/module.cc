@@ -59,8 +59,7 @@ namespace {
 
 std::string ShapeText(const pyb::array& a) {
   std::string s = "(";
-  for (pyb::ssize_t i = 0; i < a.ndim(); ++i)
-    s += (i ? ", " : "") + std::to_string(a.shape(i));
+  for (pyb::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
 
@@ -78,8 +77,7 @@ void CopyFloatArray(pyb::handle value, const std::vector<pyb::ssize_t>& shape, c
   if (!a) throw pyb::type_error(std::string(what) + ": expected a numpy array of floats");
   const char kind = a.dtype().kind();
   if (kind != 'f')
-    throw pyb::type_error(std::string(what) + ": dtype " +
-                          std::string(pyb::str(a.dtype())) +
+    throw pyb::type_error(std::string(what) + ": dtype " + std::string(pyb::str(a.dtype())) +
                           ": expected floating point (float64; float32 is converted exactly)");
   bool same = a.ndim() == static_cast<pyb::ssize_t>(shape.size());
   for (size_t i = 0; same && i < shape.size(); ++i) same = a.shape(i) == shape[i];

@@ -7,8 +7,7 @@
 
 namespace sb::py {
 
-VecEnv::VecEnv(const std::string& task, int num_envs, int num_threads,
-               const MakeOptions& options) {
+VecEnv::VecEnv(const std::string& task, int num_envs, int num_threads, const MakeOptions& options) {
   if (num_envs < 1)
     throw InputError("num_envs: value " + std::to_string(num_envs) + ": must be >= 1");
   if (num_threads < 1)
@@ -49,8 +48,8 @@ void VecEnv::Step(const double* actions, const VecStepOut& out) {
     if (envs_[i]->episode_over()) continue;
     for (int j = 0; j < act_dim; ++j)
       if (!std::isfinite(actions[static_cast<size_t>(i) * act_dim + j]))
-        throw InputError("step: actions[" + std::to_string(i) + ", " + std::to_string(j) +
-                         "] is " + std::to_string(actions[static_cast<size_t>(i) * act_dim + j]) +
+        throw InputError("step: actions[" + std::to_string(i) + ", " + std::to_string(j) + "] is " +
+                         std::to_string(actions[static_cast<size_t>(i) * act_dim + j]) +
                          ": actions must be finite (no sub-env was stepped)");
   }
   rl::ParallelFor(pool_.get(), n, [&](int i) {

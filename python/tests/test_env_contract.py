@@ -98,3 +98,11 @@ def test_dense_reward_changes_complex_task_terms():
     sparse = skillbridge.make("walker-hurdle", reward="sparse").spec.reward_terms
     dense = skillbridge.make("walker-hurdle", reward="dense").spec.reward_terms
     assert sparse != dense
+
+
+def test_truncation_at_the_step_limit():
+    env = skillbridge.make("walker-forward", config={"max_episode_steps": 5})
+    assert env.spec.max_episode_steps == 5
+    env.reset(seed=1)
+    flags = [env.step(np.zeros(6))[2:4] for _ in range(5)]
+    assert flags[:4] == [(False, False)] * 4 and flags[4] == (False, True)

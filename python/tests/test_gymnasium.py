@@ -1,0 +1,55 @@
+"""With Gymnasium importable: the envs are gymnasium.Env / VectorEnv subclasses with
+gymnasium.spaces.Box and pass Gymnasium's environment checker. Skipped where Gymnasium is not
+installed (it is not a Debian package); the fallback classes are tested everywhere else."""
+import numpy as np
+import pytest
+
+import skillbridge
+
+gymnasium = pytest.importorskip("gymnasium")
+pytestmark = pytest.mark.skipif(not skillbridge.HAVE_GYMNASIUM,
+                                reason="SKILLBRIDGE_NO_GYMNASIUM is set")
+
+
+@pytest.mark.parametrize("task", ["walker-forward", "jaco-pick", "walker-hurdle"])
+def test_env_checker(task):
+    from gymnasium.utils.env_checker import check_env
+
+    env = skillbridge.make(task)
+    assert isinstance(env, gymnasium.Env)
+    assert isinstance(env.action_space, gymnasium.spaces.Box)
+    assert isinstance(env.spec, gymnasium.envs.registration.EnvSpec)
+    check_env(env)
+
+
+def test_spec_make_and_wrappers():
+    env = skillbridge.make("walker-forward", config={"x_vel_limit": 3.0})
+    again = env.spec.make()
+    assert again.unwrapped.spec.task == "walker-forward"
+    wrapped = gymnasium.wrappers.RecordEpisodeStatistics(env)
+    wrapped.reset(seed=1)
+    for _ in range(2000):
+        *_, terminated, truncated, info = wrapped.step(wrapped.action_space.sample())
+        if terminated or truncated:
+            break
+    assert "episode" in info
+    assert wrapped.spec.additional_wrappers
+
+
+def test_vector_env_is_a_gymnasium_vector_env():
+    vec = skillbridge.make_vec("walker-forward", num_envs=2, num_threads=2)
+    assert isinstance(vec, gymnasium.vector.VectorEnv)
+    assert vec.action_space.shape == (2, vec.spec.act_dim)
+    vec.reset(seed=1)
+    obs, *_ = vec.step(vec.action_space.sample())
+    assert obs in vec.observation_space
+    vec.close()
+
+
+def test_render_mode_check():
+    from gymnasium.utils.passive_env_checker import env_render_passive_checker
+
+    env = skillbridge.make("walker-forward", render_mode="rgb_array", width=64, height=48)
+    env.reset(seed=1)
+    env_render_passive_checker(env)
+    assert env.render().shape == (48, 64, 3)
