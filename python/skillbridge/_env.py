@@ -1,4 +1,6 @@
 """make(): one skillbridge task in Gymnasium's API (docs/python.md)."""
+import dataclasses
+
 import numpy as np
 
 from . import _core
@@ -6,7 +8,7 @@ from ._config import check_seed, config_items
 from ._core import InputError
 from ._gym import gymnasium
 from ._spaces import make_box
-from ._spec import spec_from_core
+from ._spec import TaskSpec, spec_from_core
 
 _EnvBase = gymnasium.Env if gymnasium is not None else object
 
@@ -82,6 +84,21 @@ class SkillbridgeEnv(_EnvBase):
         self.metadata = dict(self.metadata, render_fps=max(1, round(1.0 / self.spec.dt)))
         self._render_args = (int(width), int(height), str(camera))
         self.physics = Physics(self._core)
+
+    @property
+    def spec(self):
+        return self._spec
+
+    @spec.setter
+    def spec(self, value):
+        # why: gymnasium.make() assigns a plain EnvSpec of its own; skillbridge's fields (groups,
+        # reward terms, ...) are kept and Gymnasium's taken from it
+        old = getattr(self, "_spec", None)
+        if old is None or value is None or isinstance(value, TaskSpec):
+            self._spec = value
+            return
+        base = {f.name: getattr(value, f.name) for f in dataclasses.fields(value) if f.init}
+        self._spec = dataclasses.replace(old, **base)
 
     def reset(self, *, seed=None, options=None):
         seed = check_seed(seed)
