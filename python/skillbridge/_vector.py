@@ -24,8 +24,8 @@ else:
 
 
 class SkillbridgeVecEnv(_VecBase):
-    """Sub-env i runs on thread i mod num_threads; the batches are the same bits for every
-    num_threads. reset(seed=s) seeds sub-env i with s + i (Gymnasium's rule)."""
+    """The batches are the same bits for every num_threads (each sub-env owns its env and seed
+    stream). reset(seed=s) seeds sub-env i with s + i (Gymnasium's rule)."""
 
     def __init__(self, task, num_envs, num_threads=1, reward="sparse", config=None,
                  randomize=True):

@@ -1,6 +1,7 @@
 #include "vec_env.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "common/error.h"
@@ -21,6 +22,22 @@ VecEnv::VecEnv(const std::string& task, int num_envs, int num_threads, const Mak
   if (threads > 1) pool_ = std::make_unique<rl::WorkerPool>(threads);
 }
 
+template <class F>
+void VecEnv::ForEachEnv(F&& step_env) {
+  const int n = num_envs();
+  if (!pool_) {
+    for (int i = 0; i < n; ++i) step_env(i);
+    return;
+  }
+  // why dynamic: on a busy machine one thread may lose its core for a while; the others then
+  // take its sub-envs instead of waiting at the end of the step. Which thread steps a sub-env
+  // never changes its numbers (it owns its env and writes only its own rows).
+  std::atomic<int> next{0};
+  pool_->Run(pool_->num_threads(), [&](int) {
+    for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) step_env(i);
+  });
+}
+
 void VecEnv::CheckOpen(const char* what) const {
   if (closed_)
     throw InputError(std::string(what) + ": the vector env of task '" + spec().task +
@@ -31,7 +48,7 @@ void VecEnv::Reset(const std::vector<std::optional<uint64_t>>& seeds, double* ob
   CheckOpen("reset");
   SB_CHECK(static_cast<int>(seeds.size()) == num_envs(), "one seed per sub-env");
   const int obs_dim = spec().obs_dim;
-  rl::ParallelFor(pool_.get(), num_envs(), [&](int i) {
+  ForEachEnv([&](int i) {
     const Eigen::VectorXd& o = envs_[i]->Reset(seeds[i]);
     std::copy(o.data(), o.data() + obs_dim, obs + static_cast<size_t>(i) * obs_dim);
   });
@@ -52,7 +69,7 @@ void VecEnv::Step(const double* actions, const VecStepOut& out) {
                          std::to_string(actions[static_cast<size_t>(i) * act_dim + j]) +
                          ": actions must be finite (no sub-env was stepped)");
   }
-  rl::ParallelFor(pool_.get(), n, [&](int i) {
+  ForEachEnv([&](int i) {
     EnvHandle& env = *envs_[i];
     double* obs = out.obs + static_cast<size_t>(i) * obs_dim;
     double* terms = out.terms + static_cast<size_t>(i) * num_terms;

@@ -7,7 +7,7 @@
 // truncated false.
 //
 // Determinism: sub-env i owns its env and seed stream, and writes only row i of each output, so
-// the batches are the same bits for every thread count (env i runs on thread i mod T).
+// the batches are the same bits for every thread count, whichever thread takes which sub-env.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -52,6 +52,9 @@ class VecEnv {
 
  private:
   void CheckOpen(const char* what) const;
+  // step_env(i) for every sub-env, on the pool's threads (the caller's included).
+  template <class F>
+  void ForEachEnv(F&& step_env);
 
   std::vector<std::unique_ptr<EnvHandle>> envs_;
   std::vector<std::string> term_names_;
