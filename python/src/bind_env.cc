@@ -90,9 +90,19 @@ class PyEnv {
   }
 
   // --- physics access ---
-  pyb::array_t<double> qpos() { return ToNumpy(Sim().qpos()); }
-  pyb::array_t<double> qvel() { return ToNumpy(Sim().qvel()); }
-  double time() { return Sim().time(); }
+  // Reads take the busy flag too: a step on another thread rewrites these (contacts reallocate).
+  pyb::array_t<double> qpos() {
+    BusyGuard busy(&busy_);
+    return ToNumpy(Sim().qpos());
+  }
+  pyb::array_t<double> qvel() {
+    BusyGuard busy(&busy_);
+    return ToNumpy(Sim().qvel());
+  }
+  double time() {
+    BusyGuard busy(&busy_);
+    return Sim().time();
+  }
 
   void SetState(pyb::handle qpos, pyb::handle qvel) {
     BusyGuard busy(&busy_);
@@ -107,6 +117,7 @@ class PyEnv {
 
   // (links x 7): x y z qw qx qy qz of each robot link frame in the world, link order.
   pyb::array_t<double> LinkPoses() {
+    BusyGuard busy(&busy_);
     const physics::Simulation& sim = Sim();
     const int n = static_cast<int>(sim.robot().links.size());
     pyb::array_t<double> out({n, 7});
@@ -120,6 +131,7 @@ class PyEnv {
   }
 
   pyb::list Contacts() {
+    BusyGuard busy(&busy_);
     const physics::Simulation& sim = Sim();
     const auto& bodies = sim.bodies();
     pyb::list out;
@@ -138,6 +150,7 @@ class PyEnv {
 
   // The robot model: links with masses, and the moving joints in qpos order.
   pyb::dict Robot() {
+    BusyGuard busy(&busy_);
     const physics::Simulation& sim = Sim();
     const physics::RobotModel& model = sim.robot();
     pyb::list links;
@@ -183,6 +196,7 @@ class PyEnv {
 
   // --- complex tasks ---
   int NextPrimitive(pyb::handle obs, int prev) {
+    BusyGuard busy(&busy_);
     env::ComplexEnv& env = handle_.complex();
     const int n = static_cast<int>(handle_.spec().primitives.size());
     if (prev < -1 || prev >= n)
@@ -191,6 +205,7 @@ class PyEnv {
     return env.NextPrimitive(Obs(obs), prev);
   }
   bool PrimitiveDone(int p, pyb::handle obs, bool init) {
+    BusyGuard busy(&busy_);
     env::ComplexEnv& env = handle_.complex();
     const int n = static_cast<int>(handle_.spec().primitives.size());
     if (p < 0 || p >= n)

@@ -143,3 +143,32 @@ def test_vector_bad_input():
     vec.close()
     with pytest.raises(skillbridge.InputError, match="closed"):
         vec.step(np.zeros((3, 6)))
+
+
+def test_two_threads_on_one_env_raise_instead_of_racing():
+    import threading
+
+    env = skillbridge.make("walker-forward")
+    env.reset(seed=1)
+    errors, done = [], []
+
+    def worker():
+        for _ in range(300):
+            try:
+                _, _, terminated, truncated, _ = env.step(np.zeros(6))
+                if terminated or truncated:
+                    env.reset()
+                env.physics.contacts()
+            except ValueError as e:  # InputError (a ValueError) only for "episode has ended"
+                errors.append(str(e))
+        done.append(True)
+
+    threads = [threading.Thread(target=worker) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(done) == 2
+    assert all("in use by another thread" in e or "reset" in e for e in errors), errors[:3]
+    env.reset(seed=1)
+    env.step(np.zeros(6))
