@@ -7,7 +7,7 @@ from . import _core
 from ._config import check_seed, config_items
 from ._core import InputError
 from ._gym import gymnasium
-from ._spaces import make_box
+from ._spaces import Dict, make_box
 from ._spec import TaskSpec, spec_from_core
 
 _EnvBase = gymnasium.Env if gymnasium is not None else object
@@ -69,15 +69,22 @@ class SkillbridgeEnv(_EnvBase):
         width=640,
         height=480,
         camera="auto",
+        dict_obs=False,
     ):
         if render_mode not in (None, "rgb_array"):
             raise InputError(f"render_mode: value {render_mode!r}: expected None or 'rgb_array'")
         items = config_items(config)
         self._core = _core.Env(task, reward, items, bool(randomize))
         kwargs = {"task": task, "reward": reward, "config": dict(config or {}),
-                  "randomize": randomize}
+                  "randomize": randomize, "dict_obs": dict_obs}
         self.spec = spec_from_core(self._core.spec, reward, kwargs)
-        self.observation_space = make_box(-np.inf, np.inf, (self.spec.obs_dim,))
+        self._dict_obs = bool(dict_obs)
+        if self._dict_obs:  # observations as {group: array}, in layout order
+            self.observation_space = Dict(
+                {name: make_box(-np.inf, np.inf, (s.stop - s.start,))
+                 for name, s in self.spec.groups.items()})
+        else:
+            self.observation_space = make_box(-np.inf, np.inf, (self.spec.obs_dim,))
         d = self._core.spec
         self.action_space = make_box(d["act_low"], d["act_high"], (self.spec.act_dim,))
         self.render_mode = render_mode
@@ -107,11 +114,16 @@ class SkillbridgeEnv(_EnvBase):
         if gymnasium is not None:
             super().reset(seed=seed)  # Gymnasium's np_random bookkeeping; the env uses its own
         obs = self._core.reset(seed)
+        if self._dict_obs:
+            obs = self.spec.split(obs)
         return obs, {"episode_seed": self._core.episode_seed}
 
     def step(self, action):
         """(obs, reward, terminated, truncated, info); info holds reward_terms (which sum to
         reward), success and physics_diverged."""
+        if self._dict_obs:
+            obs, reward, terminated, truncated, info = self._core.step(action)
+            return self.spec.split(obs), reward, terminated, truncated, info
         return self._core.step(action)
 
     def render(self):

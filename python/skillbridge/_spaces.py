@@ -59,7 +59,39 @@ class _Box:
         )
 
 
+class _Dict:
+    """Named sub-spaces, as gymnasium.spaces.Dict (for dict observations)."""
+
+    def __init__(self, spaces):
+        self.spaces = dict(spaces)
+
+    def __getitem__(self, key):
+        return self.spaces[key]
+
+    def keys(self):
+        return self.spaces.keys()
+
+    def seed(self, seed=None):
+        for i, space in enumerate(self.spaces.values()):
+            space.seed(None if seed is None else seed + i)
+        return [seed]
+
+    def sample(self):
+        return {k: s.sample() for k, s in self.spaces.items()}
+
+    def contains(self, x):
+        return (isinstance(x, dict) and x.keys() == self.spaces.keys()
+                and all(s.contains(x[k]) for k, s in self.spaces.items()))
+
+    def __contains__(self, x):
+        return self.contains(x)
+
+    def __repr__(self):
+        return "Dict(" + ", ".join(f"{k!r}: {s}" for k, s in self.spaces.items()) + ")"
+
+
 Box = gymnasium.spaces.Box if gymnasium is not None else _Box
+Dict = gymnasium.spaces.Dict if gymnasium is not None else _Dict
 
 
 def make_box(low, high, shape):

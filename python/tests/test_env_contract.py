@@ -106,3 +106,19 @@ def test_truncation_at_the_step_limit():
     env.reset(seed=1)
     flags = [env.step(np.zeros(6))[2:4] for _ in range(5)]
     assert flags[:4] == [(False, False)] * 4 and flags[4] == (False, True)
+
+
+def test_dict_observations_on_request():
+    flat = skillbridge.make("jaco-pick")
+    named = skillbridge.make("jaco-pick", dict_obs=True)
+    obs, _ = flat.reset(seed=4)
+    d, _ = named.reset(seed=4)
+    assert list(d) == list(named.spec.groups)
+    assert np.array_equal(np.concatenate(list(d.values())), obs)
+    assert d in named.observation_space
+    a = np.full(flat.spec.act_dim, 0.2)
+    obs, reward, *_ = flat.step(a)
+    d, reward_d, *_ = named.step(a)
+    assert reward == reward_d
+    for name, s in named.spec.groups.items():
+        assert d[name].tobytes() == obs[s].tobytes()

@@ -22,6 +22,14 @@ def test_env_checker(task):
     check_env(env)
 
 
+def test_env_checker_dict_observations():
+    from gymnasium.utils.env_checker import check_env
+
+    env = skillbridge.make("walker-forward", dict_obs=True)
+    assert isinstance(env.observation_space, gymnasium.spaces.Dict)
+    check_env(env)
+
+
 def test_spec_make_and_wrappers():
     env = skillbridge.make("walker-forward", config={"x_vel_limit": 3.0})
     again = env.spec.make()
