@@ -116,7 +116,8 @@ class SkillbridgeEnv(_EnvBase):
         obs = self._core.reset(seed)
         if self._dict_obs:
             obs = self.spec.split(obs)
-        return obs, {"episode_seed": self._core.episode_seed}
+        # np.uint64: seeds drawn from the stream use all 64 bits (vector infos batch by type)
+        return obs, {"episode_seed": np.uint64(self._core.episode_seed)}
 
     def step(self, action):
         """(obs, reward, terminated, truncated, info); info holds reward_terms (which sum to

@@ -2,7 +2,8 @@
 default autoreset (AutoresetMode.NEXT_STEP): the step after a sub-env's episode ended ignores
 that sub-env's action and returns its next episode's first observation, reward 0, terminated and
 truncated False. Infos follow the vector convention: info[k] is an array over the sub-envs and
-info["_k"] marks the sub-envs that have k (False on autoreset steps)."""
+info["_k"] marks the sub-envs that have k: the step's keys are absent on autoreset steps, which
+carry the reset's episode_seed instead (as gymnasium.vector.SyncVectorEnv merges them)."""
 import numpy as np
 
 from . import _core
@@ -64,7 +65,9 @@ class SkillbridgeVecEnv(_VecBase):
             if s + self.num_envs > 2**64:
                 raise InputError(f"seed: value {s}: seed + num_envs must be below 2**64")
             seeds = [s + i for i in range(self.num_envs)]
-        return self._core.reset(seeds), {}
+        obs = self._core.reset(seeds)
+        every = np.ones(self.num_envs, dtype=bool)
+        return obs, {"episode_seed": self._core.episode_seeds(), "_episode_seed": every}
 
     def step(self, actions):
         obs, reward, terminated, truncated, success, diverged, reset, terms = self._core.step(
@@ -80,6 +83,9 @@ class SkillbridgeVecEnv(_VecBase):
             "physics_diverged": diverged,
             "_physics_diverged": has,
         }
+        if reset.any():  # the autoreset sub-envs' reset info, as SyncVectorEnv merges it
+            info["episode_seed"] = np.where(reset, self._core.episode_seeds(), np.uint64(0))
+            info["_episode_seed"] = reset
         return obs, reward, terminated, truncated, info
 
     def close(self, **kwargs):

@@ -56,6 +56,13 @@ class PyVecEnv {
     return pyb::make_tuple(obs, reward, terminated, truncated, success, diverged, reset, terms);
   }
 
+  // The seed of each sub-env's current episode.
+  pyb::array_t<uint64_t> EpisodeSeeds() const {
+    pyb::array_t<uint64_t> out(vec_.num_envs());
+    for (int i = 0; i < vec_.num_envs(); ++i) out.mutable_data()[i] = vec_.episode_seed(i);
+    return out;
+  }
+
   void Close() {
     Busy busy(&busy_);
     vec_.Close();
@@ -99,6 +106,7 @@ void BindVecEnv(pyb::module_& m) {
       .def_property_readonly("num_threads", &PyVecEnv::num_threads)
       .def("reset", &PyVecEnv::Reset, pyb::arg("seeds"))
       .def("step", &PyVecEnv::Step, pyb::arg("actions"))
+      .def("episode_seeds", &PyVecEnv::EpisodeSeeds)
       .def("close", &PyVecEnv::Close)
       .def_property_readonly("closed", &PyVecEnv::closed);
 }

@@ -61,3 +61,33 @@ def test_render_mode_check():
     env.reset(seed=1)
     env_render_passive_checker(env)
     assert env.render().shape == (48, 64, 3)
+
+
+def test_vector_env_equals_gymnasium_sync_vector_env():
+    """make_vec steps, autoresets and merges infos as SyncVectorEnv over make() envs does."""
+    n = 3
+    sync = gymnasium.vector.SyncVectorEnv([lambda: skillbridge.make("walker-forward")] * n)
+    vec = skillbridge.make_vec("walker-forward", num_envs=n, num_threads=2)
+    a_obs, a_info = sync.reset(seed=5)
+    b_obs, b_info = vec.reset(seed=5)
+    assert a_obs.tobytes() == b_obs.tobytes()
+    assert np.array_equal(a_info["episode_seed"], b_info["episode_seed"])
+    rng = np.random.default_rng(0)
+    resets = 0
+    for _ in range(300):
+        acts = rng.uniform(-1, 1, (n, vec.spec.act_dim))
+        a, b = sync.step(acts), vec.step(acts)
+        for x, y in zip(a[:4], b[:4]):
+            assert x.tobytes() == y.tobytes()
+        assert a[4].keys() == b[4].keys()
+        for key in ("success", "_success", "physics_diverged", "_physics_diverged"):
+            assert np.array_equal(a[4][key], b[4][key]), key
+        for name in vec.spec.reward_terms:
+            assert np.array_equal(a[4]["reward_terms"][name], b[4]["reward_terms"][name])
+        if "episode_seed" in a[4]:
+            resets += 1
+            assert np.array_equal(a[4]["_episode_seed"], b[4]["_episode_seed"])
+            # SyncVectorEnv reseeds a sub-env's stream only through reset(seed=...); both draw
+            # the unseeded episode's seed from the same per-env stream
+            assert np.array_equal(a[4]["episode_seed"], b[4]["episode_seed"])
+    assert resets > 0
