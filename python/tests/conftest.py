@@ -7,8 +7,6 @@ import subprocess
 
 import pytest
 
-import skillbridge
-
 ROOT = pathlib.Path(os.environ.get("SKILLBRIDGE_ROOT", pathlib.Path(__file__).resolve().parents[2]))
 _passed = 0
 
@@ -54,8 +52,3 @@ def random_actions(space_low, space_high, n, seed):
 
     rng = np.random.default_rng(seed)
     return [rng.uniform(space_low, space_high) for _ in range(n)]
-
-
-@pytest.fixture
-def sb():
-    return skillbridge
