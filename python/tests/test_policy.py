@@ -117,3 +117,16 @@ def test_read_progress_errors(tmp_path):
     (tmp_path / "progress.csv").write_text("a,b\n1,2\n3\n")
     with pytest.raises(skillbridge.InputError, match=":3: 1 fields"):
         skillbridge.read_progress(tmp_path)
+
+
+def test_hrl_run_is_refused_with_a_message(tmp_path):
+    (tmp_path / "config.toml").write_text('kind = "hrl"\ntask = "walker-hurdle"\n')
+    with pytest.raises(skillbridge.InputError, match="load_policy reads skill runs"):
+        skillbridge.load_policy(tmp_path)
+
+
+def test_explicit_checkpoint(skill_dir):
+    a = skillbridge.load_policy(skill_dir)
+    b = skillbridge.load_policy(skill_dir, checkpoint=skill_dir / "latest.sbck")
+    obs = a.make_env().reset(seed=2)[0]
+    assert a.act(obs).tobytes() == b.act(obs).tobytes()
