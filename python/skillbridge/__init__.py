@@ -12,6 +12,7 @@ from ._env import Physics, SkillbridgeEnv, make, task_spec, tasks
 from ._gym import HAVE_GYMNASIUM
 from ._policy import Policy, load_policy
 from ._progress import read_progress
+from ._run import TrainedRun, load_run
 from ._spec import TaskSpec
 from ._vector import SkillbridgeVecEnv, make_vec
 
@@ -24,8 +25,10 @@ __all__ = [
     "SkillbridgeEnv",
     "SkillbridgeVecEnv",
     "TaskSpec",
+    "TrainedRun",
     "build_flavor",
     "load_policy",
+    "load_run",
     "make",
     "make_vec",
     "mix_seed",

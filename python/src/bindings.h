@@ -22,6 +22,7 @@ void BindEnv(pyb::module_& m);
 void BindVecEnv(pyb::module_& m);
 void BindPolicy(pyb::module_& m);
 void BindBench(pyb::module_& m);
+void BindRun(pyb::module_& m);
 
 // A float64 numpy array holding a copy of v.
 pyb::array_t<double> ToNumpy(const Eigen::VectorXd& v);

@@ -123,4 +123,5 @@ PYBIND11_MODULE(_core, m) {
   py::BindVecEnv(m);
   py::BindPolicy(m);
   py::BindBench(m);
+  py::BindRun(m);
 }

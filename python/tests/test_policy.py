@@ -130,3 +130,41 @@ def test_explicit_checkpoint(skill_dir):
     b = skillbridge.load_policy(skill_dir, checkpoint=skill_dir / "latest.sbck")
     obs = a.make_env().reset(seed=2)[0]
     assert a.act(obs).tobytes() == b.act(obs).tobytes()
+
+
+def test_load_run_skill_equals_policy_loop(skill_dir):
+    """A skill run played by the C++ driver takes the mean actions load_policy gives."""
+    run = skillbridge.load_run(skill_dir)
+    assert run.kind == "skill" and run.spec.task == "walker-forward"
+    policy = skillbridge.load_policy(skill_dir)
+    env = policy.make_env()
+    obs, _ = env.reset(seed=6)
+    run.reset(6)
+    for _ in range(200):
+        obs, reward, terminated, truncated, _ = env.step(policy.act(obs))
+        r_obs, r_reward, r_term, r_trunc, info = run.step()
+        assert r_obs.tobytes() == obs.tobytes() and r_reward == reward
+        assert info["controller"] == "walker-forward" and not info["in_transition"]
+        if terminated or truncated:
+            break
+    with pytest.raises(skillbridge.InputError):
+        skillbridge.load_run(skill_dir, method="no-tp")
+
+
+def test_load_run_no_tp_sequences_the_skills():
+    run = skillbridge.load_run(method="no-tp", task="walker-patrol")
+    assert run.spec.primitives
+    seen = set()
+    for seed in (1, 1):
+        run.reset(seed)
+        trace = []
+        for _ in range(300):
+            obs, reward, terminated, truncated, info = run.step()
+            trace.append((obs.tobytes(), reward, info["controller"]))
+            assert info["controller"] in run.spec.primitives
+            if terminated or truncated:
+                break
+        seen.add(tuple(trace))
+    assert len(seen) == 1, "the same seed plays the same episode"
+    frame = run.render(64, 48)
+    assert frame.shape == (48, 64, 3) and frame.std() > 5
