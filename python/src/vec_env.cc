@@ -8,7 +8,9 @@
 
 namespace sb::py {
 
-VecEnv::VecEnv(const std::string& task, int num_envs, int num_threads, const MakeOptions& options) {
+VecEnv::VecEnv(const std::string& task, int num_envs, int num_threads, const MakeOptions& options,
+               AutoresetMode mode)
+    : mode_(mode) {
   if (num_envs < 1)
     throw InputError("num_envs: value " + std::to_string(num_envs) + ": must be >= 1");
   if (num_threads < 1)
@@ -58,6 +60,8 @@ void VecEnv::Reset(const std::vector<std::optional<uint64_t>>& seeds, double* ob
 void VecEnv::Step(const double* actions, const VecStepOut& out) {
   CheckOpen("step");
   if (!started_) throw InputError("step: call reset() before the first step");
+  SB_CHECK(mode_ == AutoresetMode::kNextStep || out.final_obs != nullptr,
+           "same-step autoreset needs final_obs");
   const int n = num_envs(), act_dim = spec().act_dim, obs_dim = spec().obs_dim;
   const int num_terms = static_cast<int>(term_names_.size());
   for (int i = 0; i < n; ++i) {
@@ -96,6 +100,12 @@ void VecEnv::Step(const double* actions, const VecStepOut& out) {
     SB_CHECK(static_cast<int>(r.info.reward_terms.size()) == num_terms,
              "task " << spec().task << ": reward terms changed between steps");
     for (int k = 0; k < num_terms; ++k) terms[k] = r.info.reward_terms[k].second;
+    if (mode_ == AutoresetMode::kSameStep && env.episode_over()) {
+      std::copy(obs, obs + obs_dim, out.final_obs + static_cast<size_t>(i) * obs_dim);
+      const Eigen::VectorXd& o = env.Reset(std::nullopt);
+      std::copy(o.data(), o.data() + obs_dim, obs);
+      out.reset[i] = true;
+    }
   });
 }
 

@@ -19,7 +19,14 @@
 
 namespace sb::py {
 
-// Row-major output buffers of one Step (n = num_envs rows each); all required.
+// When a sub-env whose episode ended is reset (Gymnasium's gymnasium.vector.AutoresetMode).
+enum class AutoresetMode {
+  kNextStep,  // on the next step, which ignores its action (Gymnasium's default)
+  kSameStep,  // within the step that ended it; the ended episode's last obs goes to final_obs
+};
+
+// Row-major output buffers of one Step (n = num_envs rows each); all required but final_obs,
+// which only kSameStep writes (and then requires).
 struct VecStepOut {
   double* obs = nullptr;       // n x obs_dim
   double* reward = nullptr;    // n
@@ -27,16 +34,22 @@ struct VecStepOut {
   bool* truncated = nullptr;   // n
   bool* success = nullptr;     // n
   bool* diverged = nullptr;    // n: info.physics_diverged
-  bool* reset = nullptr;       // n: this step was an autoreset (the action was ignored)
-  double* terms = nullptr;     // n x num_terms, reward_term_names() order
+  // n: kNextStep: this step was an autoreset (the action was ignored, the other outputs are the
+  // reset's: reward 0, flags false); kSameStep: the episode ended and the sub-env was reset (obs
+  // is the new episode's first; reward, flags and terms are the ended step's)
+  bool* reset = nullptr;
+  double* terms = nullptr;      // n x num_terms, reward_term_names() order
+  double* final_obs = nullptr;  // n x obs_dim, kSameStep: rows of the reset sub-envs only
 };
 
 class VecEnv {
  public:
-  VecEnv(const std::string& task, int num_envs, int num_threads, const MakeOptions& options);
+  VecEnv(const std::string& task, int num_envs, int num_threads, const MakeOptions& options,
+         AutoresetMode mode = AutoresetMode::kNextStep);
 
   int num_envs() const { return static_cast<int>(envs_.size()); }
   int num_threads() const { return pool_ ? pool_->num_threads() : 1; }
+  AutoresetMode autoreset_mode() const { return mode_; }
   const env::EnvSpec& spec() const { return envs_.front()->spec(); }
   const std::vector<std::string>& reward_term_names() const { return term_names_; }
 
@@ -58,6 +71,7 @@ class VecEnv {
 
   std::vector<std::unique_ptr<EnvHandle>> envs_;
   std::vector<std::string> term_names_;
+  AutoresetMode mode_;
   std::unique_ptr<rl::WorkerPool> pool_;  // null for one thread
   std::vector<Eigen::VectorXd> action_;   // per sub-env, reused
   bool started_ = false, closed_ = false;

@@ -112,3 +112,52 @@ def test_vector_sub_env_equals_single_env_and_autoresets_next_step():
                     assert info["reward_terms"][name][i] == v
         ended = term | trunc
     assert autoresets > 0, "random actions should end some walker episodes in 300 steps"
+
+
+def test_vector_same_step_autoreset():
+    n = 3
+    vec = skillbridge.make_vec("walker-forward", num_envs=n, num_threads=2,
+                               autoreset_mode="same_step")
+    assert vec.metadata["autoreset_mode"] in ("SameStep", getattr(
+        vec.metadata["autoreset_mode"], "value", None) and vec.metadata["autoreset_mode"])
+    single = [skillbridge.make("walker-forward") for _ in range(n)]
+    obs, _ = vec.reset(seed=40)
+    for i, env in enumerate(single):
+        env.reset(seed=40 + i)
+    rng = np.random.default_rng(0)
+    ends = 0
+    for _ in range(300):
+        acts = rng.uniform(-1, 1, size=(n, vec.spec.act_dim))
+        obs, rew, term, trunc, info = vec.step(acts)
+        for i, env in enumerate(single):
+            o, r, te, tr, inf = env.step(acts[i])
+            assert r == rew[i] and (te, tr) == (term[i], trunc[i])
+            if te or tr:
+                ends += 1
+                assert info["_final_obs"][i] and info["final_obs"][i].tobytes() == o.tobytes()
+                assert info["final_info"]["success"][i] == inf["success"]
+                assert not info["_success"][i]
+                o, _ = env.reset()
+                assert info["episode_seed"][i] == env._core.episode_seed
+            else:
+                assert info["_success"][i] and info["success"][i] == inf["success"]
+            assert obs[i].tobytes() == o.tobytes()
+    assert ends > 0
+    with pytest.raises(skillbridge.InputError, match="autoreset_mode"):
+        skillbridge.make_vec("walker-forward", num_envs=2, autoreset_mode="later")
+
+
+def test_vector_same_step_identical_for_any_thread_count():
+    def run(threads):
+        vec = skillbridge.make_vec("walker-forward", num_envs=4, num_threads=threads,
+                                   autoreset_mode="same_step")
+        rng = np.random.default_rng(1)
+        obs, _ = vec.reset(seed=9)
+        out = [obs.tobytes()]
+        for _ in range(200):
+            obs, rew, term, trunc, info = vec.step(rng.uniform(-1, 1, size=(4, 6)))
+            out += [obs.tobytes(), rew.tobytes(), term.tobytes()]
+            out += [f.tobytes() for f in info.get("final_obs", []) if f is not None]
+        return b"".join(out)
+
+    assert run(1) == run(2) == run(3)

@@ -91,3 +91,36 @@ def test_vector_env_equals_gymnasium_sync_vector_env():
             # the unseeded episode's seed from the same per-env stream
             assert np.array_equal(a[4]["episode_seed"], b[4]["episode_seed"])
     assert resets > 0
+
+
+def test_same_step_vector_env_equals_gymnasium_sync_vector_env():
+    mode = gymnasium.vector.AutoresetMode.SAME_STEP
+    n = 3
+    sync = gymnasium.vector.SyncVectorEnv([lambda: skillbridge.make("walker-forward")] * n,
+                                          autoreset_mode=mode)
+    vec = skillbridge.make_vec("walker-forward", num_envs=n, num_threads=2, autoreset_mode=mode)
+    assert vec.metadata["autoreset_mode"] == mode
+    sync.reset(seed=5)
+    vec.reset(seed=5)
+    rng = np.random.default_rng(0)
+    ends = 0
+    for _ in range(300):
+        acts = rng.uniform(-1, 1, (n, vec.spec.act_dim))
+        a, b = sync.step(acts), vec.step(acts)
+        for x, y in zip(a[:4], b[:4]):
+            assert x.tobytes() == y.tobytes()
+        ai, bi = a[4], b[4]
+        assert ai.keys() == bi.keys()
+        if "final_obs" in ai:
+            ends += 1
+            for key in ("_final_obs", "_final_info", "_episode_seed", "episode_seed"):
+                assert np.array_equal(ai[key], bi[key]), key
+            for i in np.flatnonzero(ai["_final_obs"]):
+                assert ai["final_obs"][i].tobytes() == bi["final_obs"][i].tobytes()
+            for key in ("success", "_success", "physics_diverged"):
+                assert np.array_equal(ai["final_info"][key], bi["final_info"][key]), key
+        for key in ("success", "_success", "physics_diverged", "_physics_diverged"):
+            assert np.array_equal(ai[key], bi[key]), key
+        for name in vec.spec.reward_terms:
+            assert ai["reward_terms"][name].tobytes() == bi["reward_terms"][name].tobytes()
+    assert ends > 0
