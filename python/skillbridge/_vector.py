@@ -88,30 +88,37 @@ class SkillbridgeVecEnv(_VecBase):
          final_obs) = self._core.step(actions)
         # the step's info exists for the sub-envs that were not reset (SyncVectorEnv's merge)
         has = ~reset
-        info = self._step_info(has, success, diverged, terms)
-        if reset.any():
+        any_reset = reset.any()
+        # next-step autoreset rows hold zeros already (C++); same-step rows hold the ended step's
+        mask = self._same_step and any_reset
+        info = self._step_info(has, success, diverged, terms, mask)
+        if any_reset:
             if self._same_step:  # the ended episodes' last obs and info, as Gymnasium's
                 final = np.full(self.num_envs, None, dtype=object)
                 for i in np.flatnonzero(reset):
                     final[i] = final_obs[i]
                 info["final_obs"], info["_final_obs"] = final, reset
-                info["final_info"] = self._step_info(reset, success, diverged, terms)
+                info["final_info"] = self._step_info(reset, success, diverged, terms, True)
                 info["_final_info"] = reset
             # the reset sub-envs' reset info
             info["episode_seed"] = np.where(reset, self._core.episode_seeds(), np.uint64(0))
             info["_episode_seed"] = reset
         return obs, reward, terminated, truncated, info
 
-    def _step_info(self, has, success, diverged, terms):
-        """The vector info of the sub-envs marked in has (zeros elsewhere, as Gymnasium)."""
-        terms_info = {name: np.where(has, terms[:, k], 0.0) for k, name in enumerate(self._terms)}
+    def _step_info(self, has, success, diverged, terms, mask):
+        """The vector info of the sub-envs marked in has; mask: zero the others (Gymnasium
+        leaves zeros where a sub-env has no entry)."""
+        if mask:
+            terms = np.where(has[:, None], terms, 0.0)
+            success, diverged = success & has, diverged & has
+        terms_info = {name: terms[:, k] for k, name in enumerate(self._terms)}
         terms_info.update({"_" + name: has for name in self._terms})
         return {
             "reward_terms": terms_info,
             "_reward_terms": has,
-            "success": success & has,
+            "success": success,
             "_success": has,
-            "physics_diverged": diverged & has,
+            "physics_diverged": diverged,
             "_physics_diverged": has,
         }
 
