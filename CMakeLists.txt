@@ -86,3 +86,5 @@ target_compile_definitions(skillbridge PRIVATE SB_HAVE_MUJOCO=1)
 
 enable_testing()
 add_subdirectory(tests)
+# The Python module (docs/python.md); skipped with a message when pybind11-dev is missing.
+add_subdirectory(python)
