@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes a skill's reached.json (docs/learning_results.md): how it was trained and how it did.
+"""Writes a skill's reached.json, or not_reached.json for one installed below its criterion
+(docs/learning_results.md): how it was trained and how it did.
 
 Usage: skill_reached.py OUT RUN_DIR TASK TASK_VERSION ALGO SEED SETTINGS INIT_FROM COMMAND \
            EVAL_JSON EVAL_DET_JSON
@@ -67,6 +68,7 @@ def main():
     row = dict(zip(header, last))
     sha, clean, binary = commit(root)
     doc = {
+        "reached": not os.path.basename(out).startswith("not_reached"),
         "task": task,
         "task_version": int(version),
         "algorithm": algo,

@@ -6,6 +6,10 @@
 #   scripts/train_primitives.sh status    one line per run: iteration, env steps, success, state
 #   scripts/train_primitives.sh stop      SIGTERM to the training process (it checkpoints and
 #                                         exits) and to the driver
+#   scripts/train_primitives.sh install-unreached RUN
+#                                         installs a library run below its criterion as the
+#                                         skill, with not_reached.json (a complex task that
+#                                         needs the primitive can then run)
 #
 # Idempotent: `start` skips every skill whose reached.json is for the current task version,
 # resumes every run that has a checkpoint, starts those that do not, and skips those marked done;
@@ -50,11 +54,11 @@ LIBRARY=(
   "v3-walker-forward walker-forward trpo 10000000 2 - skill - robots/walker2d/skills/walker-forward/latest.sbck"
   "v3-walker-backward walker-backward trpo 10000000 - -2 skill - robots/walker2d/skills/walker-backward/latest.sbck"
   "v3-walker-crawl walker-crawl trpo 10000000 - - skill - robots/walker2d/skills/walker-crawl/latest.sbck"
+  "v3-walker-balance walker-balance trpo 40000000 - - skill - robots/walker2d/skills/walker-balance/latest.sbck"
   "v3-walker-jump-h05 walker-jump trpo 10000000 - - stage task.curb_height=0.05 -"
   "v3-walker-jump-h10 walker-jump trpo 10000000 - - stage task.curb_height=0.1 runs/v3-walker-jump-h05/latest.sbck"
   "v3-walker-jump-h15 walker-jump trpo 10000000 - - stage task.curb_height=0.15 runs/v3-walker-jump-h10/latest.sbck"
   "v3-walker-jump walker-jump trpo 40000000 - - skill - runs/v3-walker-jump-h15/latest.sbck"
-  "v3-walker-balance walker-balance trpo 40000000 - - skill - robots/walker2d/skills/walker-balance/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - -"
   "v2-jaco-catch jaco-catch trpo 20000000 - - skill - -"
   "v2-jaco-toss jaco-toss trpo 20000000 - - skill - -"
@@ -308,6 +312,33 @@ case ${1:-start} in
     ;;
   --driver) driver ;;
   status) status ;;
+  install-unreached)
+    # installs a library run that has not reached its criterion (yet) as its skill, with
+    # not_reached.json: for a complex task that needs the primitive before it is good
+    name=${2:?usage: $0 install-unreached RUN}
+    spec=$(all_runs | awk -v n="$name" '$1 == n')
+    [[ -n $spec ]] || { echo "no run $name in LIBRARY" >&2; exit 2; }
+    read -r name task algo steps lo hi role settings init <<<"$spec"
+    dir=$RUNS_DIR/$name
+    [[ -f $dir/latest.sbck ]] || { echo "$dir has no checkpoint" >&2; exit 2; }
+    alive "$dir/pid" && { echo "$name is training; stop it first" >&2; exit 2; }
+    skill=$root/robots/$(robot_of "$task")/skills/$task
+    full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json)
+    full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json)
+    mkdir -p "$skill"
+    rm -f "$skill/reached.json"
+    cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
+    command="skillbridge train-skill --task $task --algo $algo --steps $steps --workers $WORKERS --seed 1 --run runs/$name --checkpoint-every 5"
+    [[ $settings != - ]] && command+=" --set $settings"
+    [[ $init != - ]] && command+=" --init-from $init"
+    command+=" (in chunks: --max-iterations $CHUNK --resume; scripts/train_primitives.sh), stopped before its criterion"
+    seed=1
+    [[ $settings =~ (^|,)seed=([0-9]+) ]] && seed=${BASH_REMATCH[2]}
+    SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/not_reached.json" "$dir" "$task" \
+      "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" "$command" "$full" "$full_det"
+    collect_sets "$name" "$task" "$dir" "$skill"
+    echo "installed $dir in $skill with not_reached.json"
+    ;;
   stop)
     touch "$RUNS_DIR/STOP"
     while read -r name _; do
@@ -315,5 +346,5 @@ case ${1:-start} in
     done < <(all_runs)
     echo "stop requested (the training process checkpoints and exits; the driver then stops)"
     ;;
-  *) echo "usage: $0 [start|status|stop]" >&2; exit 2 ;;
+  *) echo "usage: $0 [start|status|stop|install-unreached RUN]" >&2; exit 2 ;;
 esac
