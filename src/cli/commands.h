@@ -19,6 +19,8 @@ void AddBenchRenderCommand(CLI::App& bench);
 void AddTrainSkillCommand(CLI::App& app);
 void AddEvalCommand(CLI::App& app);
 void AddCollectCommand(CLI::App& app);
+// Behaviour cloning from a scripted controller, the start of a warm-started run (cmd_bc.cc).
+void AddBcCommand(CLI::App& app);
 // Transition policies and the baselines on complex tasks (cmd_train.cc).
 void AddTrainCommand(CLI::App& app);
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   sb::cli::AddTrainSkillCommand(app);
   sb::cli::AddEvalCommand(app);
   sb::cli::AddCollectCommand(app);
+  sb::cli::AddBcCommand(app);
   sb::cli::AddTrainCommand(app);
   try {
     app.parse(argc, argv);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/error.h"
 #include "env/env.h"
 #include "rl/actor_critic.h"
 #include "rl/adam.h"
@@ -71,6 +72,18 @@ class Trainer {
   // when the checkpoint is for another task, version or observation layout, or its networks or
   // input groups are not this configuration's.
   void InitPolicyFrom(const std::string& path);
+  // Another start in memory (behaviour cloning, rl/behaviour_cloning.h): replaces the networks,
+  // log-std and normaliser before the first iteration; ac must have policy()'s shapes.
+  void SetInitialPolicy(ActorCritic ac) {
+    SB_CHECK(iteration_ == 0, "an initial policy must come before the first iteration");
+    SB_CHECK(ac.input_groups() == ac_.input_groups() &&
+                 ac.pi().layer_sizes() == ac_.pi().layer_sizes() &&
+                 ac.pi().activations() == ac_.pi().activations() &&
+                 ac.vf().layer_sizes() == ac_.vf().layer_sizes() &&
+                 ac.vf().activations() == ac_.vf().activations(),
+             "the initial policy's networks are not this trainer's");
+    ac_ = std::move(ac);
+  }
 
  private:
   double LrMult() const;

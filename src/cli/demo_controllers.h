@@ -1,0 +1,62 @@
+#pragma once
+// The scripted demonstration controllers `skillbridge bc` clones, by name, each with the tasks
+// it drives. Header-only so the tests can use the same wiring as the command.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "env/env.h"
+#include "rl/demonstrations.h"
+#include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted_pick.h"
+#include "tasks/task.h"
+
+namespace sb::cli {
+
+struct DemoControllerInfo {
+  std::string name;
+  std::vector<std::string> tasks;  // the tasks it is written for
+};
+
+inline std::vector<DemoControllerInfo> DemoControllers() {
+  return {{"scripted-pick", {"jaco-pick"}}};
+}
+
+// The controller `name` for an env of `task` (which must outlive it). InputError for an unknown
+// name or a task the controller does not drive.
+inline rl::DemoController MakeDemoController(const std::string& name, const std::string& task,
+                                             env::Env& env) {
+  const DemoControllerInfo* info = nullptr;
+  const std::vector<DemoControllerInfo> all = DemoControllers();
+  std::string names;
+  for (const auto& c : all) {
+    names += (names.empty() ? "" : ", ") + c.name;
+    if (c.name == name) info = &c;
+  }
+  if (info == nullptr)
+    throw InputError("--demo: value '" + name +
+                     "': no such demonstration controller (known: " + names + ")");
+  bool drives = false;
+  std::string tasks;
+  for (const auto& t : info->tasks) {
+    drives |= t == task;
+    tasks += (tasks.empty() ? "" : ", ") + t;
+  }
+  if (!drives)
+    throw InputError("--demo: value '" + name + "': no demonstration controller for task '" + task +
+                     "' (" + name + " drives: " + tasks + ")");
+  // name == "scripted-pick": IK + joint PD on the env's own robot model
+  const auto* sim = dynamic_cast<const tasks::SimulatedTask*>(&env);
+  SB_CHECK(sim != nullptr, task << " is not a simulated task");
+  struct State {
+    explicit State(const physics::RobotModel& model) : kin(model), pick(kin) {}
+    tasks::JacoKinematics kin;
+    tasks::ScriptedPick pick;  // holds a pointer to kin: State is never moved
+  };
+  auto state = std::make_shared<State>(sim->simulation().robot());
+  return {name, [state](const Eigen::VectorXd& obs) { state->pick.Reset(obs); },
+          [state](const Eigen::VectorXd& obs) { return state->pick.Act(obs); }};
+}
+
+}  // namespace sb::cli
