@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/demo_controllers.h"
 #include "common/error.h"
+#include "common/rng.h"
 #include "rl/behaviour_cloning.h"
 #include "rl/evaluate.h"
 #include "rl/skill_library.h"
@@ -26,6 +27,9 @@ namespace sb::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// the DAgger rounds' episodes: Rng streams apart from the demonstrations' and evaluation's
+constexpr uint64_t kDaggerStream = 3000000;
 
 struct BcArgs {
   std::string task;
@@ -39,6 +43,8 @@ struct BcArgs {
   std::vector<std::string> sets;  // trainer keys or task.<key>, as train-skill's --set
   double demo_noise = 0.0;
   rl::BcConfig bc;
+  int dagger_rounds = 0;  // each: the clone acts, the controller labels, re-fit on everything
+  int dagger_episodes = 50;
   bool no_value = false;
   int eval_episodes = 50;
   uint64_t eval_seed = 1;
@@ -83,6 +89,8 @@ void RunBc(const BcArgs& args) {
     throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
   if (args.episodes < 1) throw InputError("--episodes: need at least 1");
   if (args.eval_episodes < 0) throw InputError("--eval-episodes: must be >= 0");
+  if (args.dagger_rounds < 0 || args.dagger_episodes < 1)
+    throw InputError("--dagger-rounds/--dagger-episodes: need rounds >= 0 and episodes >= 1");
   if (fs::exists(args.out) && !args.force)
     throw InputError(args.out + ": already exists; pass --force to replace it");
   const rl::RunConfig config = ResolveConfig(args);
@@ -129,14 +137,49 @@ void RunBc(const BcArgs& args) {
 
   // 2. the networks train-skill builds for this configuration, cloned
   rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
-  rl::ActorCritic ac = trainer.policy();
-  const rl::BcResult fit = rl::BehaviourClone(bc, demos, &ac, [&](const rl::BcEpoch& e) {
-    if (e.epoch % 10 != 0 && e.epoch != 1 && e.epoch != bc.epochs) return;
+  const auto on_epoch = [&](const rl::BcEpoch& e) {
+    if (e.epoch % 50 != 0 && e.epoch != 1 && e.epoch != bc.epochs) return;
     char line[160];
     std::snprintf(line, sizeof(line), "bc: epoch %d/%d  policy loss %.6f  value loss %.4f\n",
                   e.epoch, bc.epochs, e.policy_loss, e.value_loss);
     log(line);
-  });
+  };
+  rl::ActorCritic ac = trainer.policy();
+  rl::BcResult fit = rl::BehaviourClone(bc, demos, &ac, on_epoch);
+  // DAgger: the clone's mean acts, the controller labels, and a fresh copy of the initial
+  // networks is fitted to all data so far (the normaliser sees each observation once)
+  rl::Demonstrations data = demos;
+  nlohmann::json rounds = nlohmann::json::array();
+  for (int round = 1; round <= args.dagger_rounds; ++round) {
+    rl::ActorCritic::ActWorkspace ws;
+    Eigen::VectorXd mean(ac.act_dim());
+    const rl::DemoActor actor = [&](const Eigen::VectorXd& obs) -> Eigen::VectorXd {
+      ac.Act(obs, /*deterministic=*/true, nullptr, &ws, mean);
+      return mean;
+    };
+    int clone_successes = 0;
+    const rl::Demonstrations more = rl::CollectLabelledByController(
+        env.get(), controller, actor,
+        {.episodes = args.dagger_episodes,
+         .seed = MixSeed(args.seed, kDaggerStream + round),
+         .gamma = config.trainer.gamma,
+         .action_noise = args.demo_noise},
+        [&](const rl::DemoEpisode& e) { clone_successes += e.success; });
+    rl::AppendDemonstrations(more, &data);
+    char line[200];
+    std::snprintf(line, sizeof(line),
+                  "bc: DAgger round %d/%d: the clone's mean succeeded in %d of %d episodes; %d "
+                  "labelled steps in all\n",
+                  round, args.dagger_rounds, clone_successes, args.dagger_episodes, data.size());
+    log(line);
+    ac = trainer.policy();
+    fit = rl::BehaviourClone(bc, data, &ac, on_epoch);
+    rounds.push_back(
+        {{"round", round},
+         {"clone_success_rate", static_cast<double>(clone_successes) / args.dagger_episodes},
+         {"steps", data.size()},
+         {"policy_loss", fit.epochs.back().policy_loss}});
+  }
   trainer.SetInitialPolicy(ac);
   if (const fs::path parent = fs::path(args.out).parent_path(); !parent.empty())
     fs::create_directories(parent);
@@ -173,6 +216,8 @@ void RunBc(const BcArgs& args) {
                           {"demo_mean_return_kept", demo_return},
                           {"demo_steps", demos.size()},
                           {"demo_noise", args.demo_noise},
+                          {"dagger_rounds", rounds},
+                          {"train_steps", data.size()},
                           {"epochs", bc.epochs},
                           {"initial_policy_loss", fit.initial_policy_loss},
                           {"policy_loss", last.policy_loss},
@@ -216,6 +261,12 @@ void AddBcCommand(CLI::App& app) {
                   "task.<key>), as train-skill's");
   cmd->add_option("--demo-noise", args->demo_noise,
                   "Std of Gaussian noise on the executed demo action (the label stays clean)")
+      ->capture_default_str();
+  cmd->add_option("--dagger-rounds", args->dagger_rounds,
+                  "DAgger rounds after the first fit: the clone acts, the controller labels, "
+                  "re-fit on all data")
+      ->capture_default_str();
+  cmd->add_option("--dagger-episodes", args->dagger_episodes, "Episodes per DAgger round")
       ->capture_default_str();
   cmd->add_option("--epochs", args->bc.epochs, "Passes over the demonstrations")
       ->capture_default_str();

@@ -8,9 +8,13 @@
 
 namespace sb::rl {
 
-Demonstrations CollectDemonstrations(env::Env* env, const DemoController& controller,
-                                     const DemoOptions& options,
-                                     const std::function<void(const DemoEpisode&)>& on_episode) {
+namespace {
+
+// actor empty: the controller acts and only successful episodes are kept; otherwise actor acts,
+// the controller labels, and every episode is kept.
+Demonstrations Collect(env::Env* env, const DemoController& controller, const DemoActor& actor,
+                       const DemoOptions& options,
+                       const std::function<void(const DemoEpisode&)>& on_episode) {
   SB_CHECK(env != nullptr && controller.reset && controller.act,
            "demonstrations need an env and a controller with reset and act");
   if (options.episodes < 1)
@@ -36,7 +40,11 @@ Demonstrations CollectDemonstrations(env::Env* env, const DemoController& contro
         throw InputError("demo controller '" + controller.name + "': action of size " +
                          std::to_string(action.size()) + " (expected " +
                          std::to_string(spec.act_dim) + ", all finite)");
-      Eigen::VectorXd executed = action;
+      Eigen::VectorXd executed = actor ? actor(obs) : action;
+      if (executed.size() != spec.act_dim)
+        throw InputError("demonstrations: the actor's action has size " +
+                         std::to_string(executed.size()) + " (expected " +
+                         std::to_string(spec.act_dim) + ")");
       if (options.action_noise > 0.0)
         for (int i = 0; i < executed.size(); ++i)
           executed[i] += options.action_noise * rng.Normal();
@@ -52,7 +60,7 @@ Demonstrations CollectDemonstrations(env::Env* env, const DemoController& contro
     for (double x : rewards) episode_return += x;
     ++out.attempted;
     if (on_episode) on_episode({e, success, static_cast<int>(rewards.size()), episode_return});
-    if (!success) continue;
+    if (!success && !actor) continue;
     std::vector<double> g(rewards.size());
     double acc = 0.0;
     for (size_t t = rewards.size(); t-- > 0;) g[t] = acc = rewards[t] + options.gamma * acc;
@@ -73,6 +81,47 @@ Demonstrations CollectDemonstrations(env::Env* env, const DemoController& contro
     out.returns[j] = returns_kept[j];
   }
   return out;
+}
+
+}  // namespace
+
+Demonstrations CollectDemonstrations(env::Env* env, const DemoController& controller,
+                                     const DemoOptions& options,
+                                     const std::function<void(const DemoEpisode&)>& on_episode) {
+  return Collect(env, controller, {}, options, on_episode);
+}
+
+Demonstrations CollectLabelledByController(
+    env::Env* env, const DemoController& controller, const DemoActor& actor,
+    const DemoOptions& options, const std::function<void(const DemoEpisode&)>& on_episode) {
+  SB_CHECK(actor, "DAgger needs an actor");
+  return Collect(env, controller, actor, options, on_episode);
+}
+
+void AppendDemonstrations(const Demonstrations& more, Demonstrations* into) {
+  SB_CHECK(into->size() == 0 ||
+               (into->obs.rows() == more.obs.rows() && into->actions.rows() == more.actions.rows()),
+           "demonstrations of different sizes");
+  const int n = into->size(), m = more.size();
+  Eigen::MatrixXd obs(more.obs.rows(), n + m), actions(more.actions.rows(), n + m);
+  Eigen::VectorXd returns(n + m);
+  if (n > 0) {
+    obs.leftCols(n) = into->obs;
+    actions.leftCols(n) = into->actions;
+    returns.head(n) = into->returns;
+  }
+  obs.rightCols(m) = more.obs;
+  actions.rightCols(m) = more.actions;
+  returns.tail(m) = more.returns;
+  into->obs = std::move(obs);
+  into->actions = std::move(actions);
+  into->returns = std::move(returns);
+  into->episode_lengths.insert(into->episode_lengths.end(), more.episode_lengths.begin(),
+                               more.episode_lengths.end());
+  into->episode_returns.insert(into->episode_returns.end(), more.episode_returns.begin(),
+                               more.episode_returns.end());
+  into->attempted += more.attempted;
+  into->kept += more.kept;
 }
 
 }  // namespace sb::rl

@@ -1,7 +1,8 @@
 #pragma once
 // Demonstrations for behaviour cloning: episodes of a scripted controller on a real task env,
 // recorded as (observation, action) columns with each step's discounted return. Only episodes
-// with at least one success step are kept, so the clone learns from what works.
+// with at least one success step are kept, so the clone learns from what works. DAgger rounds
+// (CollectLabelledByController) let a learner act and the controller label what it visits.
 //
 // Seeds: episode e resets with the e-th draw of Rng(MixSeed(seed, kDemoStream)); the optional
 // executed-action noise (DART-style: the recorded label stays the controller's clean action)
@@ -62,5 +63,19 @@ inline constexpr uint64_t kDemoStream = 2000001;
 Demonstrations CollectDemonstrations(
     env::Env* env, const DemoController& controller, const DemoOptions& options,
     const std::function<void(const DemoEpisode&)>& on_episode = {});
+
+// A learner's action for an observation (e.g. a cloned policy's mean).
+using DemoActor = std::function<Eigen::VectorXd(const Eigen::VectorXd& obs)>;
+
+// DAgger (Ross, Gordon and Bagnell 2011): `actor` acts (plus options.action_noise) while
+// controller, reset and stepped exactly as in CollectDemonstrations, labels every visited
+// observation with its own action. Every episode is kept, successful or not: the states the
+// learner drifts into are the ones it needs labels for. Returns are the actor's.
+Demonstrations CollectLabelledByController(
+    env::Env* env, const DemoController& controller, const DemoActor& actor,
+    const DemoOptions& options, const std::function<void(const DemoEpisode&)>& on_episode = {});
+
+// Appends more's steps and episodes to *into (attempted and kept add up).
+void AppendDemonstrations(const Demonstrations& more, Demonstrations* into);
 
 }  // namespace sb::rl
