@@ -90,6 +90,38 @@ TEST_CASE("demonstrations: seeded; executed-action noise leaves the recorded lab
   CHECK((noisy.actions - expert).cwiseAbs().maxCoeff() == 0.0);
 }
 
+TEST_CASE("demonstrations: DAgger keeps every episode the actor runs, labelled by the expert") {
+  PointMassEnv env;
+  // the actor moves at half the expert's gain: slower, so some episodes time out
+  const DemoActor actor = [](const Eigen::VectorXd& obs) -> Eigen::VectorXd {
+    return 0.4 * obs.segment(2, 2);
+  };
+  const Demonstrations d =
+      CollectLabelledByController(&env, LinearExpert(0.8), actor, {.episodes = 40, .seed = 3});
+  CHECK(d.attempted == 40);
+  CHECK(d.kept == 40);
+  int timed_out = 0;
+  for (int length : d.episode_lengths) timed_out += length == 50;
+  CHECK(timed_out > 0);
+  CHECK((d.actions - 0.8 * d.obs.middleRows(2, 2)).cwiseAbs().maxCoeff() == 0.0);
+  // the visited states are the actor's: replay the first episode by hand
+  Rng seeds(MixSeed(3, kDemoStream));
+  Eigen::VectorXd obs = env.Reset(seeds.NextU64());
+  for (int t = 0; t < d.episode_lengths[0]; ++t) {
+    CHECK(d.obs.col(t) == obs);
+    obs = env.Step(actor(obs)).obs;
+  }
+  const Demonstrations own = Collect(0.4, 10, 3);
+  REQUIRE(own.kept > 0);
+  Demonstrations all = own;
+  AppendDemonstrations(d, &all);
+  CHECK(all.size() == own.size() + d.size());
+  CHECK(all.attempted == 50);
+  CHECK(all.kept == own.kept + 40);
+  CHECK(all.obs.rightCols(d.size()) == d.obs);
+  CHECK(all.returns.head(own.size()) == own.returns);
+}
+
 TEST_CASE("behaviour cloning: reproduces a linear expert and solves the task") {
   const Demonstrations d = Collect(0.8, 100, 1);
   REQUIRE(d.kept == 100);
