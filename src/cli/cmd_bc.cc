@@ -30,6 +30,7 @@ namespace fs = std::filesystem;
 
 // the DAgger rounds' episodes: Rng streams apart from the demonstrations' and evaluation's
 constexpr uint64_t kDaggerStream = 3000000;
+constexpr uint64_t kValidationStream = 4000000;
 
 struct BcArgs {
   std::string task;
@@ -47,6 +48,7 @@ struct BcArgs {
   int dagger_episodes = 50;
   bool no_value = false;
   int eval_episodes = 50;
+  int val_episodes = 20;  // held-out demonstrations: the fit's loss on episodes it never saw
   uint64_t eval_seed = 1;
   bool json = false;
   bool quiet = false;
@@ -75,6 +77,8 @@ rl::RunConfig ResolveConfig(const BcArgs& args) {
   return config;
 }
 
+nlohmann::json NumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; }
+
 nlohmann::json EvalJson(const rl::EvalResult& r) {
   return {{"episodes", r.episodes},
           {"success_rate", r.success_rate},
@@ -89,6 +93,7 @@ void RunBc(const BcArgs& args) {
     throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
   if (args.episodes < 1) throw InputError("--episodes: need at least 1");
   if (args.eval_episodes < 0) throw InputError("--eval-episodes: must be >= 0");
+  if (args.val_episodes < 0) throw InputError("--val-episodes: must be >= 0");
   if (args.dagger_rounds < 0 || args.dagger_episodes < 1)
     throw InputError("--dagger-rounds/--dagger-episodes: need rounds >= 0 and episodes >= 1");
   if (fs::exists(args.out) && !args.force)
@@ -135,6 +140,18 @@ void RunBc(const BcArgs& args) {
   log("bc: kept " + std::to_string(demos.kept) + " of " + std::to_string(demos.attempted) +
       " episodes, " + std::to_string(demos.size()) + " steps\n");
 
+  // held-out demonstrations (other reset seeds): how well the fit generalises across episodes
+  const rl::Demonstrations validation =
+      args.val_episodes > 0
+          ? rl::CollectDemonstrations(env.get(), controller,
+                                      {.episodes = args.val_episodes,
+                                       .seed = MixSeed(args.seed, kValidationStream),
+                                       .gamma = config.trainer.gamma})
+          : rl::Demonstrations{};
+  const auto held_out_loss = [&](const rl::ActorCritic& policy) {
+    return validation.size() > 0 ? rl::BcPolicyLoss(policy, validation) : NAN;
+  };
+
   // 2. the networks train-skill builds for this configuration, cloned
   rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
   const auto on_epoch = [&](const rl::BcEpoch& e) {
@@ -146,6 +163,13 @@ void RunBc(const BcArgs& args) {
   };
   rl::ActorCritic ac = trainer.policy();
   rl::BcResult fit = rl::BehaviourClone(bc, demos, &ac, on_epoch);
+  const auto log_held_out = [&]() {
+    char line[160];
+    std::snprintf(line, sizeof(line), "bc: held-out policy loss %.6f (%d steps of %d episodes)\n",
+                  held_out_loss(ac), validation.size(), validation.kept);
+    log(line);
+  };
+  log_held_out();
   // DAgger: the clone's mean acts, the controller labels, and a fresh copy of the initial
   // networks is fitted to all data so far (the normaliser sees each observation once)
   rl::Demonstrations data = demos;
@@ -174,11 +198,13 @@ void RunBc(const BcArgs& args) {
     log(line);
     ac = trainer.policy();
     fit = rl::BehaviourClone(bc, data, &ac, on_epoch);
+    log_held_out();
     rounds.push_back(
         {{"round", round},
          {"clone_success_rate", static_cast<double>(clone_successes) / args.dagger_episodes},
          {"steps", data.size()},
-         {"policy_loss", fit.epochs.back().policy_loss}});
+         {"policy_loss", fit.epochs.back().policy_loss},
+         {"held_out_policy_loss", NumberOrNull(held_out_loss(ac))}});
   }
   trainer.SetInitialPolicy(ac);
   if (const fs::path parent = fs::path(args.out).parent_path(); !parent.empty())
@@ -221,6 +247,8 @@ void RunBc(const BcArgs& args) {
                           {"epochs", bc.epochs},
                           {"initial_policy_loss", fit.initial_policy_loss},
                           {"policy_loss", last.policy_loss},
+                          {"held_out_policy_loss", NumberOrNull(held_out_loss(ac))},
+                          {"held_out_steps", validation.size()},
                           {"value_fitted", bc.fit_value},
                           {"initial_value_loss",
                            bc.fit_value ? nlohmann::json(fit.initial_value_loss) : nullptr},
@@ -280,6 +308,9 @@ void AddBcCommand(CLI::App& app) {
                 "Leave the value network as initialised (no fit to the demos' returns)");
   cmd->add_option("--eval-episodes", args->eval_episodes,
                   "Fresh episodes to evaluate the clone on, per mode (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--val-episodes", args->val_episodes,
+                  "Held-out demonstration episodes for the fit's validation loss (0: none)")
       ->capture_default_str();
   cmd->add_option("--eval-seed", args->eval_seed, "Seed of the evaluation (as eval --seed)")
       ->capture_default_str();
