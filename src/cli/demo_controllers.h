@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/stateless_pick.h"
 #include "common/error.h"
 #include "env/env.h"
 #include "rl/demonstrations.h"
@@ -20,7 +21,7 @@ struct DemoControllerInfo {
 };
 
 inline std::vector<DemoControllerInfo> DemoControllers() {
-  return {{"scripted-pick", {"jaco-pick"}}};
+  return {{"scripted-pick", {"jaco-pick"}}, {"stateless-pick", {"jaco-pick"}}};
 }
 
 // The controller `name` for an env of `task` (which must outlive it). InputError for an unknown
@@ -46,9 +47,20 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
   if (!drives)
     throw InputError("--demo: value '" + name + "': no demonstration controller for task '" + task +
                      "' (" + name + " drives: " + tasks + ")");
-  // name == "scripted-pick": IK + joint PD on the env's own robot model
   const auto* sim = dynamic_cast<const tasks::SimulatedTask*>(&env);
   SB_CHECK(sim != nullptr, task << " is not a simulated task");
+  if (name == "stateless-pick") {
+    // a function of the observation: reset has nothing to do
+    struct State {
+      explicit State(const physics::RobotModel& model) : kin(model), pick(kin) {}
+      tasks::JacoKinematics kin;
+      StatelessPick pick;  // holds a pointer to kin: State is never moved
+    };
+    auto state = std::make_shared<State>(sim->simulation().robot());
+    return {name, [](const Eigen::VectorXd&) {},
+            [state](const Eigen::VectorXd& obs) { return state->pick.Act(obs); }};
+  }
+  // scripted-pick: IK + joint PD on the env's own robot model, with a phase clock
   struct State {
     explicit State(const physics::RobotModel& model) : kin(model), pick(kin) {}
     tasks::JacoKinematics kin;
