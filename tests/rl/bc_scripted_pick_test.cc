@@ -1,6 +1,7 @@
-// The scripted-pick demonstration controller of `skillbridge bc` (cli/demo_controllers.h) on the
-// real jaco-pick env with the training's randomisation: successful, seeded demonstrations with
-// actions in the control range; and the controller refuses other tasks by name.
+// The demonstration controllers of `skillbridge bc` (cli/demo_controllers.h) on the real
+// jaco-pick env with the training's randomisation: successful, seeded demonstrations with actions
+// in the control range; stateless-pick depends on the observation only; a controller refuses
+// other tasks by name.
 #include <doctest/doctest.h>
 
 #include "cli/demo_controllers.h"
@@ -27,6 +28,23 @@ TEST_CASE("bc: scripted-pick demonstrations on jaco-pick are successful and seed
       env2.get(), MakeDemoController("scripted-pick", "jaco-pick", *env2), options);
   CHECK(a.obs == b.obs);
   CHECK(a.actions == b.actions);
+}
+
+TEST_CASE("bc: stateless-pick is a function of the observation and picks") {
+  auto env = tasks::MakeTask("jaco-pick", {});
+  const rl::DemoController pick = MakeDemoController("stateless-pick", "jaco-pick", *env);
+  const rl::Demonstrations d =
+      rl::CollectDemonstrations(env.get(), pick, {.episodes = 5, .seed = 1});
+  MESSAGE("kept " << d.kept << " of " << d.attempted);
+  CHECK(d.kept >= 3);
+  REQUIRE(d.size() > 100);
+  // the recorded action of any step is what a fresh controller returns for that observation,
+  // whatever it saw before
+  const rl::DemoController fresh = MakeDemoController("stateless-pick", "jaco-pick", *env);
+  for (int j : {100, 0, d.size() - 1, 100}) {
+    CAPTURE(j);
+    CHECK(fresh.act(d.obs.col(j)) == d.actions.col(j));
+  }
 }
 
 TEST_CASE("bc: a demonstration controller is refused for a task it does not drive") {
