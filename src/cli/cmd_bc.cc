@@ -46,6 +46,7 @@ struct BcArgs {
   rl::BcConfig bc;
   int dagger_rounds = 0;  // each: the clone acts, the controller labels, re-fit on everything
   int dagger_episodes = 50;
+  double dagger_beta = 0.0;  // share of DAgger steps on which the controller acts
   bool no_value = false;
   int eval_episodes = 50;
   int val_episodes = 20;  // held-out demonstrations: the fit's loss on episodes it never saw
@@ -187,14 +188,16 @@ void RunBc(const BcArgs& args) {
         {.episodes = args.dagger_episodes,
          .seed = MixSeed(args.seed, kDaggerStream + round),
          .gamma = config.trainer.gamma,
-         .action_noise = args.demo_noise},
+         .action_noise = args.demo_noise,
+         .expert_share = args.dagger_beta},
         [&](const rl::DemoEpisode& e) { clone_successes += e.success; });
     rl::AppendDemonstrations(more, &data);
     char line[200];
     std::snprintf(line, sizeof(line),
-                  "bc: DAgger round %d/%d: the clone's mean succeeded in %d of %d episodes; %d "
-                  "labelled steps in all\n",
-                  round, args.dagger_rounds, clone_successes, args.dagger_episodes, data.size());
+                  "bc: DAgger round %d/%d: the clone's mean (with the controller on a share %.2f "
+                  "of steps) succeeded in %d of %d episodes; %d labelled steps in all\n",
+                  round, args.dagger_rounds, args.dagger_beta, clone_successes,
+                  args.dagger_episodes, data.size());
     log(line);
     ac = trainer.policy();
     fit = rl::BehaviourClone(bc, data, &ac, on_epoch);
@@ -295,6 +298,9 @@ void AddBcCommand(CLI::App& app) {
                   "re-fit on all data")
       ->capture_default_str();
   cmd->add_option("--dagger-episodes", args->dagger_episodes, "Episodes per DAgger round")
+      ->capture_default_str();
+  cmd->add_option("--dagger-beta", args->dagger_beta,
+                  "Share of DAgger steps (drawn per step) on which the controller acts instead")
       ->capture_default_str();
   cmd->add_option("--epochs", args->bc.epochs, "Passes over the demonstrations")
       ->capture_default_str();

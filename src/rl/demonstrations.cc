@@ -20,6 +20,8 @@ Demonstrations Collect(env::Env* env, const DemoController& controller, const De
   if (options.episodes < 1)
     throw InputError("demonstrations: field 'episodes': need at least 1, got " +
                      std::to_string(options.episodes));
+  if (!(options.expert_share >= 0.0 && options.expert_share <= 1.0))
+    throw InputError("demonstrations: field 'expert_share': must be in [0, 1]");
   if (!(options.action_noise >= 0.0))
     throw InputError("demonstrations: field 'action_noise': must be >= 0");
   const env::EnvSpec& spec = env->spec();
@@ -40,7 +42,9 @@ Demonstrations Collect(env::Env* env, const DemoController& controller, const De
         throw InputError("demo controller '" + controller.name + "': action of size " +
                          std::to_string(action.size()) + " (expected " +
                          std::to_string(spec.act_dim) + ", all finite)");
-      Eigen::VectorXd executed = actor ? actor(obs) : action;
+      const bool expert_acts =
+          !actor || (options.expert_share > 0.0 && rng.Uniform() < options.expert_share);
+      Eigen::VectorXd executed = expert_acts ? action : actor(obs);
       if (executed.size() != spec.act_dim)
         throw InputError("demonstrations: the actor's action has size " +
                          std::to_string(executed.size()) + " (expected " +

@@ -33,6 +33,10 @@ struct DemoOptions {
   double gamma = 0.99;  // discount of the recorded returns (the trainer's gamma)
   // std of Gaussian noise added to the executed action (not to the recorded one); 0 = none
   double action_noise = 0.0;
+  // DAgger only: the share of steps (drawn per step) on which the controller's own action is
+  // executed instead of the actor's (Ross et al.'s beta), so the states stay nearer the
+  // controller's; 0 = the actor always acts
+  double expert_share = 0.0;
 };
 
 struct Demonstrations {

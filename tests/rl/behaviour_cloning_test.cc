@@ -122,6 +122,30 @@ TEST_CASE("demonstrations: DAgger keeps every episode the actor runs, labelled b
   CHECK(all.returns.head(own.size()) == own.returns);
 }
 
+TEST_CASE("demonstrations: DAgger's expert share executes the controller's action") {
+  PointMassEnv env;
+  const DemoActor idle = [](const Eigen::VectorXd&) -> Eigen::VectorXd {
+    return Eigen::VectorXd::Zero(2);
+  };
+  // share 1: the controller always acts, so the first episode is the controller's own
+  const Demonstrations all_expert = CollectLabelledByController(
+      &env, LinearExpert(0.8), idle, {.episodes = 1, .seed = 3, .expert_share = 1.0});
+  const Demonstrations expert = Collect(0.8, 1, 3);
+  REQUIRE(expert.kept == 1);
+  CHECK(all_expert.obs == expert.obs);
+  // share 0.5: some steps move (the controller's), some do not (the idle actor's)
+  const Demonstrations half = CollectLabelledByController(
+      &env, LinearExpert(0.8), idle, {.episodes = 1, .seed = 3, .expert_share = 0.5});
+  int still = 0, moved = 0;
+  for (int j = 0; j + 1 < half.size(); ++j)
+    (half.obs.col(j + 1).head(2) == half.obs.col(j).head(2) ? still : moved) += 1;
+  CHECK(still > 0);
+  CHECK(moved > 0);
+  CHECK_THROWS_WITH_AS(CollectLabelledByController(&env, LinearExpert(0.8), idle,
+                                                   {.episodes = 1, .expert_share = 1.5}),
+                       doctest::Contains("field 'expert_share'"), InputError);
+}
+
 TEST_CASE("behaviour cloning: reproduces a linear expert and solves the task") {
   const Demonstrations d = Collect(0.8, 100, 1);
   REQUIRE(d.kept == 100);
