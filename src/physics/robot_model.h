@@ -14,7 +14,7 @@ enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
 struct LinkSpec {
   std::string name;
   int parent_joint = -1;             // index into RobotModel::joints; -1 for the root
-  double mass = 0.0;                 // kg; 0 only for virtual links (explicit <mass value="0"/>)
+  double mass = 0.0;                 // kg; 0 for massless frames (mass 0, or no <inertial>)
   Pose X_LI;                         // inertial frame I in link frame L (centre of mass + axes)
   Vec3 inertia_diag = Vec3::Zero();  // principal moments about the COM, in I (kg*m^2)
   std::vector<Shape> visuals;        // shapes in link frame L
@@ -46,7 +46,9 @@ struct JointSpec {
 struct RobotModel {
   std::string name;
   std::string source_path;  // file it was read from, for error messages
-  bool fixed_base = true;   // root link named "world" is welded to the world
+  // The root is welded to the world: a root named "world", a massless root (PyBullet's rule), or
+  // an explicit option (docs/physics.md, "URDF dialects").
+  bool fixed_base = true;
   bool self_collision = false;
   std::vector<LinkSpec> links;
   std::vector<JointSpec> joints;  // every URDF joint, fixed ones included, in URDF order
@@ -54,6 +56,9 @@ struct RobotModel {
   std::vector<int> dof_joints;
   // Actuated joints in actuator order (the URDF order of <skillbridge:actuator> elements).
   std::vector<int> actuator_joints;
+  // What the loader read but does not simulate, or decided by a rule rather than the file, one
+  // sentence each ("file:line: joint 'j': ...").
+  std::vector<std::string> warnings;
 
   int nq() const { return static_cast<int>(dof_joints.size()); }
   int nv() const { return nq(); }
