@@ -8,9 +8,10 @@
 
 namespace sb::physics {
 
-// All vertices of every mesh in the file, scaled, in the file's frame. Throws InputError naming
-// the file (and `context`, e.g. "robot.urdf:42: link 'hand'") if assimp cannot read it or it
-// has no vertices.
+// All vertices of every mesh in the file, scaled, in the file's frame: node transforms and a
+// COLLADA <unit> applied, a COLLADA up axis ignored (Z up, as Bullet and ROS read it). Throws
+// InputError naming the file (and `context`, e.g. "robot.urdf:42: link 'hand'") if assimp cannot
+// read it or it has no vertices.
 std::vector<Vec3> LoadMeshVertices(const std::string& path, const Vec3& scale,
                                    const std::string& context);
 

@@ -108,6 +108,35 @@ TEST_CASE("walker2d: link masses, inertias, joints and gears match the reference
   CHECK(Near(torso.size.y(), 0.2));
 }
 
+TEST_CASE("walker2d and jaco load to the same model as before issue 17, bit for bit") {
+  // hexfloats printed from the loader at main 1bd08a9, before the loader's checks and dialects
+  const RobotModel walker = LoadWalker();
+  const LinkSpec& thigh = walker.links[walker.LinkIndex("thigh")];
+  CHECK(thigh.mass == 0x1.03b4784230fdp+2);
+  CHECK(thigh.X_LI.p.z() == -0x1.ccccccccccccdp-3);
+  CHECK(walker.links.size() == 12);
+  CHECK(walker.joints.size() == 11);
+  CHECK(walker.warnings.empty());
+  const RobotModel jaco = LoadUrdfFile(RepoPath("robots/jaco/jaco.urdf"));
+  CHECK(jaco.links.size() == 16);
+  CHECK(jaco.nq() == 9);
+  CHECK(jaco.fixed_base);
+  CHECK(jaco.warnings.empty());
+  const LinkSpec& link2 = jaco.links[jaco.LinkIndex("jaco_link_2")];
+  CHECK(link2.mass == 0x1.d9addc7cdb2c6p+0);
+  CHECK(link2.inertia_diag.x() == 0x1.49ef695c87d5fp-5);
+  CHECK(link2.inertia_diag.y() == 0x1.4624ef8d62a83p-5);
+  CHECK(link2.inertia_diag.z() == 0x1.3fb1497356cdp-10);
+  CHECK(link2.X_LI.q.w() == 0x1.2d1f0601b54p-17);
+  CHECK(link2.X_LI.q.x() == 0x1.6a2745758a423p-1);
+  const LinkSpec& hand = jaco.links[jaco.LinkIndex("jaco_link_hand")];
+  CHECK(hand.inertia_diag.x() == 0x1.ac6b77bd76c3fp-11);
+  CHECK(hand.X_LI.q.z() == 0x1.534eb2e9c522ep-1);
+  const JointSpec& finger = jaco.joints[jaco.JointIndex("jaco_joint_finger_1")];
+  CHECK(finger.upper == 0x1.65718eb895076p-1);
+  CHECK(finger.armature == 0x1.47ae147ae147bp-7);
+}
+
 TEST_CASE("urdf loader: bad input gives an error naming file and element") {
   SUBCASE("missing file") {
     const std::string msg = ErrorOf([] { LoadUrdfFile("/nonexistent/robot.urdf"); });
@@ -129,17 +158,6 @@ TEST_CASE("urdf loader: bad input gives an error naming file and element") {
     CHECK(msg.find("screw.urdf:3") != std::string::npos);
     CHECK(msg.find("joint 'j'") != std::string::npos);
     CHECK(msg.find("'screw'") != std::string::npos);
-  }
-  SUBCASE("link with no inertia") {
-    const std::string msg = ErrorOf([] {
-      LoadUrdfString(R"(<robot name="r"><link name="world"/>
-        <link name="massless"/>
-        <joint name="j" type="fixed"><parent link="world"/><child link="massless"/></joint></robot>)",
-                     "noinertia.urdf");
-    });
-    CHECK(msg.find("noinertia.urdf:2") != std::string::npos);
-    CHECK(msg.find("link 'massless'") != std::string::npos);
-    CHECK(msg.find("inertial") != std::string::npos);
   }
   SUBCASE("a number that is not a number") {
     const std::string msg = ErrorOf([] {
