@@ -1,7 +1,12 @@
-// skillbridge robots: every robot under robots/ with its joints, masses and limits.
+// skillbridge robots: the robots under robots/, or any URDF file (--urdf), with their joints,
+// masses, limits, base and the loader's warnings. A broken file is reported and the others are
+// still listed.
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -45,13 +50,16 @@ nlohmann::json Describe(const physics::RobotModel& m) {
                           {"nu", m.nu()},
                           {"total_mass_kg", m.TotalMass()},
                           {"fixed_base", m.fixed_base},
-                          {"self_collision", m.self_collision}};
+                          {"root_link", m.links.at(0).name},
+                          {"self_collision", m.self_collision},
+                          {"warnings", m.warnings}};
   for (const auto& link : m.links)
     robot["links"].push_back(
         {{"name", link.name},
          {"mass_kg", link.mass},
          {"inertia_diag", {link.inertia_diag.x(), link.inertia_diag.y(), link.inertia_diag.z()}},
          {"friction", link.surface.friction}});
+  robot["joints"] = nlohmann::json::array();
   for (int d : m.dof_joints) {
     const auto& j = m.joints[d];
     nlohmann::json joint = {{"name", j.name},         {"type", JointTypeName(j.type)},
@@ -70,7 +78,8 @@ void PrintTable(const physics::RobotModel& m) {
   std::cout << m.name << "  (" << m.source_path << ")\n"
             << "  nq " << m.nq() << ", nu " << m.nu() << ", total mass " << std::fixed
             << std::setprecision(4) << m.TotalMass() << " kg, "
-            << (m.fixed_base ? "fixed base" : "floating base")
+            << (m.fixed_base ? "fixed base" : "floating base") << " (root link '"
+            << m.links.at(0).name << "')"
             << (m.self_collision ? ", self-collision on" : ", self-collision off") << "\n";
   std::cout << "  joints (qpos order):\n";
   std::cout << "    " << std::left << std::setw(20) << "name" << std::setw(12) << "type"
@@ -94,31 +103,81 @@ void PrintTable(const physics::RobotModel& m) {
       std::cout << "    " << std::setw(20) << link.name << std::setprecision(5) << link.mass
                 << " kg  inertia " << link.inertia_diag.transpose() << "\n";
   std::cout << std::right;
+  if (!m.warnings.empty()) {
+    std::cout << "  warnings:\n";
+    for (const auto& w : m.warnings) std::cout << "    " << w << "\n";
+  }
+}
+
+void Print(const physics::RobotModel& m, bool json) {
+  if (json)
+    std::cout << Describe(m).dump() << "\n";
+  else
+    PrintTable(m);
+}
+
+struct RobotsArgs {
+  bool json = false;
+  std::string robot;
+  std::string urdf;
+  bool fixed_base = false;
+  bool floating_base = false;
+};
+
+void RunRobots(const RobotsArgs& args) {
+  physics::UrdfOptions options;
+  if (args.fixed_base) options.fixed_base = true;
+  if (args.floating_base) options.fixed_base = false;
+  if (!args.urdf.empty()) {
+    Print(physics::LoadUrdfFile(args.urdf, options), args.json);
+    return;
+  }
+  const std::vector<std::string> files = RobotFiles();
+  std::vector<std::string> broken;
+  bool found = false;
+  for (const auto& file : files) {
+    std::optional<physics::RobotModel> m;
+    try {
+      m = physics::LoadUrdfFile(file, options);
+    } catch (const InputError& e) {
+      broken.push_back(e.what());
+      if (args.json && args.robot.empty())
+        std::cout << nlohmann::json{{"file", file}, {"error", e.what()}}.dump() << "\n";
+      continue;
+    }
+    if (!args.robot.empty() && m->name != args.robot) continue;
+    found = true;
+    Print(*m, args.json);
+  }
+  for (const auto& error : broken) std::cerr << "robots: does not load: " << error << "\n";
+  if (!args.robot.empty() && !found)
+    throw InputError("robots: no robot named '" + args.robot + "' loads under " +
+                     RepoPath("robots"));
+  if (args.robot.empty() && !broken.empty())
+    throw InputError("robots: " + std::to_string(broken.size()) + " of " +
+                     std::to_string(files.size()) + " files under " + RepoPath("robots") +
+                     " do not load (listed above)");
 }
 
 }  // namespace
 
 void AddRobotsCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "robots", "List the robots under robots/ with their joints, masses and limits");
-  auto json = std::make_shared<bool>(false);
-  auto name = std::make_shared<std::string>();
-  cmd->add_flag("--json", *json, "One JSON object per robot");
-  cmd->add_option("--robot", *name, "Only this robot (e.g. walker2d)");
-  cmd->callback([json, name] {
-    bool found = false;
-    for (const auto& file : RobotFiles()) {
-      const physics::RobotModel m = physics::LoadUrdfFile(file);
-      if (!name->empty() && m.name != *name) continue;
-      found = true;
-      if (*json)
-        std::cout << Describe(m).dump() << "\n";
-      else
-        PrintTable(m);
-    }
-    if (!found)
-      throw InputError("robots: no robot named '" + *name + "' under " + RepoPath("robots"));
-  });
+      "robots",
+      "List the robots under robots/ (or inspect any URDF file) with their joints, masses, "
+      "limits, base and warnings");
+  auto args = std::make_shared<RobotsArgs>();
+  cmd->add_flag("--json", args->json, "One JSON object per robot");
+  auto* robot = cmd->add_option("--robot", args->robot, "Only this robot (e.g. walker2d)");
+  cmd->add_option("--urdf", args->urdf, "Inspect this URDF file instead of robots/")
+      ->check(CLI::ExistingFile)
+      ->excludes(robot);
+  auto* fixed = cmd->add_flag("--fixed-base", args->fixed_base,
+                              "Weld the root link to the world, whatever the file says");
+  cmd->add_flag("--floating-base", args->floating_base,
+                "Let the root link float, whatever the file says")
+      ->excludes(fixed);
+  cmd->callback([args] { RunRobots(*args); });
 }
 
 }  // namespace sb::cli
