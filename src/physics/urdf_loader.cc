@@ -186,6 +186,10 @@ ShapeXml ReadShapeXml(TiXmlElement* e, const std::string& source_name, const std
     if (!std::filesystem::exists(shape.mesh_path))
       where.Fail("mesh '" + std::string(filename) + "': file '" + shape.mesh_path +
                  "' does not exist");
+    // why: a device or a FIFO (mesh="/dev/zero") would hang the reader
+    if (!std::filesystem::is_regular_file(shape.mesh_path))
+      where.Fail("mesh '" + std::string(filename) + "': '" + shape.mesh_path +
+                 "' is not a regular file");
     // why: an unreadable visual mesh would otherwise fail only when rendering
     LoadMeshVertices(
         shape.mesh_path, scale,

@@ -263,6 +263,11 @@ TEST_CASE("urdf refusals: meshes assimp cannot read, or empty ones") {
     CHECK(Has(msg, mesh.path));
     CHECK(Has(msg, "cannot be read"));
   }
+  SUBCASE("a device, which would never end") {
+    const std::string msg = ErrorOf(WithGeometry(R"(<mesh filename="/dev/zero"/>)"));
+    CHECK(Has(msg, "bad.urdf:4: link 'a' collision"));
+    CHECK(Has(msg, "'/dev/zero' is not a regular file"));
+  }
   SUBCASE("empty STL") {
     const TempFile mesh("sb_refusal_empty.stl", "solid empty\nendsolid empty\n");
     const std::string msg = ErrorOf(WithGeometry("<mesh filename=\"" + mesh.path + "\"/>"));
