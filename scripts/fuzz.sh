@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# libFuzzer (clang from Debian) with ASan and UBSan over the URDF loader and the checkpoint
-# readers (skill and HRL). Usage: scripts/fuzz.sh [seconds per harness, default 60] [harness...]
+# libFuzzer (clang from Debian) with ASan and UBSan over the readers of untrusted files: the URDF
+# loader, the checkpoint readers (skill and HRL), the initiation-set reader and the config
+# (TOML subset and --set) parser. Usage: scripts/fuzz.sh [seconds per harness, default 60]
+# [harness...] where a harness is the NAME of tests/fuzz/NAME_fuzz.cc.
 # Builds into build-fuzz/, seeds each harness from tests/fuzz/corpus/<harness>, keeps the grown
 # corpus in build-fuzz/corpus/<harness> and any crash, hang or OOM input in build-fuzz/artifacts/.
 # Prints one line per harness: executions, corpus size, crashes. Exits 1 if any harness failed.
@@ -9,7 +11,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(urdf checkpoint)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(urdf checkpoint initiation_set config)
 
 # clang and its runtimes (libFuzzer, the sanitizers): only this script needs them
 packages=(clang libclang-rt-14-dev)
@@ -45,9 +47,10 @@ compile() {  # compile OUT SOURCE [extra flags]
 }
 
 seeds=$root/tests/fuzz/corpus
-if [ ! -d "$seeds/checkpoint" ] || [ -z "$(ls -A "$seeds/checkpoint" 2>/dev/null)" ]; then
-  compile "$build/make_checkpoint_seeds" "$root/tests/fuzz/make_checkpoint_seeds.cc"
-  "$build/make_checkpoint_seeds" "$seeds/checkpoint"
+# the binary seeds are written by the code that writes the real files (tests/fuzz/make_fuzz_seeds)
+if [ ! -s "$seeds/checkpoint/skill_walker_forward.sbck" ]; then
+  compile "$build/make_fuzz_seeds" "$root/tests/fuzz/make_fuzz_seeds.cc"
+  "$build/make_fuzz_seeds" "$seeds"
 fi
 
 # meshes the URDF seeds name (meshes/<file>), from the test robots

@@ -1,0 +1,45 @@
+// Writes the binary seeds of the fuzz harnesses, in the real file formats and small enough for a
+// fuzzer to mutate quickly: a tiny skill checkpoint (rl-trainer, walker-forward), a tiny HRL
+// checkpoint (hrl-trainer, walker-hurdle, tp-dense), a skill's config.toml, and an initiation
+// set of two short episodes. Usage: make_fuzz_seeds CORPUS_DIR (writes CORPUS_DIR/<harness>/).
+#include <filesystem>
+#include <iostream>
+
+#include "integration/tiny_runs.h"
+#include "rl/initiation_set.h"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: make_fuzz_seeds CORPUS_DIR\n";
+    return 2;
+  }
+  namespace fs = std::filesystem;
+  const fs::path out = argv[1];
+  const fs::path work = fs::temp_directory_path() / "sb_fuzz_seeds";
+  fs::remove_all(work);
+  const std::string skills = (work / "skills").string();
+  sb::testing::WriteTinySkillsFor(skills, "walker-hurdle");
+  sb::testing::WriteTinyHrlRun((work / "hrl").string(), "walker-hurdle", skills, "tp-dense");
+  const auto copy = [&](const fs::path& from, const std::string& harness, const std::string& to) {
+    fs::create_directories(out / harness);
+    fs::copy_file(from, out / harness / to, fs::copy_options::overwrite_existing);
+  };
+  const fs::path forward = sb::rl::SkillDir(skills, "walker-forward");
+  copy(forward / sb::rl::kLatestCheckpointFile, "checkpoint", "skill_walker_forward.sbck");
+  copy(work / "hrl" / sb::rl::kLatestCheckpointFile, "checkpoint", "hrl_walker_hurdle.sbck");
+  copy(forward / sb::rl::kRunConfigFile, "config", "skill_config.toml");
+  copy(work / "hrl" / sb::rl::kRunConfigFile, "config", "hrl_config.toml");
+
+  const sb::env::EnvSpec spec = sb::tasks::FindTask("walker-forward").spec({});
+  sb::rl::InitiationSet set = sb::rl::MakeInitiationSet(spec, 0.0, 0.5);
+  for (int episode = 0; episode < 2; ++episode) {
+    Eigen::MatrixXd obs(spec.obs_dim, 4 + episode);
+    for (int k = 0; k < obs.size(); ++k) obs.data()[k] = 0.25 * k - episode;
+    sb::rl::AddEpisode(obs, &set);
+  }
+  set.episodes_run = 3;
+  fs::create_directories(out / "initiation_set");
+  sb::rl::WriteInitiationSet((out / "initiation_set" / "walker_forward.sbis").string(), set);
+  fs::remove_all(work);
+  return 0;
+}
