@@ -19,7 +19,24 @@ int main(int argc, char** argv) {
   fs::remove_all(work);
   const std::string skills = (work / "skills").string();
   sb::testing::WriteTinySkillsFor(skills, "walker-hurdle");
-  sb::testing::WriteTinyHrlRun((work / "hrl").string(), "walker-hurdle", skills, "tp-dense");
+  {
+    // as sb::testing::WriteTinyHrlRun, with small predictors too (96 hidden units make 600 KB)
+    const fs::path run = work / "hrl";
+    fs::create_directories(run);
+    sb::app::HrlRunConfig config{.task = "walker-hurdle",
+                                 .skills_dir = skills,
+                                 .hrl = sb::testing::TinyHrlConfig("tp-dense")};
+    config.hrl.proximity.hidden_size = 8;
+    config.hrl.buffer_capacity = 16;
+    const sb::env::EnvSpec spec = sb::tasks::FindTask(config.task).spec({});
+    const sb::app::LoadedSkills loaded = sb::app::LoadSkillsFor(spec, skills, false);
+    sb::rl::HrlTrainer trainer(
+        config.hrl, [&](int) { return sb::app::MakeHrlWorkerParts(config.task, loaded); },
+        std::vector<Eigen::MatrixXd>{});
+    sb::WriteFileAtomic((run / sb::rl::kRunConfigFile).string(),
+                        sb::app::FormatHrlRunConfig(config));
+    trainer.SaveCheckpoint((run / sb::rl::kLatestCheckpointFile).string());
+  }
   const auto copy = [&](const fs::path& from, const std::string& harness, const std::string& to) {
     fs::create_directories(out / harness);
     fs::copy_file(from, out / harness / to, fs::copy_options::overwrite_existing);
