@@ -3,7 +3,8 @@
 # loader, the checkpoint readers (skill and HRL), the initiation-set reader and the config
 # (TOML subset and --set) parser. Usage: scripts/fuzz.sh [seconds per harness, default 60]
 # [harness...] where a harness is the NAME of tests/fuzz/NAME_fuzz.cc.
-# Builds into build-fuzz/, seeds each harness from tests/fuzz/corpus/<harness>, keeps the grown
+# Builds into build-fuzz/, seeds each harness from tests/fuzz/corpus/<harness> (the URDF harness
+# also from robots/ and tests/data/robots), keeps the grown
 # corpus in build-fuzz/corpus/<harness> and any crash, hang or OOM input in build-fuzz/artifacts/.
 # Prints one line per harness: executions, corpus size, crashes. Exits 1 if any harness failed.
 set -euo pipefail
@@ -53,11 +54,21 @@ if [ ! -s "$seeds/checkpoint/skill_walker_forward.sbck" ]; then
   "$build/make_fuzz_seeds" "$seeds"
 fi
 
-# meshes the URDF seeds name (meshes/<file>), from the test robots
+# URDF seeds: the hand-written ones in tests/fuzz/corpus/urdf, plus the robots and the test robots
+# as they are now (Jaco's mesh names pointed at a small OBJ, so an execution reads no 50 KB mesh);
+# their meshes are copied where relative mesh paths (meshes/<file>) resolve
 mesh_dir=$build/fuzz_meshes
-mkdir -p "$mesh_dir/meshes"
+mkdir -p "$mesh_dir/meshes" "$build/seeds/urdf"
 cp "$root"/tests/data/robots/arm6/meshes/* "$root"/tests/data/robots/quad/meshes/* "$mesh_dir/meshes/"
 export SB_FUZZ_MESH_DIR=$mesh_dir
+cp "$seeds"/urdf/* "$root"/robots/walker2d/walker2d.urdf "$root"/tests/data/robots/*/*.urdf \
+  "$build/seeds/urdf/"
+sed 's|meshes/jaco_link_[a-z0-9_]*\.obj|meshes/calf.obj|g' "$root/robots/jaco/jaco.urdf" \
+  >"$build/seeds/urdf/jaco.urdf"
+for h in checkpoint initiation_set config; do
+  mkdir -p "$build/seeds/$h"
+  cp "$seeds/$h"/* "$build/seeds/$h/"
+done
 
 mkdir -p "$build/artifacts"
 failed=0
@@ -69,7 +80,7 @@ for h in "${harnesses[@]}"; do
   log=$build/fuzz_$h.log
   status=0
   # -timeout: an input taking over 10 s is reported as a hang; -rss_limit_mb: over 2 GB as OOM
-  nice -n 5 "$build/fuzz_$h" "$corpus" "$seeds/$h" -max_total_time="$seconds" -timeout=10 \
+  nice -n 5 "$build/fuzz_$h" "$corpus" "$build/seeds/$h" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=262144 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/${h}-" >"$log" 2>&1 || status=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
