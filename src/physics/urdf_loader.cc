@@ -116,7 +116,6 @@ struct ShapeXml {
 
 struct LinkXml {
   int line = 0;
-  bool has_inertial = false;
   std::vector<ShapeXml> visuals, collisions;
   Surface surface;
 };
@@ -361,10 +360,10 @@ RobotModel LoadUrdfString(const std::string& xml, const std::string& source_name
   model.source_path = source_name;
   if (const char* v = robot->Attribute(ExtName("self_collision").c_str()))
     model.self_collision = ParseBool(v, robot_where, "skillbridge:self_collision");
-  std::optional<bool> fixed_base_request = options.fixed_base;
+  std::optional<bool> fixed_base_request;  // the file's, then the caller's, which wins
   if (const char* v = robot->Attribute(ExtName("fixed_base").c_str()))
-    if (!fixed_base_request)
-      fixed_base_request = ParseBool(v, robot_where, "skillbridge:fixed_base");
+    fixed_base_request = ParseBool(v, robot_where, "skillbridge:fixed_base");
+  if (options.fixed_base) fixed_base_request = options.fixed_base;
   bool renamed = false;  // whether the strict pass rewrote the document for urdfdom
 
   // strict pass: links
@@ -377,7 +376,6 @@ RobotModel LoadUrdfString(const std::string& xml, const std::string& source_name
     LinkXml info;
     info.line = e->Row();
     if (const TiXmlElement* inertial = e->FirstChildElement("inertial")) {
-      info.has_inertial = true;
       const Where in_where(source_name, inertial, std::string("link '") + name + "'");
       const TiXmlElement* mass = inertial->FirstChildElement("mass");
       if (!mass || !mass->Attribute("value")) in_where.Fail("<inertial>: missing <mass value=...>");

@@ -355,6 +355,18 @@ TEST_CASE("urdf dialects: the base") {
             Link("body") + "\n" + Link("arm") + "\n" + Hinge("j", "body", "arm") + "\n</robot>",
         "stated.urdf");
     CHECK(m.fixed_base);
+    UrdfOptions floating;
+    floating.fixed_base = false;  // the caller's option wins over the file
+    const RobotModel f = LoadUrdfString(
+        "<robot name=\"r\" xmlns:skillbridge=\"https://skillbridge.dev/urdf\" "
+        "skillbridge:fixed_base=\"true\">\n" +
+            Link("body") + "\n" + Link("arm") + "\n" + Hinge("j", "body", "arm") + "\n</robot>",
+        "stated.urdf", ".", floating);
+    CHECK_FALSE(f.fixed_base);
+    CHECK(Has(ErrorOf("<robot name=\"r\" xmlns:skillbridge=\"https://skillbridge.dev/urdf\" "
+                      "skillbridge:fixed_base=\"maybe\">\n" +
+                      Link("body") + "\n</robot>"),
+              "value 'maybe'"));
   }
   SUBCASE("'world' cannot float") {
     UrdfOptions floating;
