@@ -12,5 +12,9 @@ nice -n 5 cmake --build "$build" -j2
 # halt on the first report of either sanitizer, so ctest sees a failure, with a stack
 export ASAN_OPTIONS=abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# why: Debian's libOSMesa keeps a few allocations of OSMesaMakeCurrent until exit (47, 4.7 KB in
+# test_render); a leak anywhere else still fails
+printf 'leak:libOSMesa.so\n' >"$build/lsan_suppressions.txt"
+export LSAN_OPTIONS=suppressions=$build/lsan_suppressions.txt
 cd "$build"
 nice -n 5 ctest --output-on-failure "$@"
