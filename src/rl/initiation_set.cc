@@ -191,15 +191,21 @@ InitiationSet ParseInitiationSet(const std::string& source, const std::string& b
   set.task_version = static_cast<int>(in.Read<uint32_t>("task_version"));
   const uint32_t num_groups = in.Read<uint32_t>("groups");
   in.Need(static_cast<uint64_t>(num_groups) * 8, "groups");
-  int start = 0;
+  // why: the sizes are summed in 64 bits and bounded, so a corrupt file cannot overflow them
+  // (found by tests/fuzz: regressions/initiation_set_group_size_overflow.sbis)
+  constexpr int64_t kMaxObsDim = 1 << 20;
+  int64_t start = 0;
   for (uint32_t i = 0; i < num_groups; ++i) {
     env::ObsGroup g;
     g.name = in.ReadString("groups");
-    g.size = static_cast<int>(in.Read<uint32_t>("groups"));
-    if (g.name.empty() || g.size <= 0)
-      Fail(source, "groups", "group " + std::to_string(i) + " has an empty name or size 0");
-    g.start = start;
-    start += g.size;
+    const uint32_t size = in.Read<uint32_t>("groups");
+    if (g.name.empty() || size == 0 || size > kMaxObsDim || start + size > kMaxObsDim)
+      Fail(source, "groups",
+           "group " + std::to_string(i) + " has an empty name, size 0, or sizes past " +
+               std::to_string(kMaxObsDim) + " in all");
+    g.size = static_cast<int>(size);
+    g.start = static_cast<int>(start);
+    start += size;
     set.groups.push_back(g);
   }
   set.obs_dim = static_cast<int>(in.Read<uint32_t>("obs_dim"));

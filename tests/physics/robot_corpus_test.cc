@@ -3,6 +3,8 @@
 // mesh extents. Each is then simulated briefly, so Bullet accepts what the loader produced.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -61,14 +63,21 @@ void CheckBounds(const Shape& shape, const Vec3& lo, const Vec3& hi) {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Steps a robot placed 5 m up with no floor. A floating robot falls freely: with no contact and
-// uniform gravity its joints stay still, and semi-implicit Euler moves the centre of mass by
-// g dt^2 n (n + 1) / 2 after n substeps. A fixed base stays where it was put.
+// Steps a robot placed 5 m up with no floor, each limited joint moved into its range (a joint
+// zero outside it would be pushed back by the soft limit). A floating robot falls freely: with no
+// contact and uniform gravity its joints stay still, and semi-implicit Euler moves the centre of
+// mass by g dt^2 n (n + 1) / 2 after n substeps. A fixed base stays where it was put.
 void CheckSimulates(const RobotModel& model) {
   Simulation sim;
   Pose X_WBase;
   X_WBase.p = Vec3(0, 0, 5);
   sim.AddRobot(model, X_WBase);
+  Eigen::VectorXd q = sim.qpos();  // the joints in dof_joints order
+  for (size_t d = 0; d < model.dof_joints.size(); ++d) {
+    const JointSpec& j = model.joints[model.dof_joints[d]];
+    if (j.limited) q[d] = std::clamp(q[d], j.lower, j.upper);
+  }
+  sim.SetRobotState(q, Eigen::VectorXd::Zero(sim.nv()));
   const Vec3 com0 = sim.CenterOfMass();
   const int n = 100;
   for (int k = 0; k < n; ++k) REQUIRE(sim.Substep());

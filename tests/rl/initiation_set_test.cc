@@ -188,6 +188,12 @@ TEST_CASE("initiation set: a set for another task, version or layout is refused"
         "f.sbis: field 'groups': value 'joint:4,acc:2': expected 'joint:4,acc:2,curb:2'");
 }
 
+TEST_CASE("initiation set: group sizes that would overflow are refused (fuzz regression)") {
+  const std::string path = std::string(SB_SOURCE_DIR) +
+                           "/tests/fuzz/regressions/initiation_set_group_size_overflow.sbis";
+  CHECK_THROWS_WITH_AS(ReadInitiationSet(path), doctest::Contains("field 'groups'"), InputError);
+}
+
 TEST_CASE("initiation set: a missing file names the path") {
   CHECK_THROWS_WITH_AS(ReadInitiationSet("/nonexistent/x.sbis"),
                        doctest::Contains("/nonexistent/x.sbis"), InputError);
