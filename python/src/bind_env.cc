@@ -16,20 +16,6 @@
 namespace sb::py {
 namespace {
 
-const char* JointTypeName(physics::JointType type) {
-  switch (type) {
-    case physics::JointType::kFixed:
-      return "fixed";
-    case physics::JointType::kRevolute:
-      return "revolute";
-    case physics::JointType::kContinuous:
-      return "continuous";
-    case physics::JointType::kPrismatic:
-      return "prismatic";
-  }
-  return "unknown";
-}
-
 // Marks the env busy for the duration of a call. why: the GIL is released while C++ steps, so
 // another Python thread could otherwise step or close the same env at once.
 class BusyGuard {
@@ -165,7 +151,7 @@ class PyEnv {
       const physics::JointSpec& js = model.joints[j];
       pyb::dict d;
       d["name"] = js.name;
-      d["type"] = JointTypeName(js.type);
+      d["type"] = physics::JointTypeName(js.type);
       d["limited"] = js.limited;
       d["lower"] = js.lower;
       d["upper"] = js.upper;

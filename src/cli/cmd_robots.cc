@@ -18,20 +18,6 @@
 namespace sb::cli {
 namespace {
 
-const char* JointTypeName(physics::JointType t) {
-  switch (t) {
-    case physics::JointType::kFixed:
-      return "fixed";
-    case physics::JointType::kRevolute:
-      return "revolute";
-    case physics::JointType::kContinuous:
-      return "continuous";
-    case physics::JointType::kPrismatic:
-      return "prismatic";
-  }
-  return "?";
-}
-
 std::vector<std::string> RobotFiles() {
   std::vector<std::string> files;
   const std::filesystem::path dir = RepoPath("robots");
@@ -62,7 +48,7 @@ nlohmann::json Describe(const physics::RobotModel& m) {
   robot["joints"] = nlohmann::json::array();
   for (int d : m.dof_joints) {
     const auto& j = m.joints[d];
-    nlohmann::json joint = {{"name", j.name},         {"type", JointTypeName(j.type)},
+    nlohmann::json joint = {{"name", j.name},         {"type", physics::JointTypeName(j.type)},
                             {"limited", j.limited},   {"damping", j.damping},
                             {"armature", j.armature}, {"ref", j.ref}};
     if (j.limited) joint["range"] = {j.lower, j.upper};
@@ -92,9 +78,9 @@ void PrintTable(const physics::RobotModel& m) {
       range << std::setprecision(4) << "[" << j.lower << ", " << j.upper << "]";
     else
       range << "unlimited";
-    std::cout << "    " << std::setw(20) << j.name << std::setw(12) << JointTypeName(j.type)
-              << std::setw(22) << range.str() << std::setw(9) << std::setprecision(3) << j.damping
-              << std::setw(10) << j.armature
+    std::cout << "    " << std::setw(20) << j.name << std::setw(12)
+              << physics::JointTypeName(j.type) << std::setw(22) << range.str() << std::setw(9)
+              << std::setprecision(3) << j.damping << std::setw(10) << j.armature
               << (j.actuator ? std::to_string(static_cast<int>(j.actuator->gear)) : "-") << "\n";
   }
   std::cout << "  links with mass:\n";

@@ -2,6 +2,20 @@
 
 namespace sb::physics {
 
+const char* JointTypeName(JointType type) {
+  switch (type) {
+    case JointType::kFixed:
+      return "fixed";
+    case JointType::kRevolute:
+      return "revolute";
+    case JointType::kContinuous:
+      return "continuous";
+    case JointType::kPrismatic:
+      return "prismatic";
+  }
+  return "unknown";
+}
+
 int RobotModel::LinkIndex(const std::string& link_name) const {
   for (size_t i = 0; i < links.size(); ++i)
     if (links[i].name == link_name) return static_cast<int>(i);

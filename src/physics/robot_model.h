@@ -10,6 +10,8 @@
 namespace sb::physics {
 
 enum class JointType { kFixed, kRevolute, kContinuous, kPrismatic };
+// URDF's name of the type: "fixed", "revolute", "continuous", "prismatic".
+const char* JointTypeName(JointType type);
 
 struct LinkSpec {
   std::string name;
