@@ -4,7 +4,7 @@
 # in its site directory, so that `import skillbridge` works without PYTHONPATH (docs/python.md).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
+build=$(realpath -m "${1:-$root/build}")  # absolute: the .pth below names it
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$(nproc)"
 if [[ -d $build/python/skillbridge && -x /usr/bin/python3 ]]; then
