@@ -142,6 +142,34 @@ skill_current() {
   [[ $(python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("task_version", 0))' "$file") == "$(task_version "$task")" ]]
 }
 
+# The train-skill command a run is trained with, as reached.json records it.
+run_command() {
+  local name=$1 task=$2 algo=$3 steps=$4 settings=$5 init=$6
+  local command="skillbridge train-skill --task $task --algo $algo --steps $steps --workers $WORKERS --seed 1 --run runs/$name --checkpoint-every 5"
+  [[ $settings != - ]] && command+=" --set $settings"
+  [[ $init != - ]] && command+=" --init-from $init"
+  echo "$command (in chunks: --max-iterations $CHUNK --resume; scripts/train_primitives.sh)"
+}
+
+# Copies a run's checkpoint, config and progress into robots/<robot>/skills/<task>/ with
+# reached.json or not_reached.json (RECORD) from the 100-episode evaluations, then collects its
+# initiation sets.
+install_skill() {
+  local name=$1 task=$2 algo=$3 steps=$4 settings=$5 init=$6 record=$7 full=$8 full_det=$9
+  local note=${10:-}
+  local dir=$RUNS_DIR/$name skill
+  skill=$root/robots/$(robot_of "$task")/skills/$task
+  local seed=1
+  [[ $settings =~ (^|,)seed=([0-9]+) ]] && seed=${BASH_REMATCH[2]}
+  mkdir -p "$skill"
+  rm -f "$skill/reached.json" "$skill/not_reached.json"
+  cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
+  SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/$record" "$dir" "$task" \
+    "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" \
+    "$(run_command "$name" "$task" "$algo" "$steps" "$settings" "$init")$note" "$full" "$full_det"
+  collect_sets "$name" "$task" "$dir" "$skill"
+}
+
 # train_one name task algo steps lo hi role settings init_from
 train_one() {
   local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6 role=$7 settings=${8:--} init=${9:--}
@@ -157,12 +185,6 @@ train_one() {
   [[ -f $dir/DONE && $(cut -d' ' -f1 "$dir/DONE") == "steps=$steps" ]] && return 0
   rm -f "$dir/DONE"
   mkdir -p "$dir"
-  local seed=1
-  [[ $settings =~ (^|,)seed=([0-9]+) ]] && seed=${BASH_REMATCH[2]}
-  local command="skillbridge train-skill --task $task --algo $algo --steps $steps --workers $WORKERS --seed 1 --run runs/$name --checkpoint-every 5"
-  [[ $settings != - ]] && command+=" --set $settings"
-  [[ $init != - ]] && command+=" --init-from $init"
-  command+=" (in chunks: --max-iterations $CHUNK --resume; scripts/train_primitives.sh)"
   while true; do
     local resume=() init_args=()
     if [[ -f $dir/config.toml ]]; then
@@ -212,15 +234,9 @@ train_one() {
           log "$name: criterion reached at $env_steps env steps (comparison run: not installed)"
           return 0
         fi
-        local skill=$root/robots/$(robot_of "$task")/skills/$task
-        mkdir -p "$skill"
-        rm -f "$skill/not_reached.json"
-        cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
-        SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/reached.json" "$dir" "$task" \
-          "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" "$command" \
+        log "$name: criterion reached at $env_steps env steps; installing it"
+        install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
           "$full_json" "$full_det"
-        log "$name: criterion reached at $env_steps env steps; installed in $skill"
-        collect_sets "$name" "$task" "$dir" "$skill"
         return 0
       fi
     fi
@@ -322,22 +338,11 @@ case ${1:-start} in
     dir=$RUNS_DIR/$name
     [[ -f $dir/latest.sbck ]] || { echo "$dir has no checkpoint" >&2; exit 2; }
     alive "$dir/pid" && { echo "$name is training; stop it first" >&2; exit 2; }
-    skill=$root/robots/$(robot_of "$task")/skills/$task
     full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json)
     full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json)
-    mkdir -p "$skill"
-    rm -f "$skill/reached.json"
-    cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
-    command="skillbridge train-skill --task $task --algo $algo --steps $steps --workers $WORKERS --seed 1 --run runs/$name --checkpoint-every 5"
-    [[ $settings != - ]] && command+=" --set $settings"
-    [[ $init != - ]] && command+=" --init-from $init"
-    command+=" (in chunks: --max-iterations $CHUNK --resume; scripts/train_primitives.sh), stopped before its criterion"
-    seed=1
-    [[ $settings =~ (^|,)seed=([0-9]+) ]] && seed=${BASH_REMATCH[2]}
-    SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/not_reached.json" "$dir" "$task" \
-      "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" "$command" "$full" "$full_det"
-    collect_sets "$name" "$task" "$dir" "$skill"
-    echo "installed $dir in $skill with not_reached.json"
+    install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" not_reached.json \
+      "$full" "$full_det" ", stopped before its criterion"
+    echo "installed $dir in robots/$(robot_of "$task")/skills/$task with not_reached.json"
     ;;
   stop)
     touch "$RUNS_DIR/STOP"

@@ -13,6 +13,7 @@ namespace {
 // MuJoCo's bounds on impedance and its smallest value (mjMINIMP, mjMAXIMP, mjMINVAL).
 constexpr double kMinImp = 0.0001, kMaxImp = 0.9999, kMinVal = 1e-15;
 constexpr int kMaxSweeps = 200;  // projected Gauss-Seidel on at most a few rows
+constexpr int kMaxChain = 64;    // moving joints on one link's path to the base (mass-matrix path)
 
 }  // namespace
 
@@ -50,11 +51,12 @@ JointSpaceTerms::JointSpaceTerms(btMultiBody* body, std::vector<JointSpaceDof> d
                         (link.m_jointType == btMultibodyLink::eRevolute ||
                          link.m_jointType == btMultibodyLink::ePrismatic ||
                          link.m_jointType == btMultibodyLink::eFixed);
+    int depth = 0;
+    for (int k = l; k >= 0; k = body->getLink(k).m_parent) depth += body->getLink(k).m_dofCount;
+    mass_matrix_path_ = mass_matrix_path_ && depth <= kMaxChain;
   }
   mass_.resize(n_, n_);
   mass_plus_.resize(n_, n_);
-  jv_.resize(3, n_);
-  jw_.resize(3, n_);
   llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
   unit_n_ = Eigen::VectorXd::Zero(n_);
   rows_.reserve(2 * dofs_.size());
@@ -97,13 +99,13 @@ void JointSpaceTerms::ComputeMassMatrix() {
     int index;
     Eigen::Vector3d w, v;  // the joint's angular and linear COM-velocity Jacobian columns
   };
-  Column chain[64];
+  Column chain[kMaxChain];
   for (int l = 0; l < num_links; ++l) {
     const btMultibodyLink& link = body_->getLink(l);
     const btTransform& X_WL = link.m_cachedWorldTransform;  // COM frame of the link
     const btVector3 p_l = X_WL.getOrigin();
     int depth = 0;
-    for (int k = l; k >= 0 && depth < 64; k = body_->getLink(k).m_parent) {
+    for (int k = l; k >= 0; k = body_->getLink(k).m_parent) {
       const btMultibodyLink& joint = body_->getLink(k);
       if (joint.m_dofCount == 0) continue;
       const btMatrix3x3& R = joint.m_cachedWorldTransform.getBasis();

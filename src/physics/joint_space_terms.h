@@ -91,7 +91,7 @@ class JointSpaceTerms {
   // why: with a fixed base and one-dof joints, M itself is cheaper than n articulated-body
   // passes; K = (M + A)^-1 M and (M + A)^-1 then come from one Cholesky factorisation
   bool mass_matrix_path_ = false;
-  Eigen::MatrixXd mass_, mass_plus_, jv_, jw_;  // (n_ x n_), (3 x n_)
+  Eigen::MatrixXd mass_, mass_plus_;  // (n_ x n_)
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd unit_n_;
   // soft limits: the violated rows of one substep (sized once)

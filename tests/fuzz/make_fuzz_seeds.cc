@@ -33,8 +33,12 @@ int main(int argc, char** argv) {
     sb::rl::HrlTrainer trainer(
         config.hrl, [&](int) { return sb::app::MakeHrlWorkerParts(config.task, loaded); },
         std::vector<Eigen::MatrixXd>{});
+    // why: the seed is a parser input shipped with the repository, so it names no path of this
+    // machine (the trainer above already loaded the temporary skills)
+    sb::app::HrlRunConfig seed_config = config;
+    seed_config.skills_dir = "robots/walker2d/skills";
     sb::WriteFileAtomic((run / sb::rl::kRunConfigFile).string(),
-                        sb::app::FormatHrlRunConfig(config));
+                        sb::app::FormatHrlRunConfig(seed_config));
     trainer.SaveCheckpoint((run / sb::rl::kLatestCheckpointFile).string());
   }
   const auto copy = [&](const fs::path& from, const std::string& harness, const std::string& to) {
