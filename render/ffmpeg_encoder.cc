@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +43,45 @@ std::string MakeTempFile(const std::string& base, int* fd) {
   *fd = ::mkostemp(name.data(), O_CLOEXEC);
   if (*fd < 0) throw InputError(base + ": cannot create a temporary file: " + std::strerror(errno));
   return name;
+}
+
+// Whether an MP4 file is whole: its top-level boxes (32-bit or 64-bit sizes) tile the file
+// exactly and include the movie header. ffmpeg can exit 0 after a failed write on a full disk,
+// leaving a truncated file; this catches it without another process.
+bool Mp4BoxesComplete(const std::string& path, std::string* why) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    *why = std::string("cannot read it back: ") + std::strerror(errno);
+    return false;
+  }
+  std::error_code ec;
+  const uint64_t size = std::filesystem::file_size(path, ec);
+  uint64_t pos = 0;
+  bool has_moov = false;
+  while (pos < size) {
+    unsigned char header[16];
+    if (size - pos < 8 || std::fseek(f, static_cast<long>(pos), SEEK_SET) != 0 ||
+        std::fread(header, 1, 8, f) != 8)
+      break;
+    uint64_t box = (uint64_t{header[0]} << 24) | (uint64_t{header[1]} << 16) |
+                   (uint64_t{header[2]} << 8) | header[3];
+    if (box == 1) {  // a 64-bit size follows the type
+      if (std::fread(header + 8, 1, 8, f) != 8) break;
+      box = 0;
+      for (int i = 8; i < 16; ++i) box = (box << 8) | header[i];
+    }
+    if (box < 8 || box > size - pos) break;
+    if (std::memcmp(header + 4, "moov", 4) == 0) has_moov = true;
+    pos += box;
+  }
+  std::fclose(f);
+  if (pos != size || !has_moov) {
+    *why = "the file ffmpeg wrote is incomplete (" + std::to_string(pos) + " of " +
+           std::to_string(size) + " bytes in whole boxes" + (has_moov ? "" : ", no movie header") +
+           "; a full disk?)";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -233,6 +273,7 @@ void FfmpegEncoder::Finish() {
     }
     Fail(why.str());
   }
+  if (std::string why; !Mp4BoxesComplete(temp_path_, &why)) Fail(why);
   if (std::rename(temp_path_.c_str(), options_.path.c_str()) != 0) {
     Fail(std::string("cannot rename the temporary file into place: ") + std::strerror(errno));
   }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <ostream>
 
 #include "app/render_episode.h"
@@ -156,6 +157,12 @@ void TrainingVideoRecorder::Log(const std::string& line) {
   *log_ << line + "\n" << std::flush;
 }
 
+void TrainingVideoRecorder::LogFailure(const std::string& line) {
+  // why: a quiet run (no log) hides progress, not lost videos
+  std::lock_guard<std::mutex> lock(mutex_);
+  *(log_ != nullptr ? log_ : &std::cerr) << line + "\n" << std::flush;
+}
+
 void TrainingVideoRecorder::Run() {
   if (options_.nice > 0) {
     const pid_t tid = static_cast<pid_t>(::syscall(SYS_gettid));
@@ -223,7 +230,7 @@ void TrainingVideoRecorder::Record(int iteration, const DriverMaker& make) {
       std::lock_guard<std::mutex> lock(mutex_);
       ++stats_.failed;
     }
-    Log("video: iteration " + std::to_string(iteration) + " failed: " + e.what());
+    LogFailure("video: iteration " + std::to_string(iteration) + " failed: " + e.what());
   }
 }
 

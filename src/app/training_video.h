@@ -113,6 +113,7 @@ class TrainingVideoRecorder {
   void Run();
   void Record(int iteration, const DriverMaker& make);
   void Log(const std::string& line);
+  void LogFailure(const std::string& line);  // also when there is no log
   void Stop(bool cancel);
 
   TrainingVideoOptions options_;
