@@ -10,9 +10,13 @@
 // end the episode. Sparse reward (default): 1 per pick.
 #include "tasks/jaco_pick.h"
 
+#include <algorithm>
+
 #include "env/config.h"
 #include "tasks/jaco_completion.h"
+#include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_pick_logic.h"
+#include "tasks/jaco_scripted_pick.h"
 #include "tasks/jaco_task.h"
 
 namespace sb::tasks {
@@ -31,12 +35,24 @@ Config Resolve(const TaskOptions& options, const char* task) {
   return c;
 }
 
+JacoPickConfig ResolvePick(const TaskOptions& options) {
+  JacoPickConfig c = Resolve<JacoPickConfig>(options, "jaco-pick");
+  if (!(c.demo_start_prob >= 0.0 && c.demo_start_prob <= 1.0))
+    throw InputError("jaco-pick: demo_start_prob " + std::to_string(c.demo_start_prob) +
+                     " must be in [0, 1]");
+  if (c.demo_start_max_steps < 0)
+    throw InputError("jaco-pick: demo_start_max_steps " +
+                     std::to_string(c.demo_start_max_steps) + " must be >= 0");
+  return c;
+}
+
 class JacoPick final : public JacoTask<env::Env> {
  public:
   explicit JacoPick(const TaskOptions& options)
       : JacoTask(JacoPickSpec(options), JacoScene(JacoXml::kPick), /*with_rot=*/true,
                  options.randomize),
-        config_(Resolve<JacoPickConfig>(options, "jaco-pick")) {
+        config_(ResolvePick(options)),
+        kinematics_(world_.sim().robot()) {
     rewards_.pick_reward = config_.pick_reward;
     rewards_.hold_reward = config_.hold_reward;
     rewards_.guide_reward = config_.guide_reward;
@@ -58,7 +74,25 @@ class JacoPick final : public JacoTask<env::Env> {
     AddInitNoise(config_.init_randomness);
     tracker_.ResetBox(&world_, randomize_ ? config_.init_randomness : 0.0,
                       [this](double lo, double hi) { return Uniform(lo, hi); });
-    return PreSteps(config_.random_steps);  // prev_dist is not refreshed after them (7.1)
+    // prev_dist is not refreshed after them (7.1)
+    if (!PreSteps(config_.random_steps)) return false;
+    return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;
+  }
+
+  // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
+  bool MaybeStartAlongDemo() {
+    if (rng_.Uniform(0.0, 1.0) >= config_.demo_start_prob) return true;
+    const int steps = std::min(config_.demo_start_max_steps,
+                               static_cast<int>(rng_.Uniform(0.0, config_.demo_start_max_steps + 1.0)));
+    ScriptedPick demo(kinematics_);
+    Eigen::VectorXd obs = Observe(false);
+    demo.Reset(obs);
+    for (int s = 0; s < steps; ++s) {
+      if (!world_.Simulate(demo.Act(obs))) return false;
+      obs = Observe(false);
+    }
+    tracker_.RestartCounters(world_);
+    return true;
   }
 
   void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
@@ -74,6 +108,7 @@ class JacoPick final : public JacoTask<env::Env> {
   }
 
   JacoPickConfig config_;
+  JacoKinematics kinematics_;
   PickRewardConfig rewards_;
   PickTracker tracker_;
 };
@@ -153,8 +188,7 @@ class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
 }  // namespace
 
 env::EnvSpec JacoPickSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-pick", kVersion,
-                      Resolve<JacoPickConfig>(options, "jaco-pick").max_episode_steps, true);
+  return MakeJacoSpec("jaco-pick", kVersion, ResolvePick(options).max_episode_steps, true);
 }
 std::unique_ptr<env::Env> MakeJacoPick(const TaskOptions& options) {
   return std::make_unique<JacoPick>(options);

@@ -48,6 +48,16 @@ class PickTracker {
     picked_ = false;
     prev_dist_ = (world->HandPos() - box0_).norm();
   }
+  // Starts the episode's bookkeeping afresh from the world as it is (a curriculum start part-way
+  // along a demonstration): counters to zero, not picked, the guide measured from the current
+  // hand-box distance. The hold target keeps the box's reset position.
+  void RestartCounters(const JacoWorld& world) {
+    t_ = 0;
+    hold_ = 0;
+    pick_height_ = 0.0;
+    picked_ = false;
+    prev_dist_ = (world.ObjectPos() - world.HandPos()).norm();
+  }
   // One step after the simulation: the reference's step order (7.1 steps 1-5).
   PickStep Step(const JacoWorld& world, const PickRewardConfig& c);
 

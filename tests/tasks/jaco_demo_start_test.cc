@@ -1,0 +1,75 @@
+// jaco-pick's curriculum over the reset distribution (demo_start_prob): starts part-way along
+// the scripted pick, drawn after the reference's reset so that the reference stream is unchanged.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "common/error.h"
+#include "tasks/jaco_pick.h"
+#include "tests/tasks/task_test_util.h"
+
+namespace sb::tasks {
+namespace {
+
+using testing::Options;
+
+// hand-box distance and box height of a reset, read from the 49-d observation (tasks.md 6)
+struct Start {
+  double distance, box_z;
+};
+Start Observed(const Eigen::VectorXd& obs) {
+  return {(obs.segment<3>(9) - obs.segment<3>(46)).norm(), obs[11]};
+}
+
+TEST_CASE("jaco-pick demo starts: zero demonstration steps leave the reference's reset as it is") {
+  auto reference = MakeJacoPick(Options());
+  auto zero_steps = MakeJacoPick(Options("demo_start_prob=1,demo_start_max_steps=0"));
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    const Eigen::VectorXd a = reference->Reset(seed), b = zero_steps->Reset(seed);
+    CHECK((a.array() == b.array()).all());
+    CHECK(zero_steps->elapsed_steps() == 0);
+  }
+}
+
+TEST_CASE("jaco-pick demo starts: the scripted pick carries the start towards the grasp") {
+  auto reference = MakeJacoPick(Options());
+  auto demo = MakeJacoPick(Options("demo_start_prob=1,demo_start_max_steps=200"));
+  double reference_distance = 0.0, demo_distance = 0.0;
+  int held = 0;  // starts with the box in the hand and off the ground (tasks.md 7.1's test)
+  const int seeds = 40;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    reference_distance += Observed(reference->Reset(seed)).distance / seeds;
+    const Start s = Observed(demo->Reset(seed));
+    demo_distance += s.distance / seeds;
+    held += s.distance < 0.06 && s.box_z > 0.05;
+  }
+  // the arm starts about 0.5 m from the box; the scripted pick lifts the box from about its 150th step on
+  CHECK(reference_distance > 0.3);
+  CHECK(demo_distance < 0.7 * reference_distance);
+  CHECK(held >= 3);
+}
+
+TEST_CASE("jaco-pick demo starts: a start in the hand is a fresh episode, not a windfall") {
+  auto demo = MakeJacoPick(Options("demo_start_prob=1,demo_start_max_steps=200"));
+  for (int seed = 1; seed <= 40; ++seed) {
+    const Start s = Observed(demo->Reset(seed));
+    if (!(s.distance < 0.06 && s.box_z > 0.05)) continue;
+    // holding still: the first step counts as the first held step, with no guide term (the
+    // guide is measured from the start's own distance and stops once picked)
+    const env::StepResult r = demo->Step(Eigen::VectorXd::Zero(9));
+    CHECK(r.info.success == false);
+    CHECK(std::abs(testing::Term(r, "guide")) < 1e-12);
+    return;
+  }
+  FAIL("no start with the box in the hand in 40 seeds");
+}
+
+TEST_CASE("jaco-pick demo starts: values outside their range are refused by name") {
+  CHECK_THROWS_WITH_AS(MakeJacoPick(Options("demo_start_prob=1.5")),
+                       doctest::Contains("demo_start_prob"), InputError);
+  CHECK_THROWS_WITH_AS(MakeJacoPick(Options("demo_start_max_steps=-1")),
+                       doctest::Contains("demo_start_max_steps"), InputError);
+}
+
+}  // namespace
+}  // namespace sb::tasks
