@@ -48,7 +48,7 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # seed=2,num_workers=4 or task.curb_height=0.05; init-from: a checkpoint, relative to the
 # repository, whose policy starts the run ("-" = none): the skill of the previous task version
 # (trained under the previous physics), or the previous stage.
-# walker-jump's curriculum raises the curb's half-height 0.05 -> 0.1 -> 0.15 (stopped after 7 M
+# walker-jump's curriculum raises the curb's half-height 0.05 -> 0.1 -> 0.15 (stopped at 7.6 M
 # steps in session 5), then puts the reference's 0.4 m curb nearer the start (centre 3.5 +- 1 m
 # instead of 7 +- 1.5 m: a jump attempt every ~150 steps instead of ~350) with the reference's
 # batch of 4 x 10000 steps, and ends on the reference's reset distribution (docs/learning_results.md).
