@@ -1,5 +1,6 @@
 #include "render/triangle_mesh.h"
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -121,6 +122,10 @@ TriangleMesh LoadMeshFile(const std::string& path) {
     throw InputError("mesh '" + path + "': file does not exist");
   }
   Assimp::Importer importer;
+  // why: as the physics' mesh loader (src/physics/mesh_loader.cc) and Bullet's and ROS's readers,
+  // keep a Z_UP COLLADA file's axes; assimp would turn it into its Y-up convention, and the
+  // picture would no longer show the collision shape
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
                 aiProcess_PreTransformVertices | aiProcess_SortByPType);
