@@ -31,7 +31,8 @@
 # episode in progress and refuses (train-skill exits non-zero, the driver stops and logs it)
 # if the task version or the replayed observation differs.
 set -uo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+# the driver runs a snapshot of this file (below), so it is told where the repository is
+root=${TRAIN_PRIMITIVES_ROOT:-$(cd "$(dirname "$0")/.." && pwd)}
 SB=${SB:-$root/build/skillbridge}
 RUNS_DIR=${RUNS_DIR:-$root/runs}
 CHUNK=${CHUNK:-25}
@@ -329,7 +330,11 @@ case ${1:-start} in
     fi
     [[ -x $SB ]] || { echo "no skillbridge binary at $SB (set SB=...)" >&2; exit 1; }
     rm -f "$RUNS_DIR/STOP"
-    nohup setsid bash "$0" --driver >>"$driver_log" 2>&1 </dev/null &
+    # why: bash reads a script as it runs it, so editing this file under a running driver would
+    # change what it executes; the driver runs a copy taken now
+    cp "$0" "$RUNS_DIR/driver_snapshot.sh"
+    TRAIN_PRIMITIVES_ROOT=$root nohup setsid bash "$RUNS_DIR/driver_snapshot.sh" --driver \
+      >>"$driver_log" 2>&1 </dev/null &
     echo $! >"$driver_pid_file"
     echo "driver started (pid $!), log $driver_log"
     ;;
