@@ -2,6 +2,7 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 #include "common/atomic_file.h"
@@ -271,6 +272,16 @@ Eigen::VectorXd CheckpointReader::GetDoubles(const std::string& name,
 }
 
 double CheckpointReader::GetDouble(const std::string& name) const { return GetDoubles(name, 1)[0]; }
+
+Eigen::VectorXd CheckpointReader::GetFiniteDoubles(const std::string& name,
+                                                   int64_t expected_count) const {
+  Eigen::VectorXd out = GetDoubles(name, expected_count);
+  for (Eigen::Index i = 0; i < out.size(); ++i)
+    if (!std::isfinite(out[i]))
+      Fail(name, "element " + std::to_string(i) + " is " + std::to_string(out[i]) +
+                     ": the network's parameters are not finite (a diverged update?)");
+  return out;
+}
 
 namespace {
 template <class T>

@@ -73,6 +73,8 @@ class CheckpointReader {
   std::vector<uint64_t> GetU64s(const std::string& name, int64_t expected_count = -1) const;
   double GetDouble(const std::string& name) const;
   Eigen::VectorXd GetDoubles(const std::string& name, int64_t expected_count = -1) const;
+  // GetDoubles for values that must be finite (network parameters): names the first NaN or inf.
+  Eigen::VectorXd GetFiniteDoubles(const std::string& name, int64_t expected_count = -1) const;
 
   // Throws "<file>: field '<name>': value '<actual>': expected '<expected>'" unless equal.
   void ExpectString(const std::string& name, const std::string& expected) const;

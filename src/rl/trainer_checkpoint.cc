@@ -8,6 +8,9 @@
 //   worker.<w>.{rng,started,episode_seed,actions,episode,obs}
 //   counters.{iteration,env_steps,wall_s}
 
+#include <cmath>
+#include <utility>
+
 #include "common/error.h"
 #include "rl/checkpoint.h"
 #include "rl/checkpoint_fields.h"
@@ -32,6 +35,18 @@ std::string WorkerKey(int w, const char* field) {
 }  // namespace
 
 void Trainer::SaveCheckpoint(const std::string& path) const {
+  // why: a diverged update must not replace the last good checkpoint with one that cannot act
+  const std::pair<const char*, const Eigen::VectorXd*> parameters[] = {
+      {"policy.pi.params", &ac_.pi().params()},
+      {"policy.logstd", &ac_.logstd()},
+      {"policy.vf.params", &ac_.vf().params()}};
+  for (const auto& [name, values] : parameters)
+    for (Eigen::Index i = 0; i < values->size(); ++i)
+      if (!std::isfinite((*values)[i]))
+        throw InputError(path + ": not written: field '" + name + "' element " +
+                         std::to_string(i) + " is " + std::to_string((*values)[i]) +
+                         " after iteration " + std::to_string(iteration_) +
+                         " (a diverged update?); training stops and the previous checkpoint is kept");
   CheckpointWriter out;
   out.PutString("kind", "rl-trainer");
   PutEnvLayout(spec_, &out);
@@ -122,9 +137,9 @@ ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spe
   in.ExpectStrings("policy.pi.activations", ActivationNames(ac.pi()));
   in.ExpectInts("policy.vf.layer_sizes", ToI64(ac.vf().layer_sizes()));
   in.ExpectStrings("policy.vf.activations", ActivationNames(ac.vf()));
-  ac.mutable_pi().SetParams(in.GetDoubles("policy.pi.params", ac.pi().num_params()));
-  ac.mutable_logstd() = in.GetDoubles("policy.logstd", ac.act_dim());
-  ac.mutable_vf().SetParams(in.GetDoubles("policy.vf.params", ac.vf().num_params()));
+  ac.mutable_pi().SetParams(in.GetFiniteDoubles("policy.pi.params", ac.pi().num_params()));
+  ac.mutable_logstd() = in.GetFiniteDoubles("policy.logstd", ac.act_dim());
+  ac.mutable_vf().SetParams(in.GetFiniteDoubles("policy.vf.params", ac.vf().num_params()));
   for (size_t k = 0; k < ac.normalizer().groups().size(); ++k) {
     const std::string key = "normalizer." + ac.normalizer().groups()[k].name;
     RunningMeanStd& s = ac.mutable_normalizer().mutable_stats()[k];
@@ -174,9 +189,9 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   in.ExpectString("optimizer.kind", config_.algorithm == "ppo" ? "adam-all" : "adam-vf");
 
   // read everything before changing anything, so a bad field leaves the trainer intact
-  const Eigen::VectorXd pi = in.GetDoubles("policy.pi.params", ac_.pi().num_params());
-  const Eigen::VectorXd logstd = in.GetDoubles("policy.logstd", ac_.act_dim());
-  const Eigen::VectorXd vf = in.GetDoubles("policy.vf.params", ac_.vf().num_params());
+  const Eigen::VectorXd pi = in.GetFiniteDoubles("policy.pi.params", ac_.pi().num_params());
+  const Eigen::VectorXd logstd = in.GetFiniteDoubles("policy.logstd", ac_.act_dim());
+  const Eigen::VectorXd vf = in.GetFiniteDoubles("policy.vf.params", ac_.vf().num_params());
   std::vector<RunningMeanStd> stats = ac_.normalizer().stats();
   for (size_t k = 0; k < stats.size(); ++k) {
     const std::string key = "normalizer." + ac_.normalizer().groups()[k].name;
