@@ -1,0 +1,33 @@
+"""The sweep and report tools (scripts/sweep, scripts/report; docs/sweeps.md).
+
+spec      the sweep file: parsing, checks, errors naming file and line, the grid, shards
+tasks     the binary's task list (skillbridge tasks --json), primitives and their skills
+cells     one cell on disk: its directory, state, progress, atomic writes
+runner    running cells in parallel, resuming, evaluating
+status    `scripts/sweep --status`
+paper     the paper's Tables 1 and 2
+tables    the report's Markdown tables
+curves    Figures 4 and 5 (progress.csv)
+pca       Figure 6 (initiation sets and transition trajectories)
+"""
+import os
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def binary():
+    """The skillbridge binary: $SB, or build/skillbridge under the repository root."""
+    return os.environ.get("SB") or os.path.join(ROOT, "build", "skillbridge")
+
+
+def shown_path(path):
+    """A path as written in reports and messages: relative to the repository when inside it,
+    otherwise as given (never made absolute)."""
+    full = os.path.abspath(path)
+    if full == ROOT or full.startswith(ROOT + os.sep):
+        return os.path.relpath(full, ROOT)
+    return path
+
+
+class SweepError(Exception):
+    """Bad input; the message names the file, line and field."""

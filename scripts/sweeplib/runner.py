@@ -1,0 +1,251 @@
+"""Runs the cells of a sweep (or of one shard) in parallel, resuming what an interruption left.
+
+A cell is `skillbridge train` (with --resume when its run has a checkpoint) and then
+`skillbridge eval --json` into eval.json. Finished cells (eval.json) are skipped; failed ones are
+tried again. SIGINT/SIGTERM stop the sweep: the training processes get SIGTERM, finish their
+iteration, write a checkpoint and exit, and the next `scripts/sweep FILE` continues them.
+"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor, wait, FIRST_COMPLETED
+
+from . import SweepError, shown_path
+from . import cells as C
+from . import status as S
+from .spec import shard as shard_cells
+from .tasks import HRL_METHODS, load_tasks, missing_primitives, skills_dir
+
+
+def machine():
+    model = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return {"cpus": os.cpu_count(), "cpu_model": model}
+
+
+def default_jobs(sweep):
+    return sweep.jobs or max(1, (os.cpu_count() or 1) // sweep.workers)
+
+
+def record_sweep(sweep):
+    """Writes OUT/sweep.json, merging the grid with one already there (a grid may grow: more
+    tasks, methods or seeds); settings that change results must be the same."""
+    os.makedirs(sweep.out, exist_ok=True)
+    path = os.path.join(sweep.out, "sweep.json")
+    new = sweep.record()
+    new["jobs"] = default_jobs(sweep)
+    old = C.read_json(path)
+    if old:
+        for key, value in sweep.settings().items():
+            if key == "steps":
+                for t, n in value.items():
+                    if t in old.get("steps", {}) and old["steps"][t] != n:
+                        raise SweepError(
+                            f"{shown_path(path)}: field 'steps.{t}': value {old['steps'][t]}: "
+                            f"the sweep file {shown_path(sweep.path)} says {n}; cells of one "
+                            f"directory share their budget (use another out)")
+                value = {**old.get("steps", {}), **value}
+            elif old.get(key) != value:
+                raise SweepError(f"{shown_path(path)}: field '{key}': value {old.get(key)!r}: "
+                                 f"the sweep file {shown_path(sweep.path)} says {value!r} "
+                                 f"(use another out, or the same settings)")
+            new[key] = value
+        for key in ("tasks", "methods", "seeds"):
+            new[key] = old.get(key, []) + [v for v in new[key] if v not in old.get(key, [])]
+    C.write_json(path, new)
+
+
+class Runner:
+    def __init__(self, sweep, sb, shard=(1, 1), jobs=None, status_every=60.0, out=print):
+        self.sweep, self.sb, self.shard = sweep, sb, shard
+        self.jobs = jobs or default_jobs(sweep)
+        self.status_every = status_every
+        self.out = out
+        self.stop = threading.Event()
+        self.procs = {}
+        self.locks = {}
+        self.lock = threading.Lock()
+        self.specs = load_tasks(sb)
+
+    def log(self, text):
+        with self.lock:
+            self.out(f"[{time.strftime('%H:%M:%S')}] {text}")
+
+    # --- one cell ---------------------------------------------------------------------------
+
+    def _call(self, cell, argv, d, stdout_path=None):
+        """Runs argv with stderr appended to train.log; returns (exit code, stdout, new log)."""
+        log_path = os.path.join(d, "train.log")
+        with open(log_path, "ab") as logf:
+            start = logf.tell()
+            logf.write(("$ " + " ".join(argv) + "\n").encode())
+            logf.flush()
+            # the child inherits the cell's lock, so a train that outlives a killed sweep
+            # still marks the cell as running
+            p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=logf,
+                                 start_new_session=True, pass_fds=(self.locks[cell],))
+            with self.lock:
+                self.procs[cell] = p
+            if self.stop.is_set():
+                p.send_signal(signal.SIGTERM)
+            stdout, _ = p.communicate()
+            with self.lock:
+                self.procs.pop(cell, None)
+        with open(log_path, "rb") as f:
+            f.seek(start)
+            new_log = f.read().decode(errors="replace")
+        return p.returncode, stdout.decode(errors="replace"), new_log
+
+    def _fail(self, cell, d, reason):
+        C.write_json(os.path.join(d, "failed.json"), {"reason": reason, "time": time.time()})
+        self.log(f"FAILED {cell.name}: {reason}")
+        return "failed"
+
+    def run_cell(self, cell):
+        if self.stop.is_set():
+            return "not started"
+        d = C.cell_dir(self.sweep.out, cell)
+        lock = C.Lock(d)
+        if not lock.held:
+            self.log(f"skip   {cell.name}: another sweep process runs it")
+            return "elsewhere"
+        self.locks[cell] = lock.f.fileno()
+        try:
+            return self._run_locked(cell, d)
+        finally:
+            self.locks.pop(cell, None)
+            lock.release()
+
+    def _run_locked(self, cell, d):
+        sweep, spec = self.sweep, self.specs[cell.task]
+        if os.path.exists(os.path.join(d, "eval.json")):
+            return "done"
+        missing = missing_primitives(spec, cell.method)
+        if missing:
+            where = shown_path(skills_dir(spec))
+            return self._fail(cell, d, f"primitives not trained: {', '.join(missing)} (no " +
+                              ", ".join(f"{where}/{p}/latest.sbck" for p in missing) + ")")
+        if os.path.exists(os.path.join(d, "failed.json")):
+            os.remove(os.path.join(d, "failed.json"))
+        run = os.path.join(d, "run")
+        resume = os.path.exists(os.path.join(run, "latest.sbck"))
+        if os.path.isdir(run) and not resume:
+            shutil.rmtree(run)  # started but never checkpointed: start again
+        budget = sweep.steps[cell.task]
+        argv = [self.sb, "train", "--task", cell.task, "--method", cell.method,
+                "--seed", str(cell.seed), "--steps", str(budget), "--workers", str(sweep.workers),
+                "--run", run, "--json", "--checkpoint-every", str(sweep.checkpoint_every)]
+        if cell.method in HRL_METHODS:
+            argv += ["--skills", skills_dir(spec)]
+        if sweep.steps_per_worker:
+            argv += ["--set", f"steps_per_worker={sweep.steps_per_worker}"]
+        if resume:
+            argv.append("--resume")
+        before = C.env_steps(run)
+        self.log(f"start  {cell.name}" +
+                 (f" (resumes at {before} of {budget} env steps)" if resume else
+                  f" ({budget} env steps, W = {sweep.workers})"))
+        meta_path = os.path.join(d, "cell.json")
+        meta = C.read_json(meta_path) or {"train_wall_s": 0.0, "train_calls": 0}
+        meta.update({"task": cell.task, "method": cell.method, "seed": cell.seed,
+                     "budget_env_steps": budget, "workers": sweep.workers,
+                     "machine": machine()})
+        t0 = time.time()
+        rc, stdout, new_log = self._call(cell, argv, d)
+        meta["train_wall_s"] += time.time() - t0
+        meta["train_calls"] += 1
+        meta["env_steps"] = C.env_steps(run)
+        C.write_json(meta_path, meta)
+        if rc != 0:
+            lines = [l for l in new_log.splitlines() if l.strip() and not l.startswith("$ ")]
+            if self.stop.is_set() and rc < 0:
+                return "interrupted"
+            return self._fail(cell, d, f"train exited with {rc}: "
+                                       f"{lines[-1] if lines else '(no message)'} "
+                                       f"(see {shown_path(os.path.join(d, 'train.log'))})")
+        try:
+            summary = json.loads(stdout.strip().splitlines()[-1])
+        except (ValueError, IndexError):
+            return self._fail(cell, d, "train printed no JSON summary")
+        C.write_json(os.path.join(d, "train.json"), summary)
+        if summary.get("stopped_by_signal") or self.stop.is_set():
+            self.log(f"paused {cell.name} at {meta['env_steps']} env steps (checkpointed)")
+            return "interrupted"
+
+        t1 = time.time()
+        rc, stdout, new_log = self._call(cell, [
+            self.sb, "eval", "--run", run, "--episodes", str(sweep.eval_episodes),
+            "--seed", str(sweep.eval_seed), "--json"], d)
+        if rc != 0 or not stdout.strip():
+            if self.stop.is_set():
+                return "interrupted"
+            lines = [l for l in new_log.splitlines() if l.strip() and not l.startswith("$ ")]
+            return self._fail(cell, d, f"eval exited with {rc}: "
+                                       f"{lines[-1] if lines else '(no message)'}")
+        result = json.loads(stdout.strip().splitlines()[-1])
+        meta["eval_wall_s"] = time.time() - t1
+        C.write_json(meta_path, meta)
+        C.write_json(os.path.join(d, "eval.json"), result)
+        self.log(f"done   {cell.name}: success count {result['mean_successes']:.2f} ± "
+                 f"{result.get('std_successes', float('nan')):.2f} over {result['episodes']} "
+                 f"episodes, {meta['env_steps']} env steps, {meta['train_wall_s']:.0f} s training")
+        return "done"
+
+    # --- the grid ---------------------------------------------------------------------------
+
+    def _on_signal(self, signum, frame):
+        if not self.stop.is_set():
+            self.log(f"signal {signum}: stopping; running cells checkpoint and pause "
+                     f"(run the same command again to continue)")
+        self.stop.set()
+        with self.lock:
+            for p in self.procs.values():
+                if p.poll() is None:
+                    p.send_signal(signal.SIGTERM)
+
+    def run(self):
+        sweep = self.sweep
+        record_sweep(sweep)
+        mine = shard_cells(sweep.cells, *self.shard)
+        done = [c for c in mine if C.state(C.cell_dir(sweep.out, c)) == "done"]
+        todo = [c for c in mine if c not in done]
+        shard = "" if self.shard == (1, 1) else f", shard {self.shard[0]}/{self.shard[1]}"
+        self.log(f"sweep {sweep.name}{shard}: {len(mine)} cells in {shown_path(sweep.out)}, "
+                 f"{len(done)} done (skipped), {len(todo)} to run, {self.jobs} at once")
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, self._on_signal)
+        results = {c: "done" for c in done}
+        with ThreadPoolExecutor(max_workers=self.jobs) as pool:
+            futures = {pool.submit(self.run_cell, c): c for c in todo}
+            pending = set(futures)
+            last = time.time()
+            while pending:
+                finished, pending = wait(pending, timeout=1.0, return_when=FIRST_COMPLETED)
+                for f in finished:
+                    results[futures[f]] = f.result()
+                if pending and time.time() - last >= self.status_every:
+                    last = time.time()
+                    rows = S.collect(sweep.record() | {"jobs": self.jobs}, sweep.out, mine)
+                    self.log("status: " + S.summary_line(rows, self.jobs))
+        counts = {k: sum(1 for v in results.values() if v == k)
+                  for k in ("done", "failed", "interrupted", "not started", "elsewhere")}
+        self.log(f"sweep {sweep.name}{shard}: " + ", ".join(
+            f"{n} {k}" for k, n in counts.items() if n) +
+            (f"; report: scripts/report {shown_path(sweep.out)}" if counts["done"] else ""))
+        failed = [c.name for c, v in results.items() if v == "failed"]
+        if failed:
+            self.log("failed cells: " + ", ".join(failed) + " (reasons in <cell>/failed.json)")
+        if counts["interrupted"] or counts["not started"]:
+            return 3
+        return 1 if failed else 0

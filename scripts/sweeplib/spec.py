@@ -1,0 +1,231 @@
+"""A sweep file (TOML, docs/sweeps.md): tasks x methods x seeds and the budget per cell.
+
+Every problem raises SweepError "FILE:LINE: field 'KEY': value V: what is wrong". tomllib
+names the line of syntax errors only, so for the checks made here the key's (or the array
+element's) line is found by scanning the text.
+"""
+import os
+import re
+import tomllib
+from dataclasses import dataclass, field
+
+from . import ROOT, SweepError, shown_path
+from .tasks import METHODS, load_tasks
+
+# key: (meaning, default or REQUIRED)
+REQUIRED = object()
+KEYS = {
+    "name": ("the sweep's name (default: the file's stem)", None),
+    "out": ("directory of the cells, relative to the repository root", None),
+    "tasks": ("complex tasks (`skillbridge tasks`)", REQUIRED),
+    "methods": ("methods: " + " | ".join(METHODS), REQUIRED),
+    "seeds": ("training seeds", REQUIRED),
+    "steps": ("env steps per cell: one integer, or a table task = steps", REQUIRED),
+    "workers": ("W rollout threads per cell", 2),
+    "jobs": ("cells at once (0: the cores divided by workers)", 0),
+    "eval_episodes": ("evaluation episodes per cell", 50),
+    "eval_seed": ("evaluation seed", 1000),
+    "checkpoint_every": ("iterations between checkpoints", 10),
+    "steps_per_worker": ("env steps per worker per iteration (0: the trainers' 10000)", 0),
+}
+
+
+@dataclass(frozen=True)
+class Cell:
+    task: str
+    method: str
+    seed: int
+    index: int  # position in the grid (tasks, then methods, then seeds)
+
+    @property
+    def name(self):
+        return f"{self.task}/{self.method}/seed{self.seed}"
+
+
+@dataclass
+class Sweep:
+    path: str
+    name: str
+    out: str
+    tasks: list
+    methods: list
+    seeds: list
+    steps: dict  # task -> env steps
+    workers: int
+    jobs: int
+    eval_episodes: int
+    eval_seed: int
+    checkpoint_every: int
+    steps_per_worker: int
+    cells: list = field(default_factory=list)
+
+    def settings(self):
+        """What a cell's results depend on (sweep.json; a resumed sweep must match)."""
+        return {"workers": self.workers, "eval_episodes": self.eval_episodes,
+                "eval_seed": self.eval_seed, "checkpoint_every": self.checkpoint_every,
+                "steps_per_worker": self.steps_per_worker, "steps": dict(self.steps)}
+
+    def record(self):
+        """sweep.json: the grid and its settings, for --status and the report."""
+        return {"name": self.name, "file": shown_path(self.path), "tasks": self.tasks,
+                "methods": self.methods, "seeds": self.seeds, **self.settings()}
+
+
+class _Lines:
+    """Finds where a key or an array element sits in the file's text."""
+
+    def __init__(self, path, text):
+        self.path = shown_path(path)
+        self.lines = text.splitlines()
+
+    def key(self, key, table=None):
+        current = None
+        pattern = re.compile(r'^\s*(?:"%s"|\'%s\'|%s)\s*=' % ((re.escape(key),) * 3))
+        for i, line in enumerate(self.lines, 1):
+            header = re.match(r"^\s*\[\s*([^\]]+?)\s*\]", line)
+            if header:
+                current = header.group(1).strip('"\'')
+                if table is None and current == key:
+                    return i
+                continue
+            if current == table and pattern.match(line):
+                return i
+        return 1
+
+    def element(self, key, value):
+        """The line of `value` inside the array of `key` (the key's line if not found)."""
+        start = self.key(key)
+        token = (re.compile(r'["\']%s["\']' % re.escape(value)) if isinstance(value, str)
+                 else re.compile(r"(?<![\w.-])%s(?![\w.])" % re.escape(str(value))))
+        depth = 0
+        for i in range(start - 1, len(self.lines)):
+            line = self.lines[i].split("#", 1)[0]
+            part = line.split("=", 1)[1] if i == start - 1 and "=" in line else line
+            if token.search(part):
+                return i + 1
+            depth += part.count("[") - part.count("]")
+            if depth <= 0 and i > start - 1:
+                break
+        return start
+
+    def fail(self, line, key, value, problem):
+        shown = f" value {value!r}:" if value is not None else ""
+        raise SweepError(f"{self.path}:{line}: field '{key}':{shown} {problem}")
+
+
+def _int(lines, key, value, minimum, line=None):
+    if isinstance(value, bool) or not isinstance(value, int):
+        lines.fail(line or lines.key(key), key, value, "expected an integer")
+    if value < minimum:
+        lines.fail(line or lines.key(key), key, value, f"must be at least {minimum}")
+    return value
+
+
+def _names(lines, key, value, known, what):
+    if not isinstance(value, list) or not value:
+        lines.fail(lines.key(key), key, value, f"expected a non-empty array of {what}")
+    seen = set()
+    for v in value:
+        line = lines.element(key, v)
+        if not isinstance(v, str):
+            lines.fail(line, key, v, f"expected a string ({what})")
+        if v not in known:
+            lines.fail(line, key, v, f"unknown; known {what}: {', '.join(known)}")
+        if v in seen:
+            lines.fail(line, key, v, "listed twice")
+        seen.add(v)
+    return list(value)
+
+
+def load(path, sb, out=None):
+    """Parses and checks the sweep file at path against the tasks of binary sb."""
+    try:
+        with open(path, "rb") as f:
+            raw = f.read()
+    except OSError as e:
+        raise SweepError(f"{path}: cannot read: {e.strerror}") from e
+    text = raw.decode("utf-8", errors="replace")
+    lines = _Lines(path, text)
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        m = re.search(r"\(at line (\d+), column (\d+)\)", str(e))
+        where = f":{m.group(1)}" if m else ""
+        raise SweepError(f"{lines.path}{where}: TOML syntax: {e}") from e
+
+    for key, value in data.items():
+        if key not in KEYS:
+            lines.fail(lines.key(key), key, None,
+                       f"unknown key; the keys are: {', '.join(KEYS)} (docs/sweeps.md)")
+    for key, (_, default) in KEYS.items():
+        if default is REQUIRED and key not in data:
+            raise SweepError(f"{lines.path}: field '{key}': missing ({KEYS[key][0]})")
+
+    all_tasks = load_tasks(sb)
+    complex_tasks = [n for n, t in all_tasks.items() if t.get("complex")]
+    tasks = _names(lines, "tasks", data["tasks"], complex_tasks, "complex tasks")
+    methods = _names(lines, "methods", data["methods"], METHODS, "methods")
+    seeds = data["seeds"]
+    if not isinstance(seeds, list) or not seeds:
+        lines.fail(lines.key("seeds"), "seeds", seeds, "expected a non-empty array of integers")
+    for s in seeds:
+        _int(lines, "seeds", s, 0, lines.element("seeds", s))
+        if seeds.count(s) > 1:
+            lines.fail(lines.element("seeds", s), "seeds", s, "listed twice")
+
+    steps = data["steps"]
+    if isinstance(steps, dict):
+        for t, n in steps.items():
+            line = lines.key(t, table="steps")
+            if t not in tasks:
+                lines.fail(line, f"steps.{t}", None, f"not a task of this sweep ({', '.join(tasks)})")
+            _int(lines, f"steps.{t}", n, 1, line)
+        for t in tasks:
+            if t not in steps:
+                raise SweepError(f"{lines.path}:{lines.key('steps')}: field 'steps': "
+                                 f"no budget for task '{t}'")
+        budget = {t: steps[t] for t in tasks}
+    else:
+        _int(lines, "steps", steps, 1)
+        budget = {t: steps for t in tasks}
+
+    opt = {}
+    minimum = {"workers": 1, "jobs": 0, "eval_episodes": 1, "eval_seed": 0,
+               "checkpoint_every": 1, "steps_per_worker": 0}
+    for key, low in minimum.items():
+        opt[key] = _int(lines, key, data[key], low) if key in data else KEYS[key][1]
+
+    name = data.get("name", os.path.splitext(os.path.basename(path))[0])
+    if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]*", name):
+        lines.fail(lines.key("name"), "name", name, "expected letters, digits, '.', '_' or '-'")
+    out_dir = out or data.get("out") or os.path.join("runs", "sweeps", name)
+    if not isinstance(out_dir, str):
+        lines.fail(lines.key("out"), "out", out_dir, "expected a path")
+    out_dir = out_dir if os.path.isabs(out_dir) or out else os.path.join(ROOT, out_dir)
+
+    sweep = Sweep(path=path, name=name, out=out_dir, tasks=tasks, methods=methods,
+                  seeds=list(seeds), steps=budget, **opt)
+    i = 0
+    for t in tasks:
+        for m in methods:
+            for s in seeds:
+                sweep.cells.append(Cell(t, m, s, i))
+                i += 1
+    return sweep
+
+
+def parse_shard(text):
+    """'i/n' (1 <= i <= n) -> (i, n); SweepError otherwise."""
+    m = re.fullmatch(r"\s*(\d+)\s*/\s*(\d+)\s*", text or "")
+    if not m:
+        raise SweepError(f"--shard: value {text!r}: expected i/n, e.g. 1/2")
+    i, n = int(m.group(1)), int(m.group(2))
+    if n < 1 or not 1 <= i <= n:
+        raise SweepError(f"--shard: value {text!r}: out of range (i must be 1..n, n >= 1)")
+    return i, n
+
+
+def shard(cells, i, n):
+    """The cells of shard i of n: every n-th cell of the grid, starting at the i-th, so that
+    the n shards partition the grid and each gets a mix of tasks and methods."""
+    return [c for c in cells if c.index % n == i - 1]

@@ -1,0 +1,92 @@
+"""`scripts/sweep --status FILE`: what is done, running and left, env steps, time to finish."""
+import os
+
+from . import shown_path
+from . import cells as C
+
+
+def collect(record, out, cells):
+    """One row per cell: cell, state, env steps so far, budget, env steps/s, result, reason."""
+    rows = []
+    for c in cells:
+        d = C.cell_dir(out, c)
+        run = os.path.join(d, "run")
+        last = C.last_progress(run)
+        steps = C.env_steps(run)
+        budget = 0 if c.method == "no-tp" else record["steps"][c.task]
+        rate = None
+        if last:
+            try:
+                wall = float(last.get("wall_s", "nan"))
+                rate = steps / wall if wall > 0 else None
+            except ValueError:
+                pass
+        ev = C.read_json(os.path.join(d, "eval.json"))
+        failed = C.read_json(os.path.join(d, "failed.json"))
+        rows.append({"cell": c, "state": C.state(d), "steps": steps, "budget": budget,
+                     "rate": rate, "eval": ev, "reason": (failed or {}).get("reason")})
+    return rows
+
+
+def _duration(s):
+    if s < 90:
+        return f"{s:.0f} s"
+    if s < 5400:
+        return f"{s / 60:.0f} min"
+    return f"{s / 3600:.1f} h"
+
+
+def estimate(rows, jobs):
+    """(seconds, env steps/s per cell) to finish the unfinished cells, or (None, None)."""
+    rates = [r["rate"] for r in rows if r["rate"]]
+    left = [r for r in rows if r["state"] != "done"]
+    remaining = sum(max(r["budget"] - r["steps"], 0) for r in left)
+    if not left or not remaining:
+        return 0.0, (sum(rates) / len(rates) if rates else None)
+    if not rates:
+        return None, None
+    rate = sum(rates) / len(rates)
+    at_once = max(1, min(jobs, len(left)))
+    return remaining / (rate * at_once), rate
+
+
+def summary_line(rows, jobs):
+    counts = {s: sum(1 for r in rows if r["state"] == s) for s in C.STATES}
+    steps = sum(min(r["steps"], r["budget"]) if r["budget"] else 0 for r in rows)
+    total = sum(r["budget"] for r in rows)
+    pct = f" ({100 * steps / total:.0f} %)" if total else ""
+    secs, rate = estimate(rows, jobs)
+    if secs is None:
+        eta = "time to finish unknown until a cell logs progress"
+    elif secs == 0:
+        eta = "finished" if not counts["running"] + counts["started"] + counts["pending"] + \
+            counts["failed"] else "training finished; evaluations (or failed cells) left"
+    else:
+        eta = (f"about {_duration(secs)} to finish ({rate:.0f} env steps/s per cell, "
+               f"{jobs} cells at once; evaluations not counted)")
+    return (", ".join(f"{n} {s}" for s, n in counts.items() if n) +
+            f"; env steps {steps} of {total}{pct}; {eta}")
+
+
+def report(record, out, cells, jobs):
+    """The status table as text lines."""
+    rows = collect(record, out, cells)
+    width = max([len(r["cell"].name) for r in rows] + [4])
+    lines = [f"sweep {record['name']} ({record.get('file', '?')}): {len(rows)} cells in "
+             f"{shown_path(out)}",
+             f"{'cell':<{width}}  {'state':<8} {'env steps':>21}  result"]
+    for r in rows:
+        steps = f"{r['steps']} / {r['budget']}" if r["budget"] else "(none to train)"
+        if r["eval"]:
+            e = r["eval"]
+            result = (f"success count {e['mean_successes']:.2f} ± "
+                      f"{e.get('std_successes', float('nan')):.2f} ({e['episodes']} episodes)")
+        elif r["reason"]:
+            result = r["reason"]
+        elif r["state"] in ("running", "started") and r["rate"]:
+            result = f"{r['rate']:.0f} env steps/s"
+        else:
+            result = ""
+        lines.append(f"{r['cell'].name:<{width}}  {r['state']:<8} {steps:>21}  {result}")
+    lines.append(summary_line(rows, jobs))
+    return lines

@@ -1,0 +1,167 @@
+"""The report's Markdown: success-count tables laid out like the paper's Tables 1 and 2, the
+compute of every cell, the transitions of the evaluations, and the cells that are missing."""
+import math
+import os
+
+from . import cells as C
+from . import paper
+from .spec import Cell
+
+
+def load_record(d):
+    """sweep.json of a sweep directory; without one, the grid found in its subdirectories."""
+    rec = C.read_json(os.path.join(d, "sweep.json"))
+    if rec:
+        return rec
+    tasks, methods, seeds = [], [], []
+    for t in sorted(os.listdir(d)) if os.path.isdir(d) else []:
+        if not os.path.isdir(os.path.join(d, t)):
+            continue
+        for m in sorted(os.listdir(os.path.join(d, t))):
+            for s in sorted(os.listdir(os.path.join(d, t, m))):
+                if s.startswith("seed") and s[4:].isdigit():
+                    tasks += [t] if t not in tasks else []
+                    methods += [m] if m not in methods else []
+                    seeds += [int(s[4:])] if int(s[4:]) not in seeds else []
+    return {"name": os.path.basename(os.path.normpath(d)), "tasks": tasks, "methods": methods,
+            "seeds": sorted(seeds), "steps": {}}
+
+
+def grid(rec):
+    out, i = [], 0
+    for t in rec["tasks"]:
+        for m in rec["methods"]:
+            for s in rec["seeds"]:
+                out.append(Cell(t, m, s, i))
+                i += 1
+    return out
+
+
+def gather(d, rec):
+    """{cell: {eval, meta, state, reason, dir}} for the grid of rec."""
+    data = {}
+    for c in grid(rec):
+        cd = C.cell_dir(d, c)
+        data[c] = {"dir": cd, "eval": C.read_json(os.path.join(cd, "eval.json")),
+                   "meta": C.read_json(os.path.join(cd, "cell.json")) or {},
+                   "state": C.state(cd) if os.path.isdir(cd) else "pending",
+                   "reason": (C.read_json(os.path.join(cd, "failed.json")) or {}).get("reason")}
+    return data
+
+
+def pooled(evals):
+    """Success count mean and std (population, as eval's) over the episodes of all seeds:
+    (mean, std, episodes, seeds), or None."""
+    evals = [e for e in evals if e]
+    if not evals:
+        return None
+    n = sum(e["episodes"] for e in evals)
+    mean = sum(e["episodes"] * e["mean_successes"] for e in evals) / n
+    second = sum(e["episodes"] * (e.get("std_successes", 0.0) ** 2 + e["mean_successes"] ** 2)
+                 for e in evals) / n
+    return mean, math.sqrt(max(second - mean * mean, 0.0)), n, len(evals)
+
+
+def _evals(data, task, method):
+    return [v["eval"] for c, v in data.items() if c.task == task and c.method == method]
+
+
+def _here(data, rec, task, method):
+    p = pooled(_evals(data, task, method))
+    if p is None:
+        return "missing"
+    mean, std, _, seeds = p
+    note = "" if seeds == len(rec["seeds"]) else f" ({seeds} of {len(rec['seeds'])} seeds)"
+    return f"**{mean:.2f} ± {std:.2f}**{note}"
+
+
+def success_tables(rec, data):
+    lines = []
+    methods = [m for m, _, _ in paper.ROWS if m in rec["methods"]]
+    groups = [(title, [(t, n) for t, n in tasks if t in rec["tasks"]])
+              for title, tasks in paper.TABLES]
+    known = {t for _, tasks in paper.TABLES for t, _ in tasks}
+    others = [(t, t) for t in rec["tasks"] if t not in known]
+    if others:
+        groups.append(("Other tasks (not in the paper's tables)", others))
+    for title, tasks in groups:
+        if not tasks:
+            continue
+        lines += [f"### {title}", ""]
+        head = "| | Reward |" + "".join(f" {name}: here | {name}: paper |" for _, name in tasks)
+        lines += [head, "|---|---|" + "---|---|" * len(tasks)]
+        for m in methods:
+            row = f"| {paper.LABEL[m]} | {paper.REWARD[m]} |"
+            for t, _ in tasks:
+                row += f" {_here(data, rec, t, m)} | {paper.paper_cell(t, m)} |"
+            lines.append(row)
+        lines.append("")
+    return lines
+
+
+def _millions(x):
+    return f"{x / 1e6:.2f} M" if x >= 1e5 else f"{x:.0f}"
+
+
+def compute_table(rec, data):
+    lines = ["| task | method | seeds evaluated | env steps per cell | training wall-clock per "
+             "cell | success count per seed | machine |", "|---|---|---|---|---|---|---|"]
+    for t in rec["tasks"]:
+        for m in [m for m, _, _ in paper.ROWS if m in rec["methods"]]:
+            done = [(c, v) for c, v in data.items() if c.task == t and c.method == m and v["eval"]]
+            if not done:
+                continue
+            steps = [v["meta"].get("env_steps", 0) for _, v in done]
+            walls = [v["meta"].get("train_wall_s", 0.0) for _, v in done]
+            machines = sorted({f"{v['meta'].get('machine', {}).get('cpus', '?')} cores, "
+                               f"{v['meta'].get('machine', {}).get('cpu_model', '?')}"
+                               for _, v in done})
+            per_seed = ", ".join(f"{v['eval']['mean_successes']:.2f} (seed {c.seed})"
+                                 for c, v in done)
+            budget = ("none (evaluation only)" if m == "no-tp" else
+                      " / ".join(sorted({_millions(s) for s in steps})))
+            wall = ("-" if m == "no-tp" else
+                    f"{min(walls) / 60:.1f}–{max(walls) / 60:.1f} min" if len(walls) > 1
+                    else f"{walls[0] / 60:.1f} min")
+            lines.append(f"| {t} | {paper.LABEL[m]} | {len(done)} | {budget} | {wall} | "
+                         f"{per_seed} | {'; '.join(machines)} |")
+    return lines
+
+
+def transitions_table(rec, data):
+    """Per HRL method and target primitive, pooled over seeds: the evaluations' transitions."""
+    lines = ["| task | method | transition to | transitions | success | mean length (env "
+             "steps) | final P(s) |", "|---|---|---|---|---|---|---|"]
+    fmt = lambda x, spec: "-" if x is None else format(x, spec)  # noqa: E731
+    for t in rec["tasks"]:
+        for m in [m for m in ("tp-task", "tp-sparse", "tp-dense") if m in rec["methods"]]:
+            acc = {}
+            for e in _evals(data, t, m):
+                for tr in (e or {}).get("transitions", []):
+                    if not tr.get("transitions"):
+                        continue
+                    a = acc.setdefault(tr["primitive"], {"n": 0, "succ": 0.0, "len": 0.0,
+                                                         "p": 0.0, "pn": 0})
+                    n = tr["transitions"]
+                    a["n"] += n
+                    a["succ"] += n * (tr.get("success_rate") or 0.0)
+                    a["len"] += n * (tr.get("mean_length") or 0.0)
+                    if tr.get("mean_final_proximity") is not None:
+                        a["p"] += n * tr["mean_final_proximity"]
+                        a["pn"] += n
+            for p, a in acc.items():
+                lines.append(f"| {t} | {paper.LABEL[m]} | {p} | {a['n']} | "
+                             f"{a['succ'] / a['n']:.2f} | {a['len'] / a['n']:.1f} | "
+                             f"{fmt(a['p'] / a['pn'] if a['pn'] else None, '.2f')} |")
+    return lines if len(lines) > 2 else []
+
+
+def missing(rec, data):
+    """Lines naming every cell of the grid without an evaluation, and why."""
+    out = []
+    for c, v in data.items():
+        if v["eval"]:
+            continue
+        why = v["state"] + (f": {v['reason']}" if v["reason"] else "")
+        out.append(f"- {c.name}: {why}")
+    return out
