@@ -61,7 +61,7 @@ def record_sweep(sweep):
                                  f"the sweep file {shown_path(sweep.path)} says {value!r} "
                                  f"(use another out, or the same settings)")
             new[key] = value
-        for key in ("tasks", "methods", "seeds"):
+        for key in ("files", "tasks", "methods", "seeds"):
             new[key] = old.get(key, []) + [v for v in new[key] if v not in old.get(key, [])]
     C.write_json(path, new)
 

@@ -67,7 +67,7 @@ class Sweep:
 
     def record(self):
         """sweep.json: the grid and its settings, for --status and the report."""
-        return {"name": self.name, "file": shown_path(self.path), "tasks": self.tasks,
+        return {"name": self.name, "files": [shown_path(self.path)], "tasks": self.tasks,
                 "methods": self.methods, "seeds": self.seeds, **self.settings()}
 
 
@@ -121,7 +121,7 @@ def _int(lines, key, value, minimum, line=None):
     return value
 
 
-def _names(lines, key, value, known, what):
+def _names(lines, key, value, known, what, others=()):
     if not isinstance(value, list) or not value:
         lines.fail(lines.key(key), key, value, f"expected a non-empty array of {what}")
     seen = set()
@@ -129,6 +129,8 @@ def _names(lines, key, value, known, what):
         line = lines.element(key, v)
         if not isinstance(v, str):
             lines.fail(line, key, v, f"expected a string ({what})")
+        if v in others:
+            lines.fail(line, key, v, f"{others[v]}; the {what}: {', '.join(known)}")
         if v not in known:
             lines.fail(line, key, v, f"unknown; known {what}: {', '.join(known)}")
         if v in seen:
@@ -163,7 +165,8 @@ def load(path, sb, out=None):
 
     all_tasks = load_tasks(sb)
     complex_tasks = [n for n, t in all_tasks.items() if t.get("complex")]
-    tasks = _names(lines, "tasks", data["tasks"], complex_tasks, "complex tasks")
+    primitives = {n: "a primitive, not a complex task" for n in all_tasks if n not in complex_tasks}
+    tasks = _names(lines, "tasks", data["tasks"], complex_tasks, "complex tasks", primitives)
     methods = _names(lines, "methods", data["methods"], METHODS, "methods")
     seeds = data["seeds"]
     if not isinstance(seeds, list) or not seeds:
@@ -229,3 +232,10 @@ def shard(cells, i, n):
     """The cells of shard i of n: every n-th cell of the grid, starting at the i-th, so that
     the n shards partition the grid and each gets a mix of tasks and methods."""
     return [c for c in cells if c.index % n == i - 1]
+
+
+def check_shard(sweep, i, n):
+    """SweepError when shard i/n of the sweep's grid would be empty (n above the cell count)."""
+    if n > len(sweep.cells):
+        raise SweepError(f"{shown_path(sweep.path)}: --shard {i}/{n}: the grid has "
+                         f"{len(sweep.cells)} cells, so at most {len(sweep.cells)} shards")

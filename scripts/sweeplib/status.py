@@ -72,7 +72,7 @@ def report(record, out, cells, jobs):
     """The status table as text lines."""
     rows = collect(record, out, cells)
     width = max([len(r["cell"].name) for r in rows] + [4])
-    lines = [f"sweep {record['name']} ({record.get('file', '?')}): {len(rows)} cells in "
+    lines = [f"sweep {record['name']} ({', '.join(record.get('files', []))}): {len(rows)} cells in "
              f"{shown_path(out)}",
              f"{'cell':<{width}}  {'state':<8} {'env steps':>21}  result"]
     for r in rows:

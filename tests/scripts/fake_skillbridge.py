@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""A stand-in for the skillbridge binary in the sweep tests: `tasks --json`, `train`, `eval`.
+
+It writes what a run directory needs (config.toml, progress.csv, latest.sbck), appends each
+call's argv as JSON to $FAKE_SB_LOG, and behaves per environment:
+  FAKE_SB_FAIL=task/method   train of that cell exits 1 with a message
+  FAKE_SB_WAIT=FILE          train writes FILE (started), then waits for SIGTERM, checkpoints
+                             half its budget and reports stopped_by_signal
+"""
+import json
+import os
+import signal
+import sys
+import time
+
+TASKS = [
+    {"name": "walker-forward", "robot": "walker2d", "complex": False, "primitives": []},
+    {"name": "walker-balance", "robot": "walker2d", "complex": False, "primitives": []},
+    {"name": "walker-patrol", "robot": "walker2d", "complex": True,
+     "primitives": ["walker-forward", "walker-backward", "walker-balance"]},
+    # a complex task whose primitive is never trained
+    {"name": "fake-untrained", "robot": "walker2d", "complex": True,
+     "primitives": ["walker-forward", "fake-missing-skill"]},
+    {"name": "jaco-serve", "robot": "jaco", "complex": True, "primitives": ["jaco-toss"]},
+]
+
+
+def arg(argv, name, default=None):
+    return argv[argv.index(name) + 1] if name in argv else default
+
+
+def write_progress(run, steps_done, budget, seed):
+    rows = []
+    it, s = 0, 0
+    while s < steps_done:
+        it += 1
+        s = min(budget, s + max(1, budget // 4))
+        rows.append(f"{it},{s},{it * 0.5},{2 * s},{4},{(seed % 3) + it * 0.1},0.5,"
+                    f"{it * 0.2},{it % 2}")
+    with open(os.path.join(run, "progress.csv"), "w") as f:
+        f.write("iteration,env_steps,wall_s,steps_per_s,episodes,mean_successes,std_successes,"
+                "walker-forward/transition_length,walker-forward/proximity_reward\n")
+        f.write("\n".join(rows) + ("\n" if rows else ""))
+    return s
+
+
+def main():
+    argv = sys.argv[1:]
+    if os.environ.get("FAKE_SB_LOG"):
+        with open(os.environ["FAKE_SB_LOG"], "a") as f:
+            f.write(json.dumps(argv) + "\n")
+    if argv[:2] == ["tasks", "--json"]:
+        print(json.dumps(TASKS))
+        return 0
+    if argv[0] == "train":
+        task, method = arg(argv, "--task"), arg(argv, "--method")
+        if os.environ.get("FAKE_SB_FAIL") == f"{task}/{method}":
+            print(f"skillbridge: error: fake failure of {task}/{method}", file=sys.stderr)
+            return 1
+        run = arg(argv, "--run")
+        budget = int(arg(argv, "--steps", "0"))
+        seed = int(arg(argv, "--seed", "1"))
+        resume = "--resume" in argv
+        if os.path.exists(os.path.join(run, "config.toml")) and not resume:
+            print(f"skillbridge: error: {run}: already holds a run", file=sys.stderr)
+            return 1
+        os.makedirs(run, exist_ok=True)
+        with open(os.path.join(run, "config.toml"), "w") as f:
+            f.write(f'kind = "hrl"\ntask = "{task}"\nmethod = "{method}"\n')
+        stopped = False
+        done = budget if method != "no-tp" else 0
+        wait_file = os.environ.get("FAKE_SB_WAIT")
+        if wait_file and method != "no-tp" and not resume:
+            got = []
+            signal.signal(signal.SIGTERM, lambda *a: got.append(1))
+            open(wait_file, "w").close()
+            while not got:
+                time.sleep(0.05)
+            stopped, done = True, budget // 2
+        steps = write_progress(run, done, budget, seed) if method != "no-tp" else 0
+        open(os.path.join(run, "latest.sbck"), "w").write("fake")
+        print(json.dumps({"env_steps": steps, "stopped_by_signal": stopped, "task": task,
+                          "method": method}))
+        return 0
+    if argv[0] == "eval":
+        run = arg(argv, "--run")
+        n = int(arg(argv, "--episodes", "50"))
+        assert os.path.exists(os.path.join(run, "latest.sbck"))
+        print(json.dumps({"episodes": n, "mean_successes": 1.5, "std_successes": 0.5,
+                          "seed": int(arg(argv, "--seed", "1")), "transitions": []}))
+        return 0
+    print(f"fake skillbridge: unknown command {argv}", file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

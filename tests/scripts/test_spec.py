@@ -1,0 +1,99 @@
+"""Sweep files: parsing, the grid, and errors naming file, line, field and value."""
+import glob
+import os
+
+import pytest
+
+from conftest import FAKE, ROOT, run_tool, write
+from sweeplib import SweepError
+from sweeplib import spec
+
+GOOD = """name = "t"
+tasks = ["walker-patrol", "jaco-serve"]
+methods = ["tp-dense", "no-tp", "ppo"]
+seeds = [1, 2]
+steps = 5000
+workers = 1
+"""
+
+
+def test_good_file_gives_the_grid_in_order(tmp_path):
+    s = spec.load(write(tmp_path / "s.toml", GOOD), FAKE)
+    assert [c.name for c in s.cells][:4] == [
+        "walker-patrol/tp-dense/seed1", "walker-patrol/tp-dense/seed2",
+        "walker-patrol/no-tp/seed1", "walker-patrol/no-tp/seed2"]
+    assert len(s.cells) == 2 * 3 * 2
+    assert [c.index for c in s.cells] == list(range(12))
+    assert s.steps == {"walker-patrol": 5000, "jaco-serve": 5000}
+    assert (s.workers, s.eval_episodes, s.eval_seed) == (1, 50, 1000)
+    assert s.out == os.path.join(ROOT, "runs", "sweeps", "t")
+
+
+def test_budget_per_task_table(tmp_path):
+    text = GOOD.replace("steps = 5000\n", "") + "[steps]\nwalker-patrol = 7\njaco-serve = 9\n"
+    s = spec.load(write(tmp_path / "s.toml", text), FAKE)
+    assert s.steps == {"walker-patrol": 7, "jaco-serve": 9}
+
+
+@pytest.mark.parametrize("text, line, words", [
+    ('tasks = ["walker-patrol",\n  "walker-foo"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\n',
+     2, ["field 'tasks'", "'walker-foo'", "unknown"]),
+    ('tasks = ["walker-forward"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\n',
+     1, ["'walker-forward'", "a primitive, not a complex task"]),
+    ('tasks = ["walker-patrol"]\nmethods = [\n "tp-dense",\n "sac",\n]\nseeds = [1]\nsteps = 9\n',
+     4, ["field 'methods'", "'sac'", "tp-dense"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\n\n\nsteps = 0\n',
+     6, ["field 'steps'", "value 0", "at least 1"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\nworker = 2\n',
+     5, ["field 'worker'", "unknown key", "workers"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\n[steps]\nwalker-patrol = 0\n',
+     5, ["field 'steps.walker-patrol'", "value 0"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\n[steps]\nwalker-patrol = 3\n'
+     'jaco-serve = 3\n', 6, ["field 'steps.jaco-serve'", "not a task of this sweep"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [3, 4, 3]\nsteps = 9\n',
+     3, ["field 'seeds'", "listed twice"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\nworkers = "2"\n',
+     5, ["field 'workers'", "expected an integer"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"\nseeds = [1]\nsteps = 9\n',
+     3, ["TOML syntax"]),
+])
+def test_bad_input_names_file_line_and_field(tmp_path, text, line, words):
+    path = write(tmp_path / "bad.toml", text)
+    with pytest.raises(SweepError) as e:
+        spec.load(path, FAKE)
+    msg = str(e.value)
+    assert msg.startswith(f"{path}:{line}: "), msg
+    for w in words:
+        assert w in msg, msg
+
+
+def test_missing_required_key(tmp_path):
+    with pytest.raises(SweepError, match=r"field 'seeds': missing"):
+        spec.load(write(tmp_path / "s.toml", 'tasks = ["walker-patrol"]\nmethods = ["no-tp"]\n'
+                                             'steps = 3\n'), FAKE)
+
+
+def test_command_line_reports_bad_input_with_exit_2(tmp_path):
+    path = write(tmp_path / "bad.toml", GOOD.replace("steps = 5000", "steps = 0"))
+    r = run_tool("sweep", "--check", path, sb=FAKE)
+    assert r.returncode == 2
+    assert f"{path}:5: field 'steps': value 0: must be at least 1" in r.stderr
+
+
+def test_repository_sweep_files_are_valid(real_sb):
+    files = sorted(glob.glob(os.path.join(ROOT, "scripts", "sweeps", "*.toml")))
+    assert len(files) >= 3
+    for f in files:
+        s = spec.load(f, real_sb)
+        assert s.cells
+    paper = {os.path.basename(f): spec.load(f, real_sb) for f in files
+             if os.path.basename(f).startswith("paper_table")}
+    walker = paper["paper_table2_walker.toml"]
+    jaco = paper["paper_table1_jaco.toml"]
+    assert walker.tasks == ["walker-patrol", "walker-hurdle", "walker-obstacle-course"]
+    assert jaco.tasks == ["jaco-repetitive-pick", "jaco-repetitive-catch", "jaco-serve"]
+    for s in (walker, jaco):
+        assert sorted(s.methods) == sorted(["trpo", "ppo", "no-tp", "tp-task", "tp-sparse",
+                                            "tp-dense"])
+        assert s.seeds == [1, 2, 3]
+        assert s.settings() == walker.settings() | {"steps": s.steps}  # one shared directory
