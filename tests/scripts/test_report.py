@@ -1,0 +1,99 @@
+"""scripts/report on a synthetic sweep directory: tables pooled over seeds beside the paper's,
+the missing cells named, the figures written as PNG and SVG."""
+import json
+import os
+
+from conftest import FAKE, run_tool
+from sweeplib import cells as C
+from sweeplib import tables as T
+
+
+def make_cell(out, task, method, seed, mean, std, episodes=50, steps=3000, transitions=None):
+    d = out / task / method / f"seed{seed}"
+    (d / "run").mkdir(parents=True)
+    C.write_json(str(d / "eval.json"), {"episodes": episodes, "mean_successes": mean,
+                                        "std_successes": std, "transitions": transitions or []})
+    C.write_json(str(d / "cell.json"), {"env_steps": steps + seed, "train_wall_s": 60.0 * seed,
+                                        "machine": {"cpus": 2, "cpu_model": "Test CPU"}})
+    if method != "no-tp":
+        rows = ["iteration,env_steps,wall_s,steps_per_s,mean_successes,"
+                "walker-forward/transition_length,walker-forward/proximity_reward"]
+        for i in range(1, 11):
+            rows.append(f"{i},{i * 300 + seed},{i},300,{mean * i / 10},{i % 3},{0.1 * i}")
+        (d / "run" / "progress.csv").write_text("\n".join(rows) + "\n")
+    return d
+
+
+def synthetic(tmp_path):
+    out = tmp_path / "sweep"
+    out.mkdir()
+    C.write_json(str(out / "sweep.json"), {
+        "name": "synthetic", "files": ["scripts/sweeps/x.toml"],
+        "tasks": ["walker-patrol", "jaco-serve"], "methods": ["no-tp", "tp-dense"],
+        "seeds": [1, 2], "steps": {"walker-patrol": 3000, "jaco-serve": 3000}, "workers": 1,
+        "eval_episodes": 50, "eval_seed": 1000, "steps_per_worker": 0, "checkpoint_every": 10})
+    tr = [{"primitive": "walker-forward", "transitions": 10, "success_rate": 0.5,
+           "mean_length": 4.0, "mean_final_proximity": 0.8}]
+    make_cell(out, "walker-patrol", "tp-dense", 1, 1.0, 0.0, transitions=tr)
+    make_cell(out, "walker-patrol", "tp-dense", 2, 3.0, 0.0, transitions=tr)
+    make_cell(out, "walker-patrol", "no-tp", 1, 1.0, 0.2)
+    make_cell(out, "walker-patrol", "no-tp", 2, 1.0, 0.2)
+    make_cell(out, "jaco-serve", "no-tp", 1, 0.1, 0.3)
+    # jaco-serve/no-tp/seed2 never ran; jaco-serve/tp-dense failed
+    for s in (1, 2):
+        d = out / "jaco-serve" / "tp-dense" / f"seed{s}"
+        d.mkdir(parents=True)
+        C.write_json(str(d / "failed.json"), {"reason": "primitives not trained: jaco-toss"})
+    return out
+
+
+def test_pooled_over_seeds():
+    # two seeds of 50 episodes: all 1s and all 3s -> mean 2, population std 1
+    assert T.pooled([{"episodes": 50, "mean_successes": 1.0, "std_successes": 0.0},
+                     {"episodes": 50, "mean_successes": 3.0, "std_successes": 0.0}]) == \
+        (2.0, 1.0, 100, 2)
+    assert T.pooled([None]) is None
+
+
+def test_report_tables_missing_cells_and_figures(tmp_path):
+    out = synthetic(tmp_path)
+    r = run_tool("report", out, "--no-fig6", sb=FAKE)
+    assert r.returncode == 0, r.stderr
+    md = (out / "report" / "report.md").read_text()
+    assert md == r.stdout.rstrip("\n") + "\n" or md in r.stdout
+    # Table 1 (Jaco) and Table 2 (Walker), paper numbers beside
+    assert "### Table 1: robotic manipulation (Jaco)" in md
+    assert "### Table 2: locomotion (Walker2d)" in md
+    assert "| TP-Dense (ours) | sparse | **2.00 ± 1.00** | 3.33 ± 1.38 |" in md
+    assert "| Without TP | sparse | **1.00 ± 0.20** | 1.02 ± 0.14 |" in md
+    assert "| Without TP | sparse | **0.10 ± 0.30** (1 of 2 seeds) | 0.11 ± 0.32 |" in md
+    assert "| TP-Dense (ours) | sparse | missing | 0.92 ± 0.27 |" in md
+    # the missing cells, and why
+    assert "### Missing cells (3 of 8; not in the tables)" in md
+    assert "- jaco-serve/tp-dense/seed1: failed: primitives not trained: jaco-toss" in md
+    assert "- jaco-serve/no-tp/seed2: pending" in md
+    # compute and transitions
+    assert "| walker-patrol | TP-Dense (ours) | 2 | 3001 / 3002 | 1.0–2.0 min |" in md
+    assert "| walker-patrol | TP-Dense (ours) | walker-forward | 20 | 0.50 | 4.0 | 0.80 |" in md
+    # figures, linked relative to the report and written as PNG and SVG
+    for stem in ("fig4_success", "fig5_transitions_walker-patrol"):
+        for ext in ("png", "svg"):
+            assert (out / "report" / f"{stem}.{ext}").stat().st_size > 1000
+    assert "![Figure 4](fig4_success.png)" in md
+    assert str(tmp_path) not in md.replace(f"`{out}`", "")  # no machine paths but the one given
+
+
+def test_report_without_sweep_json_finds_the_cells(tmp_path):
+    out = synthetic(tmp_path)
+    os.remove(out / "sweep.json")
+    r = run_tool("report", out, "--no-fig6", "--out", tmp_path / "rep", sb=FAKE)
+    assert r.returncode == 0, r.stderr
+    md = (tmp_path / "rep" / "report.md").read_text()
+    assert "**2.00 ± 1.00**" in md
+    rec = T.load_record(str(out))
+    assert rec["tasks"] == ["jaco-serve", "walker-patrol"] and rec["seeds"] == [1, 2]
+
+
+def test_report_of_nothing_is_an_error(tmp_path):
+    r = run_tool("report", tmp_path / "nope", sb=FAKE)
+    assert r.returncode == 2 and "no such directory" in r.stderr
