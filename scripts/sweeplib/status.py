@@ -37,17 +37,18 @@ def _duration(s):
 
 
 def estimate(rows, jobs):
-    """(seconds, env steps/s per cell) to finish the unfinished cells, or (None, None)."""
+    """(seconds, env steps/s per cell, cells at once) to finish the unfinished cells; seconds
+    and rate are None before any cell has logged progress."""
     rates = [r["rate"] for r in rows if r["rate"]]
     left = [r for r in rows if r["state"] != "done"]
     remaining = sum(max(r["budget"] - r["steps"], 0) for r in left)
-    if not left or not remaining:
-        return 0.0, (sum(rates) / len(rates) if rates else None)
-    if not rates:
-        return None, None
-    rate = sum(rates) / len(rates)
     at_once = max(1, min(jobs, len(left)))
-    return remaining / (rate * at_once), rate
+    if not left or not remaining:
+        return 0.0, (sum(rates) / len(rates) if rates else None), at_once
+    if not rates:
+        return None, None, at_once
+    rate = sum(rates) / len(rates)
+    return remaining / (rate * at_once), rate, at_once
 
 
 def summary_line(rows, jobs):
@@ -55,7 +56,7 @@ def summary_line(rows, jobs):
     steps = sum(min(r["steps"], r["budget"]) if r["budget"] else 0 for r in rows)
     total = sum(r["budget"] for r in rows)
     pct = f" ({100 * steps / total:.0f} %)" if total else ""
-    secs, rate = estimate(rows, jobs)
+    secs, rate, at_once = estimate(rows, jobs)
     if secs is None:
         eta = "time to finish unknown until a cell logs progress"
     elif secs == 0:
@@ -63,7 +64,7 @@ def summary_line(rows, jobs):
             counts["failed"] else "training finished; evaluations (or failed cells) left"
     else:
         eta = (f"about {_duration(secs)} to finish ({rate:.0f} env steps/s per cell, "
-               f"{jobs} cells at once; evaluations not counted)")
+               f"{at_once} at once; evaluations not counted)")
     return (", ".join(f"{n} {s}" for s, n in counts.items() if n) +
             f"; env steps {steps} of {total}{pct}; {eta}")
 

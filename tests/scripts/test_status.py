@@ -45,7 +45,7 @@ def test_status_of_a_partial_sweep(tmp_path, fake_sb):
     summary = r.stdout.splitlines()[-1]
     assert summary.startswith("1 done, 1 failed, 1 started, 1 pending; env steps 500 of 2000")
     # 1500 env steps left at 250 per second, one cell at a time
-    assert "about 6 s to finish (250 env steps/s per cell, 1 cells at once" in summary
+    assert "about 6 s to finish (250 env steps/s per cell, 1 at once" in summary
 
 
 def test_running_cell_is_seen_through_its_lock(tmp_path):
