@@ -162,5 +162,6 @@ def figure6(run_dir, task_spec, out_dir, plt, module, episodes=3, seed=1000, per
     from .curves import _save
     paths = _save(fig, out_dir, f"fig6_pca_{task_spec['name']}")
     plt.close(fig)
-    return paths, (f"{len(trans)} transitions in {episodes} evaluation episodes (seeds {seed}–"
-                   f"{seed + episodes - 1}, transitions sampled), {shown} drawn")
+    return paths, (f"{len(trans)} transitions of one env step or more in {episodes} evaluation "
+                   f"episodes (seeds {seed}–{seed + episodes - 1}, transitions sampled), "
+                   f"{shown} drawn")
