@@ -95,6 +95,9 @@ def success_tables(rec, data):
             for t, _ in tasks:
                 row += f" {_here(data, rec, t, m)} | {paper.paper_cell(t, m)} |"
             lines.append(row)
+        if any((t, m) in paper.FOOTNOTE for t, _ in tasks for m in methods):
+            lines += ["", "\\* the paper's mark: TRPO's Hurdle reward \"was extensively "
+                      "engineered, which is not directly comparable\" (its Table 2)."]
         lines.append("")
     return lines
 
