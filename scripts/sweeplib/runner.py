@@ -75,7 +75,7 @@ class Runner:
         self.stop = threading.Event()
         self.procs = {}
         self.locks = {}
-        self.lock = threading.Lock()
+        self.lock = threading.RLock()  # the signal handler logs from the main thread
         self.specs = load_tasks(sb)
 
     def log(self, text):
