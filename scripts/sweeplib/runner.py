@@ -14,7 +14,7 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor, wait, FIRST_COMPLETED
 
-from . import SweepError, shown_path
+from . import ROOT, SweepError, shown_path
 from . import cells as C
 from . import status as S
 from .spec import shard as shard_cells
@@ -93,7 +93,9 @@ class Runner:
             logf.flush()
             # the child inherits the cell's lock, so a train that outlives a killed sweep
             # still marks the cell as running
-            p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=logf,
+            # from the repository root, so that paths the binary writes (eval.json's
+            # checkpoint) are relative to it for cells inside it
+            p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=logf, cwd=ROOT,
                                  start_new_session=True, pass_fds=(self.locks[cell],))
             with self.lock:
                 self.procs[cell] = p
@@ -143,11 +145,13 @@ class Runner:
         if os.path.isdir(run) and not resume:
             shutil.rmtree(run)  # started but never checkpointed: start again
         budget = sweep.steps[cell.task]
-        argv = [self.sb, "train", "--task", cell.task, "--method", cell.method,
+        sb = os.path.abspath(self.sb)
+        argv = [sb, "train", "--task", cell.task, "--method", cell.method,
                 "--seed", str(cell.seed), "--steps", str(budget), "--workers", str(sweep.workers),
-                "--run", run, "--json", "--checkpoint-every", str(sweep.checkpoint_every)]
+                "--run", shown_path(run), "--json", "--checkpoint-every",
+                str(sweep.checkpoint_every)]
         if cell.method in HRL_METHODS:
-            argv += ["--skills", skills_dir(spec)]
+            argv += ["--skills", shown_path(skills_dir(spec))]
         if sweep.steps_per_worker:
             argv += ["--set", f"steps_per_worker={sweep.steps_per_worker}"]
         if resume:
@@ -185,7 +189,7 @@ class Runner:
 
         t1 = time.time()
         rc, stdout, new_log = self._call(cell, [
-            self.sb, "eval", "--run", run, "--episodes", str(sweep.eval_episodes),
+            sb, "eval", "--run", shown_path(run), "--episodes", str(sweep.eval_episodes),
             "--seed", str(sweep.eval_seed), "--json"], d)
         if rc != 0 or not stdout.strip():
             if self.stop.is_set():

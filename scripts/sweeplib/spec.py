@@ -204,7 +204,7 @@ def load(path, sb, out=None):
     out_dir = out or data.get("out") or os.path.join("runs", "sweeps", name)
     if not isinstance(out_dir, str):
         lines.fail(lines.key("out"), "out", out_dir, "expected a path")
-    out_dir = out_dir if os.path.isabs(out_dir) or out else os.path.join(ROOT, out_dir)
+    out_dir = os.path.abspath(out_dir) if out else os.path.join(ROOT, out_dir)
 
     sweep = Sweep(path=path, name=name, out=out_dir, tasks=tasks, methods=methods,
                   seeds=list(seeds), steps=budget, **opt)
