@@ -92,9 +92,8 @@ class Runner:
             logf.write(("$ " + " ".join(argv) + "\n").encode())
             logf.flush()
             # the child inherits the cell's lock, so a train that outlives a killed sweep
-            # still marks the cell as running
-            # from the repository root, so that paths the binary writes (eval.json's
-            # checkpoint) are relative to it for cells inside it
+            # still marks the cell as running; it runs from the repository root, so that the
+            # paths it writes (eval.json's checkpoint) are relative to it for cells inside it
             p = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=logf, cwd=ROOT,
                                  start_new_session=True, pass_fds=(self.locks[cell],))
             with self.lock:
@@ -125,9 +124,23 @@ class Runner:
         self.locks[cell] = lock.f.fileno()
         try:
             return self._run_locked(cell, d)
+        except Exception as e:  # one cell's trouble (a full disk, bad JSON) spares the others
+            return self._fail(cell, d, f"{type(e).__name__}: {e}")
         finally:
             self.locks.pop(cell, None)
             lock.release()
+
+    def _train_argv(self, cell, run, resume):
+        sweep = self.sweep
+        argv = [os.path.abspath(self.sb), "train", "--task", cell.task, "--method", cell.method,
+                "--seed", str(cell.seed), "--steps", str(sweep.steps[cell.task]),
+                "--workers", str(sweep.workers), "--run", shown_path(run), "--json",
+                "--checkpoint-every", str(sweep.checkpoint_every)]
+        if cell.method in HRL_METHODS:
+            argv += ["--skills", shown_path(skills_dir(self.specs[cell.task]))]
+        if sweep.steps_per_worker:
+            argv += ["--set", f"steps_per_worker={sweep.steps_per_worker}"]
+        return argv + (["--resume"] if resume else [])
 
     def _run_locked(self, cell, d):
         sweep, spec = self.sweep, self.specs[cell.task]
@@ -145,17 +158,7 @@ class Runner:
         if os.path.isdir(run) and not resume:
             shutil.rmtree(run)  # started but never checkpointed: start again
         budget = sweep.steps[cell.task]
-        sb = os.path.abspath(self.sb)
-        argv = [sb, "train", "--task", cell.task, "--method", cell.method,
-                "--seed", str(cell.seed), "--steps", str(budget), "--workers", str(sweep.workers),
-                "--run", shown_path(run), "--json", "--checkpoint-every",
-                str(sweep.checkpoint_every)]
-        if cell.method in HRL_METHODS:
-            argv += ["--skills", shown_path(skills_dir(spec))]
-        if sweep.steps_per_worker:
-            argv += ["--set", f"steps_per_worker={sweep.steps_per_worker}"]
-        if resume:
-            argv.append("--resume")
+        argv = self._train_argv(cell, run, resume)
         before = C.env_steps(run)
         self.log(f"start  {cell.name}" +
                  (f" (resumes at {before} of {budget} env steps)" if resume else
@@ -189,7 +192,7 @@ class Runner:
 
         t1 = time.time()
         rc, stdout, new_log = self._call(cell, [
-            sb, "eval", "--run", shown_path(run), "--episodes", str(sweep.eval_episodes),
+            os.path.abspath(self.sb), "eval", "--run", shown_path(run), "--episodes", str(sweep.eval_episodes),
             "--seed", str(sweep.eval_seed), "--json"], d)
         if rc != 0 or not stdout.strip():
             if self.stop.is_set():
