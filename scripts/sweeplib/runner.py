@@ -120,7 +120,7 @@ class Runner:
         lock = C.Lock(d)
         if not lock.held:
             self.log(f"skip   {cell.name}: another sweep process runs it")
-            return "elsewhere"
+            return "running elsewhere"
         self.locks[cell] = lock.f.fileno()
         try:
             return self._run_locked(cell, d)
@@ -246,13 +246,13 @@ class Runner:
                     rows = S.collect(sweep.record() | {"jobs": self.jobs}, sweep.out, mine)
                     self.log("status: " + S.summary_line(rows, self.jobs))
         counts = {k: sum(1 for v in results.values() if v == k)
-                  for k in ("done", "failed", "interrupted", "not started", "elsewhere")}
+                  for k in ("done", "failed", "interrupted", "not started", "running elsewhere")}
         self.log(f"sweep {sweep.name}{shard}: " + ", ".join(
             f"{n} {k}" for k, n in counts.items() if n) +
             (f"; report: scripts/report {shown_path(sweep.out)}" if counts["done"] else ""))
         failed = [c.name for c, v in results.items() if v == "failed"]
         if failed:
             self.log("failed cells: " + ", ".join(failed) + " (reasons in <cell>/failed.json)")
-        if counts["interrupted"] or counts["not started"]:
+        if counts["interrupted"] or counts["not started"] or counts["running elsewhere"]:
             return 3
         return 1 if failed else 0

@@ -143,3 +143,17 @@ def test_changed_settings_in_the_same_directory_are_refused(tmp_path, fake_sb):
     assert r.returncode == 0 and "4 done (skipped), 2 to run" in r.stdout
     rec = json.loads((tmp_path / "out" / "sweep.json").read_text())
     assert rec["seeds"] == [1, 2, 3]
+
+
+def test_a_cell_locked_by_another_process_is_left_alone(tmp_path, fake_sb):
+    from sweeplib import cells as C
+    sb, log = fake_sb
+    path = sweep_file(tmp_path, TEXT.replace(', "fake-untrained"', "").replace("[1, 2]", "[1]"))
+    lock = C.Lock(str(cell(tmp_path, "walker-patrol/tp-dense/seed1")))
+    assert lock.held
+    r = run_tool("sweep", path, sb=sb)
+    lock.release()
+    assert r.returncode == 3, r.stdout
+    assert "skip   walker-patrol/tp-dense/seed1: another sweep process runs it" in r.stdout
+    assert "1 done, 1 running elsewhere" in r.stdout
+    assert not any("tp-dense" in c for c in trains(log))
