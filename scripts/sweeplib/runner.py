@@ -192,8 +192,8 @@ class Runner:
 
         t1 = time.time()
         rc, stdout, new_log = self._call(cell, [
-            os.path.abspath(self.sb), "eval", "--run", shown_path(run), "--episodes", str(sweep.eval_episodes),
-            "--seed", str(sweep.eval_seed), "--json"], d)
+            os.path.abspath(self.sb), "eval", "--run", shown_path(run),
+            "--episodes", str(sweep.eval_episodes), "--seed", str(sweep.eval_seed), "--json"], d)
         if rc != 0 or not stdout.strip():
             if self.stop.is_set():
                 return "interrupted"

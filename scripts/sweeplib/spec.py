@@ -181,7 +181,8 @@ def load(path, sb, out=None):
         for t, n in steps.items():
             line = lines.key(t, table="steps")
             if t not in tasks:
-                lines.fail(line, f"steps.{t}", None, f"not a task of this sweep ({', '.join(tasks)})")
+                lines.fail(line, f"steps.{t}", None,
+                           f"not a task of this sweep ({', '.join(tasks)})")
             _int(lines, f"steps.{t}", n, 1, line)
         for t in tasks:
             if t not in steps:

@@ -39,7 +39,7 @@ def test_tiny_real_sweep_and_report(tmp_path, real_sb):
     assert r.returncode == 0 and "2 done (skipped), 0 to run" in r.stdout
     r = run_tool("sweep", "--status", path, sb=real_sb)
     assert r.returncode == 0
-    assert r.stdout.splitlines()[-1].startswith(f"2 done; env steps 3000 of 3000 (100 %)")
+    assert r.stdout.splitlines()[-1].startswith("2 done; env steps 3000 of 3000 (100 %)")
 
     r = run_tool("report", out, "--fig6-episodes", "1", sb=real_sb)
     assert r.returncode == 0, r.stderr

@@ -1,6 +1,5 @@
 """scripts/report on a synthetic sweep directory: tables pooled over seeds beside the paper's,
 the missing cells named, the figures written as PNG and SVG."""
-import json
 import os
 
 from conftest import FAKE, run_tool
