@@ -25,7 +25,7 @@ KEYS = {
     "jobs": ("cells at once (0: the cores divided by workers)", 0),
     "eval_episodes": ("evaluation episodes per cell", 50),
     "eval_seed": ("evaluation seed", 1000),
-    "checkpoint_every": ("iterations between checkpoints", 10),
+    "checkpoint_every": ("iterations between checkpoints", 25),
     "steps_per_worker": ("env steps per worker per iteration (0: the trainers' 10000)", 0),
 }
 
