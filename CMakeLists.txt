@@ -73,14 +73,16 @@ sb_library(sb_physics src/physics sb_common PkgConfig::BULLET PkgConfig::URDFDOM
 sb_library(sb_env src/env sb_common)
 sb_library(sb_tasks tasks sb_env sb_physics)
 sb_library(sb_rl src/rl sb_env Threads::Threads)
+# the paper's method (transition policies, proximity predictors, HrlTrainer) on the learning core
+sb_library(sb_hrl src/hrl sb_rl)
 sb_library(sb_render render sb_common PkgConfig::OSMESA assimp::assimp Threads::Threads)
-sb_library(sb_app src/app sb_tasks sb_rl sb_render)
+sb_library(sb_app src/app sb_tasks sb_hrl sb_render)
 sb_library(sb_fidelity src/fidelity sb_tasks ${MUJOCO_LIBRARY})
 target_include_directories(sb_fidelity PUBLIC ${MUJOCO_INCLUDE_DIR})
 
 file(GLOB _cli_srcs CONFIGURE_DEPENDS src/cli/*.cc)
 add_executable(skillbridge ${_cli_srcs})
-target_link_libraries(skillbridge PRIVATE sb_app sb_tasks sb_rl sb_render sb_fidelity CLI11::CLI11
+target_link_libraries(skillbridge PRIVATE sb_app sb_tasks sb_hrl sb_rl sb_render sb_fidelity CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(skillbridge PRIVATE SB_HAVE_MUJOCO=1)
 

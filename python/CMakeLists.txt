@@ -22,7 +22,7 @@ message(STATUS "python: building module skillbridge for ${Python_EXECUTABLE} (py
 # why: the module is a shared object, so the static libraries it links must be
 # position-independent; -fno-semantic-interposition keeps calls inside them as direct (and
 # inlinable) as in the executable's -fPIE build. Neither changes floating-point results.
-foreach(lib sb_common sb_physics sb_env sb_tasks sb_rl sb_render sb_app)
+foreach(lib sb_common sb_physics sb_env sb_tasks sb_rl sb_hrl sb_render sb_app)
   get_target_property(_type ${lib} TYPE)
   if(NOT _type STREQUAL "INTERFACE_LIBRARY")
     set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -33,7 +33,7 @@ endforeach()
 set(SB_PY_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/skillbridge)
 file(GLOB _py_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 pybind11_add_module(_core ${_py_srcs})
-target_link_libraries(_core PRIVATE sb_app sb_tasks sb_rl sb_render)
+target_link_libraries(_core PRIVATE sb_app sb_tasks sb_hrl sb_rl sb_render)
 target_compile_options(_core PRIVATE -fno-semantic-interposition)
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SB_PY_PACKAGE_DIR})
 

@@ -34,8 +34,8 @@ sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit
 nice -n 5 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link $sanitize" >/dev/null
 nice -n 5 cmake --build "$build" -j2 --target sb_app
-libs=("$build"/libsb_app.a "$build"/libsb_tasks.a "$build"/libsb_rl.a "$build"/libsb_render.a
-      "$build"/libsb_env.a "$build"/libsb_physics.a "$build"/libsb_common.a)
+libs=("$build"/libsb_app.a "$build"/libsb_tasks.a "$build"/libsb_hrl.a "$build"/libsb_rl.a
+      "$build"/libsb_render.a "$build"/libsb_env.a "$build"/libsb_physics.a "$build"/libsb_common.a)
 cflags="-std=c++20 -O1 $sanitize -I$root -I$root/src -I$root/tests -I$build/generated
         $(pkg-config --cflags eigen3 bullet-float64 urdfdom tinyxml)"
 ldflags="$(pkg-config --libs bullet-float64 urdfdom tinyxml osmesa) -lassimp -lconsole_bridge

@@ -7,7 +7,7 @@
 #include "bindings.h"
 #include "common/error.h"
 #include "common/rng.h"
-#include "rl/skill_library.h"
+#include "hrl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 
@@ -17,17 +17,17 @@ namespace {
 class PyPolicy {
  public:
   PyPolicy(const std::string& dir, const std::string& checkpoint, uint64_t seed) : rng_(seed) {
-    const std::string kind = rl::ReadRunKind(dir);
-    if (kind != rl::kSkillKind)
-      throw InputError(dir + "/" + rl::kRunConfigFile + ": key 'kind': value '" + kind +
+    const std::string kind = hrl::ReadRunKind(dir);
+    if (kind != hrl::kSkillKind)
+      throw InputError(dir + "/" + hrl::kRunConfigFile + ": key 'kind': value '" + kind +
                        "': load_policy reads skill runs (train-skill, robots/<robot>/skills)");
-    config_ = rl::ReadRunConfig(dir);
+    config_ = hrl::ReadRunConfig(dir);
     tasks::TaskOptions options;
     options.dense_reward = config_.reward == "dense";
     options.overrides = config_.task_overrides;
     spec_ = tasks::FindTask(config_.task).spec(options);  // no physics built
-    checkpoint_ = checkpoint.empty() ? dir + "/" + rl::kLatestCheckpointFile : checkpoint;
-    policy_ = checkpoint.empty() ? rl::LoadSkillFromDir(dir, spec_).policy
+    checkpoint_ = checkpoint.empty() ? dir + "/" + hrl::kLatestCheckpointFile : checkpoint;
+    policy_ = checkpoint.empty() ? hrl::LoadSkillFromDir(dir, spec_).policy
                                  : rl::Trainer::LoadPolicy(checkpoint, spec_);
     action_.resize(policy_.act_dim());
     obs_.resize(policy_.obs_dim());
@@ -90,7 +90,7 @@ class PyPolicy {
         throw InputError("obs: element " + std::to_string(i) + " is not finite");
   }
 
-  rl::RunConfig config_;
+  hrl::RunConfig config_;
   env::EnvSpec spec_;
   std::string checkpoint_;
   rl::ActorCritic policy_;

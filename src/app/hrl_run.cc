@@ -6,8 +6,8 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "env/config_parse.h"
-#include "rl/initiation_set.h"
-#include "rl/skill_library.h"
+#include "hrl/initiation_set.h"
+#include "hrl/skill_library.h"
 #include "tasks/registry.h"
 
 namespace sb::app {
@@ -16,11 +16,11 @@ namespace fs = std::filesystem;
 
 std::string FormatHrlRunConfig(const HrlRunConfig& config) {
   std::ostringstream out;
-  out << "# skillbridge train: transition policies (rl/hrl_config.h); resolved configuration\n"
+  out << "# skillbridge train: transition policies (hrl/hrl_config.h); resolved configuration\n"
       << "kind = \"" << kHrlKind << "\"\n"
       << "task = \"" << config.task << "\"\n"
       << "skills = \"" << config.skills_dir << "\"\n";
-  for (const auto& [key, value] : rl::HrlConfigToStrings(config.hrl)) {
+  for (const auto& [key, value] : hrl::HrlConfigToStrings(config.hrl)) {
     const bool text = key == "method" || key == "transition_exclude_groups" ||
                       key == "transition.network.activation";
     out << key << " = " << (text ? "\"" + value + "\"" : value) << "\n";
@@ -29,7 +29,7 @@ std::string FormatHrlRunConfig(const HrlRunConfig& config) {
 }
 
 HrlRunConfig ReadHrlRunConfig(const std::string& dir) {
-  const std::string path = dir + "/" + rl::kRunConfigFile;
+  const std::string path = dir + "/" + hrl::kRunConfigFile;
   if (!fs::exists(path)) throw InputError(path + ": missing (is '" + dir + "' a run directory?)");
   HrlRunConfig config;
   bool kind = false;
@@ -44,7 +44,7 @@ HrlRunConfig ReadHrlRunConfig(const std::string& dir) {
     } else if (item.key == "skills") {
       config.skills_dir = item.value;
     } else {
-      rl::SetHrlConfigField(where, item.key, item.value, &config.hrl);
+      hrl::SetHrlConfigField(where, item.key, item.value, &config.hrl);
     }
   }
   if (!kind) throw InputError(path + ": key 'kind': missing");
@@ -67,14 +67,14 @@ LoadedSkills LoadSkillsFor(const env::EnvSpec& complex_spec, const std::string& 
                          ", " + std::to_string(g.start + g.size) +
                          ") is not at the same place in '" + complex_spec.task + "'");
     }
-    rl::Skill skill = rl::LoadSkill(skills_dir, spec);
+    hrl::Skill skill = hrl::LoadSkill(skills_dir, spec);
     out.notes.push_back(name + ": policy " + skill.checkpoint);
     out.policies.push_back(std::make_shared<const rl::ActorCritic>(std::move(skill.policy)));
     Eigen::MatrixXd states(spec.obs_dim, 0);
-    const std::string set_path = skill.dir + "/" + rl::kInitiationSetFile;
+    const std::string set_path = skill.dir + "/" + hrl::kInitiationSetFile;
     if (with_initiation_sets) {
       if (fs::exists(set_path)) {
-        const rl::InitiationSet set = rl::ReadInitiationSet(set_path, spec);
+        const hrl::InitiationSet set = hrl::ReadInitiationSet(set_path, spec);
         states = set.StatesAsDouble();
         std::ostringstream note;
         note << name << ": initiation set " << set_path << " (" << set.num_states()
@@ -93,18 +93,18 @@ LoadedSkills LoadSkillsFor(const env::EnvSpec& complex_spec, const std::string& 
   return out;
 }
 
-rl::CompositeWorkerParts MakeHrlWorkerParts(const std::string& task, const LoadedSkills& skills,
-                                            const tasks::TaskOptions& options) {
-  rl::CompositeWorkerParts parts;
+hrl::CompositeWorkerParts MakeHrlWorkerParts(const std::string& task, const LoadedSkills& skills,
+                                             const tasks::TaskOptions& options) {
+  hrl::CompositeWorkerParts parts;
   parts.env = tasks::MakeComplexTask(task, options);  // sparse reward by default
   for (size_t p = 0; p < skills.specs.size(); ++p)
-    parts.primitives.push_back(std::make_unique<rl::PolicyPrimitive>(
+    parts.primitives.push_back(std::make_unique<hrl::PolicyPrimitive>(
         skills.policies[p], skills.specs[p], parts.env->spec()));
   return parts;
 }
 
-rl::CompositeOptions CompositeOptionsOf(const rl::HrlConfig& config) {
-  rl::CompositeOptions options;
+hrl::CompositeOptions CompositeOptionsOf(const hrl::HrlConfig& config) {
+  hrl::CompositeOptions options;
   options.method = config.Method();
   options.max_decisions = config.max_decisions;
   options.transition_at_start = config.transition_at_start;
@@ -113,10 +113,10 @@ rl::CompositeOptions CompositeOptionsOf(const rl::HrlConfig& config) {
 }
 
 void HrlEpisodeRig::MakeController() {
-  std::vector<rl::Primitive*> prims;
+  std::vector<hrl::Primitive*> prims;
   for (auto& p : parts.primitives) prims.push_back(p.get());
-  controller = std::make_unique<rl::CompositeController>(parts.env.get(), prims, models.models(),
-                                                         options, &rng);
+  controller = std::make_unique<hrl::CompositeController>(parts.env.get(), prims, models.models(),
+                                                          options, &rng);
 }
 
 std::unique_ptr<HrlEpisodeRig> LoadHrlEpisodeRig(const std::string& run_dir,
@@ -124,12 +124,12 @@ std::unique_ptr<HrlEpisodeRig> LoadHrlEpisodeRig(const std::string& run_dir,
                                                  const tasks::TaskOptions& options) {
   const HrlRunConfig config = ReadHrlRunConfig(run_dir);
   const std::string path =
-      checkpoint.empty() ? run_dir + "/" + rl::kLatestCheckpointFile : checkpoint;
+      checkpoint.empty() ? run_dir + "/" + hrl::kLatestCheckpointFile : checkpoint;
   auto rig = std::make_unique<HrlEpisodeRig>();
   const env::EnvSpec spec = tasks::FindTask(config.task).spec(tasks::TaskOptions{});
   const LoadedSkills skills = LoadSkillsFor(spec, config.skills_dir, false);
   rig->parts = MakeHrlWorkerParts(config.task, skills, options);
-  rig->models = rl::LoadHrlModels(path, rig->parts.env->spec(), skills.specs);
+  rig->models = hrl::LoadHrlModels(path, rig->parts.env->spec(), skills.specs);
   rig->options = CompositeOptionsOf(rig->models.config);
   rig->rng = Rng(MixSeed(seed, 0));
   rig->MakeController();

@@ -6,9 +6,9 @@
 //
 // A run directory holds
 //   config.toml   kind = "hrl", task, skills (the skills directory the primitives come from),
-//                 then every HrlConfig field (rl/hrl_config.h Visit order)
-//   latest.sbck, checkpoint_NNNNN.sbck   HrlTrainer checkpoints (rl/hrl_checkpoint.cc)
-//   progress.csv  one line per iteration (rl/hrl_log.h)
+//                 then every HrlConfig field (hrl/hrl_config.h Visit order)
+//   latest.sbck, checkpoint_NNNNN.sbck   HrlTrainer checkpoints (hrl/hrl_checkpoint.cc)
+//   progress.csv  one line per iteration (hrl/hrl_log.h)
 //   videos/       iter_NNNNN.mp4 (train --video-every, app/training_video.h)
 // The complex task always runs with its sparse reward (the paper's setting).
 #include <cstdint>
@@ -20,10 +20,10 @@
 
 #include "common/rng.h"
 #include "env/env.h"
+#include "hrl/composite_rollout.h"
+#include "hrl/hrl_config.h"
+#include "hrl/hrl_trainer.h"
 #include "rl/actor_critic.h"
-#include "rl/composite_rollout.h"
-#include "rl/hrl_config.h"
-#include "rl/hrl_trainer.h"
 #include "tasks/task_options.h"
 
 namespace sb::app {
@@ -33,14 +33,14 @@ inline constexpr char kHrlKind[] = "hrl";
 struct HrlRunConfig {
   std::string task;
   std::string skills_dir;
-  rl::HrlConfig hrl;
+  hrl::HrlConfig hrl;
 };
 std::string FormatHrlRunConfig(const HrlRunConfig& config);
 // Reads dir/config.toml (kind must be "hrl"); InputError naming file, line and key otherwise.
 HrlRunConfig ReadHrlRunConfig(const std::string& dir);
 
 // The frozen primitives of a complex task, loaded once from a skills directory
-// (rl/skill_library.h), with their initiation sets when asked for and present.
+// (hrl/skill_library.h), with their initiation sets when asked for and present.
 struct LoadedSkills {
   std::vector<env::EnvSpec> specs;  // the primitives' own env specs, in spec.primitives order
   std::vector<std::shared_ptr<const rl::ActorCritic>> policies;
@@ -52,17 +52,17 @@ struct LoadedSkills {
 LoadedSkills LoadSkillsFor(const env::EnvSpec& complex_spec, const std::string& skills_dir,
                            bool with_initiation_sets);
 // One worker's env (sparse reward unless options say otherwise) and primitives.
-rl::CompositeWorkerParts MakeHrlWorkerParts(const std::string& task, const LoadedSkills& skills,
-                                            const tasks::TaskOptions& options = {});
+hrl::CompositeWorkerParts MakeHrlWorkerParts(const std::string& task, const LoadedSkills& skills,
+                                             const tasks::TaskOptions& options = {});
 
 // Everything needed to run episodes of a trained HRL run (evaluation, rendering): the env and
 // primitives, the models, the options, and a controller on them.
 struct HrlEpisodeRig {
-  rl::CompositeWorkerParts parts;
-  rl::HrlModelSet models;
-  rl::CompositeOptions options;
+  hrl::CompositeWorkerParts parts;
+  hrl::HrlModelSet models;
+  hrl::CompositeOptions options;
   Rng rng;  // the controller's transition sampling
-  std::unique_ptr<rl::CompositeController> controller;
+  std::unique_ptr<hrl::CompositeController> controller;
   // Rebuilds the controller on parts, models and options (after a change of options).
   void MakeController();
 };
@@ -72,6 +72,6 @@ std::unique_ptr<HrlEpisodeRig> LoadHrlEpisodeRig(const std::string& run_dir,
                                                  const tasks::TaskOptions& options = {});
 // The composite options a run's configuration implies (method, decision limit, when
 // transitions run); deterministic_transitions stays false.
-rl::CompositeOptions CompositeOptionsOf(const rl::HrlConfig& config);
+hrl::CompositeOptions CompositeOptionsOf(const hrl::HrlConfig& config);
 
 }  // namespace sb::app

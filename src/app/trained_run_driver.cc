@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "common/error.h"
-#include "rl/hrl_method.h"
-#include "rl/skill_library.h"
+#include "hrl/hrl_method.h"
+#include "hrl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 #include "tasks/task.h"
@@ -23,7 +23,7 @@ const physics::Simulation& SimulationOf(const env::Env& env) {
   return task->simulation();
 }
 
-std::string RunConfigPath(const std::string& run) { return run + "/" + rl::kRunConfigFile; }
+std::string RunConfigPath(const std::string& run) { return run + "/" + hrl::kRunConfigFile; }
 
 // --task must agree with the run's task.
 void CheckTask(const TrainedRunArgs& args, const std::string& run_task) {
@@ -41,7 +41,7 @@ void CheckMethod(const TrainedRunArgs& args, const std::string& run_method,
                      ", kind " + kind + "); leave --method out or pass --method " + run_method);
 }
 
-tasks::TaskOptions SkillRunOptions(const rl::RunConfig& config, bool no_noise) {
+tasks::TaskOptions SkillRunOptions(const hrl::RunConfig& config, bool no_noise) {
   tasks::TaskOptions options = tasks::MakeTaskOptions(config.reward, {}, no_noise);
   options.overrides = config.task_overrides;
   return options;
@@ -81,19 +81,19 @@ env::StepResult PolicyDriver::Step() {
   return r;
 }
 
-CompositeDriver::CompositeDriver(rl::CompositeWorkerParts parts, rl::HrlModelSet models,
-                                 const rl::CompositeOptions& options, std::string description)
+CompositeDriver::CompositeDriver(hrl::CompositeWorkerParts parts, hrl::HrlModelSet models,
+                                 const hrl::CompositeOptions& options, std::string description)
     : parts_(std::move(parts)), models_(std::move(models)), description_(std::move(description)) {
   SB_CHECK(parts_.env != nullptr, "CompositeDriver needs an env");
   simulation_ = &SimulationOf(*parts_.env);
-  std::vector<rl::Primitive*> prims;
+  std::vector<hrl::Primitive*> prims;
   for (auto& p : parts_.primitives) prims.push_back(p.get());
-  controller_ = std::make_unique<rl::CompositeController>(parts_.env.get(), prims, models_.models(),
-                                                          options, &rng_);
+  controller_ = std::make_unique<hrl::CompositeController>(parts_.env.get(), prims,
+                                                           models_.models(), options, &rng_);
 }
 
 void CompositeDriver::Annotate() {
-  const rl::CompositeAnnotation& a = controller_->annotation();
+  const hrl::CompositeAnnotation& a = controller_->annotation();
   annotation_.controller = spec().primitives[a.primitive];
   annotation_.in_transition = a.in_transition;
   annotation_.proximity.reset();
@@ -136,9 +136,9 @@ ResolvedRun ResolveTrainedRun(const TrainedRunArgs& args) {
                      RunConfigPath(args.run) + "); --skills is for --method no-tp without --run");
   if (!args.checkpoint.empty() && !fs::exists(args.checkpoint))
     throw InputError("--checkpoint: value '" + args.checkpoint + "': no such file");
-  out.kind = rl::ReadRunKind(args.run);
-  if (out.kind == rl::kSkillKind) {
-    const rl::RunConfig config = rl::ReadRunConfig(args.run);
+  out.kind = hrl::ReadRunKind(args.run);
+  if (out.kind == hrl::kSkillKind) {
+    const hrl::RunConfig config = hrl::ReadRunConfig(args.run);
     out.task = config.task;
     out.method = config.trainer.algorithm;
   } else if (out.kind == kHrlKind) {
@@ -158,12 +158,12 @@ ResolvedRun ResolveTrainedRun(const TrainedRunArgs& args) {
 std::unique_ptr<EpisodeDriver> MakeTrainedRunDriver(const TrainedRunArgs& args) {
   const ResolvedRun run = ResolveTrainedRun(args);
   const std::string sampling = Sampling(
-      args.sampled, run.kind == rl::kSkillKind ? "actions" : "transitions, mean primitives");
-  if (run.kind == rl::kSkillKind) {
-    const rl::RunConfig config = rl::ReadRunConfig(args.run);
+      args.sampled, run.kind == hrl::kSkillKind ? "actions" : "transitions, mean primitives");
+  if (run.kind == hrl::kSkillKind) {
+    const hrl::RunConfig config = hrl::ReadRunConfig(args.run);
     auto env = tasks::MakeTask(config.task, SkillRunOptions(config, args.no_noise));
     const std::string checkpoint =
-        args.checkpoint.empty() ? args.run + "/" + rl::kLatestCheckpointFile : args.checkpoint;
+        args.checkpoint.empty() ? args.run + "/" + hrl::kLatestCheckpointFile : args.checkpoint;
     auto policy =
         std::make_shared<const rl::ActorCritic>(rl::Trainer::LoadPolicy(checkpoint, env->spec()));
     const bool flat = tasks::FindTask(config.task).complex;
@@ -178,7 +178,7 @@ std::unique_ptr<EpisodeDriver> MakeTrainedRunDriver(const TrainedRunArgs& args) 
     std::unique_ptr<HrlEpisodeRig> rig = LoadHrlEpisodeRig(args.run, args.checkpoint, 0, options);
     rig->options.deterministic_transitions = !args.sampled;
     const std::string checkpoint =
-        args.checkpoint.empty() ? args.run + "/" + rl::kLatestCheckpointFile : args.checkpoint;
+        args.checkpoint.empty() ? args.run + "/" + hrl::kLatestCheckpointFile : args.checkpoint;
     return std::make_unique<CompositeDriver>(
         std::move(rig->parts), std::move(rig->models), rig->options,
         "method " + run.method + " from run " + args.run + " (" + checkpoint + "), " + sampling);
@@ -186,11 +186,11 @@ std::unique_ptr<EpisodeDriver> MakeTrainedRunDriver(const TrainedRunArgs& args) 
   // no-tp from a skills directory: the primitives back to back, no transition policy
   const env::EnvSpec spec = tasks::FindTask(run.task).spec(tasks::TaskOptions{});
   const std::string skills_dir =
-      args.skills.empty() ? rl::DefaultSkillsDir(spec.robot) : args.skills;
+      args.skills.empty() ? hrl::DefaultSkillsDir(spec.robot) : args.skills;
   const LoadedSkills skills = LoadSkillsFor(spec, skills_dir, false);
-  rl::HrlModelSet models;
+  hrl::HrlModelSet models;
   models.config.method = "no-tp";
-  rl::CompositeOptions composite = CompositeOptionsOf(models.config);
+  hrl::CompositeOptions composite = CompositeOptionsOf(models.config);
   return std::make_unique<CompositeDriver>(
       MakeHrlWorkerParts(run.task, skills, options), std::move(models), composite,
       "method no-tp (primitives back to back) from skills " + skills_dir);

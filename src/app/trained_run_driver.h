@@ -20,9 +20,9 @@
 #include "app/hrl_run.h"
 #include "common/rng.h"
 #include "env/env.h"
+#include "hrl/composite_rollout.h"
+#include "hrl/hrl_trainer.h"
 #include "rl/actor_critic.h"
-#include "rl/composite_rollout.h"
-#include "rl/hrl_trainer.h"
 
 namespace sb::app {
 
@@ -59,8 +59,8 @@ class CompositeDriver : public EpisodeDriver {
  public:
   // parts.env must be a tasks::SimulatedTask. models: transitions and predictors as the method
   // needs them (empty for no-tp). options.deterministic_transitions chooses mean/argmax.
-  CompositeDriver(rl::CompositeWorkerParts parts, rl::HrlModelSet models,
-                  const rl::CompositeOptions& options, std::string description);
+  CompositeDriver(hrl::CompositeWorkerParts parts, hrl::HrlModelSet models,
+                  const hrl::CompositeOptions& options, std::string description);
 
   const env::EnvSpec& spec() const override { return parts_.env->spec(); }
   const physics::Simulation& simulation() const override { return *simulation_; }
@@ -69,17 +69,17 @@ class CompositeDriver : public EpisodeDriver {
   const StepAnnotation& annotation() const override { return annotation_; }
   int elapsed_steps() const override { return parts_.env->elapsed_steps(); }
   std::string description() const override { return description_; }
-  const rl::CompositeController& controller() const { return *controller_; }
+  const hrl::CompositeController& controller() const { return *controller_; }
 
  private:
   void Annotate();
 
-  rl::CompositeWorkerParts parts_;
-  rl::HrlModelSet models_;
+  hrl::CompositeWorkerParts parts_;
+  hrl::HrlModelSet models_;
   const physics::Simulation* simulation_ = nullptr;
   std::string description_;
   Rng rng_;
-  std::unique_ptr<rl::CompositeController> controller_;
+  std::unique_ptr<hrl::CompositeController> controller_;
   StepAnnotation annotation_;
 };
 

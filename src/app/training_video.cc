@@ -50,9 +50,9 @@ DriverMaker SnapshotPolicy(const rl::ActorCritic& policy, const std::string& tas
   };
 }
 
-DriverMaker SnapshotHrlModels(const rl::HrlTrainer& trainer, const std::string& task,
+DriverMaker SnapshotHrlModels(const hrl::HrlTrainer& trainer, const std::string& task,
                               const LoadedSkills& skills) {
-  auto models = std::make_shared<rl::HrlModelSet>();  // the snapshot
+  auto models = std::make_shared<hrl::HrlModelSet>();  // the snapshot
   models->config = trainer.config();
   models->transitions = trainer.transitions();
   models->predictors = trainer.predictors();
@@ -61,7 +61,7 @@ DriverMaker SnapshotHrlModels(const rl::HrlTrainer& trainer, const std::string& 
   frozen.specs = skills.specs;
   frozen.policies = skills.policies;
   return [models, task, frozen] {
-    rl::CompositeOptions options = CompositeOptionsOf(models->config);
+    hrl::CompositeOptions options = CompositeOptionsOf(models->config);
     options.deterministic_transitions = true;
     return std::make_unique<CompositeDriver>(
         MakeHrlWorkerParts(task, frozen), *models, options,

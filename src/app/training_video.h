@@ -30,8 +30,8 @@
 
 #include "app/episode_driver.h"
 #include "app/hrl_run.h"
+#include "hrl/hrl_trainer.h"
 #include "rl/actor_critic.h"
-#include "rl/hrl_trainer.h"
 #include "tasks/task_options.h"
 
 namespace sb::app {
@@ -76,7 +76,7 @@ DriverMaker SnapshotPolicy(const rl::ActorCritic& policy, const std::string& tas
 // A copy of the trainer's transition policies and predictors, run through the composite
 // controller over task's sparse-reward env and the frozen skills (shared, read only), with
 // deterministic transitions.
-DriverMaker SnapshotHrlModels(const rl::HrlTrainer& trainer, const std::string& task,
+DriverMaker SnapshotHrlModels(const hrl::HrlTrainer& trainer, const std::string& task,
                               const LoadedSkills& skills);
 
 class TrainingVideoRecorder {

@@ -16,9 +16,9 @@
 #include "cli/demo_controllers.h"
 #include "common/error.h"
 #include "common/rng.h"
+#include "hrl/skill_library.h"
 #include "rl/behaviour_cloning.h"
 #include "rl/evaluate.h"
-#include "rl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 #include "tasks/task_options.h"
@@ -55,8 +55,8 @@ struct BcArgs {
   bool quiet = false;
 };
 
-rl::RunConfig ResolveConfig(const BcArgs& args) {
-  rl::RunConfig config;
+hrl::RunConfig ResolveConfig(const BcArgs& args) {
+  hrl::RunConfig config;
   config.task = args.task;
   config.trainer.algorithm = args.algo;
   config.trainer.num_workers = args.workers;
@@ -99,7 +99,7 @@ void RunBc(const BcArgs& args) {
     throw InputError("--dagger-rounds/--dagger-episodes: need rounds >= 0 and episodes >= 1");
   if (fs::exists(args.out) && !args.force)
     throw InputError(args.out + ": already exists; pass --force to replace it");
-  const rl::RunConfig config = ResolveConfig(args);
+  const hrl::RunConfig config = ResolveConfig(args);
   if (tasks::FindTask(config.task).complex)
     throw InputError("--task: value '" + config.task + "': behaviour cloning is for primitives");
   // the training's task options: reference reward and randomisation

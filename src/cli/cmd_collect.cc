@@ -2,7 +2,7 @@
 // episodes with the skill's deterministic policy (mean actions, as the reference's
 // --is_collect_state), keeps the successful ones (>= 1 success step) and saves the leading
 // portion [0, floor(L * P)) of each one's pre-action observations s_0..s_{L-1} (every group,
-// acc included) to an initiation-set file (rl/initiation_set.h).
+// acc included) to an initiation-set file (hrl/initiation_set.h).
 //
 // The default portion per primitive is the one the reference's scripts give it (algorithms.md
 // 4, "Portions used by the scripts"); Forward's 0.2 is the same in every complex task.
@@ -16,8 +16,8 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/rng.h"
-#include "rl/initiation_set.h"
-#include "rl/skill_library.h"
+#include "hrl/initiation_set.h"
+#include "hrl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 #include "tasks/task_options.h"
@@ -45,19 +45,20 @@ double DefaultPortion(const std::string& task) {
 }
 
 void RunCollect(const CollectArgs& args) {
-  const rl::RunConfig config = rl::ReadRunConfig(args.run_dir);
+  const hrl::RunConfig config = hrl::ReadRunConfig(args.run_dir);
   tasks::TaskOptions options = tasks::MakeTaskOptions(config.reward, {}, false);
   options.overrides = config.task_overrides;
   auto env = tasks::MakeTask(config.task, options);
   const env::EnvSpec& spec = env->spec();
-  const rl::Skill skill = rl::LoadSkillFromDir(args.run_dir, spec);
+  const hrl::Skill skill = hrl::LoadSkillFromDir(args.run_dir, spec);
   const double portion = args.portion >= 0 ? args.portion : DefaultPortion(spec.task);
   if (!(portion > 0.0 && portion <= 1.0))
     throw InputError("--portion: value '" + std::to_string(portion) + "': expected (0, 1]");
-  const std::string out = args.out.empty() ? args.run_dir + "/" + rl::kInitiationSetFile : args.out;
+  const std::string out =
+      args.out.empty() ? args.run_dir + "/" + hrl::kInitiationSetFile : args.out;
   CheckWritable(out);
 
-  rl::InitiationSet set = rl::MakeInitiationSet(spec, 0.0, portion);
+  hrl::InitiationSet set = hrl::MakeInitiationSet(spec, 0.0, portion);
   Rng rng(MixSeed(args.seed, 0));
   rl::ActorCritic::ActWorkspace ws;
   Eigen::VectorXd action(spec.act_dim);
@@ -79,12 +80,12 @@ void RunCollect(const CollectArgs& args) {
     }
     length_sum += length;
     if (successes > 0) {
-      rl::AddEpisode(episode_obs.leftCols(length), &set);
+      hrl::AddEpisode(episode_obs.leftCols(length), &set);
       ++kept;
     }
   }
   set.episodes_run = args.episodes;
-  rl::WriteInitiationSet(out, set);
+  hrl::WriteInitiationSet(out, set);
   if (args.json) {
     std::cout
         << nlohmann::json{{"task", spec.task},         {"out", out},

@@ -15,7 +15,7 @@
 #include "cli/eval_hrl.h"
 #include "common/error.h"
 #include "common/rng.h"
-#include "rl/skill_library.h"
+#include "hrl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 #include "tasks/task_options.h"
@@ -47,13 +47,13 @@ MeanStd MeanStdOf(const std::vector<double>& x) {
 }
 
 void EvaluateSkillRun(const EvalArgs& args) {
-  const rl::RunConfig config = rl::ReadRunConfig(args.run_dir);
+  const hrl::RunConfig config = hrl::ReadRunConfig(args.run_dir);
   tasks::TaskOptions options = tasks::MakeTaskOptions(config.reward, {}, false);
   options.overrides = config.task_overrides;
   auto env = tasks::MakeTask(config.task, options);
   const env::EnvSpec& spec = env->spec();
   const std::string checkpoint =
-      args.checkpoint.empty() ? args.run_dir + "/" + rl::kLatestCheckpointFile : args.checkpoint;
+      args.checkpoint.empty() ? args.run_dir + "/" + hrl::kLatestCheckpointFile : args.checkpoint;
   const rl::ActorCritic policy = rl::Trainer::LoadPolicy(checkpoint, spec);
   // Walker2d: qpos[0] is the torso's x (m), for the mean forward speed
   const auto* sim_task = dynamic_cast<const tasks::SimulatedTask*>(env.get());
@@ -125,13 +125,13 @@ void EvaluateSkillRun(const EvalArgs& args) {
 }
 
 void RunEval(const EvalArgs& args) {
-  const std::string kind = rl::ReadRunKind(args.run_dir);
-  if (kind == rl::kSkillKind) return EvaluateSkillRun(args);
+  const std::string kind = hrl::ReadRunKind(args.run_dir);
+  if (kind == hrl::kSkillKind) return EvaluateSkillRun(args);
   // dispatch point: one line per other run kind (config.toml `kind`)
   if (kind == kHrlKind)
     return EvaluateHrlRun(
         {args.run_dir, args.checkpoint, args.episodes, args.seed, args.json, args.deterministic});
-  throw InputError(args.run_dir + "/" + rl::kRunConfigFile + ": key 'kind': value '" + kind +
+  throw InputError(args.run_dir + "/" + hrl::kRunConfigFile + ": key 'kind': value '" + kind +
                    "': no evaluator for this kind of run (known: skill, hrl)");
 }
 

@@ -1,6 +1,6 @@
 // skillbridge train: the paper's method and its baselines on a complex task.
 //   --method tp-dense | tp-sparse | tp-task: transition policies (and, for tp-dense/tp-sparse,
-//     proximity predictors) trained between the frozen primitives of --skills (rl/hrl_trainer.h),
+//     proximity predictors) trained between the frozen primitives of --skills (hrl/hrl_trainer.h),
 //     into a run directory (cli/eval_hrl.h) that `skillbridge eval --run DIR` evaluates;
 //   --method no-tp: nothing to train; writes the run directory so `eval` runs the primitives back
 //     to back;
@@ -31,8 +31,8 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "env/config_parse.h"
-#include "rl/hrl_trainer.h"
-#include "rl/skill_library.h"
+#include "hrl/hrl_trainer.h"
+#include "hrl/skill_library.h"
 #include "tasks/registry.h"
 
 namespace sb::cli {
@@ -93,7 +93,7 @@ struct TrainArgs {
 HrlRunConfig ResolveConfig(const TrainArgs& args, const env::EnvSpec& spec) {
   HrlRunConfig c;
   c.task = args.task;
-  c.skills_dir = args.skills_dir.empty() ? rl::DefaultSkillsDir(spec.robot) : args.skills_dir;
+  c.skills_dir = args.skills_dir.empty() ? hrl::DefaultSkillsDir(spec.robot) : args.skills_dir;
   c.skills_dir = fs::absolute(c.skills_dir).lexically_normal().string();
   c.hrl.method = args.method;
   c.hrl.num_workers = args.workers;
@@ -103,7 +103,7 @@ HrlRunConfig ResolveConfig(const TrainArgs& args, const env::EnvSpec& spec) {
   if (args.checkpoint_every > 0) c.hrl.save_every = args.checkpoint_every;
   for (const std::string& s : args.sets)
     for (const env::ConfigOverride& item : env::ParseConfigList(s, "--set"))
-      rl::SetHrlConfigField(env::OverrideLocation(item), item.key, item.value, &c.hrl);
+      hrl::SetHrlConfigField(env::OverrideLocation(item), item.key, item.value, &c.hrl);
   if (args.steps > 0) {
     c.hrl.max_env_steps = args.steps;
     c.hrl.max_iters = std::numeric_limits<int>::max();
@@ -121,7 +121,7 @@ std::string Differences(const HrlRunConfig& a, const HrlRunConfig& b) {
   };
   cmp("task", a.task, b.task);
   cmp("skills", a.skills_dir, b.skills_dir);
-  const auto fa = rl::HrlConfigToStrings(a.hrl), fb = rl::HrlConfigToStrings(b.hrl);
+  const auto fa = hrl::HrlConfigToStrings(a.hrl), fb = hrl::HrlConfigToStrings(b.hrl);
   for (size_t i = 0; i < fa.size(); ++i) cmp(fa[i].first, fa[i].second, fb[i].second);
   return out;
 }
@@ -146,8 +146,8 @@ void RunHrlTrain(const TrainArgs& args) {
                      "task (train primitives with `train-skill`)");
   const env::EnvSpec spec = entry.spec(tasks::TaskOptions{});
   HrlRunConfig config = ResolveConfig(args, spec);
-  const std::string config_path = args.run_dir + "/" + rl::kRunConfigFile;
-  const std::string latest = args.run_dir + "/" + rl::kLatestCheckpointFile;
+  const std::string config_path = args.run_dir + "/" + hrl::kRunConfigFile;
+  const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
   const bool has_checkpoint = fs::exists(latest);
   if (!args.resume && (has_checkpoint || fs::exists(config_path)))
     throw InputError(args.run_dir + ": already holds a run; pass --resume to continue it, or " +
@@ -171,9 +171,9 @@ void RunHrlTrain(const TrainArgs& args) {
                                     .max_steps = args.video.max_steps},
                                    args.quiet ? nullptr : &std::cerr);
   // the primitives (and their initiation sets) once; each worker gets its own env and wrappers
-  const bool predictors = rl::UsesPredictors(config.hrl.Method());
+  const bool predictors = hrl::UsesPredictors(config.hrl.Method());
   const LoadedSkills skills = LoadSkillsFor(spec, config.skills_dir, predictors);
-  rl::HrlTrainer trainer(
+  hrl::HrlTrainer trainer(
       config.hrl, [&](int) { return MakeHrlWorkerParts(config.task, skills); },
       predictors ? skills.initiation_sets : std::vector<Eigen::MatrixXd>{});
   trainer.set_metadata({{"skills", config.skills_dir}});
@@ -187,7 +187,7 @@ void RunHrlTrain(const TrainArgs& args) {
   }
 
   if (!args.quiet) {
-    if (!rl::UsesTransitions(config.hrl.Method()))
+    if (!hrl::UsesTransitions(config.hrl.Method()))
       std::cerr << "train: no-tp trains nothing; this writes the run for `skillbridge eval`\n";
     std::cerr << "train: task " << spec.task << " v" << spec.version << ", method "
               << config.hrl.method << ", W = " << config.hrl.num_workers
@@ -206,17 +206,17 @@ void RunHrlTrain(const TrainArgs& args) {
   }
   std::atomic<bool> stop{false};
   ScopedStopSignals signals(&stop);
-  rl::HrlIterationStats last;
+  hrl::HrlIterationStats last;
   int ran = 0;
   ran = trainer.Run({.out_dir = args.run_dir,
                      .on_iteration =
-                         [&](const rl::HrlIterationStats& s) {
+                         [&](const hrl::HrlIterationStats& s) {
                            last = s;
                            video.OnIteration(s.iteration, [&] {
                              return app::SnapshotHrlModels(trainer, config.task, skills);
                            });
                            if (!args.quiet)
-                             std::cerr << rl::HrlSummaryLine(s) << "\n" << std::flush;
+                             std::cerr << hrl::HrlSummaryLine(s) << "\n" << std::flush;
                          },
                      .stop = &stop,
                      .max_iterations = args.max_iterations});
@@ -251,7 +251,7 @@ void RunHrlTrain(const TrainArgs& args) {
 
 void RunTrain(const TrainArgs& args) {
   if (args.method == "ppo" || args.method == "trpo") ExecFlatBaseline(args);
-  rl::ParseHrlMethod(args.method, "--method");
+  hrl::ParseHrlMethod(args.method, "--method");
   RunHrlTrain(args);
 }
 
@@ -280,7 +280,7 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_flag("--no-buffers-in-checkpoint", args->no_buffers_in_checkpoint,
                 "Leave the replay buffers out of checkpoints (smaller files; resume restarts "
                 "them empty)");
-  cmd->add_option("--set", args->sets, "Override key=value[,key=value] (rl/hrl_config.h keys)");
+  cmd->add_option("--set", args->sets, "Override key=value[,key=value] (hrl/hrl_config.h keys)");
   cmd->add_option("--checkpoint-every", args->checkpoint_every,
                   "Iterations between checkpoints (0: the config's save_every, 25)");
   cmd->add_option("--max-iterations", args->max_iterations,

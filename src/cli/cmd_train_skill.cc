@@ -1,6 +1,6 @@
 // skillbridge train-skill: trains a primitive skill (or a flat baseline on a complex task with
 // --reward dense) with TRPO or PPO (src/rl/trainer.h) into a run directory: config.toml (the
-// resolved configuration, rl/skill_library.h), progress.csv, checkpoint_NNNNN.sbck and
+// resolved configuration, hrl/skill_library.h), progress.csv, checkpoint_NNNNN.sbck and
 // latest.sbck. SIGINT/SIGTERM set the trainer's stop flag: the iteration in progress finishes, a
 // checkpoint is written and the command exits 0. --resume continues from latest.sbck and refuses
 // a configuration that differs from the run's, naming the key (except a larger max_iters for a
@@ -24,7 +24,7 @@
 #include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "rl/skill_library.h"
+#include "hrl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 #include "tasks/task_options.h"
@@ -54,7 +54,7 @@ struct TrainSkillArgs {
 };
 
 // Applies one "key = value" item: trainer fields, or task.<key> task overrides.
-void ApplyItem(const env::ConfigOverride& item, rl::RunConfig* config) {
+void ApplyItem(const env::ConfigOverride& item, hrl::RunConfig* config) {
   if (item.key.rfind("task.", 0) == 0) {
     env::ConfigOverride o = item;
     o.key = item.key.substr(5);
@@ -68,8 +68,8 @@ void ApplyItem(const env::ConfigOverride& item, rl::RunConfig* config) {
 }
 
 // Defaults, then --config, then the flags, then --set items.
-rl::RunConfig ResolveConfig(const TrainSkillArgs& args) {
-  rl::RunConfig config;
+hrl::RunConfig ResolveConfig(const TrainSkillArgs& args) {
+  hrl::RunConfig config;
   config.task = args.task;
   config.reward = args.reward;
   config.trainer.algorithm = args.algo;
@@ -92,7 +92,7 @@ rl::RunConfig ResolveConfig(const TrainSkillArgs& args) {
   return config;
 }
 
-tasks::TaskOptions OptionsOf(const rl::RunConfig& config) {
+tasks::TaskOptions OptionsOf(const hrl::RunConfig& config) {
   tasks::TaskOptions o = tasks::MakeTaskOptions(config.reward, {}, false);
   o.overrides = config.task_overrides;
   return o;
@@ -133,13 +133,13 @@ nlohmann::json NumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json
 void RunTrainSkill(const TrainSkillArgs& args) {
   if (args.algo != "trpo" && args.algo != "ppo")
     throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
-  rl::RunConfig config = ResolveConfig(args);
+  hrl::RunConfig config = ResolveConfig(args);
   config.init_from = args.init_from;
   const tasks::TaskOptions options = OptionsOf(config);
   // an unknown task or task key fails here, before the run directory is touched
   tasks::MakeTask(config.task, options);
-  const std::string config_path = args.run_dir + "/" + rl::kRunConfigFile;
-  const std::string latest = args.run_dir + "/" + rl::kLatestCheckpointFile;
+  const std::string config_path = args.run_dir + "/" + hrl::kRunConfigFile;
+  const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
 
   // a new run, or a resumed one with the same configuration
   const bool has_checkpoint = fs::exists(latest);
@@ -153,7 +153,7 @@ void RunTrainSkill(const TrainSkillArgs& args) {
     throw InputError("--init-from: " + args.init_from + ": no such checkpoint");
   bool extend = false;
   if (args.resume && fs::exists(config_path)) {
-    rl::RunConfig stored = rl::ReadRunConfig(args.run_dir);
+    hrl::RunConfig stored = hrl::ReadRunConfig(args.run_dir);
     if (config.init_from.empty()) config.init_from = stored.init_from;
     // TRPO ignores max_iters apart from stopping (lrmult scales only PPO's lr and clip), so a
     // TRPO run may be extended; for PPO it changes the schedule and must match.
@@ -162,7 +162,7 @@ void RunTrainSkill(const TrainSkillArgs& args) {
       stored.trainer.max_iters = config.trainer.max_iters;
       extend = true;
     }
-    const auto diffs = rl::RunConfigDifferences(stored, config);
+    const auto diffs = hrl::RunConfigDifferences(stored, config);
     if (!diffs.empty()) {
       std::string text;
       for (const auto& d : diffs) text += "\n  " + d;
@@ -187,7 +187,8 @@ void RunTrainSkill(const TrainSkillArgs& args) {
     if (fs::exists(args.run_dir + "/progress.csv")) fs::remove(args.run_dir + "/progress.csv");
   }
   fs::create_directories(args.run_dir);
-  if (!fs::exists(config_path) || extend) WriteFileAtomic(config_path, rl::FormatRunConfig(config));
+  if (!fs::exists(config_path) || extend)
+    WriteFileAtomic(config_path, hrl::FormatRunConfig(config));
   const env::EnvSpec& spec = trainer.spec();
   const int64_t per_iter =
       static_cast<int64_t>(config.trainer.num_workers) * config.trainer.steps_per_worker;

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "rl/hrl_evaluate.h"
-#include "rl/skill_library.h"
+#include "hrl/hrl_evaluate.h"
+#include "hrl/skill_library.h"
 
 namespace sb::cli {
 namespace {
@@ -19,17 +19,17 @@ nlohmann::json NumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json
 void EvaluateHrlRun(const HrlEvalArgs& args) {
   auto rig = LoadHrlEpisodeRig(args.run_dir, args.checkpoint, args.seed);
   rig->options.deterministic_transitions = args.deterministic;
-  std::vector<rl::Primitive*> prims;
+  std::vector<hrl::Primitive*> prims;
   for (auto& p : rig->parts.primitives) prims.push_back(p.get());
-  const rl::HrlEvalResult r = rl::EvaluateComposite(
+  const hrl::HrlEvalResult r = hrl::EvaluateComposite(
       rig->parts.env.get(), prims, rig->models.models(), rig->options, args.episodes, args.seed);
   const std::string checkpoint =
-      args.checkpoint.empty() ? args.run_dir + "/" + rl::kLatestCheckpointFile : args.checkpoint;
+      args.checkpoint.empty() ? args.run_dir + "/" + hrl::kLatestCheckpointFile : args.checkpoint;
   const std::string& task = rig->parts.env->spec().task;
   const std::string method = rig->models.config.method;
   if (args.json) {
     nlohmann::json prims_json = nlohmann::json::array();
-    for (const rl::TransitionEvalStats& t : r.transitions)
+    for (const hrl::TransitionEvalStats& t : r.transitions)
       prims_json.push_back({{"primitive", t.primitive},
                             {"transitions", t.transitions},
                             {"success_rate", NumberOrNull(t.success_rate)},
@@ -60,7 +60,7 @@ void EvaluateHrlRun(const HrlEvalArgs& args) {
             << std::fixed << std::setprecision(2) << "  success count     " << r.mean_successes
             << " +- " << r.std_successes << "\n"
             << "  episode length    " << std::setprecision(1) << r.mean_length << "\n";
-  for (const rl::TransitionEvalStats& t : r.transitions) {
+  for (const hrl::TransitionEvalStats& t : r.transitions) {
     std::cout << "  transition -> " << std::left << std::setw(18) << t.primitive << std::right
               << t.transitions << " runs";
     if (t.transitions > 0)

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "common/error.h"
+#include "hrl/hrl_trainer.h"
 #include "rl/checkpoint.h"
-#include "rl/hrl_trainer.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 
@@ -55,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       forward, sb::tasks::FindTask("walker-jump").spec({})};
   Expect([&] { (void)sb::rl::Trainer::ReadCheckpointConfig(path); });
   Expect([&] { (void)sb::rl::Trainer::LoadPolicy(path, forward); });
-  Expect([&] { (void)sb::rl::HrlTrainer::ReadCheckpointConfig(path); });
-  Expect([&] { (void)sb::rl::LoadHrlModels(path, hurdle, primitives); });
+  Expect([&] { (void)sb::hrl::HrlTrainer::ReadCheckpointConfig(path); });
+  Expect([&] { (void)sb::hrl::LoadHrlModels(path, hurdle, primitives); });
   return 0;
 }

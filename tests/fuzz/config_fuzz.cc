@@ -5,7 +5,7 @@
 
 #include "common/error.h"
 #include "env/config_parse.h"
-#include "rl/skill_library.h"
+#include "hrl/skill_library.h"
 
 namespace {
 
@@ -21,7 +21,7 @@ void Expect(F&& f) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  Expect([&] { (void)sb::rl::ParseRunConfig("fuzz.toml", text); });
+  Expect([&] { (void)sb::hrl::ParseRunConfig("fuzz.toml", text); });
   Expect([&] {
     for (const sb::env::ConfigOverride& item : sb::env::ParseConfigList(text, "--set")) {
       Expect([&] { (void)sb::env::ParseConfigValue<double>(item); });

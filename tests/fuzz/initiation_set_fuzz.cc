@@ -6,8 +6,8 @@
 #include <string>
 
 #include "common/error.h"
+#include "hrl/initiation_set.h"
 #include "rl/checkpoint.h"
-#include "rl/initiation_set.h"
 #include "tasks/registry.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -18,8 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   static const sb::env::EnvSpec forward = sb::tasks::FindTask("walker-forward").spec({});
   try {
-    const sb::rl::InitiationSet set = sb::rl::ParseInitiationSet("fuzz.sbis", bytes);
-    sb::rl::CheckInitiationSetMatches("fuzz.sbis", set, forward);
+    const sb::hrl::InitiationSet set = sb::hrl::ParseInitiationSet("fuzz.sbis", bytes);
+    sb::hrl::CheckInitiationSetMatches("fuzz.sbis", set, forward);
   } catch (const sb::InputError&) {
   }
   return 0;

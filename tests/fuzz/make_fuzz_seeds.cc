@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "hrl/initiation_set.h"
 #include "integration/tiny_runs.h"
-#include "rl/initiation_set.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -30,37 +30,37 @@ int main(int argc, char** argv) {
     config.hrl.buffer_capacity = 16;
     const sb::env::EnvSpec spec = sb::tasks::FindTask(config.task).spec({});
     const sb::app::LoadedSkills loaded = sb::app::LoadSkillsFor(spec, skills, false);
-    sb::rl::HrlTrainer trainer(
+    sb::hrl::HrlTrainer trainer(
         config.hrl, [&](int) { return sb::app::MakeHrlWorkerParts(config.task, loaded); },
         std::vector<Eigen::MatrixXd>{});
     // why: the seed is a parser input shipped with the repository, so it names no path of this
     // machine (the trainer above already loaded the temporary skills)
     sb::app::HrlRunConfig seed_config = config;
     seed_config.skills_dir = "robots/walker2d/skills";
-    sb::WriteFileAtomic((run / sb::rl::kRunConfigFile).string(),
+    sb::WriteFileAtomic((run / sb::hrl::kRunConfigFile).string(),
                         sb::app::FormatHrlRunConfig(seed_config));
-    trainer.SaveCheckpoint((run / sb::rl::kLatestCheckpointFile).string());
+    trainer.SaveCheckpoint((run / sb::hrl::kLatestCheckpointFile).string());
   }
   const auto copy = [&](const fs::path& from, const std::string& harness, const std::string& to) {
     fs::create_directories(out / harness);
     fs::copy_file(from, out / harness / to, fs::copy_options::overwrite_existing);
   };
-  const fs::path forward = sb::rl::SkillDir(skills, "walker-forward");
-  copy(forward / sb::rl::kLatestCheckpointFile, "checkpoint", "skill_walker_forward.sbck");
-  copy(work / "hrl" / sb::rl::kLatestCheckpointFile, "checkpoint", "hrl_walker_hurdle.sbck");
-  copy(forward / sb::rl::kRunConfigFile, "config", "skill_config.toml");
-  copy(work / "hrl" / sb::rl::kRunConfigFile, "config", "hrl_config.toml");
+  const fs::path forward = sb::hrl::SkillDir(skills, "walker-forward");
+  copy(forward / sb::hrl::kLatestCheckpointFile, "checkpoint", "skill_walker_forward.sbck");
+  copy(work / "hrl" / sb::hrl::kLatestCheckpointFile, "checkpoint", "hrl_walker_hurdle.sbck");
+  copy(forward / sb::hrl::kRunConfigFile, "config", "skill_config.toml");
+  copy(work / "hrl" / sb::hrl::kRunConfigFile, "config", "hrl_config.toml");
 
   const sb::env::EnvSpec spec = sb::tasks::FindTask("walker-forward").spec({});
-  sb::rl::InitiationSet set = sb::rl::MakeInitiationSet(spec, 0.0, 0.5);
+  sb::hrl::InitiationSet set = sb::hrl::MakeInitiationSet(spec, 0.0, 0.5);
   for (int episode = 0; episode < 2; ++episode) {
     Eigen::MatrixXd obs(spec.obs_dim, 4 + episode);
     for (int k = 0; k < obs.size(); ++k) obs.data()[k] = 0.25 * k - episode;
-    sb::rl::AddEpisode(obs, &set);
+    sb::hrl::AddEpisode(obs, &set);
   }
   set.episodes_run = 3;
   fs::create_directories(out / "initiation_set");
-  sb::rl::WriteInitiationSet((out / "initiation_set" / "walker_forward.sbis").string(), set);
+  sb::hrl::WriteInitiationSet((out / "initiation_set" / "walker_forward.sbis").string(), set);
   fs::remove_all(work);
   return 0;
 }

@@ -7,8 +7,8 @@
 
 #include "app/hrl_run.h"
 #include "common/atomic_file.h"
-#include "rl/hrl_trainer.h"
-#include "rl/skill_library.h"
+#include "hrl/hrl_trainer.h"
+#include "hrl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 
@@ -27,14 +27,14 @@ inline rl::TrainerConfig TinyTrainerConfig() {
 
 // A skill directory for `task` (config.toml + latest.sbck of an untrained policy) in skills_dir.
 inline std::string WriteTinySkill(const std::string& skills_dir, const std::string& task) {
-  const std::string dir = rl::SkillDir(skills_dir, task);
+  const std::string dir = hrl::SkillDir(skills_dir, task);
   std::filesystem::create_directories(dir);
-  rl::RunConfig rc;
+  hrl::RunConfig rc;
   rc.task = task;
   rc.trainer = TinyTrainerConfig();
-  WriteFileAtomic(dir + "/" + rl::kRunConfigFile, rl::FormatRunConfig(rc));
+  WriteFileAtomic(dir + "/" + hrl::kRunConfigFile, hrl::FormatRunConfig(rc));
   rl::Trainer trainer(rc.trainer, [&](int) { return tasks::MakeTask(task); });
-  trainer.SaveCheckpoint(dir + "/" + rl::kLatestCheckpointFile);
+  trainer.SaveCheckpoint(dir + "/" + hrl::kLatestCheckpointFile);
   return dir;
 }
 
@@ -44,8 +44,8 @@ inline void WriteTinySkillsFor(const std::string& skills_dir, const std::string&
     WriteTinySkill(skills_dir, p);
 }
 
-inline rl::HrlConfig TinyHrlConfig(const std::string& method) {
-  rl::HrlConfig c;
+inline hrl::HrlConfig TinyHrlConfig(const std::string& method) {
+  hrl::HrlConfig c;
   c.method = method;
   c.seed = 4;
   c.num_workers = 1;
@@ -68,11 +68,11 @@ inline void WriteTinyHrlRun(const std::string& run_dir, const std::string& compl
       .task = complex_task, .skills_dir = skills_dir, .hrl = TinyHrlConfig(method)};
   const env::EnvSpec spec = tasks::FindTask(complex_task).spec({});
   const app::LoadedSkills skills = app::LoadSkillsFor(spec, skills_dir, false);
-  rl::HrlTrainer trainer(
+  hrl::HrlTrainer trainer(
       config.hrl, [&](int) { return app::MakeHrlWorkerParts(complex_task, skills); },
       std::vector<Eigen::MatrixXd>{});
-  WriteFileAtomic(run_dir + "/" + rl::kRunConfigFile, app::FormatHrlRunConfig(config));
-  trainer.SaveCheckpoint(run_dir + "/" + rl::kLatestCheckpointFile);
+  WriteFileAtomic(run_dir + "/" + hrl::kRunConfigFile, app::FormatHrlRunConfig(config));
+  trainer.SaveCheckpoint(run_dir + "/" + hrl::kLatestCheckpointFile);
 }
 
 }  // namespace sb::testing

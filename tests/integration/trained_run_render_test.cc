@@ -200,7 +200,7 @@ TEST_CASE("--method and --task must agree with the run; trained runs take no --p
   c.checkpoint = "";
 
   // a skill run: its method is the trainer's algorithm
-  const std::string skill = rl::SkillDir(skills, "walker-forward");
+  const std::string skill = hrl::SkillDir(skills, "walker-forward");
   c.run = skill;
   c.method = "trpo";
   CHECK(ErrorOf(c).empty());

@@ -14,8 +14,8 @@
 #include "app/training_video.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "hrl/hrl_trainer.h"
 #include "integration_fixtures.h"
-#include "rl/hrl_trainer.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 #include "tiny_runs.h"
@@ -111,13 +111,13 @@ TEST_CASE("train-skill with a video every iteration is bit-identical to training
 }
 
 void TrainHrl(const std::string& out_dir, const std::string& skills_dir, int video_every) {
-  const rl::HrlConfig config = testing::TinyHrlConfig("tp-dense");
+  const hrl::HrlConfig config = testing::TinyHrlConfig("tp-dense");
   const env::EnvSpec spec = tasks::FindTask("walker-hurdle").spec({});
   const LoadedSkills skills = LoadSkillsFor(spec, skills_dir, false);
   TrainingVideoRecorder video(SmallVideos(out_dir + "/videos", video_every), nullptr);
-  rl::HrlTrainer trainer(config, [&](int) { return MakeHrlWorkerParts("walker-hurdle", skills); },
-                         {});
-  trainer.Run({.out_dir = out_dir, .on_iteration = [&](const rl::HrlIterationStats& s) {
+  hrl::HrlTrainer trainer(config, [&](int) { return MakeHrlWorkerParts("walker-hurdle", skills); },
+                          {});
+  trainer.Run({.out_dir = out_dir, .on_iteration = [&](const hrl::HrlIterationStats& s) {
                  video.OnIteration(s.iteration, [&] {
                    return SnapshotHrlModels(trainer, "walker-hurdle", skills);
                  });

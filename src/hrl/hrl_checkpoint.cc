@@ -1,0 +1,301 @@
+// HRL checkpoints (checkpoint.h container). Fields:
+//   kind "hrl-trainer", task, task_version, obs_dim, act_dim, obs_groups.{names,starts,sizes}
+//   primitives.names, primitives.obs_dims        the primitives' tasks and observation sizes
+//   config.names / config.values                 every HrlConfig field as text (Visit order)
+//   meta.names / meta.values                     provenance (e.g. the skills directory)
+//   tp.<p>.{input_groups,params}, tp.<p>.norm.<group>.{sum,sumsq,count}, tp.<p>.adam.{m,v,t}
+//   pp.<p>.{params,norm.sum,norm.sumsq,norm.count}, pp.<p>.adam.{m,v,t}
+//   pp.<p>.initiation.{rows,crc}                 checked on load (the set comes from its file)
+//   buf.<p>.{success,failure}.{size,head,data}, buf.<p>.success.labels
+//                                                float32 rows as raw little-endian bytes
+//   rng.update, rng.predictor.<p>, worker.<w>.rng, counters.{iteration,env_steps,wall_s}
+#include <bit>
+#include <cstring>
+
+#include "common/error.h"
+#include "hrl/hrl_trainer.h"
+#include "rl/checkpoint.h"
+#include "rl/checkpoint_fields.h"
+
+namespace sb::hrl {
+
+namespace {
+
+std::string FloatsToBytes(const std::vector<float>& v) {
+  static_assert(std::endian::native == std::endian::little, "checkpoints are little-endian");
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float));
+}
+
+std::vector<float> BytesToFloats(const rl::CheckpointReader& in, const std::string& name,
+                                 int64_t count) {
+  const std::string bytes = in.GetString(name);
+  if (static_cast<int64_t>(bytes.size()) != count * static_cast<int64_t>(sizeof(float)))
+    in.Fail(name, std::to_string(bytes.size()) + " bytes, expected " +
+                      std::to_string(count * sizeof(float)));
+  std::vector<float> out(static_cast<size_t>(count));
+  if (count > 0) std::memcpy(out.data(), bytes.data(), bytes.size());
+  return out;
+}
+
+std::string P(const char* prefix, int p, const char* field) {
+  return std::string(prefix) + "." + std::to_string(p) + "." + field;
+}
+
+void ExpectSpec(const rl::CheckpointReader& in, const env::EnvSpec& spec,
+                const std::vector<env::EnvSpec>& prims) {
+  in.ExpectString("kind", "hrl-trainer");
+  rl::ExpectEnvLayout(in, spec);
+  std::vector<std::string> pnames;
+  std::vector<int64_t> pdims;
+  for (const auto& s : prims) {
+    pnames.push_back(s.task);
+    pdims.push_back(s.obs_dim);
+  }
+  in.ExpectStrings("primitives.names", pnames);
+  in.ExpectInts("primitives.obs_dims", pdims);
+}
+
+void PutNormalizer(const std::string& key, const rl::RunningMeanStd& s, rl::CheckpointWriter* out) {
+  out->PutDoubles(key + ".sum", s.sum());
+  out->PutDoubles(key + ".sumsq", s.sumsq());
+  out->PutDouble(key + ".count", s.count());
+}
+
+void GetNormalizer(const rl::CheckpointReader& in, const std::string& key, rl::RunningMeanStd* s) {
+  s->SetState(in.GetDoubles(key + ".sum", s->dim()), in.GetDoubles(key + ".sumsq", s->dim()),
+              in.GetDouble(key + ".count"));
+}
+
+void PutAdam(const std::string& key, const rl::Adam& a, rl::CheckpointWriter* out) {
+  out->PutDoubles(key + ".m", a.m());
+  out->PutDoubles(key + ".v", a.v());
+  out->PutInt(key + ".t", a.t());
+}
+
+void GetAdam(const rl::CheckpointReader& in, const std::string& key, rl::Adam* a) {
+  a->SetState(in.GetDoubles(key + ".m", a->num_params()),
+              in.GetDoubles(key + ".v", a->num_params()), in.GetInt(key + ".t"));
+}
+
+HrlConfig ConfigFrom(const rl::CheckpointReader& in) {
+  const std::vector<std::string> keys = in.GetStrings("config.names");
+  const std::vector<std::string> values = in.GetStrings("config.values");
+  if (keys.size() != values.size()) in.Fail("config.values", "names and values differ in count");
+  HrlConfig config;
+  for (size_t k = 0; k < keys.size(); ++k)
+    SetHrlConfigField(in.source() + ": config", keys[k], values[k], &config);
+  return config;
+}
+
+std::vector<std::pair<std::string, std::string>> MetaFrom(const rl::CheckpointReader& in) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const std::vector<std::string> keys = in.GetStrings("meta.names");
+  const std::vector<std::string> values = in.GetStrings("meta.values");
+  if (keys.size() != values.size()) in.Fail("meta.values", "names and values differ in count");
+  for (size_t k = 0; k < keys.size(); ++k) out.emplace_back(keys[k], values[k]);
+  return out;
+}
+
+void GetTransition(const rl::CheckpointReader& in, int p, TransitionPolicy* t) {
+  in.ExpectStrings(P("tp", p, "input_groups"), t->input_groups());
+  t->SetParams(in.GetDoubles(P("tp", p, "params"), t->num_params()));
+  rl::ObsNormalizer& norm = t->mutable_normalizer();
+  for (size_t k = 0; k < norm.groups().size(); ++k)
+    GetNormalizer(in, P("tp", p, "norm.") + norm.groups()[k].name, &norm.mutable_stats()[k]);
+}
+
+void GetPredictor(const rl::CheckpointReader& in, int p, ProximityPredictor* pp) {
+  pp->mutable_net().SetParams(in.GetDoubles(P("pp", p, "params"), pp->net().num_params()));
+  GetNormalizer(in, P("pp", p, "norm"), &pp->mutable_normalizer());
+}
+
+}  // namespace
+
+void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) const {
+  rl::CheckpointWriter out;
+  out.PutString("kind", "hrl-trainer");
+  rl::PutEnvLayout(spec_, &out);
+  std::vector<std::string> pnames;
+  std::vector<int64_t> pdims;
+  for (const auto& s : primitive_specs_) {
+    pnames.push_back(s.task);
+    pdims.push_back(s.obs_dim);
+  }
+  out.PutStrings("primitives.names", pnames);
+  out.PutInts("primitives.obs_dims", pdims);
+  std::vector<std::string> keys, values;
+  for (const auto& [k, v] : HrlConfigToStrings(config_)) {
+    keys.push_back(k);
+    values.push_back(v);
+  }
+  out.PutStrings("config.names", keys);
+  out.PutStrings("config.values", values);
+  keys.clear();
+  values.clear();
+  for (const auto& [k, v] : metadata_) {
+    keys.push_back(k);
+    values.push_back(v);
+  }
+  out.PutStrings("meta.names", keys);
+  out.PutStrings("meta.values", values);
+
+  for (int p = 0; p < num_primitives(); ++p) {
+    const TransitionPolicy& t = transitions_[p];
+    out.PutStrings(P("tp", p, "input_groups"), t.input_groups());
+    out.PutDoubles(P("tp", p, "params"), t.GetParams());
+    for (size_t k = 0; k < t.normalizer().groups().size(); ++k)
+      PutNormalizer(P("tp", p, "norm.") + t.normalizer().groups()[k].name,
+                    t.normalizer().stats()[k], &out);
+    PutAdam(P("tp", p, "adam"), transition_adam_[p], &out);
+  }
+  for (size_t p = 0; p < predictors_.size(); ++p) {
+    const int i = static_cast<int>(p);
+    out.PutDoubles(P("pp", i, "params"), predictors_[p].net().params());
+    PutNormalizer(P("pp", i, "norm"), predictors_[p].normalizer(), &out);
+    PutAdam(P("pp", i, "adam"), predictor_adam_[p], &out);
+    out.PutInt(P("pp", i, "initiation.rows"), initiation_rows_[p]);
+    out.PutInt(P("pp", i, "initiation.crc"), initiation_crc_[p]);
+    if (!config_.buffers_in_checkpoint || !with_buffers) continue;
+    const StateBuffer& s = buffers_[p].success();
+    const StateBuffer& f = buffers_[p].failure();
+    out.PutInt(P("buf", i, "success.size"), s.size());
+    out.PutInt(P("buf", i, "success.head"), s.head());
+    out.PutString(P("buf", i, "success.data"), FloatsToBytes(s.data()));
+    out.PutString(P("buf", i, "success.labels"), FloatsToBytes(s.labels()));
+    out.PutInt(P("buf", i, "failure.size"), f.size());
+    out.PutInt(P("buf", i, "failure.head"), f.head());
+    out.PutString(P("buf", i, "failure.data"), FloatsToBytes(f.data()));
+  }
+  rl::PutRngState("rng.update", update_rng_.GetState(), &out);
+  for (size_t p = 0; p < predictor_rngs_.size(); ++p)
+    rl::PutRngState("rng.predictor." + std::to_string(p), predictor_rngs_[p].GetState(), &out);
+  for (const auto& w : workers_)
+    rl::PutRngState("worker." + std::to_string(w->index) + ".rng", w->rng.GetState(), &out);
+  out.PutInt("counters.iteration", iteration_);
+  out.PutInt("counters.env_steps", env_steps_);
+  out.PutDouble("counters.wall_s", wall_s_);
+  out.WriteAtomic(path);
+}
+
+HrlConfig HrlTrainer::ReadCheckpointConfig(const std::string& path) {
+  const rl::CheckpointReader in = rl::CheckpointReader::Open(path);
+  in.ExpectString("kind", "hrl-trainer");
+  return ConfigFrom(in);
+}
+
+void HrlTrainer::LoadCheckpoint(const std::string& path) {
+  const rl::CheckpointReader in = rl::CheckpointReader::Open(path);
+  ExpectSpec(in, spec_, primitive_specs_);
+  const HrlConfig stored = ConfigFrom(in);
+  const auto expect = [&](const char* field, const std::string& have, const std::string& want) {
+    if (have != want) in.Fail(field, "value '" + have + "': expected '" + want + "'");
+  };
+  expect("config.method", stored.method, config_.method);
+  expect("config.num_workers", std::to_string(stored.num_workers),
+         std::to_string(config_.num_workers));
+  expect("config.buffer_capacity", std::to_string(stored.buffer_capacity),
+         std::to_string(config_.buffer_capacity));
+
+  // read everything into copies first, so a bad field leaves the trainer as it was
+  std::vector<TransitionPolicy> transitions = transitions_;
+  std::vector<rl::Adam> transition_adam = transition_adam_;
+  std::vector<ProximityPredictor> predictors = predictors_;
+  std::vector<rl::Adam> predictor_adam = predictor_adam_;
+  std::vector<ProximityBuffers> buffers = buffers_;
+  for (int p = 0; p < num_primitives(); ++p) {
+    GetTransition(in, p, &transitions[p]);
+    GetAdam(in, P("tp", p, "adam"), &transition_adam[p]);
+  }
+  for (size_t p = 0; p < predictors.size(); ++p) {
+    const int i = static_cast<int>(p);
+    GetPredictor(in, i, &predictors[p]);
+    GetAdam(in, P("pp", i, "adam"), &predictor_adam[p]);
+    if (in.GetInt(P("pp", i, "initiation.rows")) != initiation_rows_[p] ||
+        static_cast<uint32_t>(in.GetInt(P("pp", i, "initiation.crc"))) != initiation_crc_[p])
+      in.Fail(P("pp", i, "initiation.rows"),
+              "the run was trained with another initiation set for " + primitive_specs_[p].task);
+    if (!in.Has(P("buf", i, "success.size"))) continue;  // saved without buffers
+    const int d = buffers[p].dim();
+    const int64_t ns = in.GetInt(P("buf", i, "success.size"));
+    const int64_t nf = in.GetInt(P("buf", i, "failure.size"));
+    if (ns < 0 || ns > config_.buffer_capacity)
+      in.Fail(P("buf", i, "success.size"), "out of range");
+    if (nf < 0 || nf > config_.buffer_capacity)
+      in.Fail(P("buf", i, "failure.size"), "out of range");
+    buffers[p].mutable_success().SetState(BytesToFloats(in, P("buf", i, "success.data"), ns * d),
+                                          BytesToFloats(in, P("buf", i, "success.labels"), ns), ns,
+                                          in.GetInt(P("buf", i, "success.head")));
+    buffers[p].mutable_failure().SetState(BytesToFloats(in, P("buf", i, "failure.data"), nf * d),
+                                          {}, nf, in.GetInt(P("buf", i, "failure.head")));
+  }
+  const Rng::State update = rl::GetRngState(in, "rng.update");
+  std::vector<Rng::State> predictor_rngs;
+  for (size_t p = 0; p < predictor_rngs_.size(); ++p)
+    predictor_rngs.push_back(rl::GetRngState(in, "rng.predictor." + std::to_string(p)));
+  std::vector<Rng::State> worker_rngs;
+  for (const auto& w : workers_)
+    worker_rngs.push_back(rl::GetRngState(in, "worker." + std::to_string(w->index) + ".rng"));
+  const int64_t iteration = in.GetInt("counters.iteration");
+  const int64_t env_steps = in.GetInt("counters.env_steps");
+  const double wall_s = in.GetDouble("counters.wall_s");
+  std::vector<std::pair<std::string, std::string>> meta = MetaFrom(in);
+
+  // commit (the controllers hold pointers to the models, so assign element-wise)
+  for (size_t p = 0; p < transitions.size(); ++p) transitions_[p] = std::move(transitions[p]);
+  transition_adam_ = std::move(transition_adam);
+  for (size_t p = 0; p < predictors.size(); ++p) predictors_[p] = std::move(predictors[p]);
+  predictor_adam_ = std::move(predictor_adam);
+  buffers_ = std::move(buffers);
+  update_rng_.SetState(update);
+  for (size_t p = 0; p < predictor_rngs_.size(); ++p)
+    predictor_rngs_[p].SetState(predictor_rngs[p]);
+  for (size_t w = 0; w < workers_.size(); ++w) workers_[w]->rng.SetState(worker_rngs[w]);
+  iteration_ = static_cast<int>(iteration);
+  env_steps_ = env_steps;
+  wall_s_ = wall_s;
+  metadata_ = std::move(meta);
+}
+
+CompositeModels HrlModelSet::models() const {
+  CompositeModels m;
+  for (const TransitionPolicy& t : transitions) m.transitions.push_back(&t);
+  for (const ProximityPredictor& p : predictors) m.predictors.push_back(&p);
+  return m;
+}
+
+HrlModelSet LoadHrlModels(const std::string& path, const env::EnvSpec& complex_spec,
+                          const std::vector<env::EnvSpec>& primitive_specs) {
+  const rl::CheckpointReader in = rl::CheckpointReader::Open(path);
+  ExpectSpec(in, complex_spec, primitive_specs);
+  HrlModelSet set;
+  set.config = ConfigFrom(in);
+  set.metadata = MetaFrom(in);
+  const HrlMethod method = set.config.Method();
+  const int K = static_cast<int>(primitive_specs.size());
+  Rng unused(0);
+  if (UsesTransitions(method)) {
+    for (int p = 0; p < K; ++p) {
+      set.transitions.emplace_back(complex_spec, in.GetStrings(P("tp", p, "input_groups")), p, K,
+                                   set.config.transition, &unused);
+      GetTransition(in, p, &set.transitions.back());
+    }
+  }
+  if (UsesPredictors(method)) {
+    for (int p = 0; p < K; ++p) {
+      set.predictors.emplace_back(primitive_specs[p].obs_dim, set.config.proximity, &unused);
+      GetPredictor(in, p, &set.predictors.back());
+    }
+  }
+  return set;
+}
+
+bool IsHrlCheckpoint(const std::string& path) {
+  try {
+    const rl::CheckpointReader in = rl::CheckpointReader::Open(path);
+    return in.Has("kind") && in.GetString("kind") == "hrl-trainer";
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+}  // namespace sb::hrl

@@ -1,0 +1,382 @@
+#include "hrl/hrl_trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <thread>
+
+#include "common/error.h"
+#include "hrl/transition_labels.h"
+#include "rl/checkpoint.h"
+#include "rl/run_dir.h"
+#include "rl/trainer_config.h"
+#include "rl/training_batch.h"
+
+namespace sb::hrl {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+uint32_t FloatCrc(const Eigen::MatrixXd& states, int rows) {
+  std::string bytes;
+  bytes.reserve(static_cast<size_t>(rows) * states.cols() * sizeof(float));
+  for (Eigen::Index j = 0; j < states.cols(); ++j)
+    for (int k = 0; k < rows; ++k) {
+      const float f = static_cast<float>(states(k, j));
+      bytes.append(reinterpret_cast<const char*>(&f), sizeof(f));
+    }
+  return rl::Crc32(bytes);
+}
+
+}  // namespace
+
+std::vector<std::string> TransitionInputGroups(const env::EnvSpec& complex_spec,
+                                               const env::EnvSpec& primitive_spec,
+                                               const std::vector<std::string>& exclude) {
+  std::vector<std::string> out = rl::DefaultInputGroups(primitive_spec, exclude);
+  for (const std::string& g : out)
+    if (complex_spec.FindGroup(g) == nullptr)
+      throw InputError(primitive_spec.task + ": observation group '" + g + "': the task '" +
+                       complex_spec.task + "' has no such group");
+  return out;
+}
+
+HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
+                       const std::vector<Eigen::MatrixXd>& initiation_sets)
+    : config_(config), update_rng_(MixSeed(config.seed, kUpdateStream)) {
+  config_.Validate();
+  method_ = config_.Method();
+  if (config_.num_workers > 1) pool_ = std::make_unique<rl::WorkerPool>(config_.num_workers);
+
+  // workers, each with its own env, primitives and stream
+  for (int w = 0; w < config_.num_workers; ++w) {
+    auto worker = std::make_unique<Worker>();
+    worker->index = w;
+    worker->parts = factory(w);
+    worker->rng = Rng(MixSeed(config_.seed, static_cast<uint64_t>(w)));
+    SB_CHECK(worker->parts.env != nullptr, "factory gave no env for worker " << w);
+    workers_.push_back(std::move(worker));
+  }
+  spec_ = workers_[0]->parts.env->spec();
+  const int K = static_cast<int>(spec_.primitives.size());
+  if (K < 1) throw InputError(spec_.task + ": a complex task needs at least one primitive");
+  for (const auto& w : workers_) {
+    SB_CHECK(w->parts.env->spec().task == spec_.task &&
+                 static_cast<int>(w->parts.primitives.size()) == K,
+             "worker " << w->index << " has another task or primitive count");
+  }
+  for (const auto& p : workers_[0]->parts.primitives) primitive_specs_.push_back(p->spec());
+
+  // networks, in primitive order: transition p, then predictor p
+  Rng init_rng(MixSeed(config_.seed, kInitStream));
+  const std::vector<std::string> exclude = rl::SplitList(config_.transition_exclude_groups);
+  for (int p = 0; p < K; ++p) {
+    transitions_.emplace_back(spec_, TransitionInputGroups(spec_, primitive_specs_[p], exclude), p,
+                              K, config_.transition, &init_rng);
+    transition_adam_.push_back(MakeTransitionAdam(transitions_.back(), config_.ppo));
+  }
+  if (UsesPredictors(method_)) {
+    SB_CHECK(initiation_sets.empty() || static_cast<int>(initiation_sets.size()) == K,
+             initiation_sets.size() << " initiation sets for " << K << " primitives");
+    for (int p = 0; p < K; ++p) {
+      const int n = primitive_specs_[p].obs_dim;
+      if (n > spec_.obs_dim)
+        throw InputError(primitive_specs_[p].task + ": observation of " + std::to_string(n) +
+                         " values is longer than the task's (" + std::to_string(spec_.obs_dim) +
+                         ")");
+      predictors_.emplace_back(n, config_.proximity, &init_rng);
+      predictor_rngs_.emplace_back(MixSeed(MixSeed(config_.seed, kPredictorStream), p));
+      predictor_adam_.push_back(MakeProximityAdam(predictors_.back(), config_.proximity));
+      buffers_.emplace_back(n, config_.buffer_capacity);
+      const Eigen::MatrixXd none(n, 0);
+      const Eigen::MatrixXd& set = initiation_sets.empty() ? none : initiation_sets[p];
+      if (set.cols() > 0) {
+        SB_CHECK(set.rows() >= n, "initiation set " << p << " has " << set.rows() << " rows");
+        buffers_.back().SetInitiationSet(set);
+        // why: the reference's normaliser never sees these states; docs/method.md
+        predictors_.back().mutable_normalizer().Update(set.topRows(n));
+      }
+      initiation_rows_.push_back(set.cols());
+      initiation_crc_.push_back(FloatCrc(set, n));
+    }
+  }
+
+  const CompositeModels m = models();
+  CompositeOptions options;
+  options.method = method_;
+  options.max_decisions = config_.max_decisions;
+  options.transition_at_start = config_.transition_at_start;
+  options.transition_between_same = config_.transition_between_same;
+  for (auto& w : workers_) {
+    std::vector<Primitive*> prims;
+    for (auto& p : w->parts.primitives) prims.push_back(p.get());
+    w->controller =
+        std::make_unique<CompositeController>(w->parts.env.get(), prims, m, options, &w->rng);
+    w->controller->set_recorder(&w->segment);
+  }
+}
+
+HrlTrainer::~HrlTrainer() = default;
+
+CompositeModels HrlTrainer::models() const {
+  CompositeModels m;
+  for (const TransitionPolicy& t : transitions_) m.transitions.push_back(&t);
+  for (const ProximityPredictor& p : predictors_) m.predictors.push_back(&p);
+  return m;
+}
+
+double HrlTrainer::LrMult() const {
+  if (!config_.ppo.lr_decay || config_.max_iters <= 0) return 1.0;
+  return std::max(1.0 - static_cast<double>(iteration_) / config_.max_iters, 0.0);
+}
+
+bool HrlTrainer::Finished() const {
+  // no-tp has nothing to train: its run holds only the configuration, for `eval`
+  return !UsesTransitions(method_) || iteration_ >= config_.max_iters ||
+         (config_.max_env_steps > 0 && env_steps_ >= config_.max_env_steps);
+}
+
+void HrlTrainer::Collect() {
+  const int steps = config_.steps_per_worker;
+  auto run = [steps](Worker* w) {
+    w->segment.Clear();
+    while (w->segment.env_steps < steps) {
+      const uint64_t seed = w->rng.NextU64();
+      RunCompositeEpisode(w->controller.get(), seed);
+    }
+  };
+  std::vector<std::exception_ptr> errors(workers_.size());
+  std::vector<std::thread> threads;
+  for (size_t w = 1; w < workers_.size(); ++w)
+    threads.emplace_back([&, w]() {
+      try {
+        run(workers_[w].get());
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    });
+  try {
+    run(workers_[0].get());
+  } catch (...) {
+    errors[0] = std::current_exception();
+  }
+  for (std::thread& t : threads) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+HrlIterationStats HrlTrainer::RunIteration() {
+  SB_CHECK(UsesTransitions(method_), "no-tp has nothing to train");
+  const auto t0 = std::chrono::steady_clock::now();
+  const int K = num_primitives();
+  const int W = static_cast<int>(workers_.size());
+  HrlIterationStats stats;
+  stats.lrmult = LrMult();
+  Collect();
+
+  // episodes
+  double succ_sum = 0.0, succ_sq = 0.0, ret_sum = 0.0, len_sum = 0.0;
+  int64_t steps = 0;
+  for (const auto& w : workers_) {
+    steps += w->segment.env_steps;
+    stats.physics_diverged += w->segment.physics_diverged;
+    for (const rl::EpisodeRecord& e : w->segment.episodes) {
+      ++stats.episodes;
+      succ_sum += e.successes;
+      succ_sq += static_cast<double>(e.successes) * e.successes;
+      ret_sum += e.episode_return;
+      len_sum += e.length;
+    }
+  }
+  const double ne = stats.episodes;
+  stats.mean_successes = ne > 0 ? succ_sum / ne : kNaN;
+  stats.std_successes =
+      ne > 0 ? std::sqrt(std::max(succ_sq / ne - stats.mean_successes * stats.mean_successes, 0.0))
+             : kNaN;
+  stats.mean_return = ne > 0 ? ret_sum / ne : kNaN;
+  stats.mean_length = ne > 0 ? len_sum / ne : kNaN;
+
+  // per primitive: transition statistics, PPO rows, buffer rows
+  stats.primitives.resize(K);
+  std::vector<int> succ_count(K, 0);
+  std::vector<double> len_sum_p(K, 0.0), rew_sum_p(K, 0.0);
+  std::vector<std::vector<const TransitionEntry*>> rows(K);
+  std::vector<std::vector<double>> adv(K), ret(K);
+  std::vector<std::vector<Eigen::VectorXd>> pred_states(K);
+  const bool task_mode = method_ == HrlMethod::kTpTask;
+  for (const auto& w : workers_) {
+    const CompositeSegment& seg = w->segment;
+    const TransitionReturns tr =
+        ComputeTransitionReturns(seg.timeline, task_mode, config_.ppo.gamma, config_.ppo.lambda);
+    // advantages per (worker, primitive), normalised within that group
+    std::vector<std::vector<double>> wadv(K);
+    std::vector<size_t> start(K);
+    for (int p = 0; p < K; ++p) start[p] = rows[p].size();
+    for (size_t r = 0; r < seg.timeline.size(); ++r) {
+      const auto [t, i] = seg.timeline_entry[r];
+      if (t < 0) continue;
+      const TransitionRecord& rec = seg.transitions[t];
+      rows[rec.primitive].push_back(&rec.entries[i]);
+      wadv[rec.primitive].push_back(tr.advantages[static_cast<Eigen::Index>(r)]);
+      ret[rec.primitive].push_back(tr.returns[static_cast<Eigen::Index>(r)]);
+    }
+    for (int p = 0; p < K; ++p) {
+      Eigen::VectorXd a = Eigen::Map<Eigen::VectorXd>(wadv[p].data(), wadv[p].size());
+      rl::NormalizeAdvantages(config_.ppo.adv_min_std, &a);
+      for (Eigen::Index j = 0; j < a.size(); ++j) adv[p].push_back(a[j]);
+    }
+    // labels, buffers, statistics
+    for (const TransitionRecord& rec : seg.transitions) {
+      SB_CHECK(rec.resolved, "transition left without a label");
+      const int p = rec.primitive;
+      PrimitiveIterationStats& ps = stats.primitives[p];
+      ++ps.transitions;
+      if (rec.success) ++succ_count[p];
+      len_sum_p[p] += rec.env_steps();
+      rew_sum_p[p] += rec.RewardSum();
+      if (!UsesPredictors(method_)) continue;
+      for (const LabelledState& ls : LabelTransition(rec, config_.label)) {
+        pred_states[p].push_back(ls.state->head(predictors_[p].input_dim()));
+        if (ls.success)
+          buffers_[p].AddSuccess(*ls.state, ls.label);
+        else
+          buffers_[p].AddFailure(*ls.state);
+      }
+    }
+  }
+  for (int p = 0; p < K; ++p) {
+    PrimitiveIterationStats& ps = stats.primitives[p];
+    ps.name = primitive_specs_[p].task;
+    const double n = ps.transitions;
+    ps.success_rate = n > 0 ? succ_count[p] / n : kNaN;
+    ps.mean_length = n > 0 ? len_sum_p[p] / n : kNaN;
+    ps.mean_reward = n > 0 ? rew_sum_p[p] / n : kNaN;
+    ps.predictor_loss = ps.mean_p_success = ps.mean_p_failure = kNaN;
+  }
+
+  // Each predictor and the transition policies train on disjoint state with their own RNG
+  // streams (this iteration's rewards were computed at collection), so they run as independent
+  // tasks on W threads and give the same bits in any order.
+  const auto train_predictor = [&](int p) {
+    {
+      PrimitiveIterationStats& ps = stats.primitives[p];
+      ProximityPredictor& pred = predictors_[p];
+      if (!pred_states[p].empty()) {
+        Eigen::MatrixXd X(pred.input_dim(), static_cast<Eigen::Index>(pred_states[p].size()));
+        for (size_t j = 0; j < pred_states[p].size(); ++j) X.col(j) = pred_states[p][j];
+        pred.mutable_normalizer().Update(X);
+      }
+      ps.success_buffer = buffers_[p].success().size();
+      ps.failure_buffer = buffers_[p].failure().size();
+      ps.initiation_set = buffers_[p].initiation().size();
+      if (!buffers_[p].CanSample() || config_.proximity.steps == 0) return;
+      const int n = config_.proximity.batch_size * W;
+      const std::vector<rl::ParamSegment> tensors = pred.net().Tensors();
+      ProximityPredictor::Workspace ws;
+      Eigen::MatrixXd Xs, Xf;
+      Eigen::VectorXd v, grad;
+      Eigen::VectorXd theta = pred.net().params();
+      double loss = 0.0, fs = 0.0, ff = 0.0;
+      for (int s = 0; s < config_.proximity.steps; ++s) {
+        buffers_[p].SampleFailure(n, &predictor_rngs_[p], &Xf);
+        buffers_[p].SampleSuccess(n, &predictor_rngs_[p], &Xs, &v);
+        const ProximityLossTerms t = ProximityLoss(pred, Xs, v, Xf, &ws, &grad);
+        predictor_adam_[p].Step(grad, config_.proximity.learning_rate, tensors, theta);
+        pred.mutable_net().SetParams(theta);
+        loss += t.total;
+        fs += t.mean_f_success;
+        ff += t.mean_f_failure;
+      }
+      const double steps_done = config_.proximity.steps;
+      ps.predictor_loss = loss / steps_done;
+      ps.mean_p_success = fs / steps_done;
+      ps.mean_p_failure = ff / steps_done;
+    }
+  };
+
+  const auto train_transitions = [&]() {
+    for (int p = 0; p < K; ++p) {
+      const int n = static_cast<int>(rows[p].size());
+      if (n == 0) continue;
+      TransitionPolicy& pi = transitions_[p];
+      Eigen::MatrixXd obs(spec_.obs_dim, n);
+      TransitionBatch batch;
+      batch.actions.resize(spec_.act_dim, n);
+      batch.terms.resize(n);
+      batch.action_mask.resize(n);
+      batch.term_mask.resize(n);
+      batch.advantages.resize(n);
+      batch.returns.resize(n);
+      for (int j = 0; j < n; ++j) {
+        const TransitionEntry& e = *rows[p][j];
+        obs.col(j) = e.obs;
+        batch.actions.col(j) = e.action;
+        batch.terms[j] = e.terminate;
+        batch.action_mask[j] = e.action_taken ? 1.0 : 0.0;
+        batch.term_mask[j] = e.decided ? 1.0 : 0.0;
+        batch.advantages[j] = adv[p][j];
+        batch.returns[j] = ret[p][j];
+      }
+      pi.mutable_normalizer().Update(obs);
+      FillTransitionBatch(pi, obs, &batch);
+      stats.primitives[p].update = TransitionPpoUpdate(config_.ppo, stats.lrmult, W, batch, &pi,
+                                                       &transition_adam_[p], &update_rng_);
+    }
+  };
+
+  const int num_tasks = 1 + (UsesPredictors(method_) ? K : 0);
+  rl::ParallelFor(pool_.get(), num_tasks, [&](int task) {
+    if (task == 0)
+      train_transitions();
+    else
+      train_predictor(task - 1);
+  });
+
+  ++iteration_;
+  env_steps_ += steps;
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  wall_s_ += dt;
+  stats.iteration = iteration_;
+  stats.env_steps = env_steps_;
+  stats.wall_s = wall_s_;
+  stats.steps_per_s = dt > 0.0 ? steps / dt : 0.0;
+  return stats;
+}
+
+int HrlTrainer::Run(const RunOptions& options) {
+  std::ofstream csv;
+  if (!options.out_dir.empty()) {
+    std::vector<std::string> names;
+    for (const env::EnvSpec& s : primitive_specs_) names.push_back(s.task);
+    csv = rl::OpenProgressCsv(options.out_dir, HrlCsvHeader(names));
+  }
+  const auto save = [&]() {
+    if (options.out_dir.empty()) return;
+    SaveCheckpoint(rl::NumberedCheckpointPath(options.out_dir, iteration_), /*with_buffers=*/false);
+    SaveCheckpoint(options.out_dir + "/latest.sbck");
+  };
+  int ran = 0;
+  bool saved_last = false;
+  while (!Finished() && (options.max_iterations < 0 || ran < options.max_iterations) &&
+         !(options.stop != nullptr && options.stop->load())) {
+    const HrlIterationStats s = RunIteration();
+    ++ran;
+    saved_last = false;
+    if (csv.is_open()) csv << HrlCsvLine(s) << "\n" << std::flush;
+    if (options.on_iteration) options.on_iteration(s);
+    if (config_.save_every > 0 && iteration_ % config_.save_every == 0) {
+      save();
+      saved_last = true;
+    }
+  }
+  if (ran > 0 && !saved_last) save();
+  if (ran == 0 && iteration_ == 0) save();  // a fresh run that did nothing still has a checkpoint
+  return ran;
+}
+
+}  // namespace sb::hrl

@@ -1,0 +1,150 @@
+#pragma once
+// Transition policies and proximity predictors trained jointly (paper Algorithm 1; algorithms.md
+// 5.10). Per iteration:
+//   1. each of W workers collects whole composite episodes (composite_rollout.h) until it has
+//      taken steps_per_worker env steps, with the current transition policies and predictors;
+//   2. the transitions are labelled, their states go to primitive p's success buffer (with the
+//      proximity label of each state) or failure buffer, and their advantages are computed
+//      (transition_returns.h), normalised per worker and per primitive;
+//   3. for p = 0..K-1: the predictor's normaliser sees p's new states; Adam steps on equation 1
+//      with batches from the buffers (proximity_buffers.h);
+//   4. for p = 0..K-1: the transition policy's normalisers see p's entries; one PPO update
+//      (transition_ppo.h).
+// Everything random comes from explicit streams: worker w's episodes and transition sampling
+// from Rng(MixSeed(seed, w)), network initialisation from MixSeed(seed, kInitStream), PPO
+// shuffles from MixSeed(seed, kUpdateStream), predictor p's buffer sampling from
+// MixSeed(MixSeed(seed, kPredictorStream), p); so a run is reproducible for a given (seed, W), and
+// a checkpoint (which holds every state, the buffers included) resumes it bit for bit.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "env/env.h"
+#include "hrl/composite_primitive.h"
+#include "hrl/composite_rollout.h"
+#include "hrl/hrl_config.h"
+#include "hrl/hrl_log.h"
+#include "hrl/proximity_buffers.h"
+#include "hrl/proximity_predictor.h"
+#include "hrl/transition_policy.h"
+#include "rl/adam.h"
+#include "rl/parallel_for.h"
+
+namespace sb::hrl {
+
+// What a worker runs: its own complex env and its own primitives (in spec().primitives order).
+struct CompositeWorkerParts {
+  std::unique_ptr<env::ComplexEnv> env;
+  std::vector<std::unique_ptr<Primitive>> primitives;
+};
+using CompositeFactory = std::function<CompositeWorkerParts(int worker)>;
+
+// Transition inputs of primitive_spec's groups (alphabetical, minus `exclude`), which must exist
+// in complex_spec (InputError naming the group otherwise).
+std::vector<std::string> TransitionInputGroups(const env::EnvSpec& complex_spec,
+                                               const env::EnvSpec& primitive_spec,
+                                               const std::vector<std::string>& exclude);
+
+class HrlTrainer {
+ public:
+  static constexpr uint64_t kInitStream = 2000001;
+  static constexpr uint64_t kUpdateStream = 2000002;
+  static constexpr uint64_t kPredictorStream = 2000003;
+
+  struct RunOptions {
+    std::string out_dir;  // progress.csv, checkpoint_NNNNN.sbck, latest.sbck; empty = none
+    std::function<void(const HrlIterationStats&)> on_iteration;
+    const std::atomic<bool>* stop = nullptr;
+    int max_iterations = -1;  // at most this many in this call
+  };
+
+  // initiation_sets: per primitive, states as columns (at least the primitive's obs_dim rows),
+  // or an empty matrix for none. Validates config. A no-tp trainer trains nothing (Finished() is
+  // true); its checkpoint records the run for evaluation.
+  HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
+             const std::vector<Eigen::MatrixXd>& initiation_sets);
+  ~HrlTrainer();
+
+  const HrlConfig& config() const { return config_; }
+  const env::EnvSpec& spec() const { return spec_; }
+  int num_primitives() const { return static_cast<int>(primitive_specs_.size()); }
+  const std::vector<env::EnvSpec>& primitive_specs() const { return primitive_specs_; }
+  const std::vector<TransitionPolicy>& transitions() const { return transitions_; }
+  const std::vector<ProximityPredictor>& predictors() const { return predictors_; }
+  const std::vector<ProximityBuffers>& buffers() const { return buffers_; }
+  CompositeModels models() const;
+  int iteration() const { return iteration_; }
+  int64_t env_steps() const { return env_steps_; }
+  // Free-form provenance kept in checkpoints (e.g. the skills directory).
+  void set_metadata(std::vector<std::pair<std::string, std::string>> m) {
+    metadata_ = std::move(m);
+  }
+  const std::vector<std::pair<std::string, std::string>>& metadata() const { return metadata_; }
+
+  HrlIterationStats RunIteration();
+  int Run(const RunOptions& options);
+  bool Finished() const;
+
+  // with_buffers: include the replay buffers (when config().buffers_in_checkpoint). Run() writes
+  // them into latest.sbck only; the numbered checkpoint_NNNNN.sbck files hold everything but the
+  // buffers, so keeping them costs kilobytes, not the buffers' hundreds of megabytes each.
+  void SaveCheckpoint(const std::string& path, bool with_buffers = true) const;
+  // Restores a checkpoint written for this task, primitives, method and W; InputError naming the
+  // file and field otherwise. Without stored buffers the buffers are left empty.
+  void LoadCheckpoint(const std::string& path);
+  static HrlConfig ReadCheckpointConfig(const std::string& path);
+
+ private:
+  struct Worker {
+    int index = 0;
+    CompositeWorkerParts parts;
+    Rng rng;
+    std::unique_ptr<CompositeController> controller;
+    CompositeSegment segment;
+  };
+  void Collect();
+  double LrMult() const;
+
+  HrlConfig config_;
+  HrlMethod method_;
+  env::EnvSpec spec_;
+  std::vector<env::EnvSpec> primitive_specs_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::vector<TransitionPolicy> transitions_;
+  std::vector<rl::Adam> transition_adam_;
+  std::vector<ProximityPredictor> predictors_;
+  std::vector<rl::Adam> predictor_adam_;
+  std::vector<ProximityBuffers> buffers_;
+  std::vector<int64_t> initiation_rows_;
+  std::vector<uint32_t> initiation_crc_;
+  Rng update_rng_;
+  std::vector<Rng> predictor_rngs_;       // one per primitive: the predictors train in parallel
+  std::unique_ptr<rl::WorkerPool> pool_;  // W threads for the update's tasks; none when W = 1
+  int iteration_ = 0;
+  int64_t env_steps_ = 0;
+  double wall_s_ = 0.0;
+  std::vector<std::pair<std::string, std::string>> metadata_;
+};
+
+// A trained run's models, for evaluation and rendering (no buffers, no optimiser state).
+struct HrlModelSet {
+  HrlConfig config;
+  std::vector<std::pair<std::string, std::string>> metadata;
+  std::vector<TransitionPolicy> transitions;   // empty for no-tp
+  std::vector<ProximityPredictor> predictors;  // empty without predictors
+  CompositeModels models() const;
+};
+// Reads the models of an HRL checkpoint for complex_spec and its primitives' specs; InputError
+// naming the file and field if it was written for another task or primitives.
+HrlModelSet LoadHrlModels(const std::string& path, const env::EnvSpec& complex_spec,
+                          const std::vector<env::EnvSpec>& primitive_specs);
+// Whether path holds an HRL checkpoint (kind "hrl-trainer"); false for any other or bad file.
+bool IsHrlCheckpoint(const std::string& path);
+
+}  // namespace sb::hrl

@@ -1,0 +1,117 @@
+#include "hrl/transition_policy.h"
+
+#include "common/error.h"
+#include "rl/categorical.h"
+#include "rl/gaussian.h"
+
+namespace sb::hrl {
+
+TransitionPolicy::TransitionPolicy(const env::EnvSpec& complex_spec,
+                                   const std::vector<std::string>& groups, int primitive,
+                                   int num_primitives, const TransitionNetworkConfig& config,
+                                   Rng* init_rng)
+    : primitive_(primitive),
+      num_primitives_(num_primitives),
+      input_groups_(groups),
+      normalizer_(complex_spec, groups) {
+  const rl::NetworkConfig& c = config.network;
+  SB_CHECK(primitive >= 0 && primitive < num_primitives,
+           "transition policy " << primitive << " of " << num_primitives);
+  if (c.hidden_layers < 1 || c.hidden_size <= 0)
+    throw InputError("transition network: need hidden_layers >= 1 and hidden_size > 0");
+  const rl::Activation hidden = rl::ParseActivation(c.activation, "transition.network.activation");
+  std::vector<int> sizes{input_dim()};
+  std::vector<rl::Activation> acts;
+  for (int l = 0; l < c.hidden_layers; ++l) {
+    sizes.push_back(c.hidden_size);
+    acts.push_back(hidden);
+  }
+  trunk_ = rl::Mlp(sizes, acts);
+  std::vector<int> vf_sizes = sizes;
+  vf_sizes.push_back(1);
+  std::vector<rl::Activation> vf_acts = acts;
+  vf_acts.push_back(rl::Activation::kIdentity);
+  vf_ = rl::Mlp(vf_sizes, vf_acts);
+  mean_ = rl::Mlp({c.hidden_size, complex_spec.act_dim}, {rl::Activation::kIdentity});
+  term_ = rl::Mlp({c.hidden_size, 2}, {rl::Activation::kIdentity});
+  logstd_ = Eigen::VectorXd::Constant(complex_spec.act_dim, c.init_logstd);
+  // initial weights in parameter order: trunk, mean, term, value
+  trunk_.InitNormc(std::vector<double>(c.hidden_layers, c.pi_hidden_normc), init_rng);
+  mean_.InitNormc({c.pi_out_normc}, init_rng);
+  term_.InitNormc({config.term_normc}, init_rng);
+  std::vector<double> vf_sigma(c.hidden_layers, c.vf_hidden_normc);
+  vf_sigma.push_back(c.vf_out_normc);
+  vf_.InitNormc(vf_sigma, init_rng);
+}
+
+int TransitionPolicy::num_params() const {
+  return trunk_.num_params() + mean_.num_params() + term_.num_params() + act_dim() +
+         vf_.num_params();
+}
+
+Eigen::VectorXd TransitionPolicy::GetParams() const {
+  Eigen::VectorXd theta(num_params());
+  theta << trunk_.params(), mean_.params(), term_.params(), logstd_, vf_.params();
+  return theta;
+}
+
+void TransitionPolicy::SetParams(const Eigen::Ref<const Eigen::VectorXd>& theta) {
+  SB_CHECK(theta.size() == num_params(), "transition parameters have the wrong size");
+  int at = 0;
+  for (rl::Mlp* m : {&trunk_, &mean_, &term_}) {
+    m->SetParams(theta.segment(at, m->num_params()));
+    at += m->num_params();
+  }
+  logstd_ = theta.segment(at, act_dim());
+  at += act_dim();
+  vf_.SetParams(theta.segment(at, vf_.num_params()));
+}
+
+std::vector<rl::ParamSegment> TransitionPolicy::Tensors() const {
+  std::vector<rl::ParamSegment> out;
+  int at = 0;
+  for (const rl::Mlp* m : {&trunk_, &mean_, &term_}) {
+    for (const rl::ParamSegment& s : m->Tensors(at)) out.push_back(s);
+    at += m->num_params();
+  }
+  out.push_back({at, act_dim()});
+  at += act_dim();
+  for (const rl::ParamSegment& s : vf_.Tensors(at)) out.push_back(s);
+  return out;
+}
+
+void TransitionPolicy::MakeInput(const Eigen::Ref<const Eigen::VectorXd>& obs,
+                                 Eigen::Ref<Eigen::VectorXd> input) const {
+  const int d = normalizer_.input_dim();
+  normalizer_.Normalize(obs, input.head(d));
+  input.tail(num_primitives_).setZero();
+  input[d + primitive_] = 1.0;
+}
+
+Eigen::MatrixXd TransitionPolicy::MakeInputs(const Eigen::Ref<const Eigen::MatrixXd>& obs) const {
+  Eigen::MatrixXd out(input_dim(), obs.cols());
+  for (Eigen::Index j = 0; j < obs.cols(); ++j) MakeInput(obs.col(j), out.col(j));
+  return out;
+}
+
+TransitionPolicy::Decision TransitionPolicy::Act(const Eigen::Ref<const Eigen::VectorXd>& obs,
+                                                 bool deterministic, Rng* rng, ActWorkspace* ws,
+                                                 Eigen::Ref<Eigen::VectorXd> action) const {
+  ws->input.resize(input_dim());
+  MakeInput(obs, ws->input);
+  const Eigen::MatrixXd& h = trunk_.Forward(ws->input, &ws->trunk);
+  const Eigen::MatrixXd& mean = mean_.Forward(h, &ws->mean);
+  Decision d;
+  d.logits = term_.Forward(h, &ws->term).col(0);
+  d.value = vf_.Forward(ws->input, &ws->vf)(0, 0);
+  if (deterministic) {
+    action = mean.col(0);
+    d.terminate = rl::CategoricalMode(d.logits);
+  } else {
+    rl::GaussianSample(mean.col(0), logstd_, rng, action);
+    d.terminate = rl::CategoricalSample(d.logits, rng);
+  }
+  return d;
+}
+
+}  // namespace sb::hrl

@@ -1,0 +1,96 @@
+#pragma once
+// One primitive's transition policy (paper 3.2, B.5; algorithms.md 2.2).
+//
+// Input: the groups of the primitive's own env, alphabetical, acc included, each read as the
+// complex task's whole group of that name, normalised by its own running mean/std and clipped to
+// [-5, 5], then the primitive's one-hot (K entries, not normalised) appended.
+// Networks (parameters in this order, one flat vector):
+//   trunk  input -> 2 x 32 tanh (normc 1.0)
+//   mean   trunk -> act_dim, linear (normc 0.01);   logstd: a free vector starting at 0
+//   term   trunk -> 2 logits, linear (normc 0.01); class 1 = terminate (P ~ 0.5 at first)
+//   logstd (act_dim)
+//   vf     input -> 2 x 32 tanh (normc 1.0) -> 1 (normc 1.0), its own trunk
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/rng.h"
+#include "env/env.h"
+#include "rl/actor_critic.h"
+#include "rl/mlp.h"
+#include "rl/normalizer.h"
+
+namespace sb::hrl {
+
+struct TransitionNetworkConfig {
+  rl::NetworkConfig network;  // hidden layers, size, activation, normc of trunk/mean/value
+  double term_normc = 0.01;   // the termination head
+
+  template <class V>
+  void Visit(V& v) {
+    auto prefixed = [&](const std::string& name, auto& field) { v("network." + name, field); };
+    network.Visit(prefixed);
+    v("term_normc", term_normc);
+  }
+};
+
+class TransitionPolicy {
+ public:
+  struct ActWorkspace {
+    Eigen::VectorXd input;
+    rl::Mlp::Workspace trunk, mean, term, vf;
+  };
+  // Decision at one state.
+  struct Decision {
+    double value = 0.0;
+    int terminate = 0;             // 1 = terminate
+    Eigen::Vector2d logits{0, 0};  // termination head
+  };
+
+  TransitionPolicy() = default;
+  // complex_spec: the complex task's spec (the policy reads its observation); groups: the input
+  // groups in feeding order (names of complex_spec's groups); primitive in [0, num_primitives).
+  TransitionPolicy(const env::EnvSpec& complex_spec, const std::vector<std::string>& groups,
+                   int primitive, int num_primitives, const TransitionNetworkConfig& config,
+                   Rng* init_rng);
+
+  int primitive() const { return primitive_; }
+  int num_primitives() const { return num_primitives_; }
+  int input_dim() const { return normalizer_.input_dim() + num_primitives_; }
+  int act_dim() const { return static_cast<int>(logstd_.size()); }
+  const std::vector<std::string>& input_groups() const { return input_groups_; }
+  const rl::ObsNormalizer& normalizer() const { return normalizer_; }
+  rl::ObsNormalizer& mutable_normalizer() { return normalizer_; }
+  const rl::Mlp& trunk() const { return trunk_; }
+  const rl::Mlp& mean_head() const { return mean_; }
+  const rl::Mlp& term_head() const { return term_; }
+  const rl::Mlp& vf() const { return vf_; }
+  const Eigen::VectorXd& logstd() const { return logstd_; }
+
+  int num_params() const;
+  Eigen::VectorXd GetParams() const;
+  void SetParams(const Eigen::Ref<const Eigen::VectorXd>& theta);
+  // Every W, b and logstd as slices of the GetParams() layout (per-tensor clipping).
+  std::vector<rl::ParamSegment> Tensors() const;
+
+  // Network input of one flat complex observation (input_dim): normalised groups, then one-hot.
+  void MakeInput(const Eigen::Ref<const Eigen::VectorXd>& obs,
+                 Eigen::Ref<Eigen::VectorXd> input) const;
+  Eigen::MatrixXd MakeInputs(const Eigen::Ref<const Eigen::MatrixXd>& obs) const;
+
+  // Samples (or, deterministic: the mean and the argmax) an action and a termination decision,
+  // in that order from rng; returns V and the decision.
+  Decision Act(const Eigen::Ref<const Eigen::VectorXd>& obs, bool deterministic, Rng* rng,
+               ActWorkspace* ws, Eigen::Ref<Eigen::VectorXd> action) const;
+
+ private:
+  int primitive_ = 0;
+  int num_primitives_ = 1;
+  std::vector<std::string> input_groups_;
+  rl::ObsNormalizer normalizer_;
+  rl::Mlp trunk_, mean_, term_, vf_;
+  Eigen::VectorXd logstd_;
+};
+
+}  // namespace sb::hrl
