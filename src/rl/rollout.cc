@@ -1,8 +1,5 @@
 #include "rl/rollout.h"
 
-#include <exception>
-#include <thread>
-
 #include "common/error.h"
 
 namespace sb::rl {
@@ -119,23 +116,11 @@ std::vector<std::unique_ptr<RolloutWorker>> MakeWorkers(const EnvFactory& factor
 
 void CollectParallel(const ActorCritic& policy, int steps,
                      const std::vector<std::unique_ptr<RolloutWorker>>& workers,
-                     std::vector<Segment>* segments) {
-  const size_t n = workers.size();
-  segments->resize(n);
-  std::vector<std::exception_ptr> errors(n);
-  const auto run = [&](size_t w) {
-    try {
-      workers[w]->Collect(policy, steps, &(*segments)[w]);
-    } catch (...) {
-      errors[w] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (size_t w = 1; w < n; ++w) threads.emplace_back(run, w);
-  run(0);
-  for (std::thread& t : threads) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+                     std::vector<Segment>* segments, WorkerPool* pool) {
+  segments->resize(workers.size());
+  // why a pool: starting W - 1 threads every iteration costs more than handing them a job
+  ParallelFor(pool, static_cast<int>(workers.size()),
+              [&](int w) { workers[w]->Collect(policy, steps, &(*segments)[w]); });
 }
 
 }  // namespace sb::rl

@@ -2,9 +2,9 @@
 // Rollouts (algorithms.md 3.1, 7): each worker owns an Env, an Rng seeded by MixSeed(seed,
 // worker) and the episode in progress, and steps its env continuously; a segment is exactly
 // `steps` env steps, and episodes straddle segments (no reset at a segment boundary). Actions
-// are sampled from the Gaussian policy. CollectParallel runs the workers on W std::threads
-// against a read-only policy and returns the segments in worker order, so results for a given
-// (seed, W) are identical bit for bit.
+// are sampled from the Gaussian policy. CollectParallel runs the workers as tasks of the
+// trainer's WorkerPool against a read-only policy and returns the segments in worker order, so
+// results for a given (seed, W) are identical bit for bit.
 //
 // For exact resume a worker's state includes the reset seed of its current episode and every
 // action taken since; Restore replays them (the Env contract: the seed fully determines the
@@ -20,6 +20,7 @@
 #include "env/env.h"
 #include "rl/actor_critic.h"
 #include "rl/gae.h"
+#include "rl/parallel_for.h"
 
 namespace sb::rl {
 
@@ -84,11 +85,12 @@ class RolloutWorker {
 std::vector<std::unique_ptr<RolloutWorker>> MakeWorkers(const EnvFactory& factory, int num_workers,
                                                         uint64_t seed);
 
-// Runs Collect on every worker, worker 0 on the calling thread and the others on their own
-// std::thread; (*segments)[w] is worker w's. An exception in any worker is rethrown here after
-// all have finished (the first in worker order).
+// Runs Collect on every worker, one pool task per worker (in order on this thread when pool is
+// null or has one thread); (*segments)[w] is worker w's. Each worker owns its env, Rng and
+// segment, so which thread runs it does not change a bit. An exception in any worker is
+// rethrown here after all have finished (the first in worker order).
 void CollectParallel(const ActorCritic& policy, int steps,
                      const std::vector<std::unique_ptr<RolloutWorker>>& workers,
-                     std::vector<Segment>* segments);
+                     std::vector<Segment>* segments, WorkerPool* pool);
 
 }  // namespace sb::rl

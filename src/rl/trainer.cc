@@ -66,7 +66,7 @@ IterationStats Trainer::RunIteration() {
 
   // collect, one segment per worker, in worker order
   std::vector<Segment> segments;
-  CollectParallel(ac_, config_.steps_per_worker, workers_, &segments);
+  CollectParallel(ac_, config_.steps_per_worker, workers_, &segments, update_.pool.get());
   stats.collect_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // GAE per worker, then concatenate in worker order (one pool task per worker)

@@ -26,7 +26,8 @@ struct TrainerConfig {
   int save_every = 100;                // iterations between checkpoints (0 = only at the end)
   // threads of the update (the caller's included); 0 = max(W, 2) on a machine with two cores or
   // more, else W. The results do not depend on it (rl/parallel_for.h), so a resumed
-  // run may change it; 1 keeps a W = 1 run on one core (e.g. many runs side by side).
+  // run may change it; 1 keeps a W = 1 run on one core (e.g. many runs side by side). The
+  // rollouts run on the same threads, so fewer than W also serialises some collection.
   int update_threads = 0;
   NetworkConfig network;
   PpoConfig ppo;
