@@ -4,10 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <exception>
 #include <fstream>
 #include <limits>
-#include <thread>
 
 #include "common/error.h"
 #include "hrl/transition_labels.h"
@@ -143,198 +141,198 @@ bool HrlTrainer::Finished() const {
 
 void HrlTrainer::Collect() {
   const int steps = config_.steps_per_worker;
-  auto run = [steps](Worker* w) {
+  // one pool task per worker: each owns its env, primitives, stream and segment, so the thread
+  // that runs it changes no bit; the exception of the lowest worker is rethrown after all finish
+  rl::ParallelFor(pool_.get(), static_cast<int>(workers_.size()), [&](int index) {
+    Worker* w = workers_[index].get();
     w->segment.Clear();
     while (w->segment.env_steps < steps) {
       const uint64_t seed = w->rng.NextU64();
       RunCompositeEpisode(w->controller.get(), seed);
     }
-  };
-  std::vector<std::exception_ptr> errors(workers_.size());
-  std::vector<std::thread> threads;
-  for (size_t w = 1; w < workers_.size(); ++w)
-    threads.emplace_back([&, w]() {
-      try {
-        run(workers_[w].get());
-      } catch (...) {
-        errors[w] = std::current_exception();
-      }
-    });
-  try {
-    run(workers_[0].get());
-  } catch (...) {
-    errors[0] = std::current_exception();
-  }
-  for (std::thread& t : threads) t.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
 }
 
-HrlIterationStats HrlTrainer::RunIteration() {
-  SB_CHECK(UsesTransitions(method_), "no-tp has nothing to train");
-  const auto t0 = std::chrono::steady_clock::now();
-  const int K = num_primitives();
-  const int W = static_cast<int>(workers_.size());
-  HrlIterationStats stats;
-  stats.lrmult = LrMult();
-  Collect();
-
-  // episodes
+int64_t HrlTrainer::SummariseEpisodes(HrlIterationStats* stats) const {
   double succ_sum = 0.0, succ_sq = 0.0, ret_sum = 0.0, len_sum = 0.0;
   int64_t steps = 0;
   for (const auto& w : workers_) {
     steps += w->segment.env_steps;
-    stats.physics_diverged += w->segment.physics_diverged;
+    stats->physics_diverged += w->segment.physics_diverged;
     for (const rl::EpisodeRecord& e : w->segment.episodes) {
-      ++stats.episodes;
+      ++stats->episodes;
       succ_sum += e.successes;
       succ_sq += static_cast<double>(e.successes) * e.successes;
       ret_sum += e.episode_return;
       len_sum += e.length;
     }
   }
-  const double ne = stats.episodes;
-  stats.mean_successes = ne > 0 ? succ_sum / ne : kNaN;
-  stats.std_successes =
-      ne > 0 ? std::sqrt(std::max(succ_sq / ne - stats.mean_successes * stats.mean_successes, 0.0))
-             : kNaN;
-  stats.mean_return = ne > 0 ? ret_sum / ne : kNaN;
-  stats.mean_length = ne > 0 ? len_sum / ne : kNaN;
+  if (stats->episodes == 0) {
+    stats->mean_successes = stats->std_successes = stats->mean_return = stats->mean_length = kNaN;
+    return steps;
+  }
+  const double ne = stats->episodes;
+  const double mean = succ_sum / ne;
+  stats->mean_successes = mean;
+  stats->std_successes = std::sqrt(std::max(succ_sq / ne - mean * mean, 0.0));
+  stats->mean_return = ret_sum / ne;
+  stats->mean_length = len_sum / ne;
+  return steps;
+}
 
-  // per primitive: transition statistics, PPO rows, buffer rows
-  stats.primitives.resize(K);
-  std::vector<int> succ_count(K, 0);
-  std::vector<double> len_sum_p(K, 0.0), rew_sum_p(K, 0.0);
-  std::vector<std::vector<const TransitionEntry*>> rows(K);
-  std::vector<std::vector<double>> adv(K), ret(K);
-  std::vector<std::vector<Eigen::VectorXd>> pred_states(K);
-  const bool task_mode = method_ == HrlMethod::kTpTask;
-  for (const auto& w : workers_) {
-    const CompositeSegment& seg = w->segment;
-    const TransitionReturns tr =
-        ComputeTransitionReturns(seg.timeline, task_mode, config_.ppo.gamma, config_.ppo.lambda);
-    // advantages per (worker, primitive), normalised within that group
-    std::vector<std::vector<double>> wadv(K);
-    std::vector<size_t> start(K);
-    for (int p = 0; p < K; ++p) start[p] = rows[p].size();
-    for (size_t r = 0; r < seg.timeline.size(); ++r) {
-      const auto [t, i] = seg.timeline_entry[r];
-      if (t < 0) continue;
-      const TransitionRecord& rec = seg.transitions[t];
-      rows[rec.primitive].push_back(&rec.entries[i]);
-      wadv[rec.primitive].push_back(tr.advantages[static_cast<Eigen::Index>(r)]);
-      ret[rec.primitive].push_back(tr.returns[static_cast<Eigen::Index>(r)]);
-    }
-    for (int p = 0; p < K; ++p) {
-      Eigen::VectorXd a = Eigen::Map<Eigen::VectorXd>(wadv[p].data(), wadv[p].size());
-      rl::NormalizeAdvantages(config_.ppo.adv_min_std, &a);
-      for (Eigen::Index j = 0; j < a.size(); ++j) adv[p].push_back(a[j]);
-    }
-    // labels, buffers, statistics
-    for (const TransitionRecord& rec : seg.transitions) {
-      SB_CHECK(rec.resolved, "transition left without a label");
-      const int p = rec.primitive;
-      PrimitiveIterationStats& ps = stats.primitives[p];
-      ++ps.transitions;
-      if (rec.success) ++succ_count[p];
-      len_sum_p[p] += rec.env_steps();
-      rew_sum_p[p] += rec.RewardSum();
-      if (!UsesPredictors(method_)) continue;
-      for (const LabelledState& ls : LabelTransition(rec, config_.label)) {
-        pred_states[p].push_back(ls.state->head(predictors_[p].input_dim()));
-        if (ls.success)
-          buffers_[p].AddSuccess(*ls.state, ls.label);
-        else
-          buffers_[p].AddFailure(*ls.state);
-      }
-    }
+void HrlTrainer::GatherRows(const CompositeSegment& seg,
+                            std::vector<PrimitiveBatch>* batches) const {
+  const int K = num_primitives();
+  const TransitionReturns tr = ComputeTransitionReturns(seg.timeline, method_ == HrlMethod::kTpTask,
+                                                        config_.ppo.gamma, config_.ppo.lambda);
+  // advantages per (worker, primitive), normalised within that group
+  std::vector<std::vector<double>> worker_adv(K);
+  for (size_t r = 0; r < seg.timeline.size(); ++r) {
+    const auto [t, i] = seg.timeline_entry[r];
+    if (t < 0) continue;
+    const TransitionRecord& rec = seg.transitions[t];
+    PrimitiveBatch& b = (*batches)[rec.primitive];
+    b.rows.push_back(&rec.entries[i]);
+    worker_adv[rec.primitive].push_back(tr.advantages[static_cast<Eigen::Index>(r)]);
+    b.returns.push_back(tr.returns[static_cast<Eigen::Index>(r)]);
   }
   for (int p = 0; p < K; ++p) {
-    PrimitiveIterationStats& ps = stats.primitives[p];
+    Eigen::VectorXd a = Eigen::Map<Eigen::VectorXd>(worker_adv[p].data(), worker_adv[p].size());
+    rl::NormalizeAdvantages(config_.ppo.adv_min_std, &a);
+    std::vector<double>& adv = (*batches)[p].advantages;
+    for (Eigen::Index j = 0; j < a.size(); ++j) adv.push_back(a[j]);
+  }
+}
+
+void HrlTrainer::LabelTransitions(const CompositeSegment& seg, HrlIterationStats* stats,
+                                  std::vector<PrimitiveBatch>* batches) {
+  for (const TransitionRecord& rec : seg.transitions) {
+    SB_CHECK(rec.resolved, "transition left without a label");
+    const int p = rec.primitive;
+    PrimitiveBatch& b = (*batches)[p];
+    ++stats->primitives[p].transitions;
+    if (rec.success) ++b.successes;
+    b.length_sum += rec.env_steps();
+    b.reward_sum += rec.RewardSum();
+    if (!UsesPredictors(method_)) continue;
+    for (const LabelledState& ls : LabelTransition(rec, config_.label)) {
+      b.new_states.push_back(ls.state->head(predictors_[p].input_dim()));
+      if (ls.success)
+        buffers_[p].AddSuccess(*ls.state, ls.label);
+      else
+        buffers_[p].AddFailure(*ls.state);
+    }
+  }
+}
+
+void HrlTrainer::SummarisePrimitives(const std::vector<PrimitiveBatch>& batches,
+                                     HrlIterationStats* stats) const {
+  for (int p = 0; p < num_primitives(); ++p) {
+    PrimitiveIterationStats& ps = stats->primitives[p];
+    const PrimitiveBatch& b = batches[p];
     ps.name = primitive_specs_[p].task;
     const double n = ps.transitions;
-    ps.success_rate = n > 0 ? succ_count[p] / n : kNaN;
-    ps.mean_length = n > 0 ? len_sum_p[p] / n : kNaN;
-    ps.mean_reward = n > 0 ? rew_sum_p[p] / n : kNaN;
+    ps.success_rate = n > 0 ? b.successes / n : kNaN;
+    ps.mean_length = n > 0 ? b.length_sum / n : kNaN;
+    ps.mean_reward = n > 0 ? b.reward_sum / n : kNaN;
     ps.predictor_loss = ps.mean_p_success = ps.mean_p_failure = kNaN;
   }
+}
+
+void HrlTrainer::TrainPredictor(int p, const PrimitiveBatch& batch, PrimitiveIterationStats* ps) {
+  ProximityPredictor& pred = predictors_[p];
+  if (!batch.new_states.empty()) {
+    Eigen::MatrixXd X(pred.input_dim(), static_cast<Eigen::Index>(batch.new_states.size()));
+    for (size_t j = 0; j < batch.new_states.size(); ++j) X.col(j) = batch.new_states[j];
+    pred.mutable_normalizer().Update(X);
+  }
+  ps->success_buffer = buffers_[p].success().size();
+  ps->failure_buffer = buffers_[p].failure().size();
+  ps->initiation_set = buffers_[p].initiation().size();
+  if (!buffers_[p].CanSample() || config_.proximity.steps == 0) return;
+  const int n = config_.proximity.batch_size * static_cast<int>(workers_.size());
+  const std::vector<rl::ParamSegment> tensors = pred.net().Tensors();
+  ProximityPredictor::Workspace ws;
+  Eigen::MatrixXd Xs, Xf;
+  Eigen::VectorXd v, grad;
+  Eigen::VectorXd theta = pred.net().params();
+  double loss = 0.0, fs = 0.0, ff = 0.0;
+  for (int s = 0; s < config_.proximity.steps; ++s) {
+    buffers_[p].SampleFailure(n, &predictor_rngs_[p], &Xf);
+    buffers_[p].SampleSuccess(n, &predictor_rngs_[p], &Xs, &v);
+    const ProximityLossTerms t = ProximityLoss(pred, Xs, v, Xf, &ws, &grad);
+    predictor_adam_[p].Step(grad, config_.proximity.learning_rate, tensors, theta);
+    pred.mutable_net().SetParams(theta);
+    loss += t.total;
+    fs += t.mean_f_success;
+    ff += t.mean_f_failure;
+  }
+  const double steps_done = config_.proximity.steps;
+  ps->predictor_loss = loss / steps_done;
+  ps->mean_p_success = fs / steps_done;
+  ps->mean_p_failure = ff / steps_done;
+}
+
+void HrlTrainer::TrainTransitions(const std::vector<PrimitiveBatch>& batches,
+                                  HrlIterationStats* stats) {
+  const int W = static_cast<int>(workers_.size());
+  for (int p = 0; p < num_primitives(); ++p) {
+    const PrimitiveBatch& b = batches[p];
+    const int n = static_cast<int>(b.rows.size());
+    if (n == 0) continue;
+    TransitionPolicy& pi = transitions_[p];
+    Eigen::MatrixXd obs(spec_.obs_dim, n);
+    TransitionBatch batch;
+    batch.actions.resize(spec_.act_dim, n);
+    batch.terms.resize(n);
+    batch.action_mask.resize(n);
+    batch.term_mask.resize(n);
+    batch.advantages.resize(n);
+    batch.returns.resize(n);
+    for (int j = 0; j < n; ++j) {
+      const TransitionEntry& e = *b.rows[j];
+      obs.col(j) = e.obs;
+      batch.actions.col(j) = e.action;
+      batch.terms[j] = e.terminate;
+      batch.action_mask[j] = e.action_taken ? 1.0 : 0.0;
+      batch.term_mask[j] = e.decided ? 1.0 : 0.0;
+      batch.advantages[j] = b.advantages[j];
+      batch.returns[j] = b.returns[j];
+    }
+    pi.mutable_normalizer().Update(obs);
+    FillTransitionBatch(pi, obs, &batch);
+    stats->primitives[p].update = TransitionPpoUpdate(config_.ppo, stats->lrmult, W, batch, &pi,
+                                                      &transition_adam_[p], &update_rng_);
+  }
+}
+
+HrlIterationStats HrlTrainer::RunIteration() {
+  SB_CHECK(UsesTransitions(method_), "no-tp has nothing to train");
+  const auto t0 = std::chrono::steady_clock::now();
+  const int K = num_primitives();
+  HrlIterationStats stats;
+  stats.lrmult = LrMult();
+  stats.primitives.resize(K);
+
+  Collect();
+  const int64_t steps = SummariseEpisodes(&stats);
+  // per primitive, over the workers in order: PPO rows, labels, buffers, statistics
+  std::vector<PrimitiveBatch> batches(K);
+  for (const auto& w : workers_) {
+    GatherRows(w->segment, &batches);
+    LabelTransitions(w->segment, &stats, &batches);
+  }
+  SummarisePrimitives(batches, &stats);
 
   // Each predictor and the transition policies train on disjoint state with their own RNG
   // streams (this iteration's rewards were computed at collection), so they run as independent
   // tasks on W threads and give the same bits in any order.
-  const auto train_predictor = [&](int p) {
-    {
-      PrimitiveIterationStats& ps = stats.primitives[p];
-      ProximityPredictor& pred = predictors_[p];
-      if (!pred_states[p].empty()) {
-        Eigen::MatrixXd X(pred.input_dim(), static_cast<Eigen::Index>(pred_states[p].size()));
-        for (size_t j = 0; j < pred_states[p].size(); ++j) X.col(j) = pred_states[p][j];
-        pred.mutable_normalizer().Update(X);
-      }
-      ps.success_buffer = buffers_[p].success().size();
-      ps.failure_buffer = buffers_[p].failure().size();
-      ps.initiation_set = buffers_[p].initiation().size();
-      if (!buffers_[p].CanSample() || config_.proximity.steps == 0) return;
-      const int n = config_.proximity.batch_size * W;
-      const std::vector<rl::ParamSegment> tensors = pred.net().Tensors();
-      ProximityPredictor::Workspace ws;
-      Eigen::MatrixXd Xs, Xf;
-      Eigen::VectorXd v, grad;
-      Eigen::VectorXd theta = pred.net().params();
-      double loss = 0.0, fs = 0.0, ff = 0.0;
-      for (int s = 0; s < config_.proximity.steps; ++s) {
-        buffers_[p].SampleFailure(n, &predictor_rngs_[p], &Xf);
-        buffers_[p].SampleSuccess(n, &predictor_rngs_[p], &Xs, &v);
-        const ProximityLossTerms t = ProximityLoss(pred, Xs, v, Xf, &ws, &grad);
-        predictor_adam_[p].Step(grad, config_.proximity.learning_rate, tensors, theta);
-        pred.mutable_net().SetParams(theta);
-        loss += t.total;
-        fs += t.mean_f_success;
-        ff += t.mean_f_failure;
-      }
-      const double steps_done = config_.proximity.steps;
-      ps.predictor_loss = loss / steps_done;
-      ps.mean_p_success = fs / steps_done;
-      ps.mean_p_failure = ff / steps_done;
-    }
-  };
-
-  const auto train_transitions = [&]() {
-    for (int p = 0; p < K; ++p) {
-      const int n = static_cast<int>(rows[p].size());
-      if (n == 0) continue;
-      TransitionPolicy& pi = transitions_[p];
-      Eigen::MatrixXd obs(spec_.obs_dim, n);
-      TransitionBatch batch;
-      batch.actions.resize(spec_.act_dim, n);
-      batch.terms.resize(n);
-      batch.action_mask.resize(n);
-      batch.term_mask.resize(n);
-      batch.advantages.resize(n);
-      batch.returns.resize(n);
-      for (int j = 0; j < n; ++j) {
-        const TransitionEntry& e = *rows[p][j];
-        obs.col(j) = e.obs;
-        batch.actions.col(j) = e.action;
-        batch.terms[j] = e.terminate;
-        batch.action_mask[j] = e.action_taken ? 1.0 : 0.0;
-        batch.term_mask[j] = e.decided ? 1.0 : 0.0;
-        batch.advantages[j] = adv[p][j];
-        batch.returns[j] = ret[p][j];
-      }
-      pi.mutable_normalizer().Update(obs);
-      FillTransitionBatch(pi, obs, &batch);
-      stats.primitives[p].update = TransitionPpoUpdate(config_.ppo, stats.lrmult, W, batch, &pi,
-                                                       &transition_adam_[p], &update_rng_);
-    }
-  };
-
   const int num_tasks = 1 + (UsesPredictors(method_) ? K : 0);
   rl::ParallelFor(pool_.get(), num_tasks, [&](int task) {
     if (task == 0)
-      train_transitions();
+      TrainTransitions(batches, &stats);
     else
-      train_predictor(task - 1);
+      TrainPredictor(task - 1, batches[task - 1], &stats.primitives[task - 1]);
   });
 
   ++iteration_;

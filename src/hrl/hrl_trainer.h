@@ -108,7 +108,25 @@ class HrlTrainer {
     std::unique_ptr<CompositeController> controller;
     CompositeSegment segment;
   };
+  // One primitive's share of an iteration, gathered over the workers in order.
+  struct PrimitiveBatch {
+    std::vector<const TransitionEntry*> rows;  // its PPO rows (entries of its transitions)
+    std::vector<double> advantages, returns;   // per row; advantages normalised per worker
+    std::vector<Eigen::VectorXd> new_states;   // labelled states, for its predictor's normaliser
+    int successes = 0;                         // over its transitions
+    double length_sum = 0.0, reward_sum = 0.0;
+  };
+
+  // The named steps of RunIteration, in order.
   void Collect();
+  int64_t SummariseEpisodes(HrlIterationStats* stats) const;  // returns the env steps
+  void GatherRows(const CompositeSegment& segment, std::vector<PrimitiveBatch>* batches) const;
+  void LabelTransitions(const CompositeSegment& segment, HrlIterationStats* stats,
+                        std::vector<PrimitiveBatch>* batches);
+  void SummarisePrimitives(const std::vector<PrimitiveBatch>& batches,
+                           HrlIterationStats* stats) const;
+  void TrainPredictor(int p, const PrimitiveBatch& batch, PrimitiveIterationStats* stats);
+  void TrainTransitions(const std::vector<PrimitiveBatch>& batches, HrlIterationStats* stats);
   double LrMult() const;
 
   HrlConfig config_;
@@ -125,7 +143,7 @@ class HrlTrainer {
   std::vector<uint32_t> initiation_crc_;
   Rng update_rng_;
   std::vector<Rng> predictor_rngs_;       // one per primitive: the predictors train in parallel
-  std::unique_ptr<rl::WorkerPool> pool_;  // W threads for the update's tasks; none when W = 1
+  std::unique_ptr<rl::WorkerPool> pool_;  // W threads: collection, update; none when W = 1
   int iteration_ = 0;
   int64_t env_steps_ = 0;
   double wall_s_ = 0.0;
