@@ -107,10 +107,17 @@ void CompositeController::FinishTransition() {
 }
 
 void CompositeController::AnnotatePrimitive() {
-  annotation_.primitive = current_;
-  annotation_.controller = names_[current_];
-  annotation_.in_transition = false;
-  annotation_.proximity = std::numeric_limits<double>::quiet_NaN();
+  acting_ = Acting{current_, false, std::numeric_limits<double>::quiet_NaN()};
+}
+
+CompositeAnnotation CompositeController::annotation() const {
+  CompositeAnnotation a;
+  a.primitive = acting_.primitive;
+  a.in_transition = acting_.in_transition;
+  a.proximity = acting_.proximity;
+  if (a.primitive >= 0)
+    a.controller = a.in_transition ? "transition -> " + names_[a.primitive] : names_[a.primitive];
+  return a;
 }
 
 void CompositeController::Advance() {
@@ -166,10 +173,7 @@ void CompositeController::Advance() {
         e.action_taken = true;
         e.decided = true;
         action_ = e.action;
-        annotation_.primitive = current_;
-        annotation_.controller = "transition -> " + names_[current_];
-        annotation_.in_transition = true;
-        annotation_.proximity = e.proximity;
+        acting_ = Acting{current_, true, e.proximity};
         pending_entry_ = std::move(e);
         return;
       }
@@ -198,7 +202,7 @@ env::StepResult CompositeController::Step() {
     e.done = done;
     if (record_ != nullptr) {
       // transition index and reward are filled in when the transition ends
-      record_->timeline.push_back({-2, 0.0, e.value, done});
+      record_->timeline.push_back({TimelineRow::kRunningTransition, 0.0, e.value, done});
       record_->timeline_entry.emplace_back(-1, -1);
     }
     running_.entries.push_back(std::move(e));
@@ -211,7 +215,7 @@ env::StepResult CompositeController::Step() {
   } else {
     SB_CHECK(phase_ == Phase::kPrimitive, "step outside a transition or a primitive");
     if (record_ != nullptr) {
-      record_->timeline.push_back({-1, res.reward, 0.0, done});
+      record_->timeline.push_back({TimelineRow::kPrimitiveStep, res.reward, 0.0, done});
       record_->timeline_entry.emplace_back(-1, -1);
     }
     const bool completed =
@@ -236,10 +240,14 @@ env::StepResult CompositeController::Step() {
 rl::EpisodeRecord RunCompositeEpisode(CompositeController* controller, uint64_t seed,
                                       const CompositeStepCallback& on_step) {
   controller->Reset(seed);
+  if (!on_step) {
+    while (!controller->done()) controller->Step();
+    return controller->episode();
+  }
   while (!controller->done()) {
     const CompositeAnnotation a = controller->annotation();
     const env::StepResult r = controller->Step();
-    if (on_step) on_step(a, r);
+    on_step(a, r);
   }
   return controller->episode();
 }

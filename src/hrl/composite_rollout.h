@@ -14,7 +14,8 @@
 //   with info.success during it; an episode that ends during the transition fails it.
 //
 // Step() takes exactly one env step. After Reset() and after every Step() that did not end the
-// episode, the next action is already chosen, and annotation() says who chose it.
+// episode, the next action is already chosen, and annotation() says who chose it (built when
+// asked: training never reads it, so no step pays for its text).
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -115,7 +116,7 @@ class CompositeController {
   env::StepResult Step();
   bool done() const { return done_; }
   const Eigen::VectorXd& obs() const { return obs_; }
-  const CompositeAnnotation& annotation() const { return annotation_; }
+  CompositeAnnotation annotation() const;
   const rl::EpisodeRecord& episode() const { return episode_; }
   const env::ComplexEnv& env() const { return *env_; }
 
@@ -146,7 +147,13 @@ class CompositeController {
   int awaiting_label_ = -1;          // index in record_->transitions of the transition to label
   bool awaiting_completed_ = false;  // its primitive's last execution completed
   rl::EpisodeRecord episode_;
-  CompositeAnnotation annotation_;
+  // who chose the pending action: what annotation() reports, without its text
+  struct Acting {
+    int primitive = -1;
+    bool in_transition = false;
+    double proximity = std::numeric_limits<double>::quiet_NaN();
+  };
+  Acting acting_;
   TransitionPolicy::ActWorkspace tp_ws_;
   ProximityPredictor::Workspace pp_ws_;
   std::vector<std::string> names_;

@@ -19,7 +19,13 @@
 namespace sb::hrl {
 
 struct TimelineRow {
-  int transition = -1;  // index of the transition this entry belongs to; -1 = a primitive step
+  // `transition` of a row that is no transition entry
+  static constexpr int kPrimitiveStep = -1;
+  // of an entry whose transition is still running: the composite rollout sets the index and the
+  // reward when the transition ends, so a finished segment holds no such row
+  static constexpr int kRunningTransition = -2;
+
+  int transition = kPrimitiveStep;  // index of the transition this entry belongs to
   double reward = 0.0;  // the entry's transition reward, or the primitive step's env reward
   double value = 0.0;   // V(s) of the acting transition network (entries only)
   bool done = false;    // the episode ended at this row's env step
