@@ -5,16 +5,15 @@
 //   --method no-tp: nothing to train; writes the run directory so `eval` runs the primitives back
 //     to back;
 //   --method ppo | trpo: the flat baselines, which are `train-skill` on the complex task with
-//     --reward dense; this command re-executes the binary as that command, so both run the same
-//     code (PPO with the reference scripts' learning rate 3e-4).
+//     --reward dense (cli/train_skill.h, run in this process: both run the same code; PPO with
+//     the reference scripts' learning rate 3e-4). They train no transitions, so --skills,
+//     --buffer-capacity and --no-buffers-in-checkpoint are refused rather than ignored.
 // --video-every K: every K iterations one evaluation episode of the current transition policies
 // (deterministic) through the composite controller into DIR/videos/iter_NNNNN.mp4, recorded on a
 // background thread (app/training_video.h; passed on to train-skill for ppo | trpo).
 // SIGINT/SIGTERM finish the iteration in progress, write a checkpoint and exit 0; --resume
 // continues from DIR/latest.sbck (buffers included unless the run was started with
 // --no-buffers-in-checkpoint, in which case they restart empty).
-#include <unistd.h>
-
 #include <atomic>
 #include <filesystem>
 #include <iostream>
@@ -27,6 +26,7 @@
 #include "cli/commands.h"
 #include "cli/eval_hrl.h"
 #include "cli/stop_signals.h"
+#include "cli/train_skill.h"
 #include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -57,37 +57,33 @@ struct TrainArgs {
   bool quiet = false;
   bool json = false;
   VideoArgs video;
+  // the flags given on the command line that only the transition methods use (by name)
+  std::vector<std::string> hrl_only_flags;
 };
 
-// ppo | trpo: become `skillbridge train-skill ... --reward dense`.
-[[noreturn]] void ExecFlatBaseline(const TrainArgs& args) {
-  std::vector<std::string> argv = {"skillbridge", "train-skill",
-                                   "--task",      args.task,
-                                   "--algo",      args.method,
-                                   "--reward",    "dense",
-                                   "--workers",   std::to_string(args.workers),
-                                   "--seed",      std::to_string(args.seed),
-                                   "--run",       args.run_dir};
-  if (args.steps > 0) argv.insert(argv.end(), {"--steps", std::to_string(args.steps)});
-  if (args.resume) argv.push_back("--resume");
-  if (args.method == "ppo") argv.insert(argv.end(), {"--set", "ppo.learning_rate=3e-4"});
-  for (const std::string& s : args.sets) argv.insert(argv.end(), {"--set", s});
-  if (args.checkpoint_every > 0)
-    argv.insert(argv.end(), {"--checkpoint-every", std::to_string(args.checkpoint_every)});
-  if (args.max_iterations >= 0)
-    argv.insert(argv.end(), {"--max-iterations", std::to_string(args.max_iterations)});
-  if (args.quiet) argv.push_back("--quiet");
-  if (args.json) argv.push_back("--json");
-  if (args.video.every != 0)
-    argv.insert(argv.end(), {"--video-every", std::to_string(args.video.every), "--video-max-steps",
-                             std::to_string(args.video.max_steps)});
-  std::vector<char*> c;
-  for (std::string& a : argv) c.push_back(a.data());
-  c.push_back(nullptr);
-  std::cout << std::flush;
-  std::cerr << std::flush;
-  execv("/proc/self/exe", c.data());
-  throw InputError(std::string("train: cannot run train-skill (execv /proc/self/exe failed)"));
+// ppo | trpo: `skillbridge train-skill ... --reward dense`, with this command's flags.
+void RunFlatBaseline(const TrainArgs& args) {
+  if (!args.hrl_only_flags.empty())
+    throw InputError(args.hrl_only_flags.front() + ": not used by --method " + args.method +
+                     " (a flat baseline trains one policy on the task: no skills, no replay " +
+                     "buffers)");
+  TrainSkillArgs flat;
+  flat.task = args.task;
+  flat.algo = args.method;
+  flat.reward = "dense";
+  flat.steps = args.steps;
+  flat.workers = args.workers;
+  flat.seed = args.seed;
+  flat.run_dir = args.run_dir;
+  flat.resume = args.resume;
+  if (args.method == "ppo") flat.sets.push_back("ppo.learning_rate=3e-4");
+  flat.sets.insert(flat.sets.end(), args.sets.begin(), args.sets.end());
+  flat.checkpoint_every = args.checkpoint_every;
+  flat.max_iterations = args.max_iterations;
+  flat.quiet = args.quiet;
+  flat.json = args.json;
+  flat.video = args.video;
+  RunTrainSkill(flat);
 }
 
 HrlRunConfig ResolveConfig(const TrainArgs& args, const env::EnvSpec& spec) {
@@ -139,16 +135,12 @@ void TrimProgress(const std::string& path, int iterations) {
   WriteFileAtomic(path, out);
 }
 
-void RunHrlTrain(const TrainArgs& args) {
-  const tasks::TaskEntry& entry = tasks::FindTask(args.task);
-  if (!entry.complex)
-    throw InputError("--task: value '" + args.task + "': a primitive; `train` takes a complex " +
-                     "task (train primitives with `train-skill`)");
-  const env::EnvSpec spec = entry.spec(tasks::TaskOptions{});
+// The run's configuration: this command's for a new run, checked against the stored one (and
+// keeping its budget unless --steps is given) for --resume.
+HrlRunConfig ResolveRunConfig(const TrainArgs& args, const env::EnvSpec& spec,
+                              bool has_checkpoint) {
   HrlRunConfig config = ResolveConfig(args, spec);
   const std::string config_path = args.run_dir + "/" + hrl::kRunConfigFile;
-  const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
-  const bool has_checkpoint = fs::exists(latest);
   if (!args.resume && (has_checkpoint || fs::exists(config_path)))
     throw InputError(args.run_dir + ": already holds a run; pass --resume to continue it, or " +
                      "choose another --run directory");
@@ -163,6 +155,66 @@ void RunHrlTrain(const TrainArgs& args) {
       config.hrl.max_iters = stored.hrl.max_iters;
     }
   }
+  return config;
+}
+
+void PrintStart(const HrlRunConfig& config, const env::EnvSpec& spec, const LoadedSkills& skills,
+                const hrl::HrlTrainer& trainer, const std::string& run_dir) {
+  const hrl::HrlConfig& c = config.hrl;
+  if (!hrl::UsesTransitions(c.Method()))
+    std::cerr << "train: no-tp trains nothing; this writes the run for `skillbridge eval`\n";
+  std::cerr << "train: task " << spec.task << " v" << spec.version << ", method " << c.method
+            << ", W = " << c.num_workers << " x >= " << c.steps_per_worker
+            << " steps per iteration, budget "
+            << (c.max_env_steps > 0 ? std::to_string(c.max_env_steps) + " env steps"
+                                    : std::to_string(c.max_iters) + " iterations")
+            << ", seed " << c.seed << ", buffers " << c.buffer_capacity << " rows per FIFO"
+            << (c.buffers_in_checkpoint ? "" : " (not checkpointed)") << ", run " << run_dir
+            << (trainer.iteration() > 0
+                    ? ", resumed at iteration " + std::to_string(trainer.iteration())
+                    : std::string())
+            << "\n";
+  for (const std::string& n : skills.notes) std::cerr << "  " << n << "\n";
+}
+
+// Finishes the video in progress (or discards it after a signal) and reports the videos.
+void FinishVideos(app::TrainingVideoRecorder* video, bool stopped, bool quiet) {
+  if (!video->enabled()) return;
+  if (!quiet && video->busy())
+    std::cerr << "train: " << (stopped ? "discarding" : "finishing") << " the video in progress\n";
+  stopped ? video->Cancel() : video->Finish();
+  const app::TrainingVideoRecorder::Stats v = video->stats();
+  if (!quiet)
+    std::cerr << "train: videos in " << video->options().dir << ": " << v.written << " written, "
+              << v.skipped << " skipped (recorder busy), " << v.failed << " failed, " << v.cancelled
+              << " discarded\n";
+}
+
+void PrintJsonSummary(const env::EnvSpec& spec, const HrlRunConfig& config,
+                      const hrl::HrlTrainer& trainer, int ran, const hrl::HrlIterationStats& last,
+                      bool stopped) {
+  std::cout << nlohmann::json{{"task", spec.task},
+                              {"method", config.hrl.method},
+                              {"iterations", trainer.iteration()},
+                              {"iterations_this_call", ran},
+                              {"env_steps", trainer.env_steps()},
+                              {"mean_successes", ran > 0 && std::isfinite(last.mean_successes)
+                                                     ? nlohmann::json(last.mean_successes)
+                                                     : nlohmann::json(nullptr)},
+                              {"stopped_by_signal", stopped}}
+                   .dump()
+            << "\n";
+}
+
+void RunHrlTrain(const TrainArgs& args) {
+  const tasks::TaskEntry& entry = tasks::FindTask(args.task);
+  if (!entry.complex)
+    throw InputError("--task: value '" + args.task + "': a primitive; `train` takes a complex " +
+                     "task (train primitives with `train-skill`)");
+  const env::EnvSpec spec = entry.spec(tasks::TaskOptions{});
+  const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
+  const bool has_checkpoint = fs::exists(latest);
+  const HrlRunConfig config = ResolveRunConfig(args, spec, has_checkpoint);
 
   // ffmpeg and DIR/videos are checked before the primitives load or anything is written
   app::TrainingVideoRecorder video({.every = args.video.every,
@@ -178,79 +230,43 @@ void RunHrlTrain(const TrainArgs& args) {
       predictors ? skills.initiation_sets : std::vector<Eigen::MatrixXd>{});
   trainer.set_metadata({{"skills", config.skills_dir}});
   fs::create_directories(args.run_dir);
-  WriteFileAtomic(config_path, FormatHrlRunConfig(config));
+  WriteFileAtomic(args.run_dir + "/" + hrl::kRunConfigFile, FormatHrlRunConfig(config));
   if (args.resume && has_checkpoint) {
     trainer.LoadCheckpoint(latest);
     TrimProgress(args.run_dir + "/progress.csv", trainer.iteration());
   } else if (fs::exists(args.run_dir + "/progress.csv")) {
     fs::remove(args.run_dir + "/progress.csv");  // killed before its first checkpoint
   }
+  if (!args.quiet) PrintStart(config, spec, skills, trainer, args.run_dir);
 
-  if (!args.quiet) {
-    if (!hrl::UsesTransitions(config.hrl.Method()))
-      std::cerr << "train: no-tp trains nothing; this writes the run for `skillbridge eval`\n";
-    std::cerr << "train: task " << spec.task << " v" << spec.version << ", method "
-              << config.hrl.method << ", W = " << config.hrl.num_workers
-              << " x >= " << config.hrl.steps_per_worker << " steps per iteration, budget "
-              << (config.hrl.max_env_steps > 0
-                      ? std::to_string(config.hrl.max_env_steps) + " env steps"
-                      : std::to_string(config.hrl.max_iters) + " iterations")
-              << ", seed " << config.hrl.seed << ", buffers " << config.hrl.buffer_capacity
-              << " rows per FIFO" << (config.hrl.buffers_in_checkpoint ? "" : " (not checkpointed)")
-              << ", run " << args.run_dir
-              << (trainer.iteration() > 0
-                      ? ", resumed at iteration " + std::to_string(trainer.iteration())
-                      : std::string())
-              << "\n";
-    for (const std::string& n : skills.notes) std::cerr << "  " << n << "\n";
-  }
   std::atomic<bool> stop{false};
   ScopedStopSignals signals(&stop);
   hrl::HrlIterationStats last;
-  int ran = 0;
-  ran = trainer.Run({.out_dir = args.run_dir,
-                     .on_iteration =
-                         [&](const hrl::HrlIterationStats& s) {
-                           last = s;
-                           video.OnIteration(s.iteration, [&] {
-                             return app::SnapshotHrlModels(trainer, config.task, skills);
-                           });
-                           if (!args.quiet)
-                             std::cerr << hrl::HrlSummaryLine(s) << "\n" << std::flush;
-                         },
-                     .stop = &stop,
-                     .max_iterations = args.max_iterations});
-  if (video.enabled()) {
-    if (!args.quiet && video.busy())
-      std::cerr << "train: " << (stop.load() ? "discarding" : "finishing")
-                << " the video in progress\n";
-    stop.load() ? video.Cancel() : video.Finish();
-    const app::TrainingVideoRecorder::Stats v = video.stats();
-    if (!args.quiet)
-      std::cerr << "train: videos in " << video.options().dir << ": " << v.written << " written, "
-                << v.skipped << " skipped (recorder busy), " << v.failed << " failed, "
-                << v.cancelled << " discarded\n";
-  }
+  const int ran = trainer.Run({.out_dir = args.run_dir,
+                               .on_iteration =
+                                   [&](const hrl::HrlIterationStats& s) {
+                                     last = s;
+                                     video.OnIteration(s.iteration, [&] {
+                                       return app::SnapshotHrlModels(trainer, config.task, skills);
+                                     });
+                                     if (!args.quiet)
+                                       std::cerr << hrl::HrlSummaryLine(s) << "\n" << std::flush;
+                                   },
+                               .stop = &stop,
+                               .max_iterations = args.max_iterations});
+  FinishVideos(&video, stop.load(), args.quiet);
   if (!args.quiet)
     std::cerr << "train: " << (stop.load() ? "stopped by signal" : "done") << " after "
               << trainer.iteration() << " iterations, " << trainer.env_steps()
               << " env steps; checkpoint " << latest << "\n";
-  if (args.json)
-    std::cout << nlohmann::json{{"task", spec.task},
-                                {"method", config.hrl.method},
-                                {"iterations", trainer.iteration()},
-                                {"iterations_this_call", ran},
-                                {"env_steps", trainer.env_steps()},
-                                {"mean_successes", ran > 0 && std::isfinite(last.mean_successes)
-                                                       ? nlohmann::json(last.mean_successes)
-                                                       : nlohmann::json(nullptr)},
-                                {"stopped_by_signal", stop.load()}}
-                     .dump()
-              << "\n";
+  if (args.json) PrintJsonSummary(spec, config, trainer, ran, last, stop.load());
 }
 
 void RunTrain(const TrainArgs& args) {
-  if (args.method == "ppo" || args.method == "trpo") ExecFlatBaseline(args);
+  if (args.method == "ppo" || args.method == "trpo") {
+    RunFlatBaseline(args);
+    return;
+  }
   hrl::ParseHrlMethod(args.method, "--method");
   RunHrlTrain(args);
 }
@@ -289,7 +305,11 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
   cmd->add_flag("--json", args->json, "One JSON summary on stdout at the end");
   AddVideoOptions(cmd, &args->video, "deterministic");
-  cmd->callback([args] { RunTrain(*args); });
+  cmd->callback([args, cmd] {
+    for (const char* flag : {"--skills", "--buffer-capacity", "--no-buffers-in-checkpoint"})
+      if (cmd->count(flag) > 0) args->hrl_only_flags.emplace_back(flag);
+    RunTrain(*args);
+  });
 }
 
 }  // namespace sb::cli

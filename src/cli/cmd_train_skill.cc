@@ -21,7 +21,7 @@
 #include "app/training_video.h"
 #include "cli/commands.h"
 #include "cli/stop_signals.h"
-#include "cli/video_args.h"
+#include "cli/train_skill.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "hrl/skill_library.h"
@@ -33,25 +33,6 @@ namespace sb::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TrainSkillArgs {
-  std::string task;
-  std::string algo = "trpo";
-  int64_t steps = 0;  // 0 = the config's max_iters
-  int workers = 2;
-  uint64_t seed = 123;
-  std::string run_dir;
-  std::string config_file;
-  bool resume = false;
-  std::string init_from;  // warm start: a checkpoint whose policy the new run starts from
-  std::string reward = "sparse";
-  std::vector<std::string> sets;  // trainer or task.<key> overrides
-  bool json = false;
-  int checkpoint_every = 0;  // 0 = the config's save_every
-  int max_iterations = -1;   // this invocation only (benchmarks); -1 = no limit
-  bool quiet = false;
-  VideoArgs video;
-};
 
 // Applies one "key = value" item: trainer fields, or task.<key> task overrides.
 void ApplyItem(const env::ConfigOverride& item, hrl::RunConfig* config) {
@@ -129,6 +110,8 @@ std::string FormatDuration(double seconds) {
 }
 
 nlohmann::json NumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nullptr; }
+
+}  // namespace
 
 void RunTrainSkill(const TrainSkillArgs& args) {
   if (args.algo != "trpo" && args.algo != "ppo")
@@ -276,8 +259,6 @@ void RunTrainSkill(const TrainSkillArgs& args) {
               << "\n";
   }
 }
-
-}  // namespace
 
 void AddTrainSkillCommand(CLI::App& app) {
   auto args = std::make_shared<TrainSkillArgs>();
