@@ -93,7 +93,7 @@ CompositeDriver::CompositeDriver(hrl::CompositeWorkerParts parts, hrl::HrlModelS
 }
 
 void CompositeDriver::Annotate() {
-  const hrl::CompositeAnnotation& a = controller_->annotation();
+  const hrl::CompositeAnnotation a = controller_->annotation();  // built on demand
   annotation_.controller = spec().primitives[a.primitive];
   annotation_.in_transition = a.in_transition;
   annotation_.proximity.reset();

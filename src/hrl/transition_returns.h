@@ -19,10 +19,10 @@
 namespace sb::hrl {
 
 struct TimelineRow {
-  // `transition` of a row that is no transition entry
+  // `transition` of a primitive step
   static constexpr int kPrimitiveStep = -1;
-  // of an entry whose transition is still running: the composite rollout sets the index and the
-  // reward when the transition ends, so a finished segment holds no such row
+  // `transition` of an entry whose transition is still running: the composite rollout sets the
+  // index and the reward when the transition ends, so a finished segment holds no such row
   static constexpr int kRunningTransition = -2;
 
   int transition = kPrimitiveStep;  // index of the transition this entry belongs to
