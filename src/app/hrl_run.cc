@@ -5,6 +5,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/paths.h"
 #include "env/config_parse.h"
 #include "hrl/initiation_set.h"
 #include "hrl/skill_library.h"
@@ -19,7 +20,7 @@ std::string FormatHrlRunConfig(const HrlRunConfig& config) {
   out << "# skillbridge train: transition policies (hrl/hrl_config.h); resolved configuration\n"
       << "kind = \"" << kHrlKind << "\"\n"
       << "task = \"" << config.task << "\"\n"
-      << "skills = \"" << config.skills_dir << "\"\n";
+      << "skills = \"" << ToStoredPath(config.skills_dir) << "\"\n";
   for (const auto& [key, value] : hrl::HrlConfigToStrings(config.hrl)) {
     const bool text = key == "method" || key == "transition_exclude_groups" ||
                       key == "transition.network.activation";
@@ -42,7 +43,7 @@ HrlRunConfig ReadHrlRunConfig(const std::string& dir) {
     } else if (item.key == "task") {
       config.task = item.value;
     } else if (item.key == "skills") {
-      config.skills_dir = item.value;
+      config.skills_dir = FromStoredPath(item.value);  // repository-relative when inside it
     } else {
       hrl::SetHrlConfigField(where, item.key, item.value, &config.hrl);
     }

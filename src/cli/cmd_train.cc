@@ -30,6 +30,7 @@
 #include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/paths.h"
 #include "env/config_parse.h"
 #include "hrl/hrl_trainer.h"
 #include "hrl/skill_library.h"
@@ -228,7 +229,7 @@ void RunHrlTrain(const TrainArgs& args) {
   hrl::HrlTrainer trainer(
       config.hrl, [&](int) { return MakeHrlWorkerParts(config.task, skills); },
       predictors ? skills.initiation_sets : std::vector<Eigen::MatrixXd>{});
-  trainer.set_metadata({{"skills", config.skills_dir}});
+  trainer.set_metadata({{"skills", ToStoredPath(config.skills_dir)}});  // no machine paths
   fs::create_directories(args.run_dir);
   WriteFileAtomic(args.run_dir + "/" + hrl::kRunConfigFile, FormatHrlRunConfig(config));
   if (args.resume && has_checkpoint) {

@@ -2,6 +2,7 @@
 // Where the repository's data (robots/, docs/) lives: $SKILLBRIDGE_ROOT if set, else the source
 // tree the binary was built from.
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "build_info.h"
@@ -14,5 +15,21 @@ inline std::string RepoRoot() {
 }
 
 inline std::string RepoPath(const std::string& relative) { return RepoRoot() + "/" + relative; }
+
+// How files the project writes for others name a path: relative to the repository when it lies
+// inside it (robots/walker2d/skills), absolute otherwise. FromStoredPath undoes it.
+inline std::string ToStoredPath(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path absolute = fs::absolute(path).lexically_normal();
+  const fs::path root = fs::absolute(RepoRoot()).lexically_normal();
+  const fs::path relative = absolute.lexically_relative(root);
+  if (relative.empty() || *relative.begin() == "..") return absolute.string();
+  return relative.string();
+}
+inline std::string FromStoredPath(const std::string& stored) {
+  namespace fs = std::filesystem;
+  const fs::path p(stored);
+  return (p.is_absolute() ? p : fs::path(RepoRoot()) / p).lexically_normal().string();
+}
 
 }  // namespace sb

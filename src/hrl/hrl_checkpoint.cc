@@ -98,20 +98,26 @@ std::vector<std::pair<std::string, std::string>> MetaFrom(const rl::CheckpointRe
 
 void GetTransition(const rl::CheckpointReader& in, int p, TransitionPolicy* t) {
   in.ExpectStrings(P("tp", p, "input_groups"), t->input_groups());
-  t->SetParams(in.GetDoubles(P("tp", p, "params"), t->num_params()));
+  t->SetParams(in.GetFiniteDoubles(P("tp", p, "params"), t->num_params()));
   rl::ObsNormalizer& norm = t->mutable_normalizer();
   for (size_t k = 0; k < norm.groups().size(); ++k)
     GetNormalizer(in, P("tp", p, "norm.") + norm.groups()[k].name, &norm.mutable_stats()[k]);
 }
 
 void GetPredictor(const rl::CheckpointReader& in, int p, ProximityPredictor* pp) {
-  pp->mutable_net().SetParams(in.GetDoubles(P("pp", p, "params"), pp->net().num_params()));
+  pp->mutable_net().SetParams(in.GetFiniteDoubles(P("pp", p, "params"), pp->net().num_params()));
   GetNormalizer(in, P("pp", p, "norm"), &pp->mutable_normalizer());
 }
 
 }  // namespace
 
 void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) const {
+  for (int p = 0; p < num_primitives(); ++p)
+    rl::RequireFiniteForCheckpoint(path, P("tp", p, "params"), transitions_[p].GetParams(),
+                                   iteration_);
+  for (size_t p = 0; p < predictors_.size(); ++p)
+    rl::RequireFiniteForCheckpoint(path, P("pp", static_cast<int>(p), "params"),
+                                   predictors_[p].net().params(), iteration_);
   rl::CheckpointWriter out;
   out.PutString("kind", "hrl-trainer");
   rl::PutEnvLayout(spec_, &out);

@@ -273,6 +273,16 @@ Eigen::VectorXd CheckpointReader::GetDoubles(const std::string& name,
 
 double CheckpointReader::GetDouble(const std::string& name) const { return GetDoubles(name, 1)[0]; }
 
+void RequireFiniteForCheckpoint(const std::string& path, const std::string& field,
+                                const Eigen::Ref<const Eigen::VectorXd>& values, int iteration) {
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw InputError(path + ": not written: field '" + field + "' element " +
+                       std::to_string(i) + " is " + std::to_string(values[i]) +
+                       " after iteration " + std::to_string(iteration) +
+                       " (a diverged update?); training stops and the previous checkpoint is kept");
+}
+
 Eigen::VectorXd CheckpointReader::GetFiniteDoubles(const std::string& name,
                                                    int64_t expected_count) const {
   Eigen::VectorXd out = GetDoubles(name, expected_count);

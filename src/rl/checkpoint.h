@@ -50,6 +50,12 @@ class CheckpointWriter {
   std::map<std::string, bool> names_;  // duplicate guard
 };
 
+// Throws InputError "<path>: not written: field '<field>' element i is nan after iteration N
+// ..." unless every value is finite: a diverged update must not replace the last good
+// checkpoint with networks that cannot act.
+void RequireFiniteForCheckpoint(const std::string& path, const std::string& field,
+                                const Eigen::Ref<const Eigen::VectorXd>& values, int iteration);
+
 class CheckpointReader {
  public:
   // Reads and verifies the file at path.

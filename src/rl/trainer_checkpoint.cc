@@ -8,9 +8,6 @@
 //   worker.<w>.{rng,started,episode_seed,actions,episode,obs}
 //   counters.{iteration,env_steps,wall_s}
 
-#include <cmath>
-#include <utility>
-
 #include "common/error.h"
 #include "rl/checkpoint.h"
 #include "rl/checkpoint_fields.h"
@@ -35,18 +32,9 @@ std::string WorkerKey(int w, const char* field) {
 }  // namespace
 
 void Trainer::SaveCheckpoint(const std::string& path) const {
-  // why: a diverged update must not replace the last good checkpoint with one that cannot act
-  const std::pair<const char*, const Eigen::VectorXd*> parameters[] = {
-      {"policy.pi.params", &ac_.pi().params()},
-      {"policy.logstd", &ac_.logstd()},
-      {"policy.vf.params", &ac_.vf().params()}};
-  for (const auto& [name, values] : parameters)
-    for (Eigen::Index i = 0; i < values->size(); ++i)
-      if (!std::isfinite((*values)[i]))
-        throw InputError(path + ": not written: field '" + name + "' element " +
-                         std::to_string(i) + " is " + std::to_string((*values)[i]) +
-                         " after iteration " + std::to_string(iteration_) +
-                         " (a diverged update?); training stops and the previous checkpoint is kept");
+  RequireFiniteForCheckpoint(path, "policy.pi.params", ac_.pi().params(), iteration_);
+  RequireFiniteForCheckpoint(path, "policy.logstd", ac_.logstd(), iteration_);
+  RequireFiniteForCheckpoint(path, "policy.vf.params", ac_.vf().params(), iteration_);
   CheckpointWriter out;
   out.PutString("kind", "rl-trainer");
   PutEnvLayout(spec_, &out);
