@@ -92,6 +92,37 @@ struct DofInfo {
   bool prismatic = false;
 };
 
+// A robot link as the simulation sees it.
+struct RobotLink {
+  int bt = -1;           // Bullet link index; -1 = the base, or folded
+  int folded_into = -1;  // the parent link it is folded into (no Bullet link), or -1
+  Pose X_IL;             // link frame in its COM frame
+  BodyId body = -1;
+};
+
+// The simulation's side of one body (robot link or scene object).
+struct SceneBody {
+  btCollisionObject* object = nullptr;  // nullptr for markers and collision-free links
+  int free_index = -1;                  // index into Impl::free_bodies, or -1
+  Pose static_pose;                     // kStaticBox, kMarker, kPlane
+  Shape shape;                          // visual shape of scene objects
+  Vec3 wrench_force = Vec3::Zero(), wrench_torque = Vec3::Zero();  // held until cleared
+};
+
+// The one divergence rule for every checked number (docs/physics.md, "Divergence"): non-finite,
+// or at or beyond the limit. why "at": Bullet clamps joint speeds to exactly +-limit
+// (setMaxCoordinateVelocity), so a clamped speed has diverged.
+bool Diverged(double x, double limit) { return !std::isfinite(x) || std::abs(x) >= limit; }
+
+// Bodies whose pose SimState carries in static_poses.
+bool IsStaticPosed(BodyKind kind) {
+  return kind == BodyKind::kStaticBox || kind == BodyKind::kMarker;
+}
+
+// why: btSimpleBroadphase has a fixed proxy array and, past it, returns a null proxy (a crash
+// later, with asserts off); every collision object is checked against it when added.
+constexpr int kBroadphaseCapacity = 256;
+
 }  // namespace
 
 struct Simulation::Impl {
@@ -115,22 +146,16 @@ struct Simulation::Impl {
   // The robot.
   bool has_robot = false;
   RobotModel model;
-  std::vector<int> link_to_bt;   // RobotModel link -> Bullet link (-1 = base or folded)
-  std::vector<int> folded_into;  // per link: the parent it is folded into, or -1
-  std::vector<Pose> X_IL;        // per link: link frame in its COM frame
+  std::vector<RobotLink> links;  // per RobotModel link
   std::vector<DofInfo> dofs;
-  std::vector<BodyId> link_body;  // per link: BodyId
   Eigen::VectorXd qpos, qvel, qacc, qvel_before, ctrl, gear, ctrl_min, ctrl_max;
   std::vector<int> actuator_dof;  // per actuator: index into dofs
 
-  // Scene bodies.
+  // Scene bodies: bodies[i] (the public description) and body[i] (the simulation's side) are
+  // appended together, only by NewBody.
   std::vector<BodyInfo> bodies;
-  std::vector<btCollisionObject*> body_object;    // per body, nullptr for markers and virtual links
-  std::vector<int> body_free_index;               // per body: index into free_bodies or -1
-  std::vector<FreeBodyState> free_body_initial;   // per free body: the pose it was added with
-  std::vector<Pose> body_static_pose;             // per body (kStaticBox, kMarker, kPlane)
-  std::vector<Shape> body_shape;                  // visual shape of scene bodies
-  std::vector<Vec3> wrench_force, wrench_torque;  // per body, held until cleared
+  std::vector<SceneBody> body;
+  std::vector<FreeBodyState> free_body_initial;  // per free body: the pose it was added with
   bool any_wrench = false;
 
   std::vector<Contact> contacts;
@@ -147,7 +172,7 @@ struct Simulation::Impl {
     dispatcher->setNearCallback(MaxRuleNearCallback);
     // why: the simple broadphase keeps proxies in insertion order, so pair order (and with it
     // the solver's order) depends only on the scene, never on history (docs/physics.md).
-    broadphase = std::make_unique<btSimpleBroadphase>(256);
+    broadphase = std::make_unique<btSimpleBroadphase>(kBroadphaseCapacity);
     solver = std::make_unique<JointSpaceConstraintSolver>();
     world = std::make_unique<JointSpaceDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                       solver.get(), collision_config.get());
@@ -190,13 +215,18 @@ struct Simulation::Impl {
     for (const auto& b : bodies)
       if (b.name == name) throw LogicError("simulation: duplicate body name '" + name + "'");
     bodies.push_back({name, kind, link});
-    body_object.push_back(nullptr);
-    body_free_index.push_back(-1);
-    body_static_pose.emplace_back();
-    body_shape.emplace_back();
-    wrench_force.push_back(Vec3::Zero());
-    wrench_torque.push_back(Vec3::Zero());
+    body.emplace_back();
     return static_cast<BodyId>(bodies.size() - 1);
+  }
+
+  // Throws InputError, before anything is added, when `more` collision objects would exceed the
+  // broadphase's capacity.
+  void CheckBroadphaseRoom(int more, const std::string& what) const {
+    const int total = world->getNumCollisionObjects() + more;
+    if (total > kBroadphaseCapacity)
+      throw InputError("simulation: " + what + ": the scene would have " + std::to_string(total) +
+                       " collision objects, more than the broadphase's fixed capacity of " +
+                       std::to_string(kBroadphaseCapacity));
   }
 
   btCollisionShape* MakeShape(const Shape& shape) {
@@ -268,13 +298,13 @@ struct Simulation::Impl {
   }
 
   Pose ComPose(int link) const {
-    if (folded_into[link] >= 0) {
-      const int parent = folded_into[link];
-      return ComPose(parent) * X_IL[parent] * model.joints[model.links[link].parent_joint].X_PJ *
-             model.links[link].X_LI;
+    if (links[link].folded_into >= 0) {
+      const int parent = links[link].folded_into;
+      return ComPose(parent) * links[parent].X_IL *
+             model.joints[model.links[link].parent_joint].X_PJ * model.links[link].X_LI;
     }
     EnsureKinematics();
-    const int bt = link_to_bt[link];
+    const int bt = links[link].bt;
     if (bt < 0) return FromBt(multibody->getBaseWorldTransform());
     return FromBt(multibody->getLink(bt).m_cachedWorldTransform);
   }
@@ -332,6 +362,188 @@ struct Simulation::Impl {
       }
     }
   }
+
+  // --- AddRobot's steps, in the order AddRobot calls them (the order fixes Bullet's object,
+  // constraint and shape order, so it is part of the simulation's numbers) ---
+
+  // Numbers the robot's links for Bullet. why: a massless, collision-free leaf on a fixed joint
+  // (a named frame such as the walker's foot_frame) only adds cost to every O(links) pass of
+  // Featherstone; its pose follows from its parent's, so it is folded and gets no Bullet link.
+  // Returns the number of Bullet links.
+  int NumberLinks() {
+    const int num_links = static_cast<int>(model.links.size());
+    links.assign(num_links, RobotLink{});
+    for (int i = 1; i < num_links; ++i) {
+      const LinkSpec& link = model.links[i];
+      const JointSpec& joint = model.joints[link.parent_joint];
+      bool leaf = true;
+      for (const JointSpec& j : model.joints) leaf = leaf && j.parent_link != i;
+      if (leaf && joint.type == JointType::kFixed && link.mass == 0.0 && link.collisions.empty())
+        links[i].folded_into = joint.parent_link;
+    }
+    int num_bt_links = 0;
+    for (int i = 1; i < num_links; ++i)
+      if (links[i].folded_into < 0) links[i].bt = num_bt_links++;  // topological order is kept
+    for (int i = 0; i < num_links; ++i) links[i].X_IL = model.links[i].X_LI.Inverse();
+    return num_bt_links;
+  }
+
+  // The btMultiBody with one Bullet link per unfolded link, added to the world.
+  void BuildMultibody(int num_bt_links, const Pose& X_WBase) {
+    const LinkSpec& root = model.links[0];
+    const double base_mass = model.fixed_base ? 0.0 : root.mass;
+    multibody = std::make_unique<btMultiBody>(num_bt_links, base_mass, ToBt(root.inertia_diag),
+                                              model.fixed_base, /*canSleep=*/false);
+    multibody->setBaseWorldTransform(ToBt(X_WBase * root.X_LI));
+    for (size_t i = 1; i < model.links.size(); ++i) {
+      if (links[i].folded_into >= 0) continue;
+      const LinkSpec& link = model.links[i];
+      const JointSpec& joint = model.joints[link.parent_joint];
+      const LinkSpec& parent = model.links[joint.parent_link];
+      // X_{Ip J}: the joint frame in the parent's COM frame; the child frame C equals J at q = 0.
+      const Pose X_IpJ = parent.X_LI.Inverse() * joint.X_PJ;
+      const Pose X_IcC = link.X_LI.Inverse();
+      const btQuaternion rot_parent_to_this = ToBt(X_IcC.q) * ToBt(X_IpJ.q).inverse();
+      const btVector3 axis_Ic = ToBt(X_IcC.q * joint.axis_J);
+      const btVector3 pivot_in_parent = ToBt(X_IpJ.p);
+      const btVector3 pivot_to_com = ToBt(link.X_LI.q.conjugate() * link.X_LI.p);
+      const btVector3 inertia = ToBt(link.inertia_diag);
+      const int bt = links[i].bt;
+      const int bt_parent = links[joint.parent_link].bt;
+      switch (joint.type) {
+        case JointType::kFixed:
+          multibody->setupFixed(bt, link.mass, inertia, bt_parent, rot_parent_to_this,
+                                pivot_in_parent, pivot_to_com);
+          break;
+        case JointType::kPrismatic:
+          multibody->setupPrismatic(bt, link.mass, inertia, bt_parent, rot_parent_to_this, axis_Ic,
+                                    pivot_in_parent, pivot_to_com,
+                                    /*disableParentCollision=*/true);
+          break;
+        case JointType::kRevolute:
+        case JointType::kContinuous:
+          multibody->setupRevolute(bt, link.mass, inertia, bt_parent, rot_parent_to_this, axis_Ic,
+                                   pivot_in_parent, pivot_to_com,
+                                   /*disableParentCollision=*/true);
+          break;
+      }
+    }
+    multibody->finalizeMultiDof();
+    // why: Bullet's defaults damp every body (0.04) and clamp joint speeds at 100; MuJoCo does
+    // neither, and the reference's damping is applied per joint in Substep().
+    multibody->setLinearDamping(0.0);
+    multibody->setAngularDamping(0.0);
+    multibody->setMaxCoordinateVelocity(config.divergence_limit);
+    multibody->setMaxAppliedImpulse(1e9);
+    multibody->setHasSelfCollision(model.self_collision);
+    multibody->setUseGyroTerm(true);
+    world->addMultiBody(multibody.get());
+  }
+
+  // One DofInfo per moving joint, and Bullet's hard limit constraints when soft limits are off.
+  void AddDofsAndHardLimits() {
+    dofs.clear();
+    for (int j : model.dof_joints) {
+      const JointSpec& joint = model.joints[j];
+      const int bt = links[joint.child_link].bt;
+      dofs.push_back({j, bt, joint.damping, joint.type == JointType::kPrismatic});
+      if (joint.limited && !config.soft_limits) {
+        auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(multibody.get(), bt,
+                                                                       joint.lower, joint.upper);
+        limit->setMaxAppliedImpulse(1e9);
+        world->addMultiBodyConstraint(limit.get());
+        limits.push_back(std::move(limit));
+      }
+    }
+  }
+
+  // why: Bullet has no armature, implicit damping or soft limits; they act in joint space, as in
+  // MuJoCo (joint_space_terms.h). Installed only when some dof has one.
+  void AddJointSpaceTerms() {
+    std::vector<JointSpaceDof> terms;
+    for (const DofInfo& dof : dofs) {
+      const JointSpec& joint = model.joints[dof.joint];
+      JointSpaceDof d;
+      d.index = 6 + multibody->getLink(dof.bt_link).m_dofOffset;
+      d.link = dof.bt_link;
+      d.diagonal = joint.armature + (config.implicit_damping ? config.substep * dof.damping : 0.0);
+      d.limited = joint.limited && config.soft_limits;
+      d.lower = joint.lower;
+      d.upper = joint.upper;
+      if (d.diagonal > 0 || d.limited) terms.push_back(d);
+    }
+    if (terms.empty()) return;
+    joint_terms =
+        std::make_unique<JointSpaceTerms>(multibody.get(), std::move(terms), config.substep);
+    world->SetTerms(joint_terms.get());
+    solver->SetTerms(joint_terms.get());
+  }
+
+  // Gear, control range and dof of each actuator; zero controls.
+  void AddActuators() {
+    const int nu = model.nu();
+    gear.resize(nu);
+    ctrl_min.resize(nu);
+    ctrl_max.resize(nu);
+    actuator_dof.clear();
+    for (int a = 0; a < nu; ++a) {
+      const JointSpec& joint = model.joints[model.actuator_joints[a]];
+      gear[a] = joint.actuator->gear;
+      ctrl_min[a] = joint.actuator->ctrl_min;
+      ctrl_max[a] = joint.actuator->ctrl_max;
+      const auto it =
+          std::find(model.dof_joints.begin(), model.dof_joints.end(), model.actuator_joints[a]);
+      actuator_dof.push_back(static_cast<int>(it - model.dof_joints.begin()));
+    }
+    ctrl = Eigen::VectorXd::Zero(nu);
+  }
+
+  // One body per link, and a collider for each link with collision shapes.
+  void AddLinkBodies() {
+    const int robot_mask = kGroupStatic | kGroupFree | (model.self_collision ? kGroupRobot : 0);
+    for (size_t i = 0; i < model.links.size(); ++i) {
+      const LinkSpec& link = model.links[i];
+      const BodyId id = NewBody(link.name, BodyKind::kRobotLink, static_cast<int>(i));
+      links[i].body = id;
+      if (link.collisions.empty()) continue;
+      auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), links[i].bt);
+      collider->setCollisionShape(MakeLinkShape(link, links[i].X_IL));
+      ApplySurface(collider.get(), link.surface);
+      collider->setUserIndex(id);
+      world->addCollisionObject(collider.get(), kGroupRobot, robot_mask);
+      if (links[i].bt < 0)
+        multibody->setBaseCollider(collider.get());
+      else
+        multibody->getLink(links[i].bt).m_collider = collider.get();
+      body[id].object = collider.get();
+      link_colliders.push_back(std::move(collider));
+    }
+  }
+
+  // why: Bullet solves a multibody's joint limits within the island of one of its colliders and
+  // silently skips them when it has none (and its unsplit-island path drops them for everyone),
+  // so a robot without collision geometry gets an inert, never-colliding collider.
+  void AddInertColliderIfNeeded(int num_bt_links) {
+    if (!link_colliders.empty() || num_bt_links == 0 || limits.empty()) return;
+    CheckBroadphaseRoom(1, "robot '" + model.name + "'");
+    auto inert = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), 0);
+    shapes.push_back(std::make_unique<btCompoundShape>(false));
+    inert->setCollisionShape(shapes.back().get());
+    inert->setUserIndex(-1);
+    world->addCollisionObject(inert.get(), 0, 0);
+    multibody->getLink(0).m_collider = inert.get();
+    link_colliders.push_back(std::move(inert));
+  }
+
+  // Joints at their ref positions, at rest; kinematics and contacts for that state.
+  void SetRobotAtRef() {
+    qpos = Eigen::VectorXd::Zero(model.nq());
+    qvel = Eigen::VectorXd::Zero(model.nv());
+    qacc = Eigen::VectorXd::Zero(model.nv());
+    for (int d = 0; d < model.nq(); ++d) qpos[d] = model.joints[model.dof_joints[d]].ref;
+    WriteRobotState();
+    ResetContactCaches();
+  }
 };
 
 Simulation::Simulation(const SimConfig& config) : impl_(std::make_unique<Impl>(config)) {}
@@ -343,177 +555,25 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
   Impl& s = *impl_;
   SB_CHECK(!s.has_robot, "simulation: only one robot per simulation");
   SB_CHECK(!model.links.empty(), "simulation: robot '" << model.name << "' has no links");
+  const auto colliders = std::count_if(model.links.begin(), model.links.end(),
+                                       [](const LinkSpec& l) { return !l.collisions.empty(); });
+  s.CheckBroadphaseRoom(static_cast<int>(colliders), "robot '" + model.name + "'");
   s.has_robot = true;
   s.model = model;
-  const int num_links = static_cast<int>(model.links.size());
-  // why: a massless, collision-free leaf on a fixed joint (a named frame such as the walker's
-  // foot_frame) only adds cost to every O(links) pass of Featherstone; its pose follows from
-  // its parent's, so it gets no Bullet link.
-  s.folded_into.assign(num_links, -1);
-  for (int i = 1; i < num_links; ++i) {
-    const LinkSpec& link = model.links[i];
-    const JointSpec& joint = model.joints[link.parent_joint];
-    bool leaf = true;
-    for (const JointSpec& j : model.joints) leaf = leaf && j.parent_link != i;
-    if (leaf && joint.type == JointType::kFixed && link.mass == 0.0 && link.collisions.empty())
-      s.folded_into[i] = joint.parent_link;
-  }
-  s.link_to_bt.assign(num_links, -1);
-  int num_bt_links = 0;
-  for (int i = 1; i < num_links; ++i)
-    if (s.folded_into[i] < 0) s.link_to_bt[i] = num_bt_links++;  // topological order is kept
-  s.X_IL.resize(num_links);
-  for (int i = 0; i < num_links; ++i) s.X_IL[i] = model.links[i].X_LI.Inverse();
-
-  std::vector<Vec3> inertia(num_links);
-  for (int i = 0; i < num_links; ++i) inertia[i] = model.links[i].inertia_diag;
-
-  const LinkSpec& root = model.links[0];
-  const double base_mass = model.fixed_base ? 0.0 : root.mass;
-  s.multibody =
-      std::make_unique<btMultiBody>(num_bt_links, base_mass, ToBt(inertia[0]), model.fixed_base,
-                                    /*canSleep=*/false);
-  s.multibody->setBaseWorldTransform(ToBt(X_WBase * root.X_LI));
-  for (int i = 1; i < num_links; ++i) {
-    if (s.folded_into[i] >= 0) continue;
-    const LinkSpec& link = model.links[i];
-    const JointSpec& joint = model.joints[link.parent_joint];
-    const LinkSpec& parent = model.links[joint.parent_link];
-    // X_{Ip J}: the joint frame in the parent's COM frame; the child frame C equals J at q = 0.
-    const Pose X_IpJ = parent.X_LI.Inverse() * joint.X_PJ;
-    const Pose X_IcC = link.X_LI.Inverse();
-    const btQuaternion rot_parent_to_this = ToBt(X_IcC.q) * ToBt(X_IpJ.q).inverse();
-    const btVector3 axis_Ic = ToBt(X_IcC.q * joint.axis_J);
-    const btVector3 pivot_in_parent = ToBt(X_IpJ.p);
-    const btVector3 pivot_to_com = ToBt(link.X_LI.q.conjugate() * link.X_LI.p);
-    const double mass = link.mass;
-    const int bt = s.link_to_bt[i];
-    const int bt_parent = s.link_to_bt[joint.parent_link];
-    switch (joint.type) {
-      case JointType::kFixed:
-        s.multibody->setupFixed(bt, mass, ToBt(inertia[i]), bt_parent, rot_parent_to_this,
-                                pivot_in_parent, pivot_to_com);
-        break;
-      case JointType::kPrismatic:
-        s.multibody->setupPrismatic(bt, mass, ToBt(inertia[i]), bt_parent, rot_parent_to_this,
-                                    axis_Ic, pivot_in_parent, pivot_to_com,
-                                    /*disableParentCollision=*/true);
-        break;
-      case JointType::kRevolute:
-      case JointType::kContinuous:
-        s.multibody->setupRevolute(bt, mass, ToBt(inertia[i]), bt_parent, rot_parent_to_this,
-                                   axis_Ic, pivot_in_parent, pivot_to_com,
-                                   /*disableParentCollision=*/true);
-        break;
-    }
-  }
-  s.multibody->finalizeMultiDof();
-  // why: Bullet's defaults damp every body (0.04) and clamp joint speeds at 100; MuJoCo does
-  // neither, and the reference's damping is applied per joint in Substep().
-  s.multibody->setLinearDamping(0.0);
-  s.multibody->setAngularDamping(0.0);
-  s.multibody->setMaxCoordinateVelocity(s.config.divergence_limit);
-  s.multibody->setMaxAppliedImpulse(1e9);
-  s.multibody->setHasSelfCollision(model.self_collision);
-  s.multibody->setUseGyroTerm(true);
-  s.world->addMultiBody(s.multibody.get());
-
-  // dofs, actuators, limits
-  s.dofs.clear();
-  for (int j : model.dof_joints) {
-    const JointSpec& joint = model.joints[j];
-    s.dofs.push_back(
-        {j, s.link_to_bt[joint.child_link], joint.damping, joint.type == JointType::kPrismatic});
-    if (joint.limited && !s.config.soft_limits) {
-      auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(
-          s.multibody.get(), s.link_to_bt[joint.child_link], joint.lower, joint.upper);
-      limit->setMaxAppliedImpulse(1e9);
-      s.world->addMultiBodyConstraint(limit.get());
-      s.limits.push_back(std::move(limit));
-    }
-  }
-  // why: Bullet has no armature, implicit damping or soft limits; they act in joint space, as
-  // in MuJoCo (joint_space_terms.h).
-  std::vector<JointSpaceDof> terms;
-  for (const DofInfo& dof : s.dofs) {
-    const JointSpec& joint = model.joints[dof.joint];
-    JointSpaceDof d;
-    d.index = 6 + s.multibody->getLink(dof.bt_link).m_dofOffset;
-    d.link = dof.bt_link;
-    d.diagonal =
-        joint.armature + (s.config.implicit_damping ? s.config.substep * dof.damping : 0.0);
-    d.limited = joint.limited && s.config.soft_limits;
-    d.lower = joint.lower;
-    d.upper = joint.upper;
-    if (d.diagonal > 0 || d.limited) terms.push_back(d);
-  }
-  if (!terms.empty()) {
-    s.joint_terms =
-        std::make_unique<JointSpaceTerms>(s.multibody.get(), std::move(terms), s.config.substep);
-    s.world->SetTerms(s.joint_terms.get());
-    s.solver->SetTerms(s.joint_terms.get());
-  }
-  const int nu = model.nu();
-  s.gear.resize(nu);
-  s.ctrl_min.resize(nu);
-  s.ctrl_max.resize(nu);
-  s.actuator_dof.clear();
-  for (int a = 0; a < nu; ++a) {
-    const JointSpec& joint = model.joints[model.actuator_joints[a]];
-    s.gear[a] = joint.actuator->gear;
-    s.ctrl_min[a] = joint.actuator->ctrl_min;
-    s.ctrl_max[a] = joint.actuator->ctrl_max;
-    const auto it =
-        std::find(model.dof_joints.begin(), model.dof_joints.end(), model.actuator_joints[a]);
-    s.actuator_dof.push_back(static_cast<int>(it - model.dof_joints.begin()));
-  }
-  s.ctrl = Eigen::VectorXd::Zero(nu);
-
-  // bodies and colliders
-  const int robot_mask = kGroupStatic | kGroupFree | (model.self_collision ? kGroupRobot : 0);
-  s.link_body.assign(num_links, -1);
-  for (int i = 0; i < num_links; ++i) {
-    const LinkSpec& link = model.links[i];
-    const BodyId id = s.NewBody(link.name, BodyKind::kRobotLink, i);
-    s.link_body[i] = id;
-    if (link.collisions.empty()) continue;
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(s.multibody.get(), s.link_to_bt[i]);
-    collider->setCollisionShape(s.MakeLinkShape(link, s.X_IL[i]));
-    s.ApplySurface(collider.get(), link.surface);
-    collider->setUserIndex(id);
-    s.world->addCollisionObject(collider.get(), kGroupRobot, robot_mask);
-    if (s.link_to_bt[i] < 0)
-      s.multibody->setBaseCollider(collider.get());
-    else
-      s.multibody->getLink(s.link_to_bt[i]).m_collider = collider.get();
-    s.body_object[id] = collider.get();
-    s.link_colliders.push_back(std::move(collider));
-  }
-
-  // why: Bullet solves a multibody's joint limits within the island of one of its colliders and
-  // silently skips them when it has none (and its unsplit-island path drops them for everyone),
-  // so a robot without collision geometry gets an inert, never-colliding collider.
-  if (s.link_colliders.empty() && num_bt_links > 0 && !s.limits.empty()) {
-    auto inert = std::make_unique<btMultiBodyLinkCollider>(s.multibody.get(), 0);
-    s.shapes.push_back(std::make_unique<btCompoundShape>(false));
-    inert->setCollisionShape(s.shapes.back().get());
-    inert->setUserIndex(-1);
-    s.world->addCollisionObject(inert.get(), 0, 0);
-    s.multibody->getLink(0).m_collider = inert.get();
-    s.link_colliders.push_back(std::move(inert));
-  }
-
-  s.qpos = Eigen::VectorXd::Zero(model.nq());
-  s.qvel = Eigen::VectorXd::Zero(model.nv());
-  s.qacc = Eigen::VectorXd::Zero(model.nv());
-  for (int d = 0; d < model.nq(); ++d) s.qpos[d] = model.joints[model.dof_joints[d]].ref;
-  s.WriteRobotState();
-  s.ResetContactCaches();
+  const int num_bt_links = s.NumberLinks();
+  s.BuildMultibody(num_bt_links, X_WBase);
+  s.AddDofsAndHardLimits();
+  s.AddJointSpaceTerms();
+  s.AddActuators();
+  s.AddLinkBodies();
+  s.AddInertColliderIfNeeded(num_bt_links);
+  s.SetRobotAtRef();
 }
 
 BodyId Simulation::AddPlane(const std::string& name, const Surface& surface,
                             const Eigen::Vector4d& rgba) {
   Impl& s = *impl_;
+  s.CheckBroadphaseRoom(1, "plane '" + name + "'");
   const BodyId id = s.NewBody(name, BodyKind::kPlane);
   Shape shape;
   shape.type = ShapeType::kPlane;
@@ -524,8 +584,8 @@ BodyId Simulation::AddPlane(const std::string& name, const Surface& surface,
   s.ApplySurface(object.get(), surface);
   object->setUserIndex(id);
   s.world->addCollisionObject(object.get(), kGroupStatic, kGroupRobot | kGroupFree);
-  s.body_object[id] = object.get();
-  s.body_shape[id] = shape;
+  s.body[id].object = object.get();
+  s.body[id].shape = shape;
   s.static_objects.push_back(std::move(object));
   return id;
 }
@@ -533,6 +593,7 @@ BodyId Simulation::AddPlane(const std::string& name, const Surface& surface,
 BodyId Simulation::AddStaticBox(const std::string& name, const Vec3& half_extents, const Pose& X_WB,
                                 const Surface& surface, const Eigen::Vector4d& rgba) {
   Impl& s = *impl_;
+  s.CheckBroadphaseRoom(1, "static box '" + name + "'");
   const BodyId id = s.NewBody(name, BodyKind::kStaticBox);
   Shape shape;
   shape.type = ShapeType::kBox;
@@ -546,9 +607,9 @@ BodyId Simulation::AddStaticBox(const std::string& name, const Vec3& half_extent
   s.ApplySurface(object.get(), surface);
   object->setUserIndex(id);
   s.world->addCollisionObject(object.get(), kGroupStatic, kGroupRobot | kGroupFree);
-  s.body_object[id] = object.get();
-  s.body_shape[id] = shape;
-  s.body_static_pose[id] = X_WB;
+  s.body[id].object = object.get();
+  s.body[id].shape = shape;
+  s.body[id].static_pose = X_WB;
   s.static_objects.push_back(std::move(object));
   return id;
 }
@@ -559,6 +620,7 @@ BodyId Simulation::AddFreeBody(const std::string& name, const FreeBodySpec& spec
   SB_CHECK(spec.shape.type == ShapeType::kBox || spec.shape.type == ShapeType::kSphere,
            "free body '" << name << "': shape must be a box or a sphere");
   SB_CHECK(spec.mass > 0, "free body '" << name << "': mass must be positive, got " << spec.mass);
+  s.CheckBroadphaseRoom(1, "free body '" + name + "'");
   const BodyId id = s.NewBody(name, BodyKind::kFreeBody);
   Shape shape = spec.shape;
   shape.rgba = spec.rgba;
@@ -582,9 +644,9 @@ BodyId Simulation::AddFreeBody(const std::string& name, const FreeBodySpec& spec
   body->setActivationState(DISABLE_DEACTIVATION);
   body->setUserIndex(id);
   s.world->addRigidBody(body.get(), kGroupFree, kGroupRobot | kGroupStatic | kGroupFree);
-  s.body_object[id] = body.get();
-  s.body_shape[id] = shape;
-  s.body_free_index[id] = static_cast<int>(s.free_bodies.size());
+  s.body[id].object = body.get();
+  s.body[id].shape = shape;
+  s.body[id].free_index = static_cast<int>(s.free_bodies.size());
   s.free_body_initial.push_back({X_WB, Vec3::Zero(), Vec3::Zero()});
   s.free_bodies.push_back(std::move(body));
   return id;
@@ -593,8 +655,8 @@ BodyId Simulation::AddFreeBody(const std::string& name, const FreeBodySpec& spec
 BodyId Simulation::AddMarker(const std::string& name, const Shape& shape, const Pose& X_WB) {
   Impl& s = *impl_;
   const BodyId id = s.NewBody(name, BodyKind::kMarker);
-  s.body_shape[id] = shape;
-  s.body_static_pose[id] = X_WB;
+  s.body[id].shape = shape;
+  s.body[id].static_pose = X_WB;
   return id;
 }
 
@@ -604,8 +666,8 @@ void Simulation::SetStaticPose(BodyId body, const Pose& X_WB) {
   const BodyKind kind = s.bodies[body].kind;
   SB_CHECK(kind == BodyKind::kStaticBox || kind == BodyKind::kMarker,
            "SetStaticPose: body '" << s.bodies[body].name << "' is not a static box or marker");
-  s.body_static_pose[body] = X_WB;
-  if (btCollisionObject* object = s.body_object[body]) {
+  s.body[body].static_pose = X_WB;
+  if (btCollisionObject* object = s.body[body].object) {
     object->setWorldTransform(ToBt(X_WB));
     s.world->updateSingleAabb(object);
     s.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
@@ -628,8 +690,8 @@ BodyId Simulation::FindBody(const std::string& name) const {
   return -1;
 }
 BodyId Simulation::LinkBody(int link) const {
-  SB_CHECK(link >= 0 && link < static_cast<int>(impl_->link_body.size()), "no link " << link);
-  return impl_->link_body[link];
+  SB_CHECK(link >= 0 && link < static_cast<int>(impl_->links.size()), "no link " << link);
+  return impl_->links[link].body;
 }
 
 const Eigen::VectorXd& Simulation::qpos() const { return impl_->qpos; }
@@ -661,32 +723,31 @@ void Simulation::SetControl(const Eigen::VectorXd& ctrl) {
 void Simulation::SetExternalWrench(BodyId body, const Vec3& force_W, const Vec3& torque_W) {
   Impl& s = *impl_;
   SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()), "no body " << body);
-  s.wrench_force[body] = force_W;
-  s.wrench_torque[body] = torque_W;
+  s.body[body].wrench_force = force_W;
+  s.body[body].wrench_torque = torque_W;
   s.any_wrench = true;
 }
 
 void Simulation::ClearExternalWrenches() {
   Impl& s = *impl_;
-  std::fill(s.wrench_force.begin(), s.wrench_force.end(), Vec3::Zero());
-  std::fill(s.wrench_torque.begin(), s.wrench_torque.end(), Vec3::Zero());
+  for (SceneBody& b : s.body) b.wrench_force = b.wrench_torque = Vec3::Zero();
   s.any_wrench = false;
 }
 
 FreeBodyState Simulation::GetFreeBodyState(BodyId body) const {
   const Impl& s = *impl_;
-  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body_free_index[body] >= 0,
+  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body[body].free_index >= 0,
            "body " << body << " is not a free body");
-  const btRigidBody& rb = *s.free_bodies[s.body_free_index[body]];
+  const btRigidBody& rb = *s.free_bodies[s.body[body].free_index];
   return {FromBt(rb.getWorldTransform()), FromBt(rb.getLinearVelocity()),
           FromBt(rb.getAngularVelocity())};
 }
 
 void Simulation::SetFreeBodyState(BodyId body, const FreeBodyState& state) {
   Impl& s = *impl_;
-  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body_free_index[body] >= 0,
+  SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body[body].free_index >= 0,
            "body " << body << " is not a free body");
-  WriteFreeBody(state, s.free_bodies[s.body_free_index[body]].get());
+  WriteFreeBody(state, s.free_bodies[s.body[body].free_index].get());
   s.ResetContactCaches();
 }
 
@@ -702,23 +763,24 @@ bool Simulation::Substep() {
   }
   if (s.any_wrench) {
     for (size_t b = 0; b < s.bodies.size(); ++b) {
-      if (s.wrench_force[b].isZero() && s.wrench_torque[b].isZero()) continue;
+      const SceneBody& body = s.body[b];
+      if (body.wrench_force.isZero() && body.wrench_torque.isZero()) continue;
       const BodyInfo& info = s.bodies[b];
       if (info.kind == BodyKind::kRobotLink) {
-        const int link = s.folded_into[info.link] >= 0 ? s.folded_into[info.link] : info.link;
-        const int bt = s.link_to_bt[link];
+        const int folded_into = s.links[info.link].folded_into;
+        const int bt = s.links[folded_into >= 0 ? folded_into : info.link].bt;
         if (bt < 0) {
           if (s.model.fixed_base) continue;
-          s.multibody->addBaseForce(ToBt(s.wrench_force[b]));
-          s.multibody->addBaseTorque(ToBt(s.wrench_torque[b]));
+          s.multibody->addBaseForce(ToBt(body.wrench_force));
+          s.multibody->addBaseTorque(ToBt(body.wrench_torque));
         } else {
-          s.multibody->addLinkForce(bt, ToBt(s.wrench_force[b]));
-          s.multibody->addLinkTorque(bt, ToBt(s.wrench_torque[b]));
+          s.multibody->addLinkForce(bt, ToBt(body.wrench_force));
+          s.multibody->addLinkTorque(bt, ToBt(body.wrench_torque));
         }
-      } else if (s.body_free_index[b] >= 0) {
-        btRigidBody& rb = *s.free_bodies[s.body_free_index[b]];
-        rb.applyCentralForce(ToBt(s.wrench_force[b]));
-        rb.applyTorque(ToBt(s.wrench_torque[b]));
+      } else if (body.free_index >= 0) {
+        btRigidBody& rb = *s.free_bodies[body.free_index];
+        rb.applyCentralForce(ToBt(body.wrench_force));
+        rb.applyTorque(ToBt(body.wrench_torque));
       }
     }
   }
@@ -730,14 +792,13 @@ bool Simulation::Substep() {
   if (s.has_robot) {
     s.ReadRobotState();
     s.qacc = (s.qvel - s.qvel_before) / s.config.substep;
-    const double limit = s.config.divergence_limit;
     for (int i = 0; i < s.qpos.size(); ++i) {
-      if (!std::isfinite(s.qpos[i]) || std::abs(s.qpos[i]) > limit) {
+      if (Diverged(s.qpos[i], s.config.divergence_limit)) {
         ++s.warnings[kWarnBadQpos].count;
         s.warnings[kWarnBadQpos].last_index = i;
         ok = false;
       }
-      if (!std::isfinite(s.qvel[i]) || std::abs(s.qvel[i]) >= limit) {
+      if (Diverged(s.qvel[i], s.config.divergence_limit)) {
         ++s.warnings[kWarnBadQvel].count;
         s.warnings[kWarnBadQvel].last_index = i;
         ok = false;
@@ -748,8 +809,11 @@ bool Simulation::Substep() {
     const btRigidBody& rb = *s.free_bodies[f];
     const Vec3 p = FromBt(rb.getWorldTransform().getOrigin());
     const Vec3 v = FromBt(rb.getLinearVelocity());
-    if (!p.allFinite() || !v.allFinite() || p.cwiseAbs().maxCoeff() > s.config.divergence_limit ||
-        v.cwiseAbs().maxCoeff() > s.config.divergence_limit) {
+    const double limit = s.config.divergence_limit;
+    bool diverged = false;
+    for (int k = 0; k < 3; ++k)
+      diverged = diverged || Diverged(p[k], limit) || Diverged(v[k], limit);
+    if (diverged) {
       ++s.warnings[kWarnBadFreeBody].count;
       s.warnings[kWarnBadFreeBody].last_index = static_cast<int>(f);
       ok = false;
@@ -768,7 +832,7 @@ void Simulation::ClearWarnings() { impl_->warnings = {}; }
 Pose Simulation::LinkPose(int link) const {
   const Impl& s = *impl_;
   SB_CHECK(link >= 0 && link < static_cast<int>(s.model.links.size()), "no link " << link);
-  return s.ComPose(link) * s.X_IL[link];
+  return s.ComPose(link) * s.links[link].X_IL;
 }
 
 Pose Simulation::BodyPose(BodyId body) const {
@@ -777,8 +841,8 @@ Pose Simulation::BodyPose(BodyId body) const {
   const BodyInfo& info = s.bodies[body];
   if (info.kind == BodyKind::kRobotLink) return LinkPose(info.link);
   if (info.kind == BodyKind::kFreeBody)
-    return FromBt(s.free_bodies[s.body_free_index[body]]->getWorldTransform());
-  return s.body_static_pose[body];
+    return FromBt(s.free_bodies[s.body[body].free_index]->getWorldTransform());
+  return s.body[body].static_pose;
 }
 
 Vec3 Simulation::LinkComPosition(int link) const {
@@ -822,10 +886,9 @@ SimState Simulation::SaveState() const {
   state.ctrl = s.ctrl;
   state.time = s.time;
   for (size_t b = 0; b < s.bodies.size(); ++b) {
-    if (s.body_free_index[b] >= 0)
+    if (s.body[b].free_index >= 0)
       state.free_bodies.push_back(GetFreeBodyState(static_cast<BodyId>(b)));
-    if (s.bodies[b].kind == BodyKind::kStaticBox || s.bodies[b].kind == BodyKind::kMarker)
-      state.static_poses.push_back(s.body_static_pose[b]);
+    if (IsStaticPosed(s.bodies[b].kind)) state.static_poses.push_back(s.body[b].static_pose);
   }
   return state;
 }
@@ -849,27 +912,38 @@ void Simulation::Reset() {
 
 void Simulation::RestoreState(const SimState& state) {
   Impl& s = *impl_;
-  SB_CHECK(state.qpos.size() == s.qpos.size() && state.qvel.size() == s.qvel.size(),
-           "RestoreState: state is for a different robot");
+  // Validate everything first, so a throw leaves the simulation as it was. One rule for every
+  // part: its size must be this simulation's, as SaveState() made it.
+  auto check_size = [](const char* what, size_t got, size_t expected) {
+    SB_CHECK(got == expected, "RestoreState: " << what << ": expected " << expected
+                                               << " values, got " << got
+                                               << " (a state of another simulation?)");
+  };
+  check_size("qpos", state.qpos.size(), s.qpos.size());
+  check_size("qvel", state.qvel.size(), s.qvel.size());
+  check_size("qacc", state.qacc.size(), s.qacc.size());
+  check_size("ctrl", state.ctrl.size(), s.ctrl.size());
+  size_t num_free = 0, num_static = 0;
+  for (size_t b = 0; b < s.bodies.size(); ++b) {
+    if (s.body[b].free_index >= 0) ++num_free;
+    if (IsStaticPosed(s.bodies[b].kind)) ++num_static;
+  }
+  check_size("free_bodies", state.free_bodies.size(), num_free);
+  check_size("static_poses", state.static_poses.size(), num_static);
+
   size_t free_index = 0, static_index = 0;
   for (size_t b = 0; b < s.bodies.size(); ++b) {
-    const BodyId id = static_cast<BodyId>(b);
-    if (s.body_free_index[b] >= 0) {
-      SB_CHECK(free_index < state.free_bodies.size(), "RestoreState: too few free bodies in state");
-      WriteFreeBody(state.free_bodies[free_index++], s.free_bodies[s.body_free_index[b]].get());
-    }
-    if (s.bodies[b].kind == BodyKind::kStaticBox || s.bodies[b].kind == BodyKind::kMarker) {
-      SB_CHECK(static_index < state.static_poses.size(),
-               "RestoreState: too few static poses in state");
-      SetStaticPose(id, state.static_poses[static_index++]);
-    }
+    if (s.body[b].free_index >= 0)
+      WriteFreeBody(state.free_bodies[free_index++], s.free_bodies[s.body[b].free_index].get());
+    if (IsStaticPosed(s.bodies[b].kind))
+      SetStaticPose(static_cast<BodyId>(b), state.static_poses[static_index++]);
   }
   s.qpos = state.qpos;
   s.qvel = state.qvel;
-  s.ctrl = state.ctrl.size() == s.ctrl.size() ? state.ctrl : Eigen::VectorXd::Zero(s.ctrl.size());
+  s.ctrl = state.ctrl;
   s.time = state.time;
   if (s.has_robot) s.WriteRobotState();
-  s.qacc = state.qacc.size() == s.qacc.size() ? state.qacc : Eigen::VectorXd::Zero(s.qacc.size());
+  s.qacc = state.qacc;
   s.ResetContactCaches();
 }
 
@@ -885,7 +959,7 @@ void Simulation::CollectVisuals(std::vector<VisualInstance>* out) const {
   }
   for (size_t b = 0; b < s.bodies.size(); ++b) {
     if (s.bodies[b].kind == BodyKind::kRobotLink) continue;
-    out->push_back({s.body_shape[b], BodyPose(static_cast<BodyId>(b)), s.bodies[b].name, false});
+    out->push_back({s.body[b].shape, BodyPose(static_cast<BodyId>(b)), s.bodies[b].name, false});
   }
 }
 

@@ -47,7 +47,9 @@ struct SimConfig {
   // Contacts within this distance count as touching. why: Bullet's solver leaves resting
   // contacts at about +-1e-9 m, so a strict "penetrating" test flickers (docs/physics.md).
   double contact_report_distance = 1e-4;  // m
-  double divergence_limit = 1e5;          // |qvel| or |qpos| beyond this counts as divergence
+  // A qpos, qvel or free-body position/velocity component whose magnitude reaches this (>=), or
+  // is non-finite, counts as divergence; joint speeds are also clamped to it (docs/physics.md).
+  double divergence_limit = 1e5;
   // MuJoCo's Euler integrator treats joint damping implicitly: the step solves with
   // M + armature + h * damping on the joint-space diagonal. false: explicit, as MuJoCo's RK4
   // (the walker's reference). The damping torque -b qdot is applied either way (docs/physics.md).
@@ -104,6 +106,14 @@ struct SimState {
   double time = 0.0;
 };
 
+// Not thread-safe, not even for const calls: the pose queries (LinkPose, BodyPose,
+// LinkComPosition, CenterOfMass, CollectVisuals) refresh a lazily computed kinematics cache in
+// place. One simulation per thread; share none without a lock.
+//
+// Size contract: every state vector handed in (SetRobotState, SetControl, RestoreState) must have
+// exactly this simulation's size; a mismatch throws LogicError (SB_CHECK) and changes nothing.
+// A scene holds at most 256 collision objects (the broadphase's fixed capacity); an Add* call
+// past it throws InputError before adding anything.
 class Simulation {
  public:
   explicit Simulation(const SimConfig& config = {});
@@ -142,7 +152,8 @@ class Simulation {
   const Eigen::VectorXd& qacc()
       const;  // (nv x 1) (qvel_after - qvel_before) / substep, last substep
   const Eigen::VectorXd& ctrl() const;  // (nu x 1) as clamped to the control range
-  // Sets the robot's joint state and recomputes kinematics; qacc becomes zero.
+  // Sets the robot's joint state and recomputes kinematics; qacc becomes zero. Throws LogicError
+  // on a wrong size.
   void SetRobotState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel);
   // Sets the controls held for the following substeps; each is clamped to its ctrl range
   // (MuJoCo's ctrllimited). Throws LogicError on a wrong size; NaN is the caller's to reject.
@@ -157,7 +168,7 @@ class Simulation {
   void SetFreeBodyState(BodyId body, const FreeBodyState& state);
 
   // --- stepping ---
-  // Advances one substep. Returns false if the state diverged (non-finite or beyond
+  // Advances one substep. Returns false if the state diverged (non-finite or at/beyond
   // divergence_limit); the warning is counted and the state is left as Bullet produced it.
   bool Substep();
   double time() const;
@@ -165,6 +176,7 @@ class Simulation {
   void ClearWarnings();
 
   // --- queries (valid after construction, Set* calls and every Substep) ---
+  // The pose queries are const but fill the kinematics cache: see the class comment on threads.
   Pose LinkPose(int link) const;         // X_WL: link frame L in W
   Pose BodyPose(BodyId body) const;      // X_WB: link frame, or scene object frame
   Vec3 LinkComPosition(int link) const;  // p_WLcm
@@ -182,6 +194,10 @@ class Simulation {
 
   // --- whole-state snapshots ---
   SimState SaveState() const;
+  // Puts back a state from SaveState() of this simulation (or of one built the same way). The
+  // whole state is validated first: qpos, qvel, qacc and ctrl must have this simulation's sizes
+  // and free_bodies/static_poses one entry per free body/static box or marker; otherwise it
+  // throws LogicError and the simulation is left exactly as it was.
   void RestoreState(const SimState& state);
 
   // --- for the renderer (read only) ---

@@ -3,7 +3,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 
+#include "common/error.h"
 #include "common/rng.h"
 #include "test_util.h"
 
@@ -62,7 +64,10 @@ TEST_CASE("free box falls under gravity and comes to rest on the plane") {
     }
   }
   const FreeBodyState rest = sim.GetFreeBodyState(box);
-  CHECK(rest.X_WB.p.z() == doctest::Approx(0.1).epsilon(0.02));
+  // why: the contact's Baumgarte correction (erp 0.2 per substep) drives a resting box's
+  // penetration to ~1e-9 m, and InContact (below) needs the gap below contact_report_distance,
+  // so the centre rests within that distance of its half height
+  CHECK(std::abs(rest.X_WB.p.z() - 0.1) <= sim.config().contact_report_distance);
   CHECK(rest.v_WB.norm() < 1e-2);
   CHECK(std::abs(rest.X_WB.p.x()) < 5e-3);  // the landing may slide it a little
   CHECK(sim.InContact(box, sim.FindBody("floor")));
@@ -106,10 +111,12 @@ TEST_CASE("a positive control accelerates the joint in +axis, with the documente
   u << 1.0;
   sim.SetControl(u);
   REQUIRE(sim.Substep());
-  // tau = gear * ctrl = 5; I about the axis = Izz + m r^2 + armature
+  // tau = gear * ctrl = 5; I about the axis = Izz + m r^2 + armature. From rest the damping
+  // torque is zero, so one semi-implicit substep gives qvel = tau / I * dt exactly, up to rounding.
   const double inertia = 0.02 + 1.0 * 0.25 * 0.25 + 0.01;
-  CHECK(sim.qvel()[0] > 0.0);
-  CHECK(sim.qacc()[0] == doctest::Approx(5.0 / inertia).epsilon(1e-6));
+  const double qacc = 5.0 / inertia;
+  CHECK(std::abs(sim.qacc()[0] - qacc) <= 1e-9 * qacc);
+  CHECK(std::abs(sim.qvel()[0] - qacc * sim.config().substep) <= 1e-12 * qacc);
   // control is clamped to its range
   u << 7.0;
   sim.SetControl(u);
@@ -305,13 +312,38 @@ TEST_CASE("divergence is counted and reported, never silently propagated") {
   CHECK(sim.warnings()[kWarnBadQvel].count == 0);
 }
 
-TEST_CASE("external wrench pushes the torso") {
-  Simulation sim = MakeWalkerScene();
-  const BodyId torso = sim.FindBody("torso");
-  sim.SetExternalWrench(torso, Vec3(200, 0, 0), Vec3::Zero());
-  for (int i = 0; i < 10; ++i) REQUIRE(sim.Substep());
-  CHECK(sim.qvel()[0] > 0.05);
+TEST_CASE("an external force on the torso changes the walker's momentum by F t") {
+  // No gravity and no floor: the force is the only external one, so the COM velocity after t is
+  // F t / M along the force and 0 across it (joint damping and limits are internal). The COM
+  // velocity is read as the last substep's COM displacement / dt, which semi-implicit Euler makes
+  // J(q) qvel up to the curvature of the COM map: at most dt L |qvel|^2 with L = 2 m, more than
+  // the walker's size.
+  SimConfig config;
+  config.gravity = Vec3::Zero();
+  Simulation sim(config);
+  sim.AddRobot(LoadWalker());
+  const double dt = sim.config().substep, force = 200.0;
+  const int steps = 10;
+  auto com_velocity_after = [&](int n) {
+    Vec3 before = sim.CenterOfMass();
+    for (int i = 0; i < n; ++i) {
+      before = sim.CenterOfMass();
+      REQUIRE(sim.Substep());
+    }
+    return Vec3((sim.CenterOfMass() - before) / dt);
+  };
+  sim.SetExternalWrench(sim.FindBody("torso"), Vec3(force, 0, 0), Vec3::Zero());
+  const Vec3 v_com = com_velocity_after(steps);
+  const double expected = force * steps * dt / sim.RobotMass();
+  const double lag = dt * 2.0 * sim.qvel().squaredNorm();
+  CAPTURE(lag);
+  CHECK(lag < 0.05 * expected);  // the bound is tight enough to mean something
+  CHECK(std::abs(v_com.x() - expected) <= lag);
+  CHECK(std::abs(v_com.z()) <= lag);
+  // cleared: the momentum stays
   sim.ClearExternalWrenches();
+  const Vec3 later = com_velocity_after(steps);
+  CHECK(std::abs(later.x() - expected) <= dt * 2.0 * sim.qvel().squaredNorm());
 }
 
 TEST_CASE("static boxes move between episodes and block the walker") {
@@ -359,4 +391,103 @@ TEST_CASE("Reset returns to the model's default state, keeping moved scenery") {
   other.AddStaticBox("curb", Vec3(0.1, 2, 0.2), curb_pose, Surface{});
   for (int i = 0; i < 100; ++i) other.Substep();
   CHECK((sim.qpos().array() == other.qpos().array()).all());
+}
+
+namespace {
+
+// Every number of a saved state, bit for bit.
+bool SameState(const SimState& a, const SimState& b) {
+  auto same = [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+    return x.size() == y.size() && (x.array() == y.array()).all();
+  };
+  if (!same(a.qpos, b.qpos) || !same(a.qvel, b.qvel) || !same(a.qacc, b.qacc) ||
+      !same(a.ctrl, b.ctrl) || a.time != b.time || a.free_bodies.size() != b.free_bodies.size() ||
+      a.static_poses.size() != b.static_poses.size())
+    return false;
+  for (size_t i = 0; i < a.free_bodies.size(); ++i)
+    if (a.free_bodies[i].X_WB.p != b.free_bodies[i].X_WB.p ||
+        a.free_bodies[i].v_WB != b.free_bodies[i].v_WB)
+      return false;
+  for (size_t i = 0; i < a.static_poses.size(); ++i)
+    if (a.static_poses[i].p != b.static_poses[i].p) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("RestoreState refuses any size mismatch and then leaves the simulation as it was") {
+  Simulation sim = MakeWalkerScene();
+  FreeBodySpec spec;
+  spec.shape.type = ShapeType::kSphere;
+  spec.shape.size = Vec3(0.1, 0, 0);
+  Pose start;
+  start.p = Vec3(3, 0, 1);
+  sim.AddFreeBody("ball", spec, start);
+  sim.AddStaticBox("curb", Vec3(0.1, 2, 0.2), Pose{Vec3(-5, 0, 0.2), Quat::Identity()}, Surface{});
+  const SimState saved = sim.SaveState();
+  for (int i = 0; i < 30; ++i) sim.Substep();
+  const SimState now = sim.SaveState();
+  // each part in turn has a wrong size; the free body comes first in body order, so a restore
+  // that wrote as it validated would have moved it before finding the static poses short
+  for (int part = 0; part < 6; ++part) {
+    CAPTURE(part);
+    SimState bad = saved;
+    switch (part) {
+      case 0:
+        bad.qpos.conservativeResize(bad.qpos.size() - 1);
+        break;
+      case 1:
+        bad.qvel.conservativeResize(bad.qvel.size() + 1);
+        break;
+      case 2:
+        bad.qacc.resize(0);
+        break;
+      case 3:
+        bad.ctrl.resize(0);
+        break;
+      case 4:
+        bad.free_bodies.push_back(bad.free_bodies.back());
+        break;
+      case 5:
+        bad.static_poses.clear();
+        break;
+    }
+    CHECK_THROWS_AS(sim.RestoreState(bad), sb::LogicError);
+    CHECK(SameState(sim.SaveState(), now));
+  }
+  sim.RestoreState(saved);
+  CHECK(SameState(sim.SaveState(), saved));
+}
+
+TEST_CASE("a scene past the broadphase's capacity is refused with a clear error") {
+  Simulation sim = MakeWalkerScene();  // the floor and the walker's colliders
+  int added = 0;
+  std::string error;
+  try {
+    for (; added < 1000; ++added)
+      sim.AddStaticBox("box" + std::to_string(added), Vec3(0.1, 0.1, 0.1),
+                       Pose{Vec3(added, 5, 0.1), Quat::Identity()}, Surface{});
+  } catch (const sb::InputError& e) {
+    error = e.what();
+  }
+  CHECK(error.find("fixed capacity of 256") != std::string::npos);
+  CHECK(error.find("box" + std::to_string(added)) != std::string::npos);
+  // the refused box was not added, and the scene still steps
+  CHECK(sim.FindBody("box" + std::to_string(added)) < 0);
+  CHECK(added > 200);
+  CHECK(sim.Substep());
+}
+
+TEST_CASE("divergence: a joint speed at the limit counts (Bullet clamps speeds to it)") {
+  SimConfig config;
+  config.gravity = Vec3::Zero();
+  Simulation sim(config);
+  sim.AddRobot(LoadUrdfString(kPendulumUrdf, "pendulum.urdf"));
+  Eigen::VectorXd q(1), v(1);
+  q << 0.0;
+  v << 2.0 * config.divergence_limit;
+  sim.SetRobotState(q, v);
+  CHECK_FALSE(sim.Substep());
+  CHECK(std::abs(sim.qvel()[0]) == config.divergence_limit);  // clamped, and still counted
+  CHECK(sim.warnings()[kWarnBadQvel].count == 1);
 }
