@@ -38,6 +38,11 @@ WalkerHurdleConfig ResolveConfig(const TaskOptions& options) {
   return c;
 }
 
+env::EnvSpec SpecOf(const WalkerHurdleConfig& c) {
+  return MakeWalkerSpec("walker-hurdle", kVersion, c.max_episode_steps, {{"curb", 2}},
+                        {"walker-forward", "walker-jump"});
+}
+
 WalkerSceneSpec Scene(const WalkerHurdleConfig& c) {
   WalkerSceneSpec s;
   s.obstacles = true;
@@ -48,11 +53,7 @@ WalkerSceneSpec Scene(const WalkerHurdleConfig& c) {
 class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
  public:
   explicit WalkerHurdle(const TaskOptions& options)
-      : WalkerTask(WalkerHurdleSpec(options), Scene(ResolveConfig(options)), options.randomize),
-        config_(ResolveConfig(options)),
-        dense_(options.dense_reward) {
-    Reset(0);
-  }
+      : WalkerHurdle(options, ResolveConfig(options)) {}
 
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
@@ -62,8 +63,10 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
     return env::DescribeConfig(config_);
   }
 
-  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override {
-    track_.Update(world_.Frames().x_agent());  // the reference refreshes the curb observation
+  // The rule reads the task's own state, not its arguments, and changes it: the curb stage
+  // catches up with the walker and the last decided stage is kept (env::ComplexEnv).
+  int NextPrimitive(const Eigen::VectorXd& /*obs*/, int /*prev*/) override {
+    AdvanceStageToWalker();
     return HurdleNextPrimitive(track_.stage(), &meta_stage_);
   }
   bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
@@ -77,6 +80,18 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
   }
 
  private:
+  // The configuration is resolved (and validated) once, by the public constructor.
+  WalkerHurdle(const TaskOptions& options, const WalkerHurdleConfig& config)
+      : WalkerTask(SpecOf(config), Scene(config), options.randomize),
+        config_(config),
+        dense_(options.dense_reward) {
+    Reset(0);
+  }
+
+  // Advances the curb stage if the walker is past the current curb, as the reference refreshes
+  // its curb observation before each meta-policy decision.
+  void AdvanceStageToWalker() { track_.Update(world_.Frames().x_agent()); }
+
   bool DoReset() override {
     std::vector<Obstacle> curbs;
     for (int i = 0; i < WalkerWorld::kNumCurbs; ++i) {
@@ -150,10 +165,7 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
 
 }  // namespace
 
-env::EnvSpec WalkerHurdleSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-hurdle", kVersion, ResolveConfig(options).max_episode_steps,
-                        {{"curb", 2}}, {"walker-forward", "walker-jump"});
-}
+env::EnvSpec WalkerHurdleSpec(const TaskOptions& options) { return SpecOf(ResolveConfig(options)); }
 std::unique_ptr<env::ComplexEnv> MakeWalkerHurdle(const TaskOptions& options) {
   return std::make_unique<WalkerHurdle>(options);
 }

@@ -47,6 +47,11 @@ WalkerObstacleCourseConfig ResolveConfig(const TaskOptions& options) {
   return c;
 }
 
+env::EnvSpec SpecOf(const WalkerObstacleCourseConfig& c) {
+  return MakeWalkerSpec("walker-obstacle-course", kVersion, c.max_episode_steps, {{"curb", 2}},
+                        {"walker-forward", "walker-jump", "walker-crawl"});
+}
+
 WalkerSceneSpec Scene(const WalkerObstacleCourseConfig& c) {
   WalkerSceneSpec s;
   s.obstacles = true;
@@ -58,12 +63,7 @@ WalkerSceneSpec Scene(const WalkerObstacleCourseConfig& c) {
 class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
  public:
   explicit WalkerObstacleCourse(const TaskOptions& options)
-      : WalkerTask(WalkerObstacleCourseSpec(options), Scene(ResolveConfig(options)),
-                   options.randomize),
-        config_(ResolveConfig(options)),
-        dense_(options.dense_reward) {
-    Reset(0);
-  }
+      : WalkerObstacleCourse(options, ResolveConfig(options)) {}
 
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
@@ -73,8 +73,10 @@ class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
     return env::DescribeConfig(config_);
   }
 
-  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override {
-    track_.Update(world_.Frames().x_agent());  // the reference refreshes the observation
+  // The rule reads the task's own state, not its arguments, and changes it: the obstacle stage
+  // catches up with the walker and the last decided stage is kept (env::ComplexEnv).
+  int NextPrimitive(const Eigen::VectorXd& /*obs*/, int /*prev*/) override {
+    AdvanceStageToWalker();
     return ObstacleCourseNextPrimitive(track_.stage(), track_.current().kind, &meta_stage_);
   }
   bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
@@ -90,6 +92,18 @@ class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
   }
 
  private:
+  // The configuration is resolved (and validated) once, by the public constructor.
+  WalkerObstacleCourse(const TaskOptions& options, const WalkerObstacleCourseConfig& config)
+      : WalkerTask(SpecOf(config), Scene(config), options.randomize),
+        config_(config),
+        dense_(options.dense_reward) {
+    Reset(0);
+  }
+
+  // Advances the obstacle stage if the walker is past the current obstacle, as the reference
+  // refreshes its obstacle observation before each meta-policy decision.
+  void AdvanceStageToWalker() { track_.Update(world_.Frames().x_agent()); }
+
   bool DoReset() override {
     // a random permutation (Fisher-Yates from raw engine bits), then the slot centres
     std::array<int, kNumSlots> perm = {0, 1, 2, 3, 4};
@@ -190,9 +204,7 @@ class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
 }  // namespace
 
 env::EnvSpec WalkerObstacleCourseSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-obstacle-course", kVersion,
-                        ResolveConfig(options).max_episode_steps, {{"curb", 2}},
-                        {"walker-forward", "walker-jump", "walker-crawl"});
+  return SpecOf(ResolveConfig(options));
 }
 std::unique_ptr<env::ComplexEnv> MakeWalkerObstacleCourse(const TaskOptions& options) {
   return std::make_unique<WalkerObstacleCourse>(options);

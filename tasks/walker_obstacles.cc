@@ -1,5 +1,9 @@
 #include "tasks/walker_obstacles.h"
 
+#include <iterator>
+#include <string>
+#include <utility>
+
 #include "tasks/walker_common.h"
 
 namespace sb::tasks {
@@ -64,17 +68,26 @@ PassLog::Pass PassLog::Record(int stage_before, int stage_after, int num_real, d
 env::RewardTerms ObstacleDenseTerms(const ObstacleDenseWeights& w, double action_sq_norm, double v,
                                     double nz, double foot_vel, double height, double pass,
                                     double collision, double jump) {
-  return {
-      {"alive", w.alive},
-      {"ctrl", -w.ctrl * action_sq_norm},
-      {"x_vel", w.x_vel * VClip(v, w.x_vel_limit)},
-      {"angle", w.angle * nz},
-      {"height", height},
-      {"pass", pass},
-      {"collision", collision},
-      {"foot", -w.foot * foot_vel},
-      {"jump", jump},
-  };
+  // why: this runs every env step; copying the named terms from one table costs a fraction of
+  // building nine strings from literals (through an initializer list, which copies them again).
+  static const env::RewardTerms kNamed = [] {
+    env::RewardTerms t;
+    for (std::string& name : ObstacleDenseTermNames()) t.emplace_back(std::move(name), 0.0);
+    return t;
+  }();
+  env::RewardTerms terms = kNamed;
+  const double values[] = {w.alive,
+                           -w.ctrl * action_sq_norm,
+                           w.x_vel * VClip(v, w.x_vel_limit),
+                           w.angle * nz,
+                           height,
+                           pass,
+                           collision,
+                           -w.foot * foot_vel,
+                           jump};
+  static_assert(std::size(values) == 9, "one value per ObstacleDenseTermNames() entry");
+  for (size_t i = 0; i < terms.size(); ++i) terms[i].second = values[i];
+  return terms;
 }
 
 }  // namespace sb::tasks

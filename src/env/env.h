@@ -69,6 +69,9 @@ class Env {
 class ComplexEnv : public Env {
  public:
   // Index into spec().primitives of the primitive to run next; prev is -1 at episode start.
+  // Not a pure query: a task may decide from its own state rather than the arguments and
+  // advance that state (the Walker obstacle tasks move their obstacle stage on and remember the
+  // stage they decided at), so call it exactly once per decision, as the reference does.
   virtual int NextPrimitive(const Eigen::VectorXd& obs, int prev) = 0;
   // The completion test of primitive p; init = true once before the primitive starts (resets
   // any streak counters it keeps).
