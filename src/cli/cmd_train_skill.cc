@@ -24,6 +24,7 @@
 #include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "rl/run_dir.h"
 #include "rl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
@@ -98,25 +99,6 @@ tasks::TaskOptions OptionsOf(const rl::RunConfig& config) {
   return o;
 }
 
-// Keeps the CSV lines of iterations <= `iterations` (those the checkpoint includes), so a
-// resumed run does not log the lost iterations twice.
-void TrimProgressCsv(const std::string& path, int iterations) {
-  if (!fs::exists(path)) return;
-  std::istringstream in(ReadFile(path));
-  std::string line, out;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (header) {
-      out += line + "\n";
-      header = false;
-      continue;
-    }
-    if (line.empty()) continue;
-    if (std::stoi(line.substr(0, line.find(','))) <= iterations) out += line + "\n";
-  }
-  WriteFileAtomic(path, out);
-}
-
 std::string FormatDuration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
@@ -179,7 +161,7 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
   if (args.resume && has_checkpoint) {
     trainer.LoadCheckpoint(latest);
-    TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
+    rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
   } else {
     // validated before the run directory gets its config, so a refused warm start leaves none
     if (!config.init_from.empty()) trainer.InitPolicyFrom(config.init_from);

@@ -1,8 +1,11 @@
 #include "rl/run_dir.h"
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 
 namespace sb::rl {
@@ -26,6 +29,27 @@ std::ofstream OpenProgressCsv(const std::string& dir, const std::string& header)
   if (!csv) throw InputError(path + ": cannot open for appending");
   if (fresh) csv << header << "\n" << std::flush;
   return csv;
+}
+
+void TrimProgressCsv(const std::string& path, int iterations) {
+  if (!std::filesystem::exists(path)) return;
+  std::istringstream in(ReadFile(path));
+  std::string line, out;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (number == 1) {  // the header
+      out += line + "\n";
+      continue;
+    }
+    if (line.empty()) continue;
+    const std::string field = line.substr(0, line.find(','));
+    long long iteration = 0;
+    const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), iteration);
+    if (ec != std::errc() || end != field.data() + field.size())
+      throw InputError(path + ":" + std::to_string(number) + ": field 'iteration': value '" +
+                       field.substr(0, 40) + "': not an integer (a corrupt progress.csv)");
+    if (iteration <= iterations) out += line + "\n";
+  }
+  WriteFileAtomic(path, out);
 }
 
 std::string NumberedCheckpointPath(const std::string& dir, int iteration) {

@@ -12,6 +12,12 @@ namespace sb::rl {
 // older column layout: appending would mix columns).
 std::ofstream OpenProgressCsv(const std::string& dir, const std::string& header);
 
+// Rewrites the progress.csv at `path` (if it exists) to its header and the lines of iterations
+// <= `iterations` (those a checkpoint holds), so a resumed run does not log lost iterations twice;
+// empty lines are dropped. Throws InputError naming the file and line when a line's first field
+// is not an iteration number (a corrupt or hand-edited file), leaving the file unchanged.
+void TrimProgressCsv(const std::string& path, int iterations);
+
 // dir/checkpoint_NNNNN.sbck, the checkpoint of `iteration` completed iterations.
 std::string NumberedCheckpointPath(const std::string& dir, int iteration);
 
