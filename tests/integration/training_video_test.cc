@@ -185,7 +185,13 @@ TEST_CASE("a video due while the recorder is busy is skipped; cancel leaves no f
   };
   CHECK(!video.OnIteration(1, counted));  // not due
   CHECK(video.OnIteration(2, counted));
-  while (steps.load() < 20) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // why a bound: a recorder that never starts would otherwise hang the suite; 20 gate steps
+  // take 40 ms, so 30 s is far beyond any load
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (steps.load() < 20 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // CHECK, not REQUIRE: the test goes on to Cancel(), which stops a recording that did start
+  CHECK_MESSAGE(steps.load() >= 20, "the recording never ran 20 steps within 30 s");
   CHECK(video.busy());
   CHECK(!video.OnIteration(4, counted));  // busy: skipped, no snapshot taken
   CHECK(snapshots == 1);

@@ -59,7 +59,10 @@ TEST_CASE("fast tanh: every vector level and the scalar path give the same bits"
   x[6] = -0.0;
   x[7] = std::numeric_limits<double>::infinity();
   for (const SimdLevel level : {SimdLevel::kBaseline, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
-    if (!SimdLevelSupported(level)) continue;
+    if (!SimdLevelSupported(level)) {
+      MESSAGE("this CPU lacks " << SimdLevelName(level) << ": that level is not checked here");
+      continue;
+    }
     CAPTURE(std::string(SimdLevelName(level)));
     std::vector<double> y = x;
     TanhInPlaceAt(level, y.data(), static_cast<std::ptrdiff_t>(y.size()));

@@ -111,12 +111,22 @@ TEST_CASE("small gemm: equals Eigen's product to rounding") {
   CHECK((C - eigen).cwiseAbs().maxCoeff() < 1e-13);
 }
 
-TEST_CASE("simd level: an unsupported level is refused with its name") {
+TEST_CASE("simd level: an unsupported level is refused with its name; a supported one runs") {
+  int refused = 0;
   for (const SimdLevel v : {SimdLevel::kAvx2, SimdLevel::kAvx512}) {
-    if (SimdLevelSupported(v)) continue;
-    GemmArgs a;
-    CHECK_THROWS_WITH(SmallGemmAt(v, a), doctest::Contains(SimdLevelName(v)));
+    CAPTURE(std::string(SimdLevelName(v)));
+    GemmArgs a;  // an empty product: valid at every level
+    if (SimdLevelSupported(v)) {
+      CHECK_NOTHROW(SmallGemmAt(v, a));
+    } else {
+      CHECK_THROWS_WITH(SmallGemmAt(v, a), doctest::Contains(SimdLevelName(v)));
+      ++refused;
+    }
   }
+  if (refused == 0)
+    MESSAGE(
+        "this CPU has every SIMD level: the refusal is not exercised here (a CPU without "
+        "AVX2 or AVX-512F exercises it)");
   CHECK(SimdLevelSupported(SimdLevel::kBaseline));
   CHECK(SimdLevelSupported(ActiveSimdLevel()));
 }

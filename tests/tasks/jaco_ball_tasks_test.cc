@@ -63,11 +63,13 @@ TEST_CASE("jaco-toss: guide, pick, position stability and the drop failure") {
   r = e->Step(kZero);
   REQUIRE(Dist(r) < 0.10);
   const Vector3d b = BallOf(r);
-  CHECK(Term(r, "pick") == doctest::Approx(200.0 * b.z()));
-  CHECK(Term(r, "guide") == 0.0);  // in hand and in the air
-  CHECK(Term(r, "pos_stable") ==
-        doctest::Approx(-2.0 * (std::abs(b.x() - 0.4) + std::abs(b.y() - 0.3) - 0.5)));
-  CHECK(r.reward == env::SumInOrder(r.info.reward_terms));
+  // guide is 0 in hand and in the air. ctrl, for the zero action, is only the speed and
+  // acceleration penalty 1e-8 (mean |qvel| + mean |qacc|) of an arm just set at rest: about
+  // 4e-8, 0 to the Approx's rounding
+  testing::CheckRewardIs(
+      r, {{"ctrl", 0.0},
+          {"pick", 200.0 * b.z()},
+          {"pos_stable", -2.0 * (std::abs(b.x() - 0.4) + std::abs(b.y() - 0.3) - 0.5)}});
   CHECK_FALSE(r.terminated);
   // same height again: no new pick reward
   Place(*e, InHand() - Vector3d(0, 0, 0.01));
@@ -83,7 +85,7 @@ TEST_CASE("jaco-toss: guide, pick, position stability and the drop failure") {
 
 TEST_CASE("jaco-toss: release, apex and the landing window") {
   auto e = MakeJacoToss(Options("", false, false));
-  e->Reset(0);
+  const Vector3d top = e->Reset(0).segment<3>(9) + Vector3d(0, 0, kBallRadius);
   // released: above 0.7 m and out of the hand, rising at 5 m/s
   Place(*e, {0.4, 0.3, 0.8}, {0, 0, 5.0});
   env::StepResult r = e->Step(kZero);
@@ -101,13 +103,16 @@ TEST_CASE("jaco-toss: release, apex and the landing window") {
   CHECK(Term(r, "up") == doctest::Approx(50.0 * (1.0 - std::abs(2.0 - z) / 2.0) + 50.0));
   CHECK(Term(r, "release") == 0.0);  // once
   CHECK_FALSE(r.terminated);
-  // back below 0.7 m within 0.1 m of (0.4, 0.3): success and the end
+  // back below 0.7 m within 0.1 m of (0.4, 0.3): success and the end. The hand, never holding
+  // the ball, still earns guide = 100 x its approach to the ball's initial top since last step.
+  const double prev_d = (HandOf(r) - top).norm();
   Place(*e, {0.45, 0.25, 0.65}, {0, 0, -5.0});
   r = e->Step(kZero);
   CHECK(r.terminated);
   CHECK(r.info.success);
-  CHECK(Term(r, "success_bonus") == 100.0);
-  CHECK(r.reward == env::SumInOrder(r.info.reward_terms));
+  testing::CheckRewardIs(r, {{"ctrl", 0.0},
+                             {"guide", 100.0 * (prev_d - (HandOf(r) - top).norm())},
+                             {"success_bonus", 100.0}});
 }
 
 TEST_CASE("jaco-toss: a low apex, a landing off the window, a carried ball are failures") {

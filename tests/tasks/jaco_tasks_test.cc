@@ -92,20 +92,17 @@ TEST_CASE("jaco tasks: spec layout, reset, determinism, bad actions") {
 }
 
 TEST_CASE("jaco-pick: the box resets in [0.5, 0.6] x [0.2, 0.3] on the table") {
-  auto e = MakeJacoPick({});
+  // the reset box placement happens before the 10 random steps; check the observation right
+  // after a reset without them
+  auto quiet = MakeJacoPick(Options("random_steps=0"));
   for (uint64_t seed = 0; seed < 5; ++seed) {
-    auto& sim = testing::Sim(*e).simulation();
-    e->Reset(seed);
-    (void)sim;
-    // the reset box placement happens before the 10 random steps; check the observation right
-    // after a reset without them
-    auto quiet = MakeJacoPick(Options("random_steps=0"));
     const Eigen::VectorXd ob = quiet->Reset(seed);
     CHECK(ob[9] >= 0.5);
     CHECK(ob[9] <= 0.6);
     CHECK(ob[10] >= 0.2);
     CHECK(ob[10] <= 0.3);
-    CHECK(ob[11] == doctest::Approx(0.03).epsilon(1e-3));
+    // set to the cube's half size and read straight back: no physics step in between
+    CHECK(std::abs(ob[11] - 0.03) <= 1e-12);
   }
 }
 

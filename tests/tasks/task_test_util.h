@@ -2,8 +2,10 @@
 // Helpers for task tests: build tasks with overrides, run seeded episodes, hand-set states.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <doctest/doctest.h>
 #include <Eigen/Core>
 
 #include "common/rng.h"
@@ -73,6 +75,26 @@ inline double Term(const env::StepResult& r, const std::string& name) {
   for (const auto& [n, v] : r.info.reward_terms)
     if (n == name) return v;
   throw std::runtime_error("no reward term '" + name + "'");
+}
+
+// The step's reward against terms the test computed itself, on a hand-set state: each listed
+// term to rounding, every other term exactly 0, and the reward to the sum of the listed values
+// (an independent sum, not the code's own SumInOrder of its terms).
+inline void CheckRewardIs(const env::StepResult& r,
+                          const std::vector<std::pair<std::string, double>>& expected) {
+  double sum = 0.0;
+  for (const auto& [name, value] : expected) {
+    CAPTURE(name);
+    CHECK(Term(r, name) == doctest::Approx(value));
+    sum += value;
+  }
+  for (const auto& [name, value] : r.info.reward_terms) {
+    bool listed = false;
+    for (const auto& e : expected) listed = listed || e.first == name;
+    CAPTURE(name);
+    if (!listed) CHECK(value == 0.0);
+  }
+  CHECK(r.reward == doctest::Approx(sum));
 }
 
 }  // namespace sb::tasks::testing

@@ -2,6 +2,8 @@
 // observations, passes, collisions (tasks.md 4.4, 4.5, 4.7, 4.8).
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "tasks/walker_crawl.h"
 #include "tasks/walker_hurdle.h"
 #include "tasks/walker_jump.h"
@@ -36,7 +38,9 @@ TEST_CASE("walker-jump: curb1 centre in [5.5, 8.5], the others behind the start"
     for (const char* other : {"curb2", "curb3", "curb4", "curb5"}) CHECK(BodyX(*e, other) == -5.0);
     // the walker starts near x = 0: the curb is observed only when its front is within 5 m
     if (x - 0.1 > 5.1) CHECK(obs[26] == 5.1);
-    if (x - 0.1 < 4.9) CHECK(obs[26] == doctest::Approx(x - 0.1).epsilon(0.05));
+    // x_agent (the torso here) starts within the U(+-0.01) reset noise of 0 and moves by at most
+    // a few mm in the 40 ms of random pre-steps
+    if (x - 0.1 < 4.9) CHECK(std::abs(obs[26] - (x - 0.1)) <= 0.02);
   }
   CHECK(lo >= 5.5);
   CHECK(hi <= 8.5);
