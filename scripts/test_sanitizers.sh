@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds skillbridge with AddressSanitizer and UndefinedBehaviorSanitizer (GCC, as the main build)
 # into build-asan/ and runs the test suite there; any report fails the test that caused it.
-# Usage: scripts/test_sanitizers.sh [ctest arguments, e.g. -R physics]
+# Usage: scripts/test_sanitizers.sh [ctest arguments, e.g. -L physics (an area), -j2]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build-asan
