@@ -32,6 +32,7 @@
 #include "common/error.h"
 #include "env/config_parse.h"
 #include "rl/hrl_trainer.h"
+#include "rl/run_dir.h"
 #include "rl/skill_library.h"
 #include "tasks/registry.h"
 
@@ -126,19 +127,6 @@ std::string Differences(const HrlRunConfig& a, const HrlRunConfig& b) {
   return out;
 }
 
-// Keeps the header and the lines of iterations <= `iterations` (those the checkpoint holds), so a
-// resumed run does not log lost iterations twice.
-void TrimProgress(const std::string& path, int iterations) {
-  if (!fs::exists(path)) return;
-  std::istringstream in(ReadFile(path));
-  std::string line, out;
-  for (bool header = true; std::getline(in, line); header = false) {
-    if (header || (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= iterations))
-      out += line + "\n";
-  }
-  WriteFileAtomic(path, out);
-}
-
 void RunHrlTrain(const TrainArgs& args) {
   const tasks::TaskEntry& entry = tasks::FindTask(args.task);
   if (!entry.complex)
@@ -181,7 +169,7 @@ void RunHrlTrain(const TrainArgs& args) {
   WriteFileAtomic(config_path, FormatHrlRunConfig(config));
   if (args.resume && has_checkpoint) {
     trainer.LoadCheckpoint(latest);
-    TrimProgress(args.run_dir + "/progress.csv", trainer.iteration());
+    rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
   } else if (fs::exists(args.run_dir + "/progress.csv")) {
     fs::remove(args.run_dir + "/progress.csv");  // killed before its first checkpoint
   }
