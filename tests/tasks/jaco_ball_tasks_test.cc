@@ -184,7 +184,8 @@ TEST_CASE("jaco-hit: a touch at the wrong height fails; a good one, then the tar
     r = e->Step(kZero);
     CHECK(Term(r, "hit") == 0.0);  // once
     CHECK(Term(r, "x_vel") == doctest::Approx(-std::abs(BallOf(r).x() - p.x()) / 0.008));
-    CHECK(Term(r, "x_vel") == doctest::Approx(-1.5).epsilon(0.01));
+    // ballistic and touching nothing: the x speed stays 1.5 m/s over the step, to rounding
+    CHECK(std::abs(Term(r, "x_vel") + 1.5) <= 1e-9);
     CHECK(Term(r, "target") == 0.0);
     CHECK_FALSE(r.terminated);
     // within 0.2 m of the target (0.4, 2.0, 1.2): +200, +1000, success, the end

@@ -167,7 +167,10 @@ TEST_CASE(
   dense->Reset(0);
   const env::StepResult r = dense->Step(Eigen::VectorXd::Zero(9));
   CHECK(r.info.reward_terms.size() == 5);
+  // the zero action leaves only the speed and acceleration penalty, -1e-8 (mean |qvel| + mean
+  // |qacc|) at ctrl_reward 1e-4: negative, and tiny
   CHECK(testing::Term(r, "ctrl") < 0.0);
+  CHECK(testing::Term(r, "ctrl") > -1e-5);
 }
 
 }  // namespace

@@ -28,8 +28,9 @@ TEST_CASE("walker-forward: 3 m/s upright gives the velocity term's peak") {
   CHECK(Term(r, "alive") == 1.0);
   CHECK(Term(r, "angle") == doctest::Approx(0.1).epsilon(1e-6));
   CHECK(Term(r, "ctrl") == 0.0);
-  // delta_h = 1.25 - 0 at the default pose (tasks.md 2.3): -|1.1 - 1.25|
-  CHECK(Term(r, "height") == doctest::Approx(-0.15).epsilon(1e-3));
+  // delta_h = 1.25 - 0 at the default pose (tasks.md 2.3): -|1.1 - 1.25|. Uniform gravity exerts
+  // no internal forces, so the unactuated walker falls rigidly for the step: exact to rounding
+  CHECK(std::abs(Term(r, "height") + 0.15) <= 1e-12);
   CHECK_FALSE(r.terminated);
   // faster than the limit is penalised as much as slower
   SetUpright(*e, 0.0, 1.25, 4.0);

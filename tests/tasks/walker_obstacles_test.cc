@@ -2,6 +2,7 @@
 // observations, passes, collisions (tasks.md 4.4, 4.5, 4.7, 4.8).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tasks/walker_crawl.h"
@@ -207,7 +208,12 @@ TEST_CASE("walker-obstacle-course: ceiling observation, crawl under it, fall hei
   testing::SetLegsBack(*e, 37.0, 0.5);
   r = e->Step(Eigen::VectorXd::Zero(6));
   CHECK_FALSE(r.terminated);
-  CHECK(Term(r, "height") != 0.0);
+  // near the ceiling: -2 |1.1 - delta_h|, delta_h = torso height over the higher foot frame,
+  // read from the simulation after the step
+  const double delta_h =
+      BodyZ(*e, "torso") - std::max(BodyZ(*e, "foot_frame"), BodyZ(*e, "foot_left_frame"));
+  CHECK(delta_h < 0.9);  // legs swung back: the height term is far from its peak
+  CHECK(Term(r, "height") == doctest::Approx(-2.0 * std::abs(1.1 - delta_h)));
   CHECK(Term(r, "collision") == 0.0);
 }
 
