@@ -33,7 +33,7 @@ foreach(line IN LISTS lines)
   string(APPEND script
          "add_test([==[${AREA}: ${name}]==] \"${EXE}\" [==[--test-case=${filter}]==])\n"
          "set_tests_properties([==[${AREA}: ${name}]==] PROPERTIES WORKING_DIRECTORY \"${WORKING_DIR}\""
-         " LABELS ${AREA} FAIL_REGULAR_EXPRESSION [==[test cases: 0 \\|]==])\n")
+         " LABELS ${AREA} FAIL_REGULAR_EXPRESSION [==[test cases: +0 \\|]==])\n")
   math(EXPR count "${count} + 1")
 endforeach()
 if(NOT count EQUAL expected)
