@@ -18,6 +18,10 @@ using testing::Options;
 using testing::SetUpright;
 using testing::Term;
 
+// why: set upright at rest, the unactuated walker falls rigidly for one step, so x_agent (the
+// torso's x) does not move: an obstacle distance after that step is exact up to rounding
+constexpr double kAtRestTol = 1e-9;
+
 double BodyX(env::Env& e, const std::string& name) {
   const auto& sim = testing::Sim(e).simulation();
   return sim.BodyPose(sim.FindBody(name)).p.x();
@@ -58,7 +62,7 @@ TEST_CASE("walker-jump: observation, pass bonus, success and curb collision") {
   CHECK(r.obs[27] == 5.2);
   SetUpright(*e, 2.0, 1.25);
   r = e->Step(Eigen::VectorXd::Zero(6));
-  CHECK(r.obs[26] == doctest::Approx(4.9).epsilon(1e-3));
+  CHECK(std::abs(r.obs[26] - 4.9) <= kAtRestTol);
   CHECK(r.obs[27] - r.obs[26] == doctest::Approx(0.2));
   // legs through the curb: collision and termination
   SetUpright(*e, 7.0, 1.25);
@@ -137,7 +141,7 @@ TEST_CASE("walker-hurdle: a pass is a success (+1 sparse, +200 dense); 4 m detec
     CHECK(obs[26] == 5.1);  // curb 1 front at 7.9, more than 4 m away
     SetUpright(*e, 3.9, 1.25);
     env::StepResult r = e->Step(Eigen::VectorXd::Zero(6));
-    CHECK(r.obs[26] == doctest::Approx(4.0).epsilon(2e-3));
+    CHECK(std::abs(r.obs[26] - 4.0) <= kAtRestTol);
     CHECK(r.obs[26] < 5.1);
     SetUpright(*e, 9.59, 1.25, 3.0);
     r = e->Step(Eigen::VectorXd::Zero(6));
@@ -235,7 +239,7 @@ TEST_CASE("walker-obstacle-course: the ceiling's 'nothing ahead' value is (5.1, 
   // within 3 m of the ceiling's start (39.5): relative
   SetUpright(*e, 36.6, 1.25);
   r = e->Step(Eigen::VectorXd::Zero(6));
-  CHECK(r.obs[26] == doctest::Approx(2.9).epsilon(2e-3));
+  CHECK(std::abs(r.obs[26] - 2.9) <= kAtRestTol);
   CHECK(r.obs[27] - r.obs[26] == doctest::Approx(3.0));
 }
 
