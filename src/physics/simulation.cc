@@ -100,6 +100,12 @@ struct RobotLink {
   BodyId body = -1;
 };
 
+// A free body: Bullet's rigid body and the state it was added with (what Reset() restores).
+struct FreeBody {
+  std::unique_ptr<btRigidBody> rb;
+  FreeBodyState initial;
+};
+
 // The simulation's side of one body (robot link or scene object).
 struct SceneBody {
   btCollisionObject* object = nullptr;  // nullptr for markers and collision-free links
@@ -141,7 +147,7 @@ struct Simulation::Impl {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> link_colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btCollisionObject>> static_objects;
-  std::vector<std::unique_ptr<btRigidBody>> free_bodies;
+  std::vector<FreeBody> free_bodies;
 
   // The robot.
   bool has_robot = false;
@@ -155,7 +161,6 @@ struct Simulation::Impl {
   // appended together, only by NewBody.
   std::vector<BodyInfo> bodies;
   std::vector<SceneBody> body;
-  std::vector<FreeBodyState> free_body_initial;  // per free body: the pose it was added with
   bool any_wrench = false;
 
   std::vector<Contact> contacts;
@@ -199,7 +204,7 @@ struct Simulation::Impl {
   ~Impl() {
     if (!world) return;
     for (auto& c : limits) world->removeMultiBodyConstraint(c.get());
-    for (auto& b : free_bodies) world->removeRigidBody(b.get());
+    for (auto& b : free_bodies) world->removeRigidBody(b.rb.get());
     for (auto& o : static_objects) world->removeCollisionObject(o.get());
     for (auto& c : link_colliders) world->removeCollisionObject(c.get());
     if (multibody) world->removeMultiBody(multibody.get());
@@ -647,8 +652,7 @@ BodyId Simulation::AddFreeBody(const std::string& name, const FreeBodySpec& spec
   s.body[id].object = body.get();
   s.body[id].shape = shape;
   s.body[id].free_index = static_cast<int>(s.free_bodies.size());
-  s.free_body_initial.push_back({X_WB, Vec3::Zero(), Vec3::Zero()});
-  s.free_bodies.push_back(std::move(body));
+  s.free_bodies.push_back({std::move(body), {X_WB, Vec3::Zero(), Vec3::Zero()}});
   return id;
 }
 
@@ -738,7 +742,7 @@ FreeBodyState Simulation::GetFreeBodyState(BodyId body) const {
   const Impl& s = *impl_;
   SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body[body].free_index >= 0,
            "body " << body << " is not a free body");
-  const btRigidBody& rb = *s.free_bodies[s.body[body].free_index];
+  const btRigidBody& rb = *s.free_bodies[s.body[body].free_index].rb;
   return {FromBt(rb.getWorldTransform()), FromBt(rb.getLinearVelocity()),
           FromBt(rb.getAngularVelocity())};
 }
@@ -747,7 +751,7 @@ void Simulation::SetFreeBodyState(BodyId body, const FreeBodyState& state) {
   Impl& s = *impl_;
   SB_CHECK(body >= 0 && body < static_cast<int>(s.bodies.size()) && s.body[body].free_index >= 0,
            "body " << body << " is not a free body");
-  WriteFreeBody(state, s.free_bodies[s.body[body].free_index].get());
+  WriteFreeBody(state, s.free_bodies[s.body[body].free_index].rb.get());
   s.ResetContactCaches();
 }
 
@@ -778,7 +782,7 @@ bool Simulation::Substep() {
           s.multibody->addLinkTorque(bt, ToBt(body.wrench_torque));
         }
       } else if (body.free_index >= 0) {
-        btRigidBody& rb = *s.free_bodies[body.free_index];
+        btRigidBody& rb = *s.free_bodies[body.free_index].rb;
         rb.applyCentralForce(ToBt(body.wrench_force));
         rb.applyTorque(ToBt(body.wrench_torque));
       }
@@ -806,7 +810,7 @@ bool Simulation::Substep() {
     }
   }
   for (size_t f = 0; f < s.free_bodies.size(); ++f) {
-    const btRigidBody& rb = *s.free_bodies[f];
+    const btRigidBody& rb = *s.free_bodies[f].rb;
     const Vec3 p = FromBt(rb.getWorldTransform().getOrigin());
     const Vec3 v = FromBt(rb.getLinearVelocity());
     const double limit = s.config.divergence_limit;
@@ -841,7 +845,7 @@ Pose Simulation::BodyPose(BodyId body) const {
   const BodyInfo& info = s.bodies[body];
   if (info.kind == BodyKind::kRobotLink) return LinkPose(info.link);
   if (info.kind == BodyKind::kFreeBody)
-    return FromBt(s.free_bodies[s.body[body].free_index]->getWorldTransform());
+    return FromBt(s.free_bodies[s.body[body].free_index].rb->getWorldTransform());
   return s.body[body].static_pose;
 }
 
@@ -903,7 +907,8 @@ void Simulation::Reset() {
     state.qacc.setZero();
     state.ctrl.setZero();
   }
-  state.free_bodies = s.free_body_initial;
+  state.free_bodies.clear();
+  for (const FreeBody& f : s.free_bodies) state.free_bodies.push_back(f.initial);
   state.time = 0.0;
   ClearExternalWrenches();
   ClearWarnings();
@@ -934,7 +939,7 @@ void Simulation::RestoreState(const SimState& state) {
   size_t free_index = 0, static_index = 0;
   for (size_t b = 0; b < s.bodies.size(); ++b) {
     if (s.body[b].free_index >= 0)
-      WriteFreeBody(state.free_bodies[free_index++], s.free_bodies[s.body[b].free_index].get());
+      WriteFreeBody(state.free_bodies[free_index++], s.free_bodies[s.body[b].free_index].rb.get());
     if (IsStaticPosed(s.bodies[b].kind))
       SetStaticPose(static_cast<BodyId>(b), state.static_poses[static_index++]);
   }
