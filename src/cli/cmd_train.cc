@@ -34,6 +34,7 @@
 #include "env/config_parse.h"
 #include "hrl/hrl_trainer.h"
 #include "hrl/skill_library.h"
+#include "rl/run_dir.h"
 #include "tasks/registry.h"
 
 namespace sb::cli {
@@ -121,19 +122,6 @@ std::string Differences(const HrlRunConfig& a, const HrlRunConfig& b) {
   const auto fa = hrl::HrlConfigToStrings(a.hrl), fb = hrl::HrlConfigToStrings(b.hrl);
   for (size_t i = 0; i < fa.size(); ++i) cmp(fa[i].first, fa[i].second, fb[i].second);
   return out;
-}
-
-// Keeps the header and the lines of iterations <= `iterations` (those the checkpoint holds), so a
-// resumed run does not log lost iterations twice.
-void TrimProgress(const std::string& path, int iterations) {
-  if (!fs::exists(path)) return;
-  std::istringstream in(ReadFile(path));
-  std::string line, out;
-  for (bool header = true; std::getline(in, line); header = false) {
-    if (header || (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= iterations))
-      out += line + "\n";
-  }
-  WriteFileAtomic(path, out);
 }
 
 // The run's configuration: this command's for a new run, checked against the stored one (and
@@ -234,7 +222,7 @@ void RunHrlTrain(const TrainArgs& args) {
   WriteFileAtomic(args.run_dir + "/" + hrl::kRunConfigFile, FormatHrlRunConfig(config));
   if (args.resume && has_checkpoint) {
     trainer.LoadCheckpoint(latest);
-    TrimProgress(args.run_dir + "/progress.csv", trainer.iteration());
+    rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
   } else if (fs::exists(args.run_dir + "/progress.csv")) {
     fs::remove(args.run_dir + "/progress.csv");  // killed before its first checkpoint
   }

@@ -25,6 +25,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "hrl/skill_library.h"
+#include "rl/run_dir.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 #include "tasks/task_options.h"
@@ -77,25 +78,6 @@ tasks::TaskOptions OptionsOf(const hrl::RunConfig& config) {
   tasks::TaskOptions o = tasks::MakeTaskOptions(config.reward, {}, false);
   o.overrides = config.task_overrides;
   return o;
-}
-
-// Keeps the CSV lines of iterations <= `iterations` (those the checkpoint includes), so a
-// resumed run does not log the lost iterations twice.
-void TrimProgressCsv(const std::string& path, int iterations) {
-  if (!fs::exists(path)) return;
-  std::istringstream in(ReadFile(path));
-  std::string line, out;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (header) {
-      out += line + "\n";
-      header = false;
-      continue;
-    }
-    if (line.empty()) continue;
-    if (std::stoi(line.substr(0, line.find(','))) <= iterations) out += line + "\n";
-  }
-  WriteFileAtomic(path, out);
 }
 
 std::string FormatDuration(double seconds) {
@@ -162,7 +144,7 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
   if (args.resume && has_checkpoint) {
     trainer.LoadCheckpoint(latest);
-    TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
+    rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
   } else {
     // validated before the run directory gets its config, so a refused warm start leaves none
     if (!config.init_from.empty()) trainer.InitPolicyFrom(config.init_from);

@@ -92,20 +92,17 @@ TEST_CASE("jaco tasks: spec layout, reset, determinism, bad actions") {
 }
 
 TEST_CASE("jaco-pick: the box resets in [0.5, 0.6] x [0.2, 0.3] on the table") {
-  auto e = MakeJacoPick({});
+  // the reset box placement happens before the 10 random steps; check the observation right
+  // after a reset without them
+  auto quiet = MakeJacoPick(Options("random_steps=0"));
   for (uint64_t seed = 0; seed < 5; ++seed) {
-    auto& sim = testing::Sim(*e).simulation();
-    e->Reset(seed);
-    (void)sim;
-    // the reset box placement happens before the 10 random steps; check the observation right
-    // after a reset without them
-    auto quiet = MakeJacoPick(Options("random_steps=0"));
     const Eigen::VectorXd ob = quiet->Reset(seed);
     CHECK(ob[9] >= 0.5);
     CHECK(ob[9] <= 0.6);
     CHECK(ob[10] >= 0.2);
     CHECK(ob[10] <= 0.3);
-    CHECK(ob[11] == doctest::Approx(0.03).epsilon(1e-3));
+    // set to the cube's half size and read straight back: no physics step in between
+    CHECK(std::abs(ob[11] - 0.03) <= 1e-12);
   }
 }
 
@@ -170,7 +167,10 @@ TEST_CASE(
   dense->Reset(0);
   const env::StepResult r = dense->Step(Eigen::VectorXd::Zero(9));
   CHECK(r.info.reward_terms.size() == 5);
+  // the zero action leaves only the speed and acceleration penalty, -1e-8 (mean |qvel| + mean
+  // |qacc|) at ctrl_reward 1e-4: negative, and tiny
   CHECK(testing::Term(r, "ctrl") < 0.0);
+  CHECK(testing::Term(r, "ctrl") > -1e-5);
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 // observations, passes, collisions (tasks.md 4.4, 4.5, 4.7, 4.8).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "tasks/walker_crawl.h"
 #include "tasks/walker_hurdle.h"
 #include "tasks/walker_jump.h"
@@ -14,6 +17,10 @@ namespace {
 using testing::Options;
 using testing::SetUpright;
 using testing::Term;
+
+// why: set upright at rest, the unactuated walker falls rigidly for one step, so x_agent (the
+// torso's x) does not move: an obstacle distance after that step is exact up to rounding
+constexpr double kAtRestTol = 1e-9;
 
 double BodyX(env::Env& e, const std::string& name) {
   const auto& sim = testing::Sim(e).simulation();
@@ -36,7 +43,9 @@ TEST_CASE("walker-jump: curb1 centre in [5.5, 8.5], the others behind the start"
     for (const char* other : {"curb2", "curb3", "curb4", "curb5"}) CHECK(BodyX(*e, other) == -5.0);
     // the walker starts near x = 0: the curb is observed only when its front is within 5 m
     if (x - 0.1 > 5.1) CHECK(obs[26] == 5.1);
-    if (x - 0.1 < 4.9) CHECK(obs[26] == doctest::Approx(x - 0.1).epsilon(0.05));
+    // x_agent (the torso here) starts within the U(+-0.01) reset noise of 0 and moves by at most
+    // a few mm in the 40 ms of random pre-steps
+    if (x - 0.1 < 4.9) CHECK(std::abs(obs[26] - (x - 0.1)) <= 0.02);
   }
   CHECK(lo >= 5.5);
   CHECK(hi <= 8.5);
@@ -53,7 +62,7 @@ TEST_CASE("walker-jump: observation, pass bonus, success and curb collision") {
   CHECK(r.obs[27] == 5.2);
   SetUpright(*e, 2.0, 1.25);
   r = e->Step(Eigen::VectorXd::Zero(6));
-  CHECK(r.obs[26] == doctest::Approx(4.9).epsilon(1e-3));
+  CHECK(std::abs(r.obs[26] - 4.9) <= kAtRestTol);
   CHECK(r.obs[27] - r.obs[26] == doctest::Approx(0.2));
   // legs through the curb: collision and termination
   SetUpright(*e, 7.0, 1.25);
@@ -132,7 +141,7 @@ TEST_CASE("walker-hurdle: a pass is a success (+1 sparse, +200 dense); 4 m detec
     CHECK(obs[26] == 5.1);  // curb 1 front at 7.9, more than 4 m away
     SetUpright(*e, 3.9, 1.25);
     env::StepResult r = e->Step(Eigen::VectorXd::Zero(6));
-    CHECK(r.obs[26] == doctest::Approx(4.0).epsilon(2e-3));
+    CHECK(std::abs(r.obs[26] - 4.0) <= kAtRestTol);
     CHECK(r.obs[26] < 5.1);
     SetUpright(*e, 9.59, 1.25, 3.0);
     r = e->Step(Eigen::VectorXd::Zero(6));
@@ -203,7 +212,12 @@ TEST_CASE("walker-obstacle-course: ceiling observation, crawl under it, fall hei
   testing::SetLegsBack(*e, 37.0, 0.5);
   r = e->Step(Eigen::VectorXd::Zero(6));
   CHECK_FALSE(r.terminated);
-  CHECK(Term(r, "height") != 0.0);
+  // near the ceiling: -2 |1.1 - delta_h|, delta_h = torso height over the higher foot frame,
+  // read from the simulation after the step
+  const double delta_h =
+      BodyZ(*e, "torso") - std::max(BodyZ(*e, "foot_frame"), BodyZ(*e, "foot_left_frame"));
+  CHECK(delta_h < 0.9);  // legs swung back: the height term is far from its peak
+  CHECK(Term(r, "height") == doctest::Approx(-2.0 * std::abs(1.1 - delta_h)));
   CHECK(Term(r, "collision") == 0.0);
 }
 
@@ -225,7 +239,7 @@ TEST_CASE("walker-obstacle-course: the ceiling's 'nothing ahead' value is (5.1, 
   // within 3 m of the ceiling's start (39.5): relative
   SetUpright(*e, 36.6, 1.25);
   r = e->Step(Eigen::VectorXd::Zero(6));
-  CHECK(r.obs[26] == doctest::Approx(2.9).epsilon(2e-3));
+  CHECK(std::abs(r.obs[26] - 2.9) <= kAtRestTol);
   CHECK(r.obs[27] - r.obs[26] == doctest::Approx(3.0));
 }
 
