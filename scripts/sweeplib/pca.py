@@ -19,6 +19,8 @@ import zlib
 
 import numpy as np
 
+from . import ROOT
+
 PRIM_COLORS = ["tab:red", "tab:green", "tab:orange", "tab:blue", "tab:brown"]
 
 
@@ -109,6 +111,8 @@ def figure6(run_dir, task_spec, out_dir, plt, module, episodes=3, seed=1000, per
     """Writes fig6_pca_<task>.png/svg; returns (paths, note) with note describing what it shows."""
     with open(os.path.join(run_dir, "config.toml"), "rb") as f:
         skills = tomllib.load(f).get("skills")
+    # a run names its skills relative to the repository when they lie inside it
+    skills = os.path.join(os.environ.get("SKILLBRIDGE_ROOT") or ROOT, skills)
     prims = task_spec["primitives"]
     sets = {}
     for p in prims:
