@@ -53,8 +53,10 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # steps in session 5), then puts the reference's 0.4 m curb nearer the start (centre 3.5 +- 1 m
 # instead of 7 +- 1.5 m: a jump attempt every ~150 steps instead of ~350) with the reference's
 # batch of 4 x 10000 steps, and ends on the reference's reset distribution (docs/learning_results.md).
-# jaco-pick's curriculum starts every episode, then half of them, part-way along the scripted
-# pick (task.demo_start_prob; docs/tasks_jaco.md), and ends on the reference's reset.
+# jaco-pick's curriculum starts every episode part-way along the scripted pick (task.demo_start_*;
+# docs/tasks_jaco.md): anywhere in its first 200 steps (stopped at 7.2 M, when the policy picked
+# from starts at 110 steps and later but not from 60 or earlier), then from 60 steps on, then
+# from anywhere again, then half of the episodes, and ends on the reference's reset.
 LIBRARY=(
   "v3-walker-forward walker-forward trpo 10000000 2 - skill - robots/walker2d/skills/walker-forward/latest.sbck"
   "v3-walker-backward walker-backward trpo 10000000 - -2 skill - robots/walker2d/skills/walker-backward/latest.sbck"
@@ -64,8 +66,10 @@ LIBRARY=(
   "v3-walker-jump-h10 walker-jump trpo 10000000 - - stage task.curb_height=0.1 runs/v3-walker-jump-h05/latest.sbck"
   "v3-walker-jump-h15 walker-jump trpo 7000000 - - stage task.curb_height=0.15 runs/v3-walker-jump-h10/latest.sbck"
   "v3-walker-jump-near walker-jump trpo 15000000 - - stage task.curb_x=3.5,task.curb_randomness=1.0,num_workers=4 runs/v3-walker-jump-h15/latest.sbck"
-  "v2-jaco-pick-demo-all jaco-pick trpo 10000000 - - stage task.demo_start_prob=1 -"
-  "v2-jaco-pick-demo-half jaco-pick trpo 10000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-demo-all/latest.sbck"
+  "v2-jaco-pick-demo-all jaco-pick trpo 7200000 - - stage task.demo_start_prob=1 -"
+  "v2-jaco-pick-demo-60 jaco-pick trpo 6000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=60 runs/v2-jaco-pick-demo-all/latest.sbck"
+  "v2-jaco-pick-demo-from0 jaco-pick trpo 6000000 - - stage task.demo_start_prob=1 runs/v2-jaco-pick-demo-60/latest.sbck"
+  "v2-jaco-pick-demo-half jaco-pick trpo 10000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-demo-from0/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - runs/v2-jaco-pick-demo-half/latest.sbck"
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
   "v2-jaco-catch jaco-catch trpo 20000000 - - skill - -"

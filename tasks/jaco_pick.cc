@@ -40,9 +40,10 @@ JacoPickConfig ResolvePick(const TaskOptions& options) {
   if (!(c.demo_start_prob >= 0.0 && c.demo_start_prob <= 1.0))
     throw InputError("jaco-pick: demo_start_prob " + std::to_string(c.demo_start_prob) +
                      " must be in [0, 1]");
-  if (c.demo_start_max_steps < 0)
-    throw InputError("jaco-pick: demo_start_max_steps " +
-                     std::to_string(c.demo_start_max_steps) + " must be >= 0");
+  if (c.demo_start_min_steps < 0 || c.demo_start_max_steps < c.demo_start_min_steps)
+    throw InputError("jaco-pick: demo_start_min_steps " + std::to_string(c.demo_start_min_steps) +
+                     " and demo_start_max_steps " + std::to_string(c.demo_start_max_steps) +
+                     " must satisfy 0 <= min <= max");
   return c;
 }
 
@@ -82,8 +83,8 @@ class JacoPick final : public JacoTask<env::Env> {
   // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
   bool MaybeStartAlongDemo() {
     if (rng_.Uniform(0.0, 1.0) >= config_.demo_start_prob) return true;
-    const int steps = std::min(config_.demo_start_max_steps,
-                               static_cast<int>(rng_.Uniform(0.0, config_.demo_start_max_steps + 1.0)));
+    const int lo = config_.demo_start_min_steps, hi = config_.demo_start_max_steps;
+    const int steps = std::min(hi, lo + static_cast<int>(rng_.Uniform(0.0, hi - lo + 1.0)));
     ScriptedPick demo(kinematics_);
     Eigen::VectorXd obs = Observe(false);
     demo.Reset(obs);

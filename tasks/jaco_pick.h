@@ -19,9 +19,11 @@ struct JacoPickConfig {
   int hold_duration = 50;         // held steps for success
   int max_episode_steps = 200;
   // A curriculum over the reset distribution (not the reference's; 0 = off): this share of
-  // resets then runs the scripted pick (tasks/jaco_scripted_pick.h) for U{0..max} env steps, and
-  // the episode starts there, its counters afresh (docs/tasks_jaco.md, "Demonstration starts").
+  // resets then runs the scripted pick (tasks/jaco_scripted_pick.h) for U{min..max} env steps,
+  // and the episode starts there, its counters afresh (docs/tasks_jaco.md, "Demonstration
+  // starts"). Raising min first and lowering it stage by stage is a reverse curriculum.
   double demo_start_prob = 0.0;
+  int demo_start_min_steps = 0;
   int demo_start_max_steps = 200;
 
   template <class V>
@@ -37,8 +39,10 @@ struct JacoPickConfig {
     v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
     v("demo_start_prob", demo_start_prob,
       "curriculum: share of resets that start along the scripted pick (0: the reference's)");
+    v("demo_start_min_steps", demo_start_min_steps,
+      "curriculum: fewest scripted-pick steps before such a start");
     v("demo_start_max_steps", demo_start_max_steps,
-      "curriculum: scripted-pick steps before such a start, U{0..max}");
+      "curriculum: most scripted-pick steps before such a start, U{min..max}");
   }
 };
 

@@ -277,9 +277,9 @@ void RequireFiniteForCheckpoint(const std::string& path, const std::string& fiel
                                 const Eigen::Ref<const Eigen::VectorXd>& values, int iteration) {
   for (Eigen::Index i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i]))
-      throw InputError(path + ": not written: field '" + field + "' element " +
-                       std::to_string(i) + " is " + std::to_string(values[i]) +
-                       " after iteration " + std::to_string(iteration) +
+      throw InputError(path + ": not written: field '" + field + "' element " + std::to_string(i) +
+                       " is " + std::to_string(values[i]) + " after iteration " +
+                       std::to_string(iteration) +
                        " (a diverged update?); training stops and the previous checkpoint is kept");
 }
 

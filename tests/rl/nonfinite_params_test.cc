@@ -18,8 +18,8 @@ namespace sb::rl {
 namespace {
 
 std::string ScratchDir() {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() /
-                                  ("sb_nonfinite_test_" + std::to_string(::getpid()));
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / ("sb_nonfinite_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();

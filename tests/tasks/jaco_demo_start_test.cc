@@ -43,7 +43,8 @@ TEST_CASE("jaco-pick demo starts: the scripted pick carries the start towards th
     demo_distance += s.distance / seeds;
     held += s.distance < 0.06 && s.box_z > 0.05;
   }
-  // the arm starts about 0.5 m from the box; the scripted pick lifts the box from about its 150th step on
+  // the arm starts about 0.5 m from the box; the scripted pick lifts the box from about its 150th
+  // step on
   CHECK(reference_distance > 0.3);
   CHECK(demo_distance < 0.7 * reference_distance);
   CHECK(held >= 3);
@@ -69,6 +70,23 @@ TEST_CASE("jaco-pick demo starts: values outside their range are refused by name
                        doctest::Contains("demo_start_prob"), InputError);
   CHECK_THROWS_WITH_AS(MakeJacoPick(Options("demo_start_max_steps=-1")),
                        doctest::Contains("demo_start_max_steps"), InputError);
+  CHECK_THROWS_WITH_AS(MakeJacoPick(Options("demo_start_min_steps=50,demo_start_max_steps=40")),
+                       doctest::Contains("demo_start_min_steps"), InputError);
+}
+
+TEST_CASE("jaco-pick demo starts: a raised minimum starts every episode later along the pick") {
+  // with min = max every start is the same number of scripted steps in; later is nearer the box
+  double near = 0.0, far = 0.0;
+  auto late =
+      MakeJacoPick(Options("demo_start_prob=1,demo_start_min_steps=120,demo_start_max_steps=120"));
+  auto early =
+      MakeJacoPick(Options("demo_start_prob=1,demo_start_min_steps=20,demo_start_max_steps=20"));
+  for (int seed = 1; seed <= 10; ++seed) {
+    near += Observed(late->Reset(seed)).distance / 10;
+    far += Observed(early->Reset(seed)).distance / 10;
+  }
+  CHECK(near < 0.08);  // at the grasp (tasks.md 7.1's in-hand test is 0.06)
+  CHECK(far > 2 * near);
 }
 
 }  // namespace
