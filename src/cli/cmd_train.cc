@@ -220,6 +220,10 @@ void RunHrlTrain(const TrainArgs& args) {
   trainer.set_metadata({{"skills", ToStoredPath(config.skills_dir)}});  // no machine paths
   fs::create_directories(args.run_dir);
   WriteFileAtomic(args.run_dir + "/" + hrl::kRunConfigFile, FormatHrlRunConfig(config));
+  if (args.resume)
+    if (const int stale = RemoveStaleTempFiles(args.run_dir); stale > 0 && !args.quiet)
+      std::cerr << "removed " << stale << " temporary file(s) that a killed run left in "
+                << args.run_dir << "\n";
   if (args.resume && has_checkpoint) {
     trainer.LoadCheckpoint(latest);
     rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());

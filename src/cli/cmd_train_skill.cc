@@ -142,6 +142,10 @@ void RunTrainSkill(const TrainSkillArgs& args) {
                                     .max_steps = args.video.max_steps},
                                    args.quiet ? nullptr : &std::cerr);
   rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
+  if (args.resume)
+    if (const int stale = RemoveStaleTempFiles(args.run_dir); stale > 0 && !args.quiet)
+      std::cerr << "removed " << stale << " temporary file(s) that a killed run left in "
+                << args.run_dir << "\n";
   if (args.resume && has_checkpoint) {
     trainer.LoadCheckpoint(latest);
     rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());

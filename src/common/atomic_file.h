@@ -12,6 +12,10 @@ void WriteFileAtomic(const std::string& path, std::string_view contents);
 // Reads a whole file; throws InputError naming the path if it cannot be read.
 std::string ReadFile(const std::string& path);
 
+// Removes the "<name>.tmp.<pid>" files in `dir` whose process no longer runs: what a kill -9
+// inside a WriteFileAtomic leaves behind. Returns how many it removed.
+int RemoveStaleTempFiles(const std::string& dir);
+
 // Throws InputError unless `path`'s directory exists and a file can be created in it.
 void CheckWritable(const std::string& path);
 
