@@ -3,7 +3,8 @@
 # against the same loop in C++ for walker-forward and jaco-pick (target: binding overhead under
 # 10 %), and the vectorised env on 2 threads against `skillbridge bench env --threads 2` (target:
 # at least 0.9 x). Prints figures only; needs a quiet machine for stable numbers.
-#   scripts/bench_python.sh [--tasks a,b] [--steps N] [--repeats R]   (env: BUILD=<build dir>)
+#   scripts/bench_python.sh [--tasks a,b] [--steps N] [--repeats R] [--vec-envs 2,8,32]
+#   (env: BUILD=<build dir>)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${BUILD:-$root/build}

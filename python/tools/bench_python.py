@@ -74,6 +74,8 @@ def main():
     p.add_argument("--steps", type=int, default=5000)
     p.add_argument("--warmup", type=int, default=200)
     p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--vec-envs", default="2,8,32",
+                   help="sub-env counts of the vectorised runs, comma-separated")
     a = p.parse_args()
     print(f"bench python: {a.steps} timed env steps x {a.repeats} interleaved repeats, "
           f"skillbridge {skillbridge.__version__} ({skillbridge.build_flavor}), "
@@ -100,7 +102,7 @@ def main():
                        "--threads", 2)
         ref = two["threaded_env_steps_per_s"]
         print(f"{task}: vectorised, 2 threads (bench env --threads 2: {ref:.0f} env steps/s)")
-        for n in (2, 8):
+        for n in (int(v) for v in a.vec_envs.split(",")):
             rates = [time_vec(task, n, 2, 2 * a.steps // n, a.warmup, 7 + r)
                      for r in range(a.repeats)]
             rate = statistics.median(rates)
