@@ -8,9 +8,10 @@ Paths are written relative to the repository; eval JSON loses its machine-specif
 """
 import json
 import os
-import platform
 import subprocess
 import sys
+
+from sweeplib.machine import cpu_model, memory_gib
 
 
 def repo_relative(path, root):
@@ -20,23 +21,7 @@ def repo_relative(path, root):
 
 
 def machine():
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    mem_gib = None
-    try:
-        with open("/proc/meminfo") as f:
-            kb = int(f.readline().split()[1])
-            mem_gib = round(kb / 1024 / 1024)
-    except (OSError, ValueError, IndexError):
-        pass
-    return {"cpu": cpu, "cores": os.cpu_count(), "memory_gib": mem_gib}
+    return {"cpu": cpu_model(), "cores": os.cpu_count(), "memory_gib": memory_gib()}
 
 
 def commit(root):

@@ -9,6 +9,7 @@ paper     the paper's Tables 1 and 2
 tables    the report's Markdown tables
 curves    Figures 4 and 5 (progress.csv)
 pca       Figure 6 (initiation sets and transition trajectories)
+machine   the CPU and memory a result came from (also for scripts/skill_reached.py)
 """
 import os
 

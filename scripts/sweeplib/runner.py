@@ -17,21 +17,13 @@ from concurrent.futures import ThreadPoolExecutor, wait, FIRST_COMPLETED
 from . import ROOT, SweepError, shown_path
 from . import cells as C
 from . import status as S
+from .machine import cpu_model
 from .spec import shard as shard_cells
 from .tasks import HRL_METHODS, load_tasks, missing_primitives, skills_dir
 
 
 def machine():
-    model = "unknown"
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return {"cpus": os.cpu_count(), "cpu_model": model}
+    return {"cpus": os.cpu_count(), "cpu_model": cpu_model("unknown")}
 
 
 def default_jobs(sweep):
