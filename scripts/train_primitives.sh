@@ -56,7 +56,10 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # jaco-pick's curriculum starts every episode part-way along the scripted pick (task.demo_start_*;
 # docs/tasks_jaco.md): anywhere in its first 200 steps (stopped at 7.2 M, when the policy picked
 # from starts at 110 steps and later but not from 60 or earlier), then from 60 steps on, then
-# from anywhere again, then half of the episodes, and ends on the reference's reset.
+# from anywhere again (stopped at 5 M: 0.5, and 0 of 12 from starts at 60 steps or earlier), then
+# a reverse curriculum over the start window (75-130, 55-110, 30-90, 0-60 steps: the scripted
+# travel ends at 60 and the insertion at 85), then half of the episodes, and ends on the
+# reference's reset.
 LIBRARY=(
   "v3-walker-forward walker-forward trpo 10000000 2 - skill - robots/walker2d/skills/walker-forward/latest.sbck"
   "v3-walker-backward walker-backward trpo 10000000 - -2 skill - robots/walker2d/skills/walker-backward/latest.sbck"
@@ -68,8 +71,12 @@ LIBRARY=(
   "v3-walker-jump-near walker-jump trpo 15000000 - - stage task.curb_x=3.5,task.curb_randomness=1.0,num_workers=4 runs/v3-walker-jump-h15/latest.sbck"
   "v2-jaco-pick-demo-all jaco-pick trpo 7200000 - - stage task.demo_start_prob=1 -"
   "v2-jaco-pick-demo-60 jaco-pick trpo 6000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=60 runs/v2-jaco-pick-demo-all/latest.sbck"
-  "v2-jaco-pick-demo-from0 jaco-pick trpo 6000000 - - stage task.demo_start_prob=1 runs/v2-jaco-pick-demo-60/latest.sbck"
-  "v2-jaco-pick-demo-half jaco-pick trpo 10000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-demo-from0/latest.sbck"
+  "v2-jaco-pick-demo-from0 jaco-pick trpo 5000000 - - stage task.demo_start_prob=1 runs/v2-jaco-pick-demo-60/latest.sbck"
+  "v2-jaco-pick-rc75 jaco-pick trpo 3000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=75,task.demo_start_max_steps=130 runs/v2-jaco-pick-demo-from0/latest.sbck"
+  "v2-jaco-pick-rc55 jaco-pick trpo 3000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=55,task.demo_start_max_steps=110 runs/v2-jaco-pick-rc75/latest.sbck"
+  "v2-jaco-pick-rc30 jaco-pick trpo 3000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=90 runs/v2-jaco-pick-rc55/latest.sbck"
+  "v2-jaco-pick-rc0 jaco-pick trpo 3000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=60 runs/v2-jaco-pick-rc30/latest.sbck"
+  "v2-jaco-pick-demo-half jaco-pick trpo 5000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-rc0/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - runs/v2-jaco-pick-demo-half/latest.sbck"
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
   "v2-jaco-catch jaco-catch trpo 20000000 - - skill - -"
