@@ -45,7 +45,8 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # joint-space armature and soft limits). Columns: name task algo env-steps min-speed max-speed
 # role settings init-from. role "skill" installs the run into robots/<robot>/skills/<task> when
 # it reaches the criterion; "stage" is a step of a curriculum (it only records REACHED, and the
-# next row starts from it). settings: a train-skill --set list ("-" = none), e.g.
+# next row starts from it); "stage:X" also ends, as DONE, once a 30-episode check's sampled
+# success reaches X. settings: a train-skill --set list ("-" = none), e.g.
 # seed=2,num_workers=4 or task.curb_height=0.05; init-from: a checkpoint, relative to the
 # repository, whose policy starts the run ("-" = none): the skill of the previous task version
 # (trained under the previous physics), or the previous stage.
@@ -72,10 +73,10 @@ LIBRARY=(
   "v2-jaco-pick-demo-all jaco-pick trpo 7200000 - - stage task.demo_start_prob=1 -"
   "v2-jaco-pick-demo-60 jaco-pick trpo 6000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=60 runs/v2-jaco-pick-demo-all/latest.sbck"
   "v2-jaco-pick-demo-from0 jaco-pick trpo 5000000 - - stage task.demo_start_prob=1 runs/v2-jaco-pick-demo-60/latest.sbck"
-  "v2-jaco-pick-rc75 jaco-pick trpo 3000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=75,task.demo_start_max_steps=130 runs/v2-jaco-pick-demo-from0/latest.sbck"
-  "v2-jaco-pick-rc55 jaco-pick trpo 3000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=55,task.demo_start_max_steps=110 runs/v2-jaco-pick-rc75/latest.sbck"
-  "v2-jaco-pick-rc30 jaco-pick trpo 3000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=90 runs/v2-jaco-pick-rc55/latest.sbck"
-  "v2-jaco-pick-rc0 jaco-pick trpo 3000000 - - stage task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=60 runs/v2-jaco-pick-rc30/latest.sbck"
+  "v2-jaco-pick-rc75 jaco-pick trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=75,task.demo_start_max_steps=130 runs/v2-jaco-pick-demo-from0/latest.sbck"
+  "v2-jaco-pick-rc55 jaco-pick trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=55,task.demo_start_max_steps=110 runs/v2-jaco-pick-rc75/latest.sbck"
+  "v2-jaco-pick-rc30 jaco-pick trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=90 runs/v2-jaco-pick-rc55/latest.sbck"
+  "v2-jaco-pick-rc0 jaco-pick trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=60 runs/v2-jaco-pick-rc30/latest.sbck"
   "v2-jaco-pick-demo-half jaco-pick trpo 5000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-rc0/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - runs/v2-jaco-pick-demo-half/latest.sbck"
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
@@ -238,6 +239,14 @@ train_one() {
     det_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --deterministic --json)
     echo "{\"env_steps\": $env_steps, \"eval\": $eval_json, \"eval_deterministic\": $det_json}" >>"$dir/evals.jsonl"
     log "$name: $env_steps env steps: $eval_json"
+    # a curriculum stage "stage:X" hands over to the next row once its 30-episode check reaches X
+    if [[ $role =~ ^stage:([0-9.]+)$ ]] &&
+      python3 -c 'import json,sys; sys.exit(json.loads(sys.argv[1])["success_rate"] < float(sys.argv[2]))' \
+        "$eval_json" "${BASH_REMATCH[1]}"; then
+      echo "steps=$steps advanced at $env_steps env steps, the 30-episode check at or above ${BASH_REMATCH[1]}" >"$dir/DONE"
+      log "$name: stage check reached ${BASH_REMATCH[1]} at $env_steps env steps; the next row starts from it"
+      return 0
+    fi
     if [[ $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
       # the check passed: 100 fresh episodes decide
       local full_json full_det
