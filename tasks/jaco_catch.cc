@@ -11,6 +11,8 @@
 
 #include "env/config.h"
 #include "tasks/jaco_completion.h"
+#include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted_catch.h"
 #include "tasks/jaco_task.h"
 
 namespace sb::tasks {
@@ -46,11 +48,24 @@ CatchStep EvalCatch(const JacoWorld& w, const Eigen::Vector3d& hold_target, doub
   return s;
 }
 
+JacoCatchConfig ResolveCatch(const TaskOptions& options) {
+  JacoCatchConfig c = Resolve<JacoCatchConfig>(options);
+  if (!(c.demo_start_prob >= 0.0 && c.demo_start_prob <= 1.0))
+    throw InputError("jaco-catch: demo_start_prob " + std::to_string(c.demo_start_prob) +
+                     " must be in [0, 1]");
+  if (c.demo_start_min_steps < 0 || c.demo_start_max_steps < c.demo_start_min_steps)
+    throw InputError("jaco-catch: demo_start_min_steps " + std::to_string(c.demo_start_min_steps) +
+                     " and demo_start_max_steps " + std::to_string(c.demo_start_max_steps) +
+                     " must satisfy 0 <= min <= max");
+  return c;
+}
+
 class JacoCatch final : public JacoTask<env::Env> {
  public:
   explicit JacoCatch(const TaskOptions& options)
       : JacoTask(JacoCatchSpec(options), JacoScene(JacoXml::kPick), true, options.randomize),
-        config_(Resolve<JacoCatchConfig>(options)) {
+        config_(ResolveCatch(options)),
+        kinematics_(world_.sim().robot()) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override { return {"ctrl", "catch", "hold"}; }
@@ -67,7 +82,24 @@ class JacoCatch final : public JacoTask<env::Env> {
     hold_ = 0;
     if (!PreSteps(config_.random_steps)) return false;
     const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
-    return world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy);
+    if (!world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy)) return false;
+    return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;
+  }
+
+  // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
+  // A box the demonstration drops is left on the ground: that episode ends at its first step.
+  bool MaybeStartAlongDemo() {
+    if (rng_.Uniform(0.0, 1.0) >= config_.demo_start_prob) return true;
+    const int lo = config_.demo_start_min_steps, hi = config_.demo_start_max_steps;
+    const int steps = std::min(hi, lo + static_cast<int>(rng_.Uniform(0.0, hi - lo + 1.0)));
+    ScriptedCatch demo(kinematics_);
+    Eigen::VectorXd obs = Observe(false);
+    demo.Reset(obs);
+    for (int s = 0; s < steps && world_.ObjectPos().z() > 0.05; ++s) {
+      if (!world_.Simulate(demo.Act(obs))) return false;
+      obs = Observe(false);
+    }
+    return true;
   }
   void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
     if (!RunSimulation(a, out)) return;
@@ -81,6 +113,7 @@ class JacoCatch final : public JacoTask<env::Env> {
                   {"hold", s.hold_term}};
   }
   JacoCatchConfig config_;
+  JacoKinematics kinematics_;  // the scripted catch's, for demonstration starts
   int hold_ = 0;
 };
 

@@ -16,6 +16,14 @@ struct JacoCatchConfig {
   int random_steps = 10;          // random-action steps before the throw
   int hold_duration = 50;         // held steps for success
   int max_episode_steps = 200;
+  // A curriculum over the reset distribution (not the reference's; 0 = off), as jaco-pick's:
+  // this share of resets then runs the scripted catch (tasks/jaco_scripted_catch.h) for
+  // U{min..max} env steps after the throw, and the episode starts there with its hold count
+  // afresh (docs/tasks_jaco.md, "Demonstration starts"). The box is met about 44 steps after
+  // the throw, so starts from ~45 steps on begin with the box in the hand.
+  double demo_start_prob = 0.0;
+  int demo_start_min_steps = 0;
+  int demo_start_max_steps = 80;
 
   template <class V>
   void Visit(V& v) {
@@ -26,6 +34,12 @@ struct JacoCatchConfig {
     v("random_steps", random_steps, "random-action steps before the throw");
     v("hold_duration", hold_duration, "held steps for success");
     v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+    v("demo_start_prob", demo_start_prob,
+      "curriculum: share of resets that start along the scripted catch (0: the reference's)");
+    v("demo_start_min_steps", demo_start_min_steps,
+      "curriculum: fewest scripted-catch steps before such a start");
+    v("demo_start_max_steps", demo_start_max_steps,
+      "curriculum: most scripted-catch steps before such a start, U{min..max}");
   }
 };
 

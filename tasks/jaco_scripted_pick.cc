@@ -4,22 +4,12 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "tasks/jaco_joint_pd.h"
 
 namespace sb::tasks {
 
 using physics::Quat;
 using physics::Vec3;
-
-namespace {
-
-constexpr double kGear[9] = {50, 100, 100, 50, 50, 50, 10, 10, 10};
-// why: the PD torque is held for the whole 8 ms env step (explicit in time), so each joint's
-// derivative gain stays below about 0.4 I / dt, with I its rough joint-space inertia (kg m^2:
-// 0.2, 0.3, 0.06, 0.02, 0.015, 0.0115 incl. the 0.01 armature); kp = kd^2 / (4 I), critical.
-constexpr double kKp[6] = {120, 180, 40, 12, 9, 7};        // N*m/rad
-constexpr double kKd[6] = {10, 15, 3.0, 1.0, 0.75, 0.57};  // N*m*s/rad
-
-}  // namespace
 
 ScriptedPick::ScriptedPick(const JacoKinematics& kinematics, const ScriptedPickConfig& config)
     : kin_(&kinematics), config_(config), q_ik_(Eigen::VectorXd::Zero(9)) {}
@@ -106,18 +96,10 @@ Eigen::VectorXd ScriptedPick::Act(const Eigen::VectorXd& obs) {
   q_ik_ = q_des;
 
   // joint PD plus gravity compensation, in torque, then per-actuator control
-  const Eigen::VectorXd tau_g = kin_->GravityTorque(q, Vec3(0, 0, -9.81));
   Eigen::VectorXd a(9);
-  for (int i = 0; i < 6; ++i) {
-    const double kp = config_.gain_scale * kKp[i];
-    const double kd = config_.gain_scale * kKd[i];
-    const double err = std::remainder(q_des[i] - q[i], 2 * M_PI);
-    a[i] = std::clamp((kp * err - kd * qd[i] + tau_g[i]) / kGear[i], -1.0, 1.0);
-  }
+  ArmPdControls(*kin_, q, qd, q_des, config_.gain_scale, &a);
   for (int i = 6; i < 9; ++i)
-    a[i] = std::isnan(finger)
-               ? std::clamp(1.0 * (config_.preshape - q[i]) - 0.04 * qd[i], -1.0, 1.0)
-               : finger;
+    a[i] = std::isnan(finger) ? FingerHoldControl(config_.preshape, q[i], qd[i]) : finger;
   return a;
 }
 

@@ -10,6 +10,7 @@
 #include "env/env.h"
 #include "rl/demonstrations.h"
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted_catch.h"
 #include "tasks/jaco_scripted_pick.h"
 #include "tasks/task.h"
 
@@ -21,7 +22,9 @@ struct DemoControllerInfo {
 };
 
 inline std::vector<DemoControllerInfo> DemoControllers() {
-  return {{"scripted-pick", {"jaco-pick"}}, {"stateless-pick", {"jaco-pick"}}};
+  return {{"scripted-pick", {"jaco-pick"}},
+          {"stateless-pick", {"jaco-pick"}},
+          {"scripted-catch", {"jaco-catch"}}};
 }
 
 // The controller `name` for an env of `task` (which must outlive it). InputError for an unknown
@@ -59,6 +62,16 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
     auto state = std::make_shared<State>(sim->simulation().robot());
     return {name, [](const Eigen::VectorXd&) {},
             [state](const Eigen::VectorXd& obs) { return state->pick.Act(obs); }};
+  }
+  if (name == "scripted-catch") {
+    struct State {
+      explicit State(const physics::RobotModel& model) : kin(model), catcher(kin) {}
+      tasks::JacoKinematics kin;
+      tasks::ScriptedCatch catcher;  // holds a pointer to kin: State is never moved
+    };
+    auto state = std::make_shared<State>(sim->simulation().robot());
+    return {name, [state](const Eigen::VectorXd& obs) { state->catcher.Reset(obs); },
+            [state](const Eigen::VectorXd& obs) { return state->catcher.Act(obs); }};
   }
   // scripted-pick: IK + joint PD on the env's own robot model, with a phase clock
   struct State {

@@ -1,0 +1,91 @@
+// jaco-catch's scripted catch (tasks/jaco_scripted_catch.h) and the curriculum it drives
+// (demo_start_*): starts part-way along a scripted catch, drawn after the reference's reset.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "common/error.h"
+#include "tasks/jaco_catch.h"
+#include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted_catch.h"
+#include "tests/tasks/task_test_util.h"
+
+namespace sb::tasks {
+namespace {
+
+using testing::Options;
+using testing::Sim;
+
+double HandBoxDistance(const Eigen::VectorXd& obs) {
+  return (obs.segment<3>(9) - obs.segment<3>(46)).norm();
+}
+
+TEST_CASE("scripted catch: catches and holds the thrown box out of the reset distribution") {
+  // 78 of 100 with the training's randomisation (bc --demo scripted-catch); the reference's
+  // success is 50 held steps, in the hand (< 0.06 m) and off the ground
+  auto env = MakeJacoCatch(Options());
+  const JacoKinematics kin(Sim(*env).simulation().robot());
+  int caught = 0;
+  const int episodes = 20;
+  for (int seed = 1; seed <= episodes; ++seed) {
+    ScriptedCatch catcher(kin);
+    Eigen::VectorXd obs = env->Reset(seed);
+    catcher.Reset(obs);
+    // the plan meets the box where it falls through 0.35 m, about 44 env steps after the throw
+    CHECK(catcher.intercept_step() == doctest::Approx(44).epsilon(0.1));
+    for (int t = 0; t < env->spec().max_episode_steps; ++t) {
+      const env::StepResult r = env->Step(catcher.Act(obs));
+      obs = r.obs;
+      if (r.terminated || r.truncated) {
+        caught += r.info.success;
+        if (r.info.success) CHECK(t + 1 >= 50);  // success needs 50 held steps
+        break;
+      }
+    }
+  }
+  CHECK(caught >= episodes / 2);
+}
+
+TEST_CASE("jaco-catch demo starts: zero demonstration steps leave the reference's reset as it is") {
+  auto reference = MakeJacoCatch(Options());
+  auto zero_steps = MakeJacoCatch(Options("demo_start_prob=1,demo_start_max_steps=0"));
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    const Eigen::VectorXd a = reference->Reset(seed), b = zero_steps->Reset(seed);
+    CHECK((a.array() == b.array()).all());
+  }
+}
+
+TEST_CASE("jaco-catch demo starts: late starts begin with the box in the hand, the count afresh") {
+  auto demo =
+      MakeJacoCatch(Options("demo_start_prob=1,demo_start_min_steps=60,demo_start_max_steps=60"));
+  auto reference = MakeJacoCatch(Options());
+  int in_hand = 0;
+  for (int seed = 1; seed <= 10; ++seed) {
+    const Eigen::VectorXd start = demo->Reset(seed);
+    // the reference's start has the box 2 m away, just thrown
+    CHECK(HandBoxDistance(reference->Reset(seed)) > 1.0);
+    if (!(HandBoxDistance(start) < 0.06 && start[11] > 0.05)) continue;
+    ++in_hand;
+    // held from the first step on, success comes only at the 50th held step of this episode
+    int steps = 0;
+    bool success = false, ended = false;
+    while (!ended && steps < 200) {
+      const env::StepResult r = demo->Step(Eigen::VectorXd::Zero(9));
+      ++steps;
+      success = r.info.success;
+      ended = r.terminated || r.truncated;
+    }
+    if (success) CHECK(steps >= 50);
+  }
+  CHECK(in_hand >= 5);
+}
+
+TEST_CASE("jaco-catch demo starts: values outside their range are refused by name") {
+  CHECK_THROWS_WITH_AS(MakeJacoCatch(Options("demo_start_prob=-0.1")),
+                       doctest::Contains("demo_start_prob"), InputError);
+  CHECK_THROWS_WITH_AS(MakeJacoCatch(Options("demo_start_min_steps=50,demo_start_max_steps=40")),
+                       doctest::Contains("demo_start_min_steps"), InputError);
+}
+
+}  // namespace
+}  // namespace sb::tasks
