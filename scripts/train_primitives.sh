@@ -15,7 +15,7 @@
 # resumes every run that has a checkpoint, starts those that do not, and skips those marked done;
 # running it while the driver is alive does nothing. Without ONLY it trains LIBRARY (one recipe
 # per skill); ONLY="<run> ..." names runs of LIBRARY or COMPARISONS. The driver works through
-# the runs one after the other (`nice -n 10`): it trains in chunks of CHUNK iterations
+# the runs one after the other (`nice -n $NICENESS`, 10 by default): it trains in chunks of CHUNK iterations
 # (`train-skill --resume --max-iterations`) and evaluates after each chunk (EVAL_EPISODES sampled
 # episodes under the training pushes, seed 7). When that check passes (success rate >= 0.9, plus
 # mean forward speed >= 2 m/s for forward and <= -2 m/s for backward, the speeds Patrol accepts
@@ -38,6 +38,8 @@ RUNS_DIR=${RUNS_DIR:-$root/runs}
 CHUNK=${CHUNK:-25}
 EVAL_EPISODES=${EVAL_EPISODES:-30}
 WORKERS=${WORKERS:-2}
+# the training's niceness: 10 leaves the machine to interactive work; 0 puts training first
+NICENESS=${NICENESS:-10}
 driver_pid_file=$RUNS_DIR/primitives_driver.pid
 driver_log=$RUNS_DIR/primitives_driver.log
 
@@ -216,7 +218,7 @@ train_one() {
     elif [[ $init != - ]]; then
       init_args=(--init-from "$init")  # relative: config.toml records it as given
     fi
-    nice -n 10 "$SB" train-skill --task "$task" --algo "$algo" --steps "$steps" \
+    nice -n "$NICENESS" "$SB" train-skill --task "$task" --algo "$algo" --steps "$steps" \
       --workers "$WORKERS" --seed 1 --run "$dir" --checkpoint-every 5 \
       --max-iterations "$CHUNK" --json "${resume[@]}" "${init_args[@]}" "${set_args[@]}" \
       >>"$dir/chunks.jsonl" 2>>"$dir/train.log" &
@@ -237,10 +239,10 @@ train_one() {
     read -r iters env_steps stopped <<<"$ran"
     [[ $stopped == True ]] && return 1
     local eval_json det_json
-    eval_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --json)
+    eval_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --json)
     # the mean action as well (not the criterion, which samples as the skill will in HRL):
     # learning-speed comparisons report both
-    det_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --deterministic --json)
+    det_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --deterministic --json)
     echo "{\"env_steps\": $env_steps, \"eval\": $eval_json, \"eval_deterministic\": $det_json}" >>"$dir/evals.jsonl"
     log "$name: $env_steps env steps: $eval_json"
     # a curriculum stage "stage:X" hands over to the next row once its 30-episode check reaches X
@@ -254,8 +256,8 @@ train_one() {
     if [[ $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
       # the check passed: 100 fresh episodes decide
       local full_json full_det
-      full_json=$(nice -n 10 "$SB" eval --run "$dir" --episodes 100 --seed 100 --json)
-      full_det=$(nice -n 10 "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json)
+      full_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --json)
+      full_det=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json)
       echo "{\"env_steps\": $env_steps, \"eval100\": $full_json, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
       log "$name: 100 episodes at $env_steps env steps: $full_json"
       if [[ $(criterion "$lo" "$hi" <<<"$full_json") == ok ]]; then
@@ -295,9 +297,9 @@ size = {"walker-forward": (0.2, 26, 1000), "walker-backward": (0.2, 26, 1000),
         "jaco-catch": (0.25, 49, 200), "jaco-toss": (0.1, 39, 200), "jaco-hit": (0.6, 39, 200)}
 portion, obs_dim, length = size.get(sys.argv[1], (1.0, 49, 1000))
 print(max(1, int(900000 / (portion * length * obs_dim * 4))))' "$task")
-  nice -n 10 "$SB" collect --run "$skill" --episodes "$small" --seed 11 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
+  nice -n "$NICENESS" "$SB" collect --run "$skill" --episodes "$small" --seed 11 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
     log "$name: small initiation set: $(tail -n 1 "$dir/collect.jsonl")"
-  nice -n 10 "$SB" collect --run "$dir" --episodes 1000 --seed 1 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
+  nice -n "$NICENESS" "$SB" collect --run "$dir" --episodes 1000 --seed 1 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
     log "$name: 1000-episode initiation set: $(tail -n 1 "$dir/collect.jsonl")"
 }
 
