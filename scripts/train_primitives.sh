@@ -40,6 +40,8 @@ EVAL_EPISODES=${EVAL_EPISODES:-30}
 WORKERS=${WORKERS:-2}
 # the training's niceness: 10 leaves the machine to interactive work; 0 puts training first
 NICENESS=${NICENESS:-10}
+# and the driver's session against the other sessions (autogroup scheduling; unset = 0)
+AUTOGROUP_NICE=${AUTOGROUP_NICE:-}
 driver_pid_file=$RUNS_DIR/primitives_driver.pid
 driver_log=$RUNS_DIR/primitives_driver.log
 
@@ -364,7 +366,15 @@ case ${1:-start} in
     echo $! >"$driver_pid_file"
     echo "driver started (pid $!), log $driver_log"
     ;;
-  --driver) driver ;;
+  --driver)
+    # why: with the kernel's autogroup scheduling, nice only ranks processes of one session
+    # against each other, and setsid gives the driver a session of its own; AUTOGROUP_NICE
+    # (-20..19) ranks the whole session against the machine's others (root may go below 0)
+    if [[ -n ${AUTOGROUP_NICE:-} && -w /proc/self/autogroup ]]; then
+      echo "$AUTOGROUP_NICE" >/proc/self/autogroup || log "could not set the autogroup nice"
+    fi
+    driver
+    ;;
   status) status ;;
   install-unreached)
     # installs a library run that has not reached its criterion (yet) as its skill, with
