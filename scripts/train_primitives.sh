@@ -68,8 +68,10 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # The reverse curriculum's checks fell as the window moved back (0.87 at 75-130, 0.43-0.7 at
 # 55-110, 0.17-0.3 at 30-90, 0.03-0.13 at 0-60), so jaco-catch's curriculum comes first and
 # pick's last two rows wait behind it. jaco-catch's is the same with the scripted catch
-# (docs/tasks_jaco.md): starts anywhere in its first 80 steps, then half of the episodes, then
-# the reference's reset.
+# (docs/tasks_jaco.md): starts anywhere in its first 80 steps (5 M: 0.2-0.47, and by start
+# step 0 of 10 from 35 steps or earlier, 7-8 of 10 from 45 and 60, the box then in the hand),
+# half of the episodes (stopped at 2 M: 0.07-0.23), a reverse curriculum over the window
+# (35-70, 20-55, 0-40), half of the episodes again, then the reference's reset.
 LIBRARY=(
   "v3-walker-forward walker-forward trpo 10000000 2 - skill - robots/walker2d/skills/walker-forward/latest.sbck"
   "v3-walker-backward walker-backward trpo 10000000 - -2 skill - robots/walker2d/skills/walker-backward/latest.sbck"
@@ -87,8 +89,12 @@ LIBRARY=(
   "v2-jaco-pick-rc30 jaco-pick trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=90 runs/v2-jaco-pick-rc55/latest.sbck"
   "v2-jaco-pick-rc0 jaco-pick trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=60 runs/v2-jaco-pick-rc30/latest.sbck"
   "v2-jaco-catch-demo-all jaco-catch trpo 5000000 - - stage:0.8 task.demo_start_prob=1 -"
-  "v2-jaco-catch-demo-half jaco-catch trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-catch-demo-all/latest.sbck"
-  "v2-jaco-catch jaco-catch trpo 20000000 - - skill - runs/v2-jaco-catch-demo-half/latest.sbck"
+  "v2-jaco-catch-demo-half jaco-catch trpo 2000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-catch-demo-all/latest.sbck"
+  "v2-jaco-catch-rc35 jaco-catch trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=35,task.demo_start_max_steps=70 runs/v2-jaco-catch-demo-all/latest.sbck"
+  "v2-jaco-catch-rc20 jaco-catch trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=20,task.demo_start_max_steps=55 runs/v2-jaco-catch-rc35/latest.sbck"
+  "v2-jaco-catch-rc0 jaco-catch trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=40 runs/v2-jaco-catch-rc20/latest.sbck"
+  "v2-jaco-catch-half jaco-catch trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-catch-rc0/latest.sbck"
+  "v2-jaco-catch jaco-catch trpo 20000000 - - skill - runs/v2-jaco-catch-half/latest.sbck"
   "v2-jaco-pick-demo-half jaco-pick trpo 5000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-rc0/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - runs/v2-jaco-pick-demo-half/latest.sbck"
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
