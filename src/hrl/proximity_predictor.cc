@@ -54,14 +54,21 @@ ProximityLossTerms ProximityLoss(const ProximityPredictor& predictor,
   SB_CHECK(ns > 0 && nf > 0 && success_labels.size() == ns,
            "proximity loss: " << ns << " success rows, " << success_labels.size() << " labels, "
                               << nf << " failure rows");
-  // one forward pass over [success | failure]
-  Eigen::MatrixXd states(predictor.input_dim(), ns + nf);
-  states << success_states.topRows(predictor.input_dim()),
-      failure_states.topRows(predictor.input_dim());
-  predictor.NormalizeBatch(states, &ws->inputs);
+  // one forward pass over [success | failure], normalised straight into the workspace
+  const int dim = predictor.input_dim();
+  SB_CHECK(success_states.rows() >= dim && failure_states.rows() >= dim,
+           "proximity loss: states of " << success_states.rows() << " and " << failure_states.rows()
+                                        << " values, need " << dim);
+  ws->inputs.resize(dim, ns + nf);
+  for (int j = 0; j < ns; ++j)
+    predictor.normalizer().Normalize(success_states.col(j).head(dim), ws->inputs.col(j));
+  for (int j = 0; j < nf; ++j)
+    predictor.normalizer().Normalize(failure_states.col(j).head(dim), ws->inputs.col(ns + j));
   const Eigen::MatrixXd& f = predictor.net().Forward(ws->inputs, &ws->mlp);
   ProximityLossTerms out;
-  Eigen::MatrixXd dY(1, ns + nf);
+  // dL/df goes straight into the network's last delta, which Backward then uses in place
+  Eigen::MatrixXd& dY = ws->mlp.delta.back();
+  dY.resize(1, ns + nf);
   for (int j = 0; j < ns; ++j) {
     const double e = f(0, j) - success_labels[j];
     out.success += 0.5 * e * e / ns;

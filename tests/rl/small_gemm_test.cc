@@ -33,10 +33,21 @@ void Reference(const GemmArgs& a) {
 
 TEST_CASE("small gemm: each variant equals the documented summation order bit for bit") {
   std::vector<Case> cases;
-  for (const int m : {1, 5, 6, 8, 9, 17, 32, 33})
-    for (const int n : {1, 3, 4, 7, 64})
+  // m around every level's register (2, 4, 8 rows) and block (4, 8, 16 rows), n around the
+  // 4-column block
+  for (const int m : {1, 2, 3, 4, 5, 6, 7, 8, 9, 12, 15, 16, 17, 20, 24, 31, 32, 33})
+    for (const int n : {1, 3, 4, 5, 7, 8, 9, 64})
       for (const int k : {1, 2, 17, 32})
         for (const bool yt : {false, true}) cases.push_back({m, n, k, yt, (m + n + k) % 2 == 0});
+  // the proximity predictors' products at W = 2 (2 x 96 ReLU, 256 columns, an input of 23):
+  // forward, the output layer, dW = delta a^T and W^T delta
+  for (const bool acc : {false, true}) {
+    cases.push_back({96, 256, 23, false, acc});
+    cases.push_back({1, 256, 96, false, acc});
+    cases.push_back({96, 96, 256, true, acc});
+    cases.push_back({1, 96, 256, true, acc});
+    cases.push_back({96, 256, 96, false, acc, 5, 3});
+  }
   cases.push_back({6, 5, 600, false, true});       // deeper than the packed panel: the scalar rows
   cases.push_back({13, 9, 20, true, true, 3, 2});  // sub-blocks of larger storage
   cases.push_back({0, 4, 3, false, false});

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# The method's speed against a primitive's (issue 14, "Speed of the method"): env steps per
+# second of `train` (transition policies and proximity predictors, default walker-patrol tp-dense)
+# and of `train-skill` (one primitive of the same robot, default walker-forward with its shipped
+# configuration), both with the same W, fresh runs from seed 1, and their ratio (target >= 0.8).
+#
+# The host's speed drifts from minute to minute (a shared virtual machine), so the work runs in
+# ROUNDS rounds of one `train-skill` run and one `train` run back to back, in alternating order,
+# and every ratio is taken within a round; the median over rounds is printed. Rates are env steps
+# over the iterations' own wall time (progress.csv's cumulative wall_s: no process start,
+# skill loading or checkpoint writes), over all ITERS iterations and over iterations 2..ITERS
+# (the steady state: in a fresh `train` run the first iteration's predictors may have no failure
+# states to train on yet). CPU per env step (user + sys of the process, all threads, start-up
+# included, /usr/bin/time) is printed beside them: on a loaded machine it moves less than the
+# wall clock, and the ratio of CPU per step is what a free machine's wall-clock ratio would show
+# when both runs keep W cores busy.
+#
+#   scripts/bench_method.sh    (env: SB=build/skillbridge, ROUNDS=3, ITERS=3, WORKERS=2,
+#                               STEPS_PER_WORKER=10000, TASK=walker-patrol, METHOD=tp-dense,
+#                               SKILL=walker-forward)
+# About 1 minute per round on an idle 2-core machine with the defaults.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+SB=${SB:-$root/build/skillbridge}
+ROUNDS=${ROUNDS:-3}
+ITERS=${ITERS:-3}
+WORKERS=${WORKERS:-2}
+STEPS_PER_WORKER=${STEPS_PER_WORKER:-10000}
+TASK=${TASK:-walker-patrol}
+METHOD=${METHOD:-tp-dense}
+SKILL=${SKILL:-walker-forward}
+[ "$ITERS" -ge 2 ] || { echo "ITERS must be >= 2 (iterations 2..ITERS are the steady state)" >&2; exit 2; }
+[ -x /usr/bin/time ] || { echo "needs /usr/bin/time (Debian package: time)" >&2; exit 2; }
+[ -x "$SB" ] || { echo "no skillbridge binary at $SB (set SB=...)" >&2; exit 2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+echo "bench method: train $TASK $METHOD vs train-skill $SKILL, W = $WORKERS, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $ROUNDS rounds"
+echo "binary: $SB ($("$SB" --version))"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+
+# measure NAME COMMAND...: runs the command with --run DIR appended, then appends
+# "<rate all iterations> <rate iterations 2..> <cpu us per env step>" to $tmp/NAME
+measure() {
+  local name=$1 dir
+  shift
+  dir=$tmp/run-$name-$RANDOM$RANDOM
+  /usr/bin/time -o "$dir.time" -f "%U %S" "$@" --run "$dir" --quiet >/dev/null
+  /usr/bin/python3 - "$dir/progress.csv" "$dir.time" >>"$tmp/$name" <<'EOF'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+steps = [float(r["env_steps"]) for r in rows]
+wall = [float(r["wall_s"]) for r in rows]
+cpu = sum(float(v) for v in open(sys.argv[2]).read().split())
+print(steps[-1] / wall[-1], (steps[-1] - steps[0]) / (wall[-1] - wall[0]), 1e6 * cpu / steps[-1])
+EOF
+  rm -rf "$dir" "$dir.time"
+}
+
+skill() {
+  measure skill "$SB" train-skill --task "$SKILL" --workers "$WORKERS" --seed 1 \
+    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS"
+}
+method() {
+  measure method "$SB" train --task "$TASK" --method "$METHOD" --workers "$WORKERS" --seed 1 \
+    --steps $((ITERS * WORKERS * STEPS_PER_WORKER)) --max-iterations "$ITERS" \
+    --set "steps_per_worker=$STEPS_PER_WORKER"
+}
+
+for r in $(seq 1 "$ROUNDS"); do
+  if ((r % 2 == 1)); then skill && method; else method && skill; fi
+  echo "round $r/$ROUNDS done (load $(cut -d' ' -f1 /proc/loadavg))"
+done
+
+/usr/bin/python3 - "$tmp" <<'EOF'
+import statistics, sys
+tmp = sys.argv[1]
+rows = {n: [[float(v) for v in line.split()] for line in open(f"{tmp}/{n}")] for n in ("skill", "method")}
+med = statistics.median
+def span(xs):
+    return f"{min(xs):.2f}-{max(xs):.2f}"
+for col, what in ((0, "all iterations"), (1, "iterations 2..")):
+    s = [r[col] for r in rows["skill"]]
+    m = [r[col] for r in rows["method"]]
+    ratio = [b / a for a, b in zip(s, m)]
+    print(f"{what}: train-skill {med(s):.0f} env steps/s, train {med(m):.0f}; "
+          f"train / train-skill = {med(ratio):.2f} (rounds {span(ratio)}; target >= 0.80)")
+s = [r[2] for r in rows["skill"]]
+m = [r[2] for r in rows["method"]]
+ratio = [a / b for a, b in zip(s, m)]
+print(f"CPU per env step (all threads, start-up included): train-skill {med(s):.1f} us, "
+      f"train {med(m):.1f} us; train-skill / train = {med(ratio):.2f} (rounds {span(ratio)})")
+EOF
+echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
