@@ -18,7 +18,8 @@
 #   scripts/bench_method.sh    (env: SB=build/skillbridge, ROUNDS=3, ITERS=3, WORKERS=2,
 #                               STEPS_PER_WORKER=10000, TASK=walker-patrol, METHOD=tp-dense,
 #                               SKILL=walker-forward)
-# About 1 minute per round on an idle 2-core machine with the defaults.
+# Not yet timed on an idle machine; on the loaded one of docs/benchmarks.md ("Where the method's
+# time goes") a round with ITERS=2 took about 6 minutes.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/build/skillbridge}
