@@ -2,13 +2,12 @@
 // one row per step: step,time,qpos0..,qvel0..,reward,<each reward term>,success,terminated,
 // truncated. time = step * dt (s since the reset). Output is written atomically.
 #include <charconv>
-#include <cmath>
 #include <iostream>
 #include <sstream>
 
+#include "app/action_csv.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
-#include "common/error.h"
 #include "tasks/registry.h"
 #include "tasks/task_options.h"
 
@@ -25,68 +24,6 @@ struct ReplayArgs {
   bool no_noise = false;
 };
 
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> SplitCommas(std::string_view line) {
-  std::vector<std::string_view> out;
-  size_t pos = 0;
-  while (true) {
-    const size_t comma = line.find(',', pos);
-    out.push_back(Trim(
-        line.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos)));
-    if (comma == std::string_view::npos) break;
-    pos = comma + 1;
-  }
-  return out;
-}
-
-bool ParseDouble(std::string_view s, double* v) {
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), *v);
-  return ec == std::errc() && ptr == s.data() + s.size();
-}
-
-// Rows of exactly `dim` finite numbers; blank lines and '#' comments are skipped, and a first
-// row whose first field is not a number is taken as a header.
-std::vector<Eigen::VectorXd> ReadActions(const std::string& path, int dim) {
-  const std::string text = ReadFile(path);
-  std::vector<Eigen::VectorXd> rows;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  bool first = true;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const std::string_view trimmed = Trim(line);
-    if (trimmed.empty() || trimmed.front() == '#') continue;
-    const auto fields = SplitCommas(trimmed);
-    double probe = 0.0;
-    if (first && !ParseDouble(fields[0], &probe)) {
-      first = false;
-      continue;  // a header
-    }
-    first = false;
-    const std::string where = path + ":" + std::to_string(line_no);
-    if (static_cast<int>(fields.size()) != dim)
-      throw InputError(where + ": expected " + std::to_string(dim) + " action values, got " +
-                       std::to_string(fields.size()));
-    Eigen::VectorXd a(dim);
-    for (int c = 0; c < dim; ++c) {
-      const std::string col =
-          where + ": column " + std::to_string(c + 1) + ": value '" + std::string(fields[c]) + "'";
-      if (!ParseDouble(fields[c], &a[c])) throw InputError(col + ": not a number");
-      if (!std::isfinite(a[c])) throw InputError(col + ": not finite");
-    }
-    rows.push_back(a);
-  }
-  if (rows.empty()) throw InputError(path + ": no action rows");
-  return rows;
-}
-
 std::string Num(double v) {
   char buf[64];
   const auto [ptr, ec] = std::to_chars(buf, buf + sizeof(buf), v);
@@ -98,7 +35,7 @@ void RunReplay(const ReplayArgs& args) {
       tasks::MakeTask(args.task, tasks::MakeTaskOptions(args.reward, args.sets, args.no_noise));
   const auto& task = dynamic_cast<const tasks::SimulatedTask&>(*env);
   const env::EnvSpec& spec = env->spec();
-  const std::vector<Eigen::VectorXd> actions = ReadActions(args.actions, spec.act_dim);
+  const std::vector<Eigen::VectorXd> actions = app::ReadActionCsv(args.actions, spec.act_dim);
   CheckWritable(args.out);
 
   const auto& sim = task.simulation();
