@@ -154,6 +154,8 @@ def load(path, sb, out=None):
         m = re.search(r"\(at line (\d+), column (\d+)\)", str(e))
         where = f":{m.group(1)}" if m else ""
         raise SweepError(f"{lines.path}{where}: TOML syntax: {e}") from e
+    except RecursionError as e:  # tomllib recurses per level of nested arrays and tables
+        raise SweepError(f"{lines.path}: TOML syntax: arrays or tables nested too deeply") from e
 
     for key, value in data.items():
         if key not in KEYS:
