@@ -46,8 +46,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       Expect([&] { (void)in.GetDoubles(name); });
     }
   });
-  // the readers behind `eval`, `render` and `--resume` take a path
-  static const std::string path = "/tmp/sb_fuzz_checkpoint_" + std::to_string(getpid()) + ".sbck";
+  // the readers behind `eval`, `render` and `--resume` take a path; in memory where there is a
+  // tmpfs, since a write per execution to a disk shared with builds costs milliseconds
+  static const std::string path = std::string(access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") +
+                                  "/sb_fuzz_checkpoint_" + std::to_string(getpid()) + ".sbck";
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
   static const sb::env::EnvSpec forward = sb::tasks::FindTask("walker-forward").spec({});
   static const sb::env::EnvSpec hurdle = sb::tasks::FindTask("walker-hurdle").spec({});
