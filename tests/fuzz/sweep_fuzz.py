@@ -3,9 +3,9 @@
 
 libFuzzer cannot drive Python, so this is the equivalent in the standard library: seeded
 random mutations (bytes, TOML tokens, repeated chunks, lines and splices of two inputs) of a
-corpus that starts from scripts/sweeps/*.toml and tests/fuzz/corpus/sweep, guided by coverage
-(line-to-line edges of spec.py, caller-callee pairs of tomllib's functions: an input that
-reaches a new one joins the corpus). Every input must parse to a consistent grid or raise
+corpus that starts from scripts/sweeps/*.toml, tests/fuzz/corpus/sweep and the regression
+inputs tests/fuzz/regressions/sweep_*, guided by coverage (line-to-line edges of spec.py,
+caller-callee pairs of tomllib's functions: an input that reaches a new one joins the corpus). Every input must parse to a consistent grid or raise
 SweepError; any other exception is a crash, an input running over --timeout seconds a hang:
 both are saved and fail the run.
 
@@ -151,14 +151,14 @@ def main():
     sb = args.sb or binary()
     rng = random.Random(args.seed)
     seeds = sorted(glob.glob(os.path.join(ROOT, "scripts", "sweeps", "*.toml")) +
-                   glob.glob(os.path.join(HERE, "corpus", "sweep", "*")))
+                   glob.glob(os.path.join(HERE, "corpus", "sweep", "*")) +
+                   glob.glob(os.path.join(HERE, "regressions", "sweep_*")))  # once failed
     corpus = []
     for p in seeds:
         with open(p, "rb") as f:
             corpus.append(f.read())
     cov = None if args.no_coverage else Coverage()
-    out = args.out or tempfile.mkdtemp(prefix="sweep_fuzz_")
-    os.makedirs(out, exist_ok=True)
+    out = args.out  # made when the first finding is saved
     # in memory where there is a tmpfs: a write per execution to a loaded disk costs milliseconds
     shm = "/dev/shm" if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK) else None
     work = tempfile.mkdtemp(prefix="sweep_fuzz_in_", dir=shm)
@@ -193,12 +193,12 @@ def main():
                 corpus.append(data)
         except Hang:
             hangs += 1
-            saved = os.path.join(out, f"hang-{execs}.toml")
+            saved = f"hang-{execs}.toml"
         except BaseException as e:  # noqa: B902 (anything but SweepError is the finding)
             if isinstance(e, KeyboardInterrupt):
                 raise
             crashes += 1
-            saved = os.path.join(out, f"crash-{execs}.toml")
+            saved = f"crash-{execs}.toml"
             print(f"sweep_fuzz: crash on input {execs} ({len(data)} bytes), saved as {saved}:",
                   file=sys.stderr)
             traceback.print_exc(limit=-3)
@@ -207,7 +207,9 @@ def main():
         finally:
             signal.setitimer(signal.ITIMER_REAL, 0)
         if saved:
-            with open(saved, "wb") as f:
+            out = out or tempfile.mkdtemp(prefix="sweep_fuzz_")
+            os.makedirs(out, exist_ok=True)
+            with open(os.path.join(out, saved), "wb") as f:
                 f.write(data)
     os.remove(path)
     os.rmdir(work)
