@@ -95,6 +95,7 @@ for h in "${harnesses[@]}"; do
   if [ "$h" = sweep ]; then
     start=$(date +%s)
     bound=$([ "$runs" -gt 0 ] && echo "--runs $runs" || echo "--seconds $seconds")
+    mkdir -p "$build/artifacts/sweep"
     # shellcheck disable=SC2086
     nice -n 5 /usr/bin/python3 "$root/tests/fuzz/sweep_fuzz.py" $bound --sb "$sb" \
       --out "$build/artifacts/sweep" >"$log" 2>&1 || status=$?
