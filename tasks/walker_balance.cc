@@ -42,7 +42,7 @@ class WalkerBalance final : public WalkerTask<env::Env> {
     AddCommonNoise(config_.init_randomness);
     world_.Place(world_.target_forward(), 0.0, 0.0);
     world_.Place(world_.target_backward(), 0.0, 0.0);
-    return CommonPreSteps(config_.random_steps);
+    return PreSteps(config_.random_steps);
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {

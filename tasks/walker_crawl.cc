@@ -48,7 +48,7 @@ class WalkerCrawl final : public WalkerTask<env::Env> {
     world_.Place(world_.ceiling_long(),
                  config_.ceil_start + world_.scene().ceiling_long_half_length, config_.ceil_height);
     AddCommonNoise(config_.init_randomness);
-    return CommonPreSteps(config_.random_steps);
+    return PreSteps(config_.random_steps);
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {

@@ -59,7 +59,7 @@ class WalkerJump final : public WalkerTask<env::Env> {
     curb_x_ = config_.curb_x + Uniform(-config_.curb_randomness, config_.curb_randomness);
     world_.Place(world_.curb(0), curb_x_, config_.curb_height);
     AddCommonNoise(config_.init_randomness);
-    return CommonPreSteps(config_.random_steps);
+    return PreSteps(config_.random_steps);
   }
 
   void WriteExtraObservation(Eigen::Ref<Eigen::VectorXd> extra) const override {

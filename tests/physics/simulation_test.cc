@@ -291,14 +291,69 @@ TEST_CASE("walker: sizes, mass, initial pose and ground contact") {
   CHECK(sim.qpos()[1] > 1.15);
 }
 
-TEST_CASE("positive control on a walker hip flexes it in the documented direction") {
-  Simulation sim = MakeWalkerScene();
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(6);
-  u[0] = -1.0;  // thigh_joint axis is -y; the joint range is [-150 deg, 0]
-  sim.SetControl(u);
-  for (int i = 0; i < 20; ++i) REQUIRE(sim.Substep());
-  CHECK(sim.qpos()[3] < -0.01);
-  CHECK(sim.qpos()[3] >= -2.62);
+TEST_CASE("a hip torque on the walker's leg, torso held, turns it by the closed-form angle") {
+  // Every joint but the right hip welded at its reference and no gravity: the leg (thigh, leg,
+  // foot) is one rigid body on one hinge, so the joint-space inertia is the scalar
+  // I = armature + sum over the leg's links of (a' R Ic R' a + m |r_perp|^2), read from the URDF's
+  // inertials (parallel-axis theorem about the hip axis a). The layer's step is then, exactly,
+  // v += h (gear u - b v) / I (damping explicit, docs/physics.md) and q += h v (semi-implicit
+  // Euler), so the two differ by rounding only.
+  RobotModel model = LoadWalker();
+  const int hip = model.JointIndex("thigh_joint");
+  REQUIRE(hip >= 0);
+  for (int j = 0; j < static_cast<int>(model.joints.size()); ++j)
+    if (j != hip) {
+      model.joints[j].type = JointType::kFixed;
+      model.joints[j].actuator.reset();
+    }
+  model.dof_joints = {hip};
+  model.actuator_joints = {hip};
+  SimConfig config;
+  config.gravity = Vec3::Zero();
+  Simulation sim(config);
+  sim.AddRobot(model);
+  REQUIRE(sim.nq() == 1);
+  REQUIRE(sim.nu() == 1);
+
+  const JointSpec& joint = model.joints[hip];
+  const int thigh = joint.child_link;
+  const Pose X_WT = sim.LinkPose(thigh);
+  const Vec3 a = X_WT.q * joint.axis_J;  // -y: the documented flexion axis
+  CHECK((a - Vec3(0, -1, 0)).norm() < 1e-12);
+  auto in_leg = [&](int l) {  // the thigh or a link below it
+    while (l != thigh) {
+      if (model.links[l].parent_joint < 0) return false;
+      l = model.joints[model.links[l].parent_joint].parent_link;
+    }
+    return true;
+  };
+  double inertia = joint.armature;
+  for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {
+    const LinkSpec& link = model.links[l];
+    if (!in_leg(l) || link.mass == 0.0) continue;
+    const Mat3 R = (sim.LinkPose(l).q * link.X_LI.q).toRotationMatrix();
+    const Vec3 r = sim.LinkComPosition(l) - X_WT.p;
+    const Vec3 r_perp = r - r.dot(a) * a;
+    inertia += a.dot(R * link.inertia_diag.asDiagonal() * R.transpose() * a) +
+               link.mass * r_perp.squaredNorm();
+  }
+  // the thigh's, leg's and foot's masses on 0.225, 0.7 and 0.95 m arms: about 4.7 kg m^2
+  CHECK(inertia > 3.0);
+  CHECK(inertia < 6.0);
+
+  const double u = -1.0, h = sim.config().substep;  // flexion: q goes negative, from 0
+  const double torque = joint.actuator->gear * u, b = joint.damping;
+  sim.SetControl(Eigen::VectorXd::Constant(1, u));
+  double q = joint.ref, v = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    REQUIRE(sim.Substep());
+    v += h * (torque - b * v) / inertia;
+    q += h * v;
+  }
+  CHECK(q < -0.01);  // well inside the range [-150 deg, 0]
+  CHECK(q > joint.lower + 1.0);
+  CHECK(std::abs(sim.qvel()[0] - v) < 1e-9 * std::abs(v));
+  CHECK(std::abs(sim.qpos()[0] - q) < 1e-9 * std::abs(q));
 }
 
 TEST_CASE("divergence is counted and reported, never silently propagated") {
