@@ -12,6 +12,7 @@ function(sb_test_area area)
   add_executable(test_${area} ${_srcs})
   target_link_libraries(test_${area} PRIVATE sb_doctest_main ${ARGN})
   target_compile_definitions(test_${area} PRIVATE SB_SOURCE_DIR="${SB_SOURCE_ROOT}")
+  target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
   # why at build time: the case list is read from the built binary, so a new case needs no
   # re-run of cmake (doctest_discover_tests' scheme, with tests/doctest_discover.cmake's parser)
   set(_cases ${CMAKE_CURRENT_BINARY_DIR}/test_${area}_cases.cmake)

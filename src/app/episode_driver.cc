@@ -43,13 +43,16 @@ const char* FixedPolicyName(FixedPolicy policy) {
   return policy == FixedPolicy::kZero ? "zero" : "random";
 }
 
-FixedPolicyDriver::FixedPolicyDriver(std::unique_ptr<env::Env> env, FixedPolicy policy)
-    : env_(std::move(env)), policy_(policy) {
-  SB_CHECK(env_ != nullptr, "FixedPolicyDriver needs an env");
-  const auto* task = dynamic_cast<const tasks::SimulatedTask*>(env_.get());
+SingleEnvDriver::SingleEnvDriver(const env::Env* env) : env_(env) {
+  SB_CHECK(env_ != nullptr, "an episode driver needs an env");
+  const auto* task = dynamic_cast<const tasks::SimulatedTask*>(env_);
   if (task == nullptr)
     throw InputError("task '" + env_->spec().task + "': not built on a physics simulation");
   simulation_ = &task->simulation();
+}
+
+FixedPolicyDriver::FixedPolicyDriver(std::unique_ptr<env::Env> env, FixedPolicy policy)
+    : SingleEnvDriver(env.get()), env_(std::move(env)), policy_(policy) {
   complex_ = dynamic_cast<env::ComplexEnv*>(env_.get());
   if (complex_ != nullptr) {
     SB_CHECK(!env_->spec().primitives.empty(),

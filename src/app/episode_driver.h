@@ -44,6 +44,27 @@ class EpisodeDriver {
   virtual std::string description() const = 0;
 };
 
+// What every driver of one env exposes of it: spec, simulation, clock, and the annotation that
+// its Step keeps up to date.
+class SingleEnvDriver : public EpisodeDriver {
+ public:
+  const env::EnvSpec& spec() const override { return env_->spec(); }
+  const physics::Simulation& simulation() const override { return *simulation_; }
+  const StepAnnotation& annotation() const override { return annotation_; }
+  int elapsed_steps() const override { return env_->elapsed_steps(); }
+
+ protected:
+  // env (owned by the derived driver, and outliving this) must be a tasks::SimulatedTask:
+  // InputError naming the task otherwise.
+  explicit SingleEnvDriver(const env::Env* env);
+
+  StepAnnotation annotation_;
+
+ private:
+  const env::Env* env_;
+  const physics::Simulation* simulation_;
+};
+
 // The meta-policy loop of the composite rollout (algorithms.md 5.2 steps 1 and 3): Choose() at
 // the start of a meta-step, Begin() right before the primitive's first action (after a transition,
 // if one runs), Completed() after each of its env steps. It calls only NextPrimitive and
@@ -80,17 +101,13 @@ const char* FixedPolicyName(FixedPolicy policy);
 
 // A task run by a fixed policy. The random policy draws from Rng(MixSeed(seed, 0x5eed)), the
 // stream `skillbridge rollout` uses, so both commands give the same episode for the same seed.
-class FixedPolicyDriver : public EpisodeDriver {
+class FixedPolicyDriver : public SingleEnvDriver {
  public:
   // env must be a tasks::SimulatedTask (InputError naming the task otherwise).
   FixedPolicyDriver(std::unique_ptr<env::Env> env, FixedPolicy policy);
 
-  const env::EnvSpec& spec() const override { return env_->spec(); }
-  const physics::Simulation& simulation() const override { return *simulation_; }
   void Reset(uint64_t seed) override;
   env::StepResult Step() override;
-  const StepAnnotation& annotation() const override { return annotation_; }
-  int elapsed_steps() const override { return env_->elapsed_steps(); }
   std::string description() const override {
     return std::string("policy ") + FixedPolicyName(policy_);
   }
@@ -100,12 +117,10 @@ class FixedPolicyDriver : public EpisodeDriver {
 
   std::unique_ptr<env::Env> env_;
   env::ComplexEnv* complex_ = nullptr;  // env_ if it is a complex task
-  const physics::Simulation* simulation_ = nullptr;
   FixedPolicy policy_;
   Rng rng_;
   std::optional<PrimitiveSequencer> sequencer_;
   Eigen::VectorXd action_;
-  StepAnnotation annotation_;
 };
 
 }  // namespace sb::app

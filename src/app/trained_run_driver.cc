@@ -16,13 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const physics::Simulation& SimulationOf(const env::Env& env) {
-  const auto* task = dynamic_cast<const tasks::SimulatedTask*>(&env);
-  if (task == nullptr)
-    throw InputError("task '" + env.spec().task + "': not built on a physics simulation");
-  return task->simulation();
-}
-
 std::string RunConfigPath(const std::string& run) { return run + "/" + hrl::kRunConfigFile; }
 
 // --task must agree with the run's task.
@@ -56,12 +49,12 @@ std::string Sampling(bool sampled, const char* what) {
 PolicyDriver::PolicyDriver(std::unique_ptr<env::Env> env,
                            std::shared_ptr<const rl::ActorCritic> policy, bool deterministic,
                            std::string controller, std::string description)
-    : env_(std::move(env)),
+    : SingleEnvDriver(env.get()),
+      env_(std::move(env)),
       policy_(std::move(policy)),
       deterministic_(deterministic),
       description_(std::move(description)) {
-  SB_CHECK(env_ != nullptr && policy_ != nullptr, "PolicyDriver needs an env and a policy");
-  simulation_ = &SimulationOf(*env_);
+  SB_CHECK(policy_ != nullptr, "PolicyDriver needs a policy");
   SB_CHECK(policy_->obs_dim() == env_->spec().obs_dim && policy_->act_dim() == env_->spec().act_dim,
            "policy of shape " << policy_->obs_dim() << " -> " << policy_->act_dim() << " for "
                               << env_->spec().task);
@@ -83,9 +76,10 @@ env::StepResult PolicyDriver::Step() {
 
 CompositeDriver::CompositeDriver(hrl::CompositeWorkerParts parts, hrl::HrlModelSet models,
                                  const hrl::CompositeOptions& options, std::string description)
-    : parts_(std::move(parts)), models_(std::move(models)), description_(std::move(description)) {
-  SB_CHECK(parts_.env != nullptr, "CompositeDriver needs an env");
-  simulation_ = &SimulationOf(*parts_.env);
+    : SingleEnvDriver(parts.env.get()),
+      parts_(std::move(parts)),
+      models_(std::move(models)),
+      description_(std::move(description)) {
   std::vector<hrl::Primitive*> prims;
   for (auto& p : parts_.primitives) prims.push_back(p.get());
   controller_ = std::make_unique<hrl::CompositeController>(parts_.env.get(), prims,

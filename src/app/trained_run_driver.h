@@ -28,46 +28,36 @@ namespace sb::app {
 
 inline constexpr uint64_t kActionStream = 0xac7;
 
-class PolicyDriver : public EpisodeDriver {
+class PolicyDriver : public SingleEnvDriver {
  public:
   // env must be a tasks::SimulatedTask (InputError naming the task otherwise). controller: the
   // overlay's caption (the skill's task name, or "flat ppo").
   PolicyDriver(std::unique_ptr<env::Env> env, std::shared_ptr<const rl::ActorCritic> policy,
                bool deterministic, std::string controller, std::string description);
 
-  const env::EnvSpec& spec() const override { return env_->spec(); }
-  const physics::Simulation& simulation() const override { return *simulation_; }
   void Reset(uint64_t seed) override;
   env::StepResult Step() override;
-  const StepAnnotation& annotation() const override { return annotation_; }
-  int elapsed_steps() const override { return env_->elapsed_steps(); }
   std::string description() const override { return description_; }
 
  private:
   std::unique_ptr<env::Env> env_;
-  const physics::Simulation* simulation_ = nullptr;
   std::shared_ptr<const rl::ActorCritic> policy_;
   bool deterministic_;
   std::string description_;
   Rng rng_;
   rl::ActorCritic::ActWorkspace ws_;
   Eigen::VectorXd obs_, action_;
-  StepAnnotation annotation_;
 };
 
-class CompositeDriver : public EpisodeDriver {
+class CompositeDriver : public SingleEnvDriver {
  public:
   // parts.env must be a tasks::SimulatedTask. models: transitions and predictors as the method
   // needs them (empty for no-tp). options.deterministic_transitions chooses mean/argmax.
   CompositeDriver(hrl::CompositeWorkerParts parts, hrl::HrlModelSet models,
                   const hrl::CompositeOptions& options, std::string description);
 
-  const env::EnvSpec& spec() const override { return parts_.env->spec(); }
-  const physics::Simulation& simulation() const override { return *simulation_; }
   void Reset(uint64_t seed) override;
   env::StepResult Step() override;
-  const StepAnnotation& annotation() const override { return annotation_; }
-  int elapsed_steps() const override { return parts_.env->elapsed_steps(); }
   std::string description() const override { return description_; }
   const hrl::CompositeController& controller() const { return *controller_; }
 
@@ -76,11 +66,9 @@ class CompositeDriver : public EpisodeDriver {
 
   hrl::CompositeWorkerParts parts_;
   hrl::HrlModelSet models_;
-  const physics::Simulation* simulation_ = nullptr;
   std::string description_;
   Rng rng_;
   std::unique_ptr<hrl::CompositeController> controller_;
-  StepAnnotation annotation_;
 };
 
 // What to render from a run directory, or (method no-tp, no run) from a skills directory.

@@ -1,81 +1,31 @@
 #pragma once
-// Shared helpers of the integration tests: a temporary directory, a command's output, ffprobe.
-#include <unistd.h>
-
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <map>
-#include <sstream>
+// Shared helpers of the integration tests: a temporary directory, a command's output, ffprobe
+// (tests/support/test_files.h).
 #include <string>
-#include <vector>
 
-#include <doctest/doctest.h>
+#include "app/render_episode.h"
+#include "support/test_files.h"
 
 namespace sb::testing {
 
-// A fresh directory, removed when the test ends; kept under $SB_INTEGRATION_TEST_OUT/<name> if
-// that is set.
-class TestDir {
+// A scratch directory kept under $SB_INTEGRATION_TEST_OUT/<name> if that is set.
+class TestDir : public ScratchDir {
  public:
-  explicit TestDir(const std::string& name) {
-    namespace fs = std::filesystem;
-    const char* keep = std::getenv("SB_INTEGRATION_TEST_OUT");
-    keep_ = keep != nullptr;
-    path = (keep_ ? fs::path(keep) / name
-                  : fs::temp_directory_path() /
-                        ("sb_integration_" + name + "_" + std::to_string(::getpid())))
-               .string();
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TestDir() {
-    std::error_code ec;
-    if (!keep_) std::filesystem::remove_all(path, ec);
-  }
-  TestDir(const TestDir&) = delete;
-  TestDir& operator=(const TestDir&) = delete;
-
-  std::string path;
-
- private:
-  bool keep_ = false;
+  explicit TestDir(const std::string& name)
+      : ScratchDir(name, "SB_INTEGRATION_TEST_OUT", "sb_integration_") {}
 };
 
-// Names of the files in dir.
-inline std::vector<std::string> Listing(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(dir))
-    names.push_back(entry.path().filename().string());
-  return names;
-}
-
-// A command's standard output.
-inline std::string RunCommand(const std::string& command) {
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
-  ::pclose(pipe);
-  return out;
-}
-
-// ffprobe's key=value description of the first video stream, frames counted by decoding.
-inline std::map<std::string, std::string> Probe(const std::string& path) {
-  const std::string out = RunCommand(
-      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,pix_fmt,width,height,nb_read_frames,duration -of default=nw=1 '" +
-      path + "'");
-  std::map<std::string, std::string> fields;
-  std::stringstream lines(out);
-  std::string line;
-  while (std::getline(lines, line)) {
-    const size_t eq = line.find('=');
-    if (eq != std::string::npos) fields[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return fields;
+// A small, quick render to `out`: width x height pixels, no supersampling, at most max_steps env
+// steps per episode (the task and everything else as the caller sets them).
+inline app::RenderEpisodeConfig SmallRender(const std::string& out, int width, int height,
+                                            int max_steps) {
+  app::RenderEpisodeConfig c;
+  c.out = out;
+  c.width = width;
+  c.height = height;
+  c.supersample = 1;
+  c.max_steps = max_steps;
+  return c;
 }
 
 }  // namespace sb::testing

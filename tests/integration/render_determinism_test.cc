@@ -90,16 +90,11 @@ TEST_CASE("a rollout drawn after every step stays bit-identical to one never dra
 
 TEST_CASE("RenderEpisodes reports the episodes an unrendered run gives, to the bit") {
   const testing::TestDir dir("determinism");
-  RenderEpisodeConfig c;
+  RenderEpisodeConfig c = testing::SmallRender(dir.path + "/ep.mp4", 96, 72, 60);
   c.task = "walker-hurdle";
   c.policy = "random";
   c.episodes = 2;
   c.seed = 5;
-  c.max_steps = 60;
-  c.width = 96;
-  c.height = 72;
-  c.supersample = 1;
-  c.out = dir.path + "/ep.mp4";
   const RenderSummary summary = RenderEpisodes(c);
   REQUIRE(summary.episodes.size() == 2);
   FixedPolicyDriver plain = MakeDriver(c.task);

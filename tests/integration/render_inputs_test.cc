@@ -55,13 +55,8 @@ TEST_CASE("bad render inputs are rejected before any file is created") {
     CAPTURE(bad.what);
     const testing::TestDir dir("inputs");
     std::filesystem::create_directory(dir.path + "/sub.mp4");
-    RenderEpisodeConfig c;
+    RenderEpisodeConfig c = testing::SmallRender(dir.path + "/out.mp4", 64, 48, 3);
     c.task = "walker-hurdle";
-    c.width = 64;
-    c.height = 48;
-    c.max_steps = 3;
-    c.supersample = 1;
-    c.out = dir.path + "/out.mp4";
     bad.spoil(&c, dir.path);
     CHECK_THROWS_WITH_AS(CheckRenderConfig(c), doctest::Contains(bad.message), InputError);
     CHECK_THROWS_AS(RenderEpisodes(c), InputError);
@@ -71,13 +66,8 @@ TEST_CASE("bad render inputs are rejected before any file is created") {
 
 TEST_CASE("the unspoilt configuration of the bad-input test does render") {
   const testing::TestDir dir("inputs_ok");
-  RenderEpisodeConfig c;
+  RenderEpisodeConfig c = testing::SmallRender(dir.path + "/out.mp4", 64, 48, 3);
   c.task = "walker-hurdle";
-  c.width = 64;
-  c.height = 48;
-  c.max_steps = 3;
-  c.supersample = 1;
-  c.out = dir.path + "/out.mp4";
   CHECK_NOTHROW(CheckRenderConfig(c));
   CHECK(RenderEpisodes(c).frames == 2);  // steps 0 and 3 (the final state), stride 4
   CHECK(testing::Listing(dir.path) == std::vector<std::string>{"out.mp4"});

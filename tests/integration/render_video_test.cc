@@ -20,15 +20,10 @@ namespace fs = std::filesystem;
 int ExpectedFrames(int steps, int stride) { return 1 + steps / stride + (steps % stride != 0); }
 
 RenderEpisodeConfig SmallConfig(const std::string& dir) {
-  RenderEpisodeConfig c;
+  RenderEpisodeConfig c = testing::SmallRender(dir + "/forward.mp4", 160, 120, 30);
   c.task = "walker-forward";
   c.no_noise = true;
-  c.max_steps = 30;
-  c.width = 160;
-  c.height = 120;
   c.fps = 30;
-  c.supersample = 1;
-  c.out = dir + "/forward.mp4";
   return c;
 }
 

@@ -48,12 +48,7 @@ Plain RunPlain(EpisodeDriver* driver, uint64_t seed, int max_steps) {
 }
 
 RenderEpisodeConfig SmallVideo(const std::string& out) {
-  RenderEpisodeConfig c;
-  c.out = out;
-  c.width = 96;
-  c.height = 72;
-  c.supersample = 1;
-  c.max_steps = 80;
+  RenderEpisodeConfig c = testing::SmallRender(out, 96, 72, 80);
   c.seed = 9;
   return c;
 }

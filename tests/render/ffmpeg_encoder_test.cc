@@ -18,41 +18,9 @@ namespace {
 using namespace testing;
 namespace fs = std::filesystem;
 
-// Runs a command and returns its standard output.
-std::string Run(const std::string& command) {
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, n);
-  ::pclose(pipe);
-  return out;
-}
-
-// ffprobe's key=value description of the first video stream, frames counted by decoding.
-std::map<std::string, std::string> Probe(const std::string& path) {
-  const std::string out =
-      Run("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-          "stream=codec_name,pix_fmt,width,height,nb_read_frames,duration -of default=nw=1 '" +
-          path + "'");
-  std::map<std::string, std::string> fields;
-  std::stringstream lines(out);
-  std::string line;
-  while (std::getline(lines, line)) {
-    const size_t eq = line.find('=');
-    if (eq != std::string::npos) fields[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return fields;
-}
-
-// Files in dir, to show a failure left nothing behind.
-std::vector<std::string> Listing(const std::string& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
-  return names;
-}
-
+using sb::testing::Listing;
+using sb::testing::Probe;
+using sb::testing::RunCommand;
 // Frame i: top half red, bottom half blue, with a white column at x = 4 i.
 Image TestFrame(int w, int h, int i) {
   Image image(w, h, {20, 20, 220});
@@ -92,7 +60,7 @@ TEST_CASE("a short MP4 is H.264, yuv420p, with the right size, frames and durati
 
   // decode the first frame: right side up (red on top), colours within H.264's loss
   const std::string raw =
-      Run("ffmpeg -v error -i '" + path + "' -frames:v 1 -f rawvideo -pix_fmt rgb24 -");
+      RunCommand("ffmpeg -v error -i '" + path + "' -frames:v 1 -f rawvideo -pix_fmt rgb24 -");
   REQUIRE(raw.size() == 160 * 120 * 3);
   auto pixel = [&](int x, int y) {
     const size_t i = (static_cast<size_t>(y) * 160 + x) * 3;

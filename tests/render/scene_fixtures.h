@@ -13,6 +13,7 @@
 #include "render/camera.h"
 #include "render/demo_scene.h"
 #include "render/image.h"
+#include "support/test_files.h"
 
 namespace sb::render::testing {
 
@@ -22,32 +23,11 @@ using physics::ShapeType;
 using physics::Vec3;
 using physics::VisualInstance;
 
-// A fresh directory for a test's files, removed when the test ends; under $SB_RENDER_TEST_OUT
-// (as <that>/<name>, and kept for inspection) if set, else under the system temp directory.
-class TestDir {
+// A scratch directory kept under $SB_RENDER_TEST_OUT/<name> if that is set.
+class TestDir : public sb::testing::ScratchDir {
  public:
-  explicit TestDir(const std::string& name) {
-    namespace fs = std::filesystem;
-    const char* keep = std::getenv("SB_RENDER_TEST_OUT");
-    keep_ = keep != nullptr;
-    path = (keep_ ? fs::path(keep) / name
-                  : fs::temp_directory_path() /
-                        ("sb_render_" + name + "_" + std::to_string(::getpid())))
-               .string();
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TestDir() {
-    std::error_code ec;
-    if (!keep_) std::filesystem::remove_all(path, ec);
-  }
-  TestDir(const TestDir&) = delete;
-  TestDir& operator=(const TestDir&) = delete;
-
-  std::string path;
-
- private:
-  bool keep_ = false;
+  explicit TestDir(const std::string& name)
+      : ScratchDir(name, "SB_RENDER_TEST_OUT", "sb_render_") {}
 };
 
 // Pixel bounding box [x0, x1] x [y0, y1] of the pixels that differ from bg; x0 > x1 if none.

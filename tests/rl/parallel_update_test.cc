@@ -16,6 +16,7 @@
 
 #include "alloc_counter.h"
 #include "point_mass_env.h"
+#include "policy_fixtures.h"
 #include "rl/gaussian.h"
 #include "rl/parallel_for.h"
 #include "rl/ppo.h"
@@ -26,17 +27,7 @@
 namespace sb::rl {
 namespace {
 
-ActorCritic Policy(uint64_t seed) {
-  testing::PointMassEnv env;
-  NetworkConfig c;
-  c.hidden_size = 7;
-  Rng rng(seed);
-  ActorCritic ac(env.spec(), DefaultInputGroups(env.spec()), c, &rng);
-  ac.mutable_logstd() << 0.2, -0.3;
-  for (int i = 0; i < ac.pi().W(2).size(); ++i)
-    ac.mutable_pi().mutable_W(2).data()[i] = rng.Uniform(-1, 1);
-  return ac;
-}
+ActorCritic Policy(uint64_t seed) { return testing::PointMassPolicy(7, seed, 0.2, -0.3); }
 
 // W segments of `rows` rows each, old policy = ac, ratios != 1 after a parameter change.
 TrainingBatch Batch(const ActorCritic& ac, int workers, int rows, Rng* rng) {

@@ -6,6 +6,7 @@
 
 #include "finite_difference.h"
 #include "point_mass_env.h"
+#include "policy_fixtures.h"
 #include "rl/gaussian.h"
 #include "rl/value_loss.h"
 
@@ -24,23 +25,7 @@ NetworkConfig SmallNet() {
 
 // A batch whose ratios spread over [0.55, 1.5], so with clip 0.2 some are clipped on each side.
 TrainingBatch RandomBatch(const ActorCritic& ac, int n, Rng* rng) {
-  TrainingBatch b;
-  b.inputs.resize(ac.input_dim(), n);
-  for (int k = 0; k < b.inputs.size(); ++k) b.inputs.data()[k] = rng->Uniform(-2.0, 2.0);
-  Mlp::Workspace ws;
-  b.old_mean = ac.pi().Forward(b.inputs, &ws);
-  b.old_logstd = ac.logstd();
-  b.actions = b.old_mean;
-  for (int k = 0; k < b.actions.size(); ++k) b.actions.data()[k] += rng->Normal();
-  b.old_logp = GaussianLogProb(b.old_mean, b.old_logstd, b.actions);
-  for (int j = 0; j < n; ++j) b.old_logp[j] += rng->Uniform(-0.4, 0.6);
-  b.advantages.resize(n);
-  b.returns.resize(n);
-  for (int j = 0; j < n; ++j) {
-    b.advantages[j] = rng->Uniform(-1.5, 1.5);
-    b.returns[j] = rng->Uniform(-1.0, 1.0);
-  }
-  return b;
+  return testing::RandomBatch(ac, n, rng, 1.5, -0.4, 0.6);
 }
 
 TEST_CASE("ppo: the loss gradient (surrogate, entropy, value) matches central differences") {

@@ -7,6 +7,7 @@
 
 #include "finite_difference.h"
 #include "point_mass_env.h"
+#include "policy_fixtures.h"
 #include "rl/conjugate_gradient.h"
 #include "rl/gaussian.h"
 
@@ -18,35 +19,11 @@ using testing::MaxRelError;
 using testing::NumericGradient;
 
 ActorCritic TinyPolicy(int hidden, uint64_t seed) {
-  testing::PointMassEnv env;
-  NetworkConfig c;
-  c.hidden_size = hidden;
-  Rng rng(seed);
-  ActorCritic ac(env.spec(), DefaultInputGroups(env.spec()), c, &rng);
-  ac.mutable_logstd() << 0.3, -0.4;
-  // larger output weights than normc(0.01), so the mean depends visibly on every parameter
-  for (int i = 0; i < ac.pi().W(2).size(); ++i)
-    ac.mutable_pi().mutable_W(2).data()[i] = rng.Uniform(-1, 1);
-  return ac;
+  return testing::PointMassPolicy(hidden, seed, 0.3, -0.4);
 }
 
 TrainingBatch BatchFor(const ActorCritic& ac, int n, Rng* rng) {
-  TrainingBatch b;
-  b.inputs.resize(ac.input_dim(), n);
-  for (int k = 0; k < b.inputs.size(); ++k) b.inputs.data()[k] = rng->Uniform(-2.0, 2.0);
-  Mlp::Workspace ws;
-  b.old_mean = ac.pi().Forward(b.inputs, &ws);
-  b.old_logstd = ac.logstd();
-  b.actions = b.old_mean;
-  for (int k = 0; k < b.actions.size(); ++k) b.actions.data()[k] += rng->Normal();
-  b.old_logp = GaussianLogProb(b.old_mean, b.old_logstd, b.actions);
-  b.advantages.resize(n);
-  b.returns.resize(n);
-  for (int j = 0; j < n; ++j) {
-    b.advantages[j] = rng->Uniform(-1.0, 1.0);
-    b.returns[j] = rng->Uniform(-1.0, 1.0);
-  }
-  return b;
+  return testing::RandomBatch(ac, n, rng, 1.0);
 }
 
 TEST_CASE("trpo: the surrogate gradient matches central differences") {

@@ -46,6 +46,17 @@ const Eigen::VectorXd kZero = Eigen::VectorXd::Zero(kJacoNu);
 // link, and it is "in hand" (< 0.10 m) and "hit" (< 0.12 m).
 Vector3d InHand() { return Hand0() + Vector3d(0.0, 0.07, 0.0); }
 
+// From a reset: the ball released upward at up_speed, then at rest at 2 m (its apex), then the
+// apex step, after which it is falling.
+void TossToFalling(env::Env& e, double up_speed) {
+  e.Reset(0);
+  Place(e, {0.4, 0.3, 0.8}, {0, 0, up_speed});
+  e.Step(kZero);
+  Place(e, {0.4, 0.3, 2.0});
+  e.Step(kZero);
+  e.Step(kZero);  // the apex step: falling
+}
+
 TEST_CASE("jaco-toss: guide, pick, position stability and the drop failure") {
   auto e = MakeJacoToss(Options("", false, false));
   const Eigen::VectorXd ob0 = e->Reset(0);
@@ -131,12 +142,7 @@ TEST_CASE("jaco-toss: a low apex, a landing off the window, a carried ball are f
   }
   SUBCASE("falls back 0.15 m off in x") {
     auto e = MakeJacoToss(Options("", false, false));
-    e->Reset(0);
-    Place(*e, {0.4, 0.3, 0.8}, {0, 0, 2.0});
-    e->Step(kZero);
-    Place(*e, {0.4, 0.3, 2.0});
-    e->Step(kZero);
-    e->Step(kZero);  // the apex step: falling
+    TossToFalling(*e, 2.0);
     Place(*e, {0.55, 0.3, 0.6}, {0, 0, -5.0});
     const env::StepResult r = e->Step(kZero);
     CHECK(r.terminated);
@@ -306,12 +312,7 @@ TEST_CASE("jaco-serve: meta-policy toss until the release, then hit; completion 
 TEST_CASE("jaco-serve: failures (drop, carried, low apex, touch at the wrong height)") {
   SUBCASE("touch at the wrong height") {
     auto e = MakeJacoServe(Options("", true, false));
-    e->Reset(0);
-    Place(*e, {0.4, 0.3, 0.8}, {0, 0, 5.0});
-    e->Step(kZero);
-    Place(*e, {0.4, 0.3, 2.0});
-    e->Step(kZero);
-    e->Step(kZero);  // the apex step: falling
+    TossToFalling(*e, 5.0);
     Place(*e, InHand());
     const env::StepResult r = e->Step(kZero);
     CHECK(Term(r, "hit") == doctest::Approx(100.0 * (1.0 - std::abs(BallOf(r).z() - 1.0))));
