@@ -12,6 +12,7 @@
 #include "env/config.h"
 #include "tasks/jaco_completion.h"
 #include "tasks/jaco_task.h"
+#include "tasks/task_config.h"
 
 namespace sb::tasks {
 
@@ -19,13 +20,6 @@ namespace {
 
 constexpr int kVersion = 2;
 const Eigen::Vector3d kThrowStart(0.0, 2.0, 1.5);
-
-template <class Config>
-Config Resolve(const TaskOptions& options) {
-  Config c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
-}
 
 // in_hand / in_air / on_ground and the catch terms of one step
 struct CatchStep {
@@ -50,7 +44,7 @@ class JacoCatch final : public JacoTask<env::Env> {
  public:
   explicit JacoCatch(const TaskOptions& options)
       : JacoTask(JacoCatchSpec(options), JacoScene(JacoXml::kPick), true, options.randomize),
-        config_(Resolve<JacoCatchConfig>(options)) {
+        config_(ConfigFrom<JacoCatchConfig>(options)) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override { return {"ctrl", "catch", "hold"}; }
@@ -88,7 +82,7 @@ class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
  public:
   explicit JacoKeepCatch(const TaskOptions& options)
       : JacoTask(JacoKeepCatchSpec(options), JacoScene(JacoXml::kPick), true, options.randomize),
-        config_(Resolve<JacoKeepCatchConfig>(options)),
+        config_(ConfigFrom<JacoKeepCatchConfig>(options)),
         dense_(options.dense_reward),
         catch_done_(HoldCompletion::kCatch, config_.hold_duration) {
     Reset(0);
@@ -180,15 +174,15 @@ class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
 }  // namespace
 
 env::EnvSpec JacoCatchSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-catch", kVersion, Resolve<JacoCatchConfig>(options).max_episode_steps,
-                      true);
+  return MakeJacoSpec("jaco-catch", kVersion,
+                      ConfigFrom<JacoCatchConfig>(options).max_episode_steps, true);
 }
 std::unique_ptr<env::Env> MakeJacoCatch(const TaskOptions& options) {
   return std::make_unique<JacoCatch>(options);
 }
 env::EnvSpec JacoKeepCatchSpec(const TaskOptions& options) {
   return MakeJacoSpec("jaco-repetitive-catch", kVersion,
-                      Resolve<JacoKeepCatchConfig>(options).max_episode_steps, true,
+                      ConfigFrom<JacoKeepCatchConfig>(options).max_episode_steps, true,
                       {"jaco-catch"});
 }
 std::unique_ptr<env::ComplexEnv> MakeJacoKeepCatch(const TaskOptions& options) {

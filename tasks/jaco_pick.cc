@@ -18,6 +18,7 @@
 #include "tasks/jaco_pick_logic.h"
 #include "tasks/jaco_scripted_pick.h"
 #include "tasks/jaco_task.h"
+#include "tasks/task_config.h"
 
 namespace sb::tasks {
 
@@ -27,8 +28,7 @@ constexpr int kVersion = 2;
 
 template <class Config>
 Config Resolve(const TaskOptions& options, const char* task) {
-  Config c;
-  env::ApplyOverrides(options.overrides, &c);
+  Config c = ConfigFrom<Config>(options);
   if (c.hold_duration < 1)
     throw InputError(std::string(task) + ": hold_duration " + std::to_string(c.hold_duration) +
                      " must be positive");
@@ -47,6 +47,18 @@ JacoPickConfig ResolvePick(const TaskOptions& options) {
   return c;
 }
 
+// A Pick or KeepPick config's pick, hold, guide and success terms (box_time_limit: the pick's).
+template <class Config>
+PickRewardConfig PickRewardsOf(const Config& c) {
+  PickRewardConfig r;
+  r.pick_reward = c.pick_reward;
+  r.hold_reward = c.hold_reward;
+  r.guide_reward = c.guide_reward;
+  r.success_reward = c.success_reward;
+  r.hold_duration = c.hold_duration;
+  return r;
+}
+
 class JacoPick final : public JacoTask<env::Env> {
  public:
   explicit JacoPick(const TaskOptions& options)
@@ -54,11 +66,7 @@ class JacoPick final : public JacoTask<env::Env> {
                  options.randomize),
         config_(ResolvePick(options)),
         kinematics_(world_.sim().robot()) {
-    rewards_.pick_reward = config_.pick_reward;
-    rewards_.hold_reward = config_.hold_reward;
-    rewards_.guide_reward = config_.guide_reward;
-    rewards_.success_reward = config_.success_reward;
-    rewards_.hold_duration = config_.hold_duration;
+    rewards_ = PickRewardsOf(config_);
     Reset(0);
   }
 
@@ -122,11 +130,7 @@ class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
         config_(Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick")),
         dense_(options.dense_reward),
         pick_done_(HoldCompletion::kPick, config_.hold_duration) {
-    rewards_.pick_reward = config_.pick_reward;
-    rewards_.hold_reward = config_.hold_reward;
-    rewards_.guide_reward = config_.guide_reward;
-    rewards_.success_reward = config_.success_reward;
-    rewards_.hold_duration = config_.hold_duration;
+    rewards_ = PickRewardsOf(config_);
     rewards_.box_time_limit = config_.box_time_limit;
     Reset(0);
   }

@@ -18,6 +18,8 @@
 #include "env/config.h"
 #include "tasks/jaco_completion.h"
 #include "tasks/jaco_task.h"
+#include "tasks/jaco_toss_phase.h"
+#include "tasks/task_config.h"
 
 namespace sb::tasks {
 
@@ -27,18 +29,11 @@ constexpr int kVersion = 2;
 const Eigen::Vector2d kTossSpot(0.4, 0.3);  // m, the ball's nominal start in x, y
 
 JacoServeConfig ResolveConfig(const TaskOptions& options) {
-  JacoServeConfig c;
-  env::ApplyOverrides(options.overrides, &c);
+  JacoServeConfig c = ConfigFrom<JacoServeConfig>(options);
   if (!(c.release_height < c.max_height))
     throw InputError("jaco-serve: release_height " + std::to_string(c.release_height) +
                      " must be below max_height " + std::to_string(c.max_height));
   return c;
-}
-
-physics::Pose At(const Eigen::Vector3d& p) {
-  physics::Pose X;
-  X.p = p;
-  return X;
 }
 
 class JacoServe final : public JacoTask<env::ComplexEnv> {
@@ -60,7 +55,7 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
     return env::DescribeConfig(config_);
   }
   int NextPrimitive(const Eigen::VectorXd& obs, int prev) override {
-    return ServeNextPrimitive(released_);
+    return ServeNextPrimitive(toss_.released());
   }
   bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
     SB_CHECK(p == kServeToss || p == kServeHit,
@@ -82,12 +77,10 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
     world_.sim().SetStaticPose(world_.release_point(), At({0.1, 0.1, c.release_height}));
     world_.sim().SetStaticPose(world_.max_point(), At({0.1, 0.1, c.max_height}));
     world_.sim().SetStaticPose(world_.target(), At({0.4, 2.0, c.target_height}));
-    picked_ = released_ = falling_ = success_toss_ = hit_box_ = hit_target_ = false;
+    success_toss_ = hit_box_ = hit_target_ = false;
     // why: the reference computes prev_d from the previous episode's boxtop (tasks.md 9.9);
     // that would carry state across episodes, so this uses the current one
-    boxtop_ = q.segment<3>(9) + Eigen::Vector3d(0, 0, kBallRadius);
-    prev_d_ = (world_.HandPos() - boxtop_).norm();
-    pick_height_ = max_h_ = 0.0;
+    toss_.Reset(q.segment<3>(9) + Eigen::Vector3d(0, 0, kBallRadius), world_.HandPos());
     min_dist_target_ = 5.0;
     return true;  // no random steps
   }
@@ -102,54 +95,29 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
     const bool in_air = z > kBallRadius + 0.03, on_ground = z < kBallRadius + 0.03;
     const bool in_hand = d < 0.10, hit = d < 0.12;
     const double x_vel = (ball.x() - x_before) / kJacoDt;
-    double guide = 0, pick = 0, release = 0, up = 0, stable = 0, hit_term = 0, x_vel_term = 0,
-           target_term = 0, success_term = 0, toss_term = 0;
-    bool done = false, success = false;
+    double stable = 0, hit_term = 0, x_vel_term = 0, target_term = 0, success_term = 0,
+           toss_term = 0;
+    bool success = false;
 
-    // toss phase: guide, pick, fail, release (as jaco-toss)
-    const double d_top = (world_.HandPos() - boxtop_).norm();
-    if (!picked_ && !(in_hand && in_air)) {
-      guide = c.guide_reward * (prev_d_ - d_top);
-      prev_d_ = d_top;
-    }
-    if (in_hand && !released_ && pick_height_ < std::min(z, c.release_height)) {
-      pick = c.pick_reward * (std::min(z, c.release_height) - pick_height_);
-      picked_ = true;
-      pick_height_ = z;
-    }
-    if (picked_ && !in_hand && !in_air) done = true;
-    if (!released_ && z > c.release_height) {
-      if (in_hand) {
-        done = true;  // carried above the release height
-      } else {
-        release = c.release_reward;
-        released_ = true;
-      }
-    }
+    // toss phase: guide, pick, failures, release, apex (as jaco-toss)
+    BallState b;
+    b.z = z;
+    b.in_hand = in_hand;
+    b.in_air = in_air;
+    b.d_top = (world_.HandPos() - toss_.ball_top()).norm();
+    const TossTerms t = toss_.Step(c, b);
+    bool done = t.done;
+    const bool falling = toss_.falling();
     const double l1 = std::abs(ball.x() - kTossSpot.x()) + std::abs(ball.y() - kTossSpot.y());
-    if (picked_ && !hit_box_) stable = -c.pos_stable_reward * (l1 - 0.5);
-    // apex
-    if (released_ && !falling_) {
-      if (max_h_ < z) {
-        max_h_ = z;
-      } else {
-        up = c.up_reward * (1.0 - std::abs(c.max_height - z) / c.max_height);
-        if (std::abs(z - c.max_height) < 0.1) {
-          up += c.up_reward;
-          falling_ = true;
-        } else {
-          done = true;
-        }
-      }
-    }
+    if (toss_.picked() && !hit_box_) stable = -c.pos_stable_reward * (l1 - 0.5);
     // a good toss: re-checked until it holds or the ball is touched
-    if (falling_ && !hit_box_ && !success_toss_ && (z < 0.9 || hit)) {
+    if (falling && !hit_box_ && !success_toss_ && (z < 0.9 || hit)) {
       success_toss_ =
           std::abs(ball.x() - kTossSpot.x()) < 0.1 && std::abs(ball.y() - kTossSpot.y()) < 0.1;
       if (success_toss_) toss_term = c.success_toss_reward;
     }
     // hit phase (as jaco-hit)
-    if (falling_ && hit && !hit_box_) {
+    if (falling && hit && !hit_box_) {
       hit_term = c.hit_reward * (1.0 - std::abs(z - c.hit_height));
       if (std::abs(z - c.hit_height) < c.hit_threshold) {
         hit_box_ = true;
@@ -176,10 +144,10 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
 
     if (dense_)
       out->terms = {{"ctrl", world_.ControlPenalty(a, c.ctrl_reward)},
-                    {"guide", guide},
-                    {"pick", pick},
-                    {"release", release},
-                    {"up", up},
+                    {"guide", t.guide},
+                    {"pick", t.pick},
+                    {"release", t.release},
+                    {"up", t.up},
                     {"pos_stable", stable},
                     {"hit", hit_term},
                     {"x_vel", x_vel_term},
@@ -195,9 +163,9 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
 
   JacoServeConfig config_;
   bool dense_;
-  Eigen::Vector3d boxtop_ = Eigen::Vector3d::Zero();  // the ball's initial top, fixed
-  double prev_d_ = 0, pick_height_ = 0, max_h_ = 0, min_dist_target_ = 5.0;
-  bool picked_ = false, released_ = false, falling_ = false, success_toss_ = false;
+  TossPhase toss_;
+  double min_dist_target_ = 5.0;
+  bool success_toss_ = false;
   bool hit_box_ = false, hit_target_ = false;
 };
 

@@ -13,6 +13,8 @@
 
 #include "env/config.h"
 #include "tasks/jaco_task.h"
+#include "tasks/jaco_toss_phase.h"
+#include "tasks/task_config.h"
 
 namespace sb::tasks {
 
@@ -20,24 +22,11 @@ namespace {
 
 constexpr int kVersion = 2;
 
-template <class Config>
-Config Resolve(const TaskOptions& options) {
-  Config c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
-}
-
-physics::Pose At(const Eigen::Vector3d& p) {
-  physics::Pose X;
-  X.p = p;
-  return X;
-}
-
 class JacoToss final : public JacoTask<env::Env> {
  public:
   explicit JacoToss(const TaskOptions& options)
       : JacoTask(JacoTossSpec(options), JacoScene(JacoXml::kToss), false, options.randomize),
-        config_(Resolve<JacoTossConfig>(options)) {
+        config_(ConfigFrom<JacoTossConfig>(options)) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
@@ -58,10 +47,7 @@ class JacoToss final : public JacoTask<env::Env> {
     q[11] = kBallRadius;
     for (int i = 9; i < 12; ++i) v[i] += Uniform(-config_.init_randomness, config_.init_randomness);
     world_.SetState(q, v);
-    boxtop_ = q.segment<3>(9) + Eigen::Vector3d(0, 0, kBallRadius);
-    prev_d_ = (world_.HandPos() - boxtop_).norm();
-    picked_ = released_ = falling_ = false;
-    pick_height_ = max_h_ = 0.0;
+    toss_.Reset(q.segment<3>(9) + Eigen::Vector3d(0, 0, kBallRadius), world_.HandPos());
     return true;
   }
 
@@ -70,53 +56,26 @@ class JacoToss final : public JacoTask<env::Env> {
     const JacoTossConfig& c = config_;
     const Eigen::Vector3d ball = world_.ObjectPos();
     const double z = ball.z();
-    const bool in_air = z > kBallRadius + 0.03, in_hand = (ball - world_.HandPos()).norm() < 0.10;
-    const double d_top = (world_.HandPos() - boxtop_).norm();
-    double guide = 0, pick = 0, release = 0, up = 0, stable = 0, success_term = 0;
-    bool done = false, success = false;
-    if (!picked_ && !(in_hand && in_air)) {
-      guide = c.guide_reward * (prev_d_ - d_top);
-      prev_d_ = d_top;
-    }
-    if (in_hand && !released_ && pick_height_ < std::min(z, c.release_height)) {
-      pick = c.pick_reward * (std::min(z, c.release_height) - pick_height_);
-      picked_ = true;
-      pick_height_ = z;
-    }
-    if (picked_ && !in_hand && !in_air) done = true;
-    if (!released_ && z > c.release_height) {
-      if (in_hand) {
-        done = true;
-      } else {
-        release = c.release_reward;
-        released_ = true;
-      }
-    }
-    if (picked_)
+    BallState b;
+    b.z = z;
+    b.in_air = z > kBallRadius + 0.03;
+    b.in_hand = (ball - world_.HandPos()).norm() < 0.10;
+    b.d_top = (world_.HandPos() - toss_.ball_top()).norm();
+    const TossTerms t = toss_.Step(c, b);
+    bool done = t.done, success = false;
+    double stable = 0, success_term = 0;
+    if (toss_.picked())
       stable = -c.pos_stable_reward * (std::abs(ball.x() - 0.4) + std::abs(ball.y() - 0.3) - 0.5);
-    if (released_) {
-      if (max_h_ < z) {
-        max_h_ = z;
-      } else if (!falling_) {
-        up = c.up_reward * (1.0 - std::abs(c.max_height - z) / c.max_height);
-        if (std::abs(z - c.max_height) < 0.1) {
-          up += c.up_reward;
-          falling_ = true;
-        } else {
-          done = true;
-        }
-      }
-    }
-    if (falling_ && z < c.release_height) {
+    if (toss_.falling() && z < c.release_height) {
       done = true;
       success = std::abs(ball.x() - 0.4) < 0.1 && std::abs(ball.y() - 0.3) < 0.1;
       if (success) success_term = c.success_reward;
     }
     out->terms = {{"ctrl", world_.ControlPenalty(a, c.ctrl_reward)},
-                  {"guide", guide},
-                  {"pick", pick},
-                  {"release", release},
-                  {"up", up},
+                  {"guide", t.guide},
+                  {"pick", t.pick},
+                  {"release", t.release},
+                  {"up", t.up},
                   {"pos_stable", stable},
                   {"success_bonus", success_term}};
     out->success = success;
@@ -124,16 +83,14 @@ class JacoToss final : public JacoTask<env::Env> {
   }
 
   JacoTossConfig config_;
-  Eigen::Vector3d boxtop_ = Eigen::Vector3d::Zero();  // the ball's initial top, fixed
-  double prev_d_ = 0, pick_height_ = 0, max_h_ = 0;
-  bool picked_ = false, released_ = false, falling_ = false;
+  TossPhase toss_;
 };
 
 class JacoHit final : public JacoTask<env::Env> {
  public:
   explicit JacoHit(const TaskOptions& options)
       : JacoTask(JacoHitSpec(options), JacoScene(JacoXml::kHit), false, options.randomize),
-        config_(Resolve<JacoHitConfig>(options)) {
+        config_(ConfigFrom<JacoHitConfig>(options)) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
@@ -210,14 +167,14 @@ class JacoHit final : public JacoTask<env::Env> {
 }  // namespace
 
 env::EnvSpec JacoTossSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-toss", kVersion, Resolve<JacoTossConfig>(options).max_episode_steps,
+  return MakeJacoSpec("jaco-toss", kVersion, ConfigFrom<JacoTossConfig>(options).max_episode_steps,
                       false);
 }
 std::unique_ptr<env::Env> MakeJacoToss(const TaskOptions& options) {
   return std::make_unique<JacoToss>(options);
 }
 env::EnvSpec JacoHitSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-hit", kVersion, Resolve<JacoHitConfig>(options).max_episode_steps,
+  return MakeJacoSpec("jaco-hit", kVersion, ConfigFrom<JacoHitConfig>(options).max_episode_steps,
                       false);
 }
 std::unique_ptr<env::Env> MakeJacoHit(const TaskOptions& options) {

@@ -5,7 +5,7 @@ namespace sb::tasks {
 
 env::EnvSpec WalkerBackwardSpec(const TaskOptions& options) {
   return MakeWalkerSpec("walker-backward", internal::kLocomotionVersion,
-                        internal::ResolveLocomotionConfig(options).max_episode_steps);
+                        ConfigFrom<WalkerForwardConfig>(options).max_episode_steps);
 }
 
 std::unique_ptr<env::Env> MakeWalkerBackward(const TaskOptions& options) {

@@ -8,6 +8,7 @@
 #include "tasks/walker_balance.h"
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_task.h"
 
 namespace sb::tasks {
@@ -16,17 +17,11 @@ namespace {
 
 constexpr int kVersion = 3;
 
-WalkerBalanceConfig ResolveConfig(const TaskOptions& options) {
-  WalkerBalanceConfig c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
-}
-
 class WalkerBalance final : public WalkerTask<env::Env> {
  public:
   explicit WalkerBalance(const TaskOptions& options)
       : WalkerTask(WalkerBalanceSpec(options), WalkerSceneSpec{}, options.randomize),
-        config_(ResolveConfig(options)) {
+        config_(ConfigFrom<WalkerBalanceConfig>(options)) {
     Reset(0);
   }
 
@@ -79,7 +74,8 @@ class WalkerBalance final : public WalkerTask<env::Env> {
 }  // namespace
 
 env::EnvSpec WalkerBalanceSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-balance", kVersion, ResolveConfig(options).max_episode_steps);
+  return MakeWalkerSpec("walker-balance", kVersion,
+                        ConfigFrom<WalkerBalanceConfig>(options).max_episode_steps);
 }
 std::unique_ptr<env::Env> MakeWalkerBalance(const TaskOptions& options) {
   return std::make_unique<WalkerBalance>(options);

@@ -6,6 +6,7 @@
 #include "tasks/walker_crawl.h"
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_task.h"
 
 namespace sb::tasks {
@@ -13,12 +14,6 @@ namespace sb::tasks {
 namespace {
 
 constexpr int kVersion = 3;
-
-WalkerCrawlConfig ResolveConfig(const TaskOptions& options) {
-  WalkerCrawlConfig c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
-}
 
 WalkerSceneSpec Scene() {
   WalkerSceneSpec s;
@@ -30,7 +25,7 @@ class WalkerCrawl final : public WalkerTask<env::Env> {
  public:
   explicit WalkerCrawl(const TaskOptions& options)
       : WalkerTask(WalkerCrawlSpec(options), Scene(), options.randomize),
-        config_(ResolveConfig(options)) {
+        config_(ConfigFrom<WalkerCrawlConfig>(options)) {
     Reset(0);
   }
 
@@ -55,8 +50,7 @@ class WalkerCrawl final : public WalkerTask<env::Env> {
     const WalkerFrames before = world_.Frames();
     if (!RunSimulation(a, out)) return;
     const WalkerFrames after = world_.Frames();
-    world_.ClearWrenches();
-    MaybeDisturb(config_.prob_apply_force, config_.apply_force);
+    RedrawPush(config_);
 
     const WalkerMotion m = ComputeMotion(before, after);
     double collision = 0.0;
@@ -83,7 +77,8 @@ class WalkerCrawl final : public WalkerTask<env::Env> {
 }  // namespace
 
 env::EnvSpec WalkerCrawlSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-crawl", kVersion, ResolveConfig(options).max_episode_steps);
+  return MakeWalkerSpec("walker-crawl", kVersion,
+                        ConfigFrom<WalkerCrawlConfig>(options).max_episode_steps);
 }
 std::unique_ptr<env::Env> MakeWalkerCrawl(const TaskOptions& options) {
   return std::make_unique<WalkerCrawl>(options);

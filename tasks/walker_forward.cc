@@ -5,7 +5,7 @@ namespace sb::tasks {
 
 env::EnvSpec WalkerForwardSpec(const TaskOptions& options) {
   return MakeWalkerSpec("walker-forward", internal::kLocomotionVersion,
-                        internal::ResolveLocomotionConfig(options).max_episode_steps);
+                        ConfigFrom<WalkerForwardConfig>(options).max_episode_steps);
 }
 
 std::unique_ptr<env::Env> MakeWalkerForward(const TaskOptions& options) {

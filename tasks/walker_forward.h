@@ -4,39 +4,26 @@
 
 #include "env/env.h"
 #include "tasks/task.h"
+#include "tasks/walker_config.h"
 
 namespace sb::tasks {
 
-struct WalkerForwardConfig {
-  double x_vel_reward = 1.0;      // weight of vclip(v) (per m/s)
-  double alive_reward = 1.0;      // per step
-  double angle_reward = 0.1;      // weight of cos(pitch)
-  double foot_reward = 0.01;      // weight of the ankle angular speed penalty (per rad/s)
-  double height_reward = 1.0;     // weight of -|1.1 - delta_h| (per m)
-  double ctrl_reward = 1e-3;      // weight of -sum(a^2)
-  double x_vel_limit = 3.0;       // m/s, peak of vclip
-  double apply_force = 100.0;     // N and N*m, bound of each random wrench component
-  double prob_apply_force = 0.2;  // per step
-  int random_steps = 5;           // random-action steps at reset
-  double init_randomness = 0.01;  // U(+-r) on qpos and qvel at reset
-  double min_height = 0.8;        // m, terminated below
-  int max_episode_steps = 1000;
+struct WalkerForwardConfig : WalkerConfigBase {
+  double height_reward = 1.0;  // weight of -|1.1 - delta_h| (per m)
+  double x_vel_limit = 3.0;    // m/s, peak of vclip
+  int random_steps = 5;        // random-action steps at reset
+
+  WalkerForwardConfig() { x_vel_reward = 1.0; }
 
   template <class V>
   void Visit(V& v) {
-    v("x_vel_reward", x_vel_reward, "weight of vclip(v), per m/s");
-    v("alive_reward", alive_reward, "reward per step");
-    v("angle_reward", angle_reward, "weight of cos(pitch)");
-    v("foot_reward", foot_reward, "weight of -(|ankle rates|), per rad/s");
+    VisitRunning(v);
     v("height_reward", height_reward, "weight of -|1.1 - delta_h|, per m");
-    v("ctrl_reward", ctrl_reward, "weight of -sum(a^2) on the raw action");
+    VisitCtrl(v);
     v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
-    v("apply_force", apply_force, "N | N*m, bound of each random wrench component");
-    v("prob_apply_force", prob_apply_force, "probability of a random wrench per step");
+    VisitPushes(v);
     v("random_steps", random_steps, "random-action steps at reset");
-    v("init_randomness", init_randomness, "U(+-r) noise on qpos and qvel at reset");
-    v("min_height", min_height, "m, terminated when the torso is below");
-    v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+    VisitReset(v);
   }
 };
 using WalkerBackwardConfig = WalkerForwardConfig;

@@ -8,7 +8,9 @@
 #include "tasks/walker_hurdle.h"
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_completion.h"
+#include "tasks/walker_obstacle_line.h"
 #include "tasks/walker_obstacles.h"
 #include "tasks/walker_task.h"
 
@@ -30,8 +32,7 @@ constexpr double kSentinelX = 1000.0;       // m, the entry after the last curb
 constexpr double kSentinelHalfSize = 1.0;   // m
 
 WalkerHurdleConfig ResolveConfig(const TaskOptions& options) {
-  WalkerHurdleConfig c;
-  env::ApplyOverrides(options.overrides, &c);
+  WalkerHurdleConfig c = ConfigFrom<WalkerHurdleConfig>(options);
   if (c.max_success < 1 || c.max_success > 5)
     throw InputError("walker-hurdle: max_success " + std::to_string(c.max_success) +
                      " outside [1, 5] (five curbs)");
@@ -50,18 +51,10 @@ WalkerSceneSpec Scene(const WalkerHurdleConfig& c) {
   return s;
 }
 
-class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
+class WalkerHurdle final : public ObstacleLineTask<WalkerHurdleConfig> {
  public:
   explicit WalkerHurdle(const TaskOptions& options)
       : WalkerHurdle(options, ResolveConfig(options)) {}
-
-  std::vector<std::string> RewardTermNames() const override {
-    if (!dense_) return {"subgoal"};
-    return ObstacleDenseTermNames();
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
-  }
 
   // The rule reads the task's own state, not its arguments, and changes it: the curb stage
   // catches up with the walker and the last decided stage is kept (env::ComplexEnv).
@@ -82,15 +75,9 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
  private:
   // The configuration is resolved (and validated) once, by the public constructor.
   WalkerHurdle(const TaskOptions& options, const WalkerHurdleConfig& config)
-      : WalkerTask(SpecOf(config), Scene(config), options.randomize),
-        config_(config),
-        dense_(options.dense_reward) {
+      : ObstacleLineTask(SpecOf(config), Scene(config), options, config) {
     Reset(0);
   }
-
-  // Advances the curb stage if the walker is past the current curb, as the reference refreshes
-  // its curb observation before each meta-policy decision.
-  void AdvanceStageToWalker() { track_.Update(world_.Frames().x_agent()); }
 
   bool DoReset() override {
     std::vector<Obstacle> curbs;
@@ -105,62 +92,26 @@ class WalkerHurdle final : public WalkerTask<env::ComplexEnv> {
     rules.detect_dist = config_.curb_detect_dist;
     rules.detect_inclusive = true;
     rules.curb_pass_margin = config_.success_dist_after_curb;
-    track_ = ObstacleTrack(std::move(curbs), WalkerWorld::kNumCurbs, rules);
-    passes_.Reset();
-    meta_stage_ = -1;
-    AddCommonNoise(config_.init_randomness);
+    StartLine(ObstacleTrack(std::move(curbs), WalkerWorld::kNumCurbs, rules));
     return true;
   }
 
-  void WriteExtraObservation(Eigen::Ref<Eigen::VectorXd> extra) const override {
-    extra = track_.Observe(world_.Frames().x_agent());
-  }
-
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
-    passes_.Tick();
-    const WalkerFrames before = world_.Frames();
-    track_.Update(before.x_agent());
-    const int stage_before = track_.stage();
-    if (!RunSimulation(a, out)) return;
-    const WalkerFrames after = world_.Frames();
-    track_.Update(after.x_agent());
-    const int stage_after = track_.stage();
-    world_.ClearWrenches();
-    MaybeDisturb(config_.prob_apply_force, config_.apply_force);
-
-    const WalkerMotion m = ComputeMotion(before, after, config_.y_vel_limit);
-    const PassLog::Pass passed =
-        passes_.Record(stage_before, stage_after, WalkerWorld::kNumCurbs, after.x, kWalkerDt,
-                       config_.min_interval_speed, config_.max_success);
-    bool terminated = passed.terminates;
-    double pass = passed.passed ? config_.pass_reward : 0.0, jump = 0.0;
-    double collision = 0.0;
-    if (world_.TouchesAny(world_.curbs())) {
-      collision = -config_.collision_penalty;
-      if (config_.done_when_collide) terminated = true;
-    }
+    LineStep s;
+    if (!StepAlongLine(a, out, &s)) return;
+    bool terminated = s.passed.terminates;
+    double pass = s.passed.passed ? config_.pass_reward : 0.0, jump = 0.0;
+    const double collision = Collision(world_.TouchesAny(world_.curbs()), &terminated);
     for (const Obstacle& o : track_.obstacles())
-      AddCurbCrossingBonus(o.x, kCurbHalfThickness, before.foot_x(), after.foot_x(), before.x,
-                           after.x, m.y_vel, config_.pass_reward, config_.jump_reward, &pass,
+      AddCurbCrossingBonus(o.x, kCurbHalfThickness, s.before.foot_x(), s.after.foot_x(), s.before.x,
+                           s.after.x, s.m.y_vel, config_.pass_reward, config_.jump_reward, &pass,
                            &jump);
-    if (m.height < config_.min_height) terminated = true;
-
-    out->terms =
-        dense_ ? ObstacleDenseTerms(ObstacleWeightsOf(config_), ActionSquaredNorm(a), m.v, m.nz,
-                                    m.foot_vel,
-                                    -config_.height_reward * std::abs(kTargetDeltaH - m.delta_h),
-                                    pass, collision, jump)
-               : env::RewardTerms{{"subgoal", passed.passed ? 1.0 : 0.0}};
-    out->success = passed.passed;
-    out->terminated = terminated;
+    if (s.m.height < config_.min_height) terminated = true;
+    const double height = -config_.height_reward * std::abs(kTargetDeltaH - s.m.delta_h);
+    Finish(a, s, height, pass, collision, jump, terminated, out);
   }
 
-  WalkerHurdleConfig config_;
-  bool dense_;
-  ObstacleTrack track_;
   ObstacleCompletion jump_done_;
-  PassLog passes_;
-  int meta_stage_ = -1;
 };
 
 }  // namespace

@@ -5,19 +5,15 @@
 
 #include "env/env.h"
 #include "tasks/task.h"
+#include "tasks/walker_config.h"
 
 namespace sb::tasks {
 
-struct WalkerHurdleConfig {
-  double x_vel_reward = 2.0;             // weight of vclip(v) (per m/s)
-  double alive_reward = 1.0;             // per step
-  double angle_reward = 0.1;             // weight of cos(pitch)
-  double foot_reward = 0.01;             // weight of the ankle angular speed penalty (per rad/s)
+struct WalkerHurdleConfig : WalkerConfigBase {
   double height_reward = 2.0;            // weight of -|1.1 - delta_h| (per m)
   double jump_reward = 100.0;            // per m/s of vertical torso speed at a torso crossing
   double pass_reward = 200.0;            // per curb passed; k/3 of it per foot crossing
   double collision_penalty = 10.0;       // on a curb contact
-  double ctrl_reward = 1e-3;             // weight of -sum(a^2)
   double x_vel_limit = 3.0;              // m/s, peak of vclip
   double y_vel_limit = 2.0;              // m/s, clip of the vertical torso speed
   double first_curb_x = 8.0;             // m, nominal centre of curb 1
@@ -29,23 +25,21 @@ struct WalkerHurdleConfig {
   double min_interval_speed = 2.0;       // m/s mean speed between passes; slower ends (0 disables)
   bool done_when_collide = true;         // a curb contact terminates
   int max_success = 5;                   // curbs that end the episode
-  double apply_force = 0.0;              // never applied (p = 0)
-  double prob_apply_force = 0.0;
-  double init_randomness = 0.01;  // U(+-r) on qpos and qvel at reset
-  double min_height = 0.8;        // m, terminated below
-  int max_episode_steps = 5000;
+
+  WalkerHurdleConfig() {
+    apply_force = 0.0;  // never applied (p = 0)
+    prob_apply_force = 0.0;
+    max_episode_steps = 5000;
+  }
 
   template <class V>
   void Visit(V& v) {
-    v("x_vel_reward", x_vel_reward, "weight of vclip(v), per m/s");
-    v("alive_reward", alive_reward, "reward per step");
-    v("angle_reward", angle_reward, "weight of cos(pitch)");
-    v("foot_reward", foot_reward, "weight of -(|ankle rates|), per rad/s");
+    VisitRunning(v);
     v("height_reward", height_reward, "weight of -|1.1 - delta_h|, per m");
     v("jump_reward", jump_reward, "per m/s of vertical torso speed at each torso crossing");
     v("pass_reward", pass_reward, "per curb passed; k/3 of it per foot crossing");
     v("collision_penalty", collision_penalty, "on a curb contact");
-    v("ctrl_reward", ctrl_reward, "weight of -sum(a^2) on the raw action");
+    VisitCtrl(v);
     v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
     v("y_vel_limit", y_vel_limit, "m/s, clip of the vertical torso speed");
     v("first_curb_x", first_curb_x, "m, nominal centre of curb 1");
@@ -57,11 +51,8 @@ struct WalkerHurdleConfig {
     v("min_interval_speed", min_interval_speed, "m/s, mean speed between passes (0 disables)");
     v("done_when_collide", done_when_collide, "a curb contact terminates");
     v("max_success", max_success, "curbs that end the episode");
-    v("apply_force", apply_force, "N | N*m, bound of each random wrench component");
-    v("prob_apply_force", prob_apply_force, "probability of a random wrench per step");
-    v("init_randomness", init_randomness, "U(+-r) noise on qpos and qvel at reset");
-    v("min_height", min_height, "m, terminated when the torso is below");
-    v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+    VisitPushes(v);
+    VisitReset(v);
   }
 };
 

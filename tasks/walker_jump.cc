@@ -8,6 +8,7 @@
 #include "tasks/walker_jump.h"
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_obstacles.h"
 #include "tasks/walker_task.h"
 
@@ -17,12 +18,6 @@ namespace {
 
 constexpr int kVersion = 3;
 constexpr double kCurbHalfThickness = 0.1;  // m
-
-WalkerJumpConfig ResolveConfig(const TaskOptions& options) {
-  WalkerJumpConfig c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
-}
 
 WalkerSceneSpec Scene(const WalkerJumpConfig& c) {
   WalkerSceneSpec s;
@@ -34,8 +29,9 @@ WalkerSceneSpec Scene(const WalkerJumpConfig& c) {
 class WalkerJump final : public WalkerTask<env::Env> {
  public:
   explicit WalkerJump(const TaskOptions& options)
-      : WalkerTask(WalkerJumpSpec(options), Scene(ResolveConfig(options)), options.randomize),
-        config_(ResolveConfig(options)) {
+      : WalkerTask(WalkerJumpSpec(options), Scene(ConfigFrom<WalkerJumpConfig>(options)),
+                   options.randomize),
+        config_(ConfigFrom<WalkerJumpConfig>(options)) {
     Reset(0);
   }
 
@@ -78,8 +74,7 @@ class WalkerJump final : public WalkerTask<env::Env> {
     if (!RunSimulation(a, out)) return;
     const WalkerFrames after = world_.Frames();
     const int stage_after = Stage(after.x_agent());
-    world_.ClearWrenches();
-    MaybeDisturb(config_.prob_apply_force, config_.apply_force);
+    RedrawPush(config_);
 
     const WalkerMotion m = ComputeMotion(before, after, config_.y_vel_limit);
     // the one-off pass bonus
@@ -122,8 +117,8 @@ class WalkerJump final : public WalkerTask<env::Env> {
 }  // namespace
 
 env::EnvSpec WalkerJumpSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-jump", kVersion, ResolveConfig(options).max_episode_steps,
-                        {{"curb", 2}});
+  return MakeWalkerSpec("walker-jump", kVersion,
+                        ConfigFrom<WalkerJumpConfig>(options).max_episode_steps, {{"curb", 2}});
 }
 std::unique_ptr<env::Env> MakeWalkerJump(const TaskOptions& options) {
   return std::make_unique<WalkerJump>(options);

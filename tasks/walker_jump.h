@@ -4,20 +4,16 @@
 
 #include "env/env.h"
 #include "tasks/task.h"
+#include "tasks/walker_config.h"
 
 namespace sb::tasks {
 
-struct WalkerJumpConfig {
-  double x_vel_reward = 2.0;        // weight of vclip(v) (per m/s)
-  double alive_reward = 1.0;        // per step
-  double angle_reward = 0.1;        // weight of cos(pitch)
-  double foot_reward = 0.01;        // weight of the ankle angular speed penalty (per rad/s)
+struct WalkerJumpConfig : WalkerConfigBase {
   double height_reward = 2.0;       // weight of -|1.1 - delta_h| (per m)
   double jump_reward = 100.0;       // per m/s of clipped vertical torso speed at a torso crossing
   double pass_reward = 200.0;       // once for passing the curb; k/3 of it per foot crossing
   double success_reward = 100.0;    // on reaching x_agent > success_x
   double collision_penalty = 10.0;  // on a curb contact
-  double ctrl_reward = 1e-3;        // weight of -sum(a^2)
   double x_vel_limit = 3.0;         // m/s, peak of vclip
   double y_vel_limit = 2.0;         // m/s, clip of the vertical torso speed
   double success_dist_after_curb = 1.5;  // m past the curb's back face for the pass stage
@@ -27,25 +23,17 @@ struct WalkerJumpConfig {
   double curb_detect_dist = 5.0;         // m, curb observed when its front is this close
   double success_x = 15.0;               // m, x_agent beyond which the episode succeeds
   bool done_when_collide = true;         // a curb contact terminates
-  double apply_force = 100.0;            // N and N*m, bound of each random wrench component
-  double prob_apply_force = 0.2;         // per step
   int random_steps = 5;                  // random-action steps at reset
-  double init_randomness = 0.01;         // U(+-r) on qpos and qvel at reset
-  double min_height = 0.8;               // m, terminated below
-  int max_episode_steps = 1000;
 
   template <class V>
   void Visit(V& v) {
-    v("x_vel_reward", x_vel_reward, "weight of vclip(v), per m/s");
-    v("alive_reward", alive_reward, "reward per step");
-    v("angle_reward", angle_reward, "weight of cos(pitch)");
-    v("foot_reward", foot_reward, "weight of -(|ankle rates|), per rad/s");
+    VisitRunning(v);
     v("height_reward", height_reward, "weight of -|1.1 - delta_h|, per m");
     v("jump_reward", jump_reward, "per m/s of vertical torso speed at each torso crossing");
     v("pass_reward", pass_reward, "once for passing; k/3 of it per foot crossing");
     v("success_reward", success_reward, "on reaching success_x");
     v("collision_penalty", collision_penalty, "on a curb contact");
-    v("ctrl_reward", ctrl_reward, "weight of -sum(a^2) on the raw action");
+    VisitCtrl(v);
     v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
     v("y_vel_limit", y_vel_limit, "m/s, clip of the vertical torso speed");
     v("success_dist_after_curb", success_dist_after_curb, "m past the back face to pass");
@@ -55,12 +43,9 @@ struct WalkerJumpConfig {
     v("curb_detect_dist", curb_detect_dist, "m, detection range of the curb observation");
     v("success_x", success_x, "m, success when x_agent exceeds it");
     v("done_when_collide", done_when_collide, "a curb contact terminates");
-    v("apply_force", apply_force, "N | N*m, bound of each random wrench component");
-    v("prob_apply_force", prob_apply_force, "probability of a random wrench per step");
+    VisitPushes(v);
     v("random_steps", random_steps, "random-action steps at reset");
-    v("init_randomness", init_randomness, "U(+-r) noise on qpos and qvel at reset");
-    v("min_height", min_height, "m, terminated when the torso is below");
-    v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+    VisitReset(v);
   }
 };
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_forward.h"
 #include "tasks/walker_task.h"
 
@@ -13,19 +14,13 @@ namespace sb::tasks::internal {
 
 inline constexpr int kLocomotionVersion = 3;
 
-inline WalkerForwardConfig ResolveLocomotionConfig(const TaskOptions& options) {
-  WalkerForwardConfig c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
-}
-
 class WalkerLocomotion final : public WalkerTask<env::Env> {
  public:
   WalkerLocomotion(const std::string& name, double direction, const TaskOptions& options)
       : WalkerTask(MakeWalkerSpec(name, kLocomotionVersion,
-                                  ResolveLocomotionConfig(options).max_episode_steps),
+                                  ConfigFrom<WalkerForwardConfig>(options).max_episode_steps),
                    WalkerSceneSpec{}, options.randomize),
-        config_(ResolveLocomotionConfig(options)),
+        config_(ConfigFrom<WalkerForwardConfig>(options)),
         direction_(direction) {
     Reset(0);
   }
@@ -49,9 +44,7 @@ class WalkerLocomotion final : public WalkerTask<env::Env> {
     const WalkerFrames before = world_.Frames();
     if (!RunSimulation(a, out)) return;
     const WalkerFrames after = world_.Frames();
-    // the wrench drawn now acts during the next step's simulation only
-    world_.ClearWrenches();
-    MaybeDisturb(config_.prob_apply_force, config_.apply_force);
+    RedrawPush(config_);
 
     const WalkerMotion m = ComputeMotion(before, after);
     const double v = direction_ * m.v;

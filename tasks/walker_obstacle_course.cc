@@ -9,7 +9,9 @@
 #include "tasks/walker_obstacle_course.h"
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_completion.h"
+#include "tasks/walker_obstacle_line.h"
 #include "tasks/walker_task.h"
 
 namespace sb::tasks {
@@ -39,8 +41,7 @@ constexpr double kSentinelX = 100.0;        // m, the entry after the last obsta
 constexpr double kSentinelHalfSize = 1.0;   // m
 
 WalkerObstacleCourseConfig ResolveConfig(const TaskOptions& options) {
-  WalkerObstacleCourseConfig c;
-  env::ApplyOverrides(options.overrides, &c);
+  WalkerObstacleCourseConfig c = ConfigFrom<WalkerObstacleCourseConfig>(options);
   if (c.max_success < 1 || c.max_success > kNumSlots)
     throw InputError("walker-obstacle-course: max_success " + std::to_string(c.max_success) +
                      " outside [1, 5] (five obstacles)");
@@ -60,18 +61,10 @@ WalkerSceneSpec Scene(const WalkerObstacleCourseConfig& c) {
   return s;
 }
 
-class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
+class WalkerObstacleCourse final : public ObstacleLineTask<WalkerObstacleCourseConfig> {
  public:
   explicit WalkerObstacleCourse(const TaskOptions& options)
       : WalkerObstacleCourse(options, ResolveConfig(options)) {}
-
-  std::vector<std::string> RewardTermNames() const override {
-    if (!dense_) return {"subgoal"};
-    return ObstacleDenseTermNames();
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
-  }
 
   // The rule reads the task's own state, not its arguments, and changes it: the obstacle stage
   // catches up with the walker and the last decided stage is kept (env::ComplexEnv).
@@ -94,15 +87,9 @@ class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
  private:
   // The configuration is resolved (and validated) once, by the public constructor.
   WalkerObstacleCourse(const TaskOptions& options, const WalkerObstacleCourseConfig& config)
-      : WalkerTask(SpecOf(config), Scene(config), options.randomize),
-        config_(config),
-        dense_(options.dense_reward) {
+      : ObstacleLineTask(SpecOf(config), Scene(config), options, config) {
     Reset(0);
   }
-
-  // Advances the obstacle stage if the walker is past the current obstacle, as the reference
-  // refreshes its obstacle observation before each meta-policy decision.
-  void AdvanceStageToWalker() { track_.Update(world_.Frames().x_agent()); }
 
   bool DoReset() override {
     // a random permutation (Fisher-Yates from raw engine bits), then the slot centres
@@ -132,15 +119,8 @@ class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
     rules.detect_inclusive = false;
     rules.curb_pass_margin = config_.success_dist_after_curb;
     rules.ceiling_pass_margin = config_.ceiling_pass_margin;
-    track_ = ObstacleTrack(std::move(obstacles), kNumSlots, rules);
-    passes_.Reset();
-    meta_stage_ = -1;
-    AddCommonNoise(config_.init_randomness);
+    StartLine(ObstacleTrack(std::move(obstacles), kNumSlots, rules));
     return true;
-  }
-
-  void WriteExtraObservation(Eigen::Ref<Eigen::VectorXd> extra) const override {
-    extra = track_.Observe(world_.Frames().x_agent());
   }
 
   bool NearCeiling(double x) const {
@@ -153,52 +133,26 @@ class WalkerObstacleCourse final : public WalkerTask<env::ComplexEnv> {
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
-    passes_.Tick();
-    const WalkerFrames before = world_.Frames();
-    track_.Update(before.x_agent());
-    const int stage_before = track_.stage();
-    if (!RunSimulation(a, out)) return;
-    const WalkerFrames after = world_.Frames();
-    track_.Update(after.x_agent());
-    const int stage_after = track_.stage();
-    world_.ClearWrenches();
-    MaybeDisturb(config_.prob_apply_force, config_.apply_force);
-
-    const WalkerMotion m = ComputeMotion(before, after, config_.y_vel_limit);
-    const PassLog::Pass passed =
-        passes_.Record(stage_before, stage_after, kNumSlots, after.x, kWalkerDt,
-                       config_.min_interval_speed, config_.max_success);
-    bool terminated = passed.terminates;
-    double pass = passed.passed ? config_.pass_reward : 0.0, jump = 0.0;
-    double collision = 0.0;
-    if (world_.TouchesAny(world_.curbs()) || world_.TouchesAny(world_.all_ceilings())) {
-      collision = -config_.collision_penalty;
-      if (config_.done_when_collide) terminated = true;
-    }
-    const bool near_ceiling = NearCeiling(after.x);
+    LineStep s;
+    if (!StepAlongLine(a, out, &s)) return;
+    bool terminated = s.passed.terminates;
+    double pass = s.passed.passed ? config_.pass_reward : 0.0, jump = 0.0;
+    const double collision = Collision(
+        world_.TouchesAny(world_.curbs()) || world_.TouchesAny(world_.all_ceilings()), &terminated);
+    const bool near_ceiling = NearCeiling(s.after.x);
     const double height =
-        near_ceiling ? -config_.height_reward * std::abs(kTargetDeltaH - m.delta_h) : 0.0;
+        near_ceiling ? -config_.height_reward * std::abs(kTargetDeltaH - s.m.delta_h) : 0.0;
     const Obstacle& current = track_.current();
     if (current.kind == ObstacleKind::kCurb)
-      AddCurbCrossingBonus(current.x, kCurbHalfThickness, before.foot_x(), after.foot_x(), before.x,
-                           after.x, m.y_vel, config_.pass_reward, config_.jump_reward, &pass,
-                           &jump);
+      AddCurbCrossingBonus(current.x, kCurbHalfThickness, s.before.foot_x(), s.after.foot_x(),
+                           s.before.x, s.after.x, s.m.y_vel, config_.pass_reward,
+                           config_.jump_reward, &pass, &jump);
     const double fall_height = near_ceiling ? config_.min_height_near_ceiling : config_.min_height;
-    if (m.height < fall_height) terminated = true;
-
-    out->terms = dense_ ? ObstacleDenseTerms(ObstacleWeightsOf(config_), ActionSquaredNorm(a), m.v,
-                                             m.nz, m.foot_vel, height, pass, collision, jump)
-                        : env::RewardTerms{{"subgoal", passed.passed ? 1.0 : 0.0}};
-    out->success = passed.passed;
-    out->terminated = terminated;
+    if (s.m.height < fall_height) terminated = true;
+    Finish(a, s, height, pass, collision, jump, terminated, out);
   }
 
-  WalkerObstacleCourseConfig config_;
-  bool dense_;
-  ObstacleTrack track_;
   ObstacleCompletion jump_done_, crawl_done_;
-  PassLog passes_;
-  int meta_stage_ = -1;
 };
 
 }  // namespace

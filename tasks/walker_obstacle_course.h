@@ -5,20 +5,16 @@
 
 #include "env/env.h"
 #include "tasks/task.h"
+#include "tasks/walker_config.h"
 #include "tasks/walker_obstacles.h"
 
 namespace sb::tasks {
 
-struct WalkerObstacleCourseConfig {
-  double x_vel_reward = 2.0;        // weight of vclip(v) (per m/s)
-  double alive_reward = 1.0;        // per step
-  double angle_reward = 0.1;        // weight of cos(pitch)
-  double foot_reward = 0.01;        // weight of the ankle angular speed penalty (per rad/s)
+struct WalkerObstacleCourseConfig : WalkerConfigBase {
   double height_reward = 2.0;       // weight of -|1.1 - delta_h| near ceilings (per m)
   double jump_reward = 100.0;       // per m/s of vertical torso speed at a torso crossing
   double pass_reward = 200.0;       // per obstacle passed; k/3 of it per foot crossing of a curb
   double collision_penalty = 10.0;  // on a curb or ceiling contact
-  double ctrl_reward = 1e-3;        // weight of -sum(a^2)
   double x_vel_limit = 3.0;         // m/s, peak of vclip
   double y_vel_limit = 2.0;         // m/s, clip of the vertical torso speed
   double first_slot_x = 8.0;        // m, nominal centre of slot 1
@@ -34,23 +30,21 @@ struct WalkerObstacleCourseConfig {
   double min_height_near_ceiling = 0.3;  // m, terminated below while near a ceiling
   bool done_when_collide = true;         // an obstacle contact terminates
   int max_success = 5;                   // obstacles that end the episode
-  double apply_force = 0.0;              // never applied (p = 0)
-  double prob_apply_force = 0.0;
-  double init_randomness = 0.01;  // U(+-r) on qpos and qvel at reset
-  double min_height = 0.8;        // m, terminated below (away from ceilings)
-  int max_episode_steps = 5000;
+
+  WalkerObstacleCourseConfig() {
+    apply_force = 0.0;  // never applied (p = 0)
+    prob_apply_force = 0.0;
+    max_episode_steps = 5000;
+  }
 
   template <class V>
   void Visit(V& v) {
-    v("x_vel_reward", x_vel_reward, "weight of vclip(v), per m/s");
-    v("alive_reward", alive_reward, "reward per step");
-    v("angle_reward", angle_reward, "weight of cos(pitch)");
-    v("foot_reward", foot_reward, "weight of -(|ankle rates|), per rad/s");
+    VisitRunning(v);
     v("height_reward", height_reward, "weight of -|1.1 - delta_h| near ceilings, per m");
     v("jump_reward", jump_reward, "per m/s of vertical torso speed at each torso crossing");
     v("pass_reward", pass_reward, "per obstacle passed; k/3 of it per curb foot crossing");
     v("collision_penalty", collision_penalty, "on a curb or ceiling contact");
-    v("ctrl_reward", ctrl_reward, "weight of -sum(a^2) on the raw action");
+    VisitCtrl(v);
     v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
     v("y_vel_limit", y_vel_limit, "m/s, clip of the vertical torso speed");
     v("first_slot_x", first_slot_x, "m, nominal centre of slot 1");
@@ -66,11 +60,8 @@ struct WalkerObstacleCourseConfig {
     v("min_height_near_ceiling", min_height_near_ceiling, "m, fall height near ceilings");
     v("done_when_collide", done_when_collide, "an obstacle contact terminates");
     v("max_success", max_success, "obstacles that end the episode");
-    v("apply_force", apply_force, "N | N*m, bound of each random wrench component");
-    v("prob_apply_force", prob_apply_force, "probability of a random wrench per step");
-    v("init_randomness", init_randomness, "U(+-r) noise on qpos and qvel at reset");
-    v("min_height", min_height, "m, terminated when the torso is below (away from ceilings)");
-    v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+    VisitPushes(v);
+    VisitReset(v, "m, terminated when the torso is below (away from ceilings)");
   }
 };
 

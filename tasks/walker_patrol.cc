@@ -8,6 +8,7 @@
 #include "tasks/walker_patrol.h"
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_completion.h"
 #include "tasks/walker_task.h"
 
@@ -25,17 +26,11 @@ namespace {
 
 constexpr int kVersion = 3;
 
-WalkerPatrolConfig ResolveConfig(const TaskOptions& options) {
-  WalkerPatrolConfig c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
-}
-
 class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
  public:
   explicit WalkerPatrol(const TaskOptions& options)
       : WalkerTask(WalkerPatrolSpec(options), WalkerSceneSpec{}, options.randomize),
-        config_(ResolveConfig(options)),
+        config_(ConfigFrom<WalkerPatrolConfig>(options)),
         dense_(options.dense_reward),
         balance_(config_.balance_success_length, config_.balance_min_height) {
     Reset(0);
@@ -91,8 +86,7 @@ class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
     const WalkerFrames before = world_.Frames();
     if (!RunSimulation(a, out)) return;
     const WalkerFrames after = world_.Frames();
-    world_.ClearWrenches();
-    MaybeDisturb(config_.prob_apply_force, config_.apply_force);
+    RedrawPush(config_);
 
     const WalkerMotion m = ComputeMotion(before, after);
     const double u = m.v * direction_;
@@ -142,7 +136,8 @@ class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
 }  // namespace
 
 env::EnvSpec WalkerPatrolSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-patrol", kVersion, ResolveConfig(options).max_episode_steps,
+  return MakeWalkerSpec("walker-patrol", kVersion,
+                        ConfigFrom<WalkerPatrolConfig>(options).max_episode_steps,
                         {{"distance", 1}}, {"walker-forward", "walker-backward", "walker-balance"});
 }
 std::unique_ptr<env::ComplexEnv> MakeWalkerPatrol(const TaskOptions& options) {

@@ -5,17 +5,13 @@
 
 #include "env/env.h"
 #include "tasks/task.h"
+#include "tasks/walker_config.h"
 
 namespace sb::tasks {
 
-struct WalkerPatrolConfig {
-  double x_vel_reward = 2.0;         // weight of vclip(direction * v) (per m/s)
-  double alive_reward = 1.0;         // per step
-  double angle_reward = 0.1;         // weight of cos(pitch)
-  double foot_reward = 0.01;         // weight of the ankle angular speed penalty (per rad/s)
+struct WalkerPatrolConfig : WalkerConfigBase {
   double height_reward = 2.0;        // weight of -|1.1 - delta_h| (per m)
   double success_reward = 100.0;     // dense reward for each turn
-  double ctrl_reward = 1e-3;         // weight of -sum(a^2)
   double x_vel_limit = 3.0;          // m/s, peak of vclip
   double min_turn_vclip = 2.0;       // m/s: a turn with vclip(u) below this ends the episode
   double track_length = 2.0;         // m, goal lines at +-track_length
@@ -26,21 +22,19 @@ struct WalkerPatrolConfig {
   int one_way_time_limit = 800;      // steps allowed per leg
   int balance_success_length = 100;  // steps above balance_min_height that complete balance
   double balance_min_height = 0.8;   // m
-  double apply_force = 0.0;          // N and N*m (never applied: p = 0)
-  double prob_apply_force = 0.0;
-  double init_randomness = 0.01;  // U(+-r) on qpos and qvel at reset
-  double min_height = 0.8;        // m, terminated below
-  int max_episode_steps = 10000;
+
+  WalkerPatrolConfig() {
+    apply_force = 0.0;  // never applied (p = 0)
+    prob_apply_force = 0.0;
+    max_episode_steps = 10000;
+  }
 
   template <class V>
   void Visit(V& v) {
-    v("x_vel_reward", x_vel_reward, "weight of vclip(direction * v), per m/s");
-    v("alive_reward", alive_reward, "reward per step");
-    v("angle_reward", angle_reward, "weight of cos(pitch)");
-    v("foot_reward", foot_reward, "weight of -(|ankle rates|), per rad/s");
+    VisitRunning(v, "weight of vclip(direction * v), per m/s");
     v("height_reward", height_reward, "weight of -|1.1 - delta_h|, per m");
     v("success_reward", success_reward, "dense reward per turn");
-    v("ctrl_reward", ctrl_reward, "weight of -sum(a^2) on the raw action");
+    VisitCtrl(v);
     v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
     v("min_turn_vclip", min_turn_vclip, "m/s, a turn with vclip(u) below it fails");
     v("track_length", track_length, "m, goal lines at +-track_length");
@@ -51,11 +45,8 @@ struct WalkerPatrolConfig {
     v("one_way_time_limit", one_way_time_limit, "steps allowed per leg");
     v("balance_success_length", balance_success_length, "steps that complete balance");
     v("balance_min_height", balance_min_height, "m, height balance must keep");
-    v("apply_force", apply_force, "N | N*m, bound of each random wrench component");
-    v("prob_apply_force", prob_apply_force, "probability of a random wrench per step");
-    v("init_randomness", init_randomness, "U(+-r) noise on qpos and qvel at reset");
-    v("min_height", min_height, "m, terminated when the torso is below");
-    v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+    VisitPushes(v);
+    VisitReset(v);
   }
 };
 

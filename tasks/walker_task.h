@@ -4,6 +4,7 @@
 // random pushes (tasks.md 3.3, 1.7).
 #include "tasks/sim_task.h"
 #include "tasks/walker_common.h"
+#include "tasks/walker_config.h"
 
 namespace sb::tasks {
 
@@ -33,6 +34,12 @@ class WalkerTask : public SimTask<Interface, WalkerWorld> {
   // Random disturbance of tasks.md 1.7 (never when !randomize).
   void MaybeDisturb(double probability, double magnitude) {
     if (this->randomize_) this->world_.MaybeApplyRandomWrench(&this->rng_, probability, magnitude);
+  }
+  // After a step's simulation: the last push ends and the next is drawn from the config's
+  // apply_force and prob_apply_force; it acts during the next step's simulation only.
+  void RedrawPush(const WalkerConfigBase& c) {
+    this->world_.ClearWrenches();
+    MaybeDisturb(c.prob_apply_force, c.apply_force);
   }
 
  private:

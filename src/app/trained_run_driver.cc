@@ -34,17 +34,17 @@ void CheckMethod(const TrainedRunArgs& args, const std::string& run_method,
                      ", kind " + kind + "); leave --method out or pass --method " + run_method);
 }
 
-tasks::TaskOptions SkillRunOptions(const hrl::RunConfig& config, bool no_noise) {
-  tasks::TaskOptions options = tasks::MakeTaskOptions(config.reward, {}, no_noise);
-  options.overrides = config.task_overrides;
-  return options;
-}
-
 std::string Sampling(bool sampled, const char* what) {
   return std::string(sampled ? "sampled " : "mean ") + what;
 }
 
 }  // namespace
+
+tasks::TaskOptions SkillRunOptions(const hrl::RunConfig& config, bool no_noise) {
+  tasks::TaskOptions options = tasks::MakeTaskOptions(config.reward, {}, no_noise);
+  options.overrides = config.task_overrides;
+  return options;
+}
 
 PolicyDriver::PolicyDriver(std::unique_ptr<env::Env> env,
                            std::shared_ptr<const rl::ActorCritic> policy, bool deterministic,

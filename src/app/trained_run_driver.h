@@ -22,7 +22,9 @@
 #include "env/env.h"
 #include "hrl/composite_rollout.h"
 #include "hrl/hrl_trainer.h"
+#include "hrl/skill_library.h"
 #include "rl/actor_critic.h"
+#include "tasks/task.h"
 
 namespace sb::app {
 
@@ -70,6 +72,10 @@ class CompositeDriver : public SingleEnvDriver {
   Rng rng_;
   std::unique_ptr<hrl::CompositeController> controller_;
 };
+
+// The task options a skill run (train-skill, kind "skill") trained with: its reward and task.*
+// overrides, randomised unless no_noise.
+tasks::TaskOptions SkillRunOptions(const hrl::RunConfig& config, bool no_noise = false);
 
 // What to render from a run directory, or (method no-tp, no run) from a skills directory.
 struct TrainedRunArgs {

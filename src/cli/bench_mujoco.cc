@@ -58,11 +58,7 @@ PhysicsBenchResult BenchMujoco(const physics::RobotModel& model, const std::stri
   }
   mj_deleteData(d);
   mj_deleteModel(m);
-  const Spread s = SpreadOf(rates);
-  result.substeps_per_s_min = s.min;
-  result.substeps_per_s_median = s.median;
-  result.substeps_per_s_max = s.max;
-  result.contacts_per_substep = contacts / config.substeps;
+  SetMeasured(rates, contacts / config.substeps, &result);
   return result;
 }
 #else

@@ -27,6 +27,15 @@ Spread SpreadOf(std::vector<double> values) {
   return {values.front(), values[values.size() / 2], values.back()};
 }
 
+void SetMeasured(const std::vector<double>& rates, double contacts_per_substep,
+                 PhysicsBenchResult* result) {
+  const Spread s = SpreadOf(rates);
+  result->substeps_per_s_min = s.min;
+  result->substeps_per_s_median = s.median;
+  result->substeps_per_s_max = s.max;
+  result->contacts_per_substep = contacts_per_substep;
+}
+
 PhysicsBenchResult BenchBullet(const physics::RobotModel& model, const PhysicsBenchConfig& config) {
   physics::Simulation sim;
   sim.AddRobot(model);
@@ -57,11 +66,7 @@ PhysicsBenchResult BenchBullet(const physics::RobotModel& model, const PhysicsBe
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rates.push_back(config.substeps / seconds);
   }
-  const Spread s = SpreadOf(rates);
-  result.substeps_per_s_min = s.min;
-  result.substeps_per_s_median = s.median;
-  result.substeps_per_s_max = s.max;
-  result.contacts_per_substep = contacts / config.substeps;
+  SetMeasured(rates, contacts / config.substeps, &result);
   return result;
 }
 

@@ -42,4 +42,8 @@ struct Spread {
 };
 Spread SpreadOf(std::vector<double> values);
 
+// The spread of the substep rates of the repeats, and the contacts per substep, into result.
+void SetMeasured(const std::vector<double>& rates, double contacts_per_substep,
+                 PhysicsBenchResult* result);
+
 }  // namespace sb::cli

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/trained_run_driver.h"
 #include "cli/commands.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -46,9 +47,7 @@ double DefaultPortion(const std::string& task) {
 
 void RunCollect(const CollectArgs& args) {
   const hrl::RunConfig config = hrl::ReadRunConfig(args.run_dir);
-  tasks::TaskOptions options = tasks::MakeTaskOptions(config.reward, {}, false);
-  options.overrides = config.task_overrides;
-  auto env = tasks::MakeTask(config.task, options);
+  auto env = tasks::MakeTask(config.task, app::SkillRunOptions(config));
   const env::EnvSpec& spec = env->spec();
   const hrl::Skill skill = hrl::LoadSkillFromDir(args.run_dir, spec);
   const double portion = args.portion >= 0 ? args.portion : DefaultPortion(spec.task);

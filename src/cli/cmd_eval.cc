@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/trained_run_driver.h"
 #include "cli/commands.h"
 #include "cli/eval_hrl.h"
 #include "common/error.h"
@@ -48,9 +49,7 @@ MeanStd MeanStdOf(const std::vector<double>& x) {
 
 void EvaluateSkillRun(const EvalArgs& args) {
   const hrl::RunConfig config = hrl::ReadRunConfig(args.run_dir);
-  tasks::TaskOptions options = tasks::MakeTaskOptions(config.reward, {}, false);
-  options.overrides = config.task_overrides;
-  auto env = tasks::MakeTask(config.task, options);
+  auto env = tasks::MakeTask(config.task, app::SkillRunOptions(config));
   const env::EnvSpec& spec = env->spec();
   const std::string checkpoint =
       args.checkpoint.empty() ? args.run_dir + "/" + hrl::kLatestCheckpointFile : args.checkpoint;

@@ -1,0 +1,47 @@
+#pragma once
+// The fields that every Walker task's Config has (tasks.md 4): the weights of the upright-running
+// reward, the random pushes and the reset. A task's Config derives from WalkerConfigBase, sets
+// its own defaults where the reference's differ from these, and visits these fields where its
+// Visit list has them, through the helpers below (one description each).
+
+namespace sb::tasks {
+
+struct WalkerConfigBase {
+  double x_vel_reward = 2.0;      // weight of the speed term (per m/s)
+  double alive_reward = 1.0;      // per step
+  double angle_reward = 0.1;      // weight of cos(pitch)
+  double foot_reward = 0.01;      // weight of the ankle angular speed penalty (per rad/s)
+  double ctrl_reward = 1e-3;      // weight of -sum(a^2)
+  double apply_force = 100.0;     // N and N*m, bound of each random wrench component
+  double prob_apply_force = 0.2;  // per step
+  double init_randomness = 0.01;  // U(+-r) on qpos and qvel at reset
+  double min_height = 0.8;        // m, terminated below
+  int max_episode_steps = 1000;
+
+  // x_vel_reward, alive_reward, angle_reward, foot_reward (every list starts with them).
+  template <class V>
+  void VisitRunning(V& v, const char* x_vel_what = "weight of vclip(v), per m/s") {
+    v("x_vel_reward", x_vel_reward, x_vel_what);
+    v("alive_reward", alive_reward, "reward per step");
+    v("angle_reward", angle_reward, "weight of cos(pitch)");
+    v("foot_reward", foot_reward, "weight of -(|ankle rates|), per rad/s");
+  }
+  template <class V>
+  void VisitCtrl(V& v) {
+    v("ctrl_reward", ctrl_reward, "weight of -sum(a^2) on the raw action");
+  }
+  template <class V>
+  void VisitPushes(V& v, const char* what = "probability of a random wrench per step") {
+    v("apply_force", apply_force, "N | N*m, bound of each random wrench component");
+    v("prob_apply_force", prob_apply_force, what);
+  }
+  // init_randomness, min_height, max_episode_steps (every list ends with them).
+  template <class V>
+  void VisitReset(V& v, const char* min_height_what = "m, terminated when the torso is below") {
+    v("init_randomness", init_randomness, "U(+-r) noise on qpos and qvel at reset");
+    v("min_height", min_height, min_height_what);
+    v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+  }
+};
+
+}  // namespace sb::tasks
