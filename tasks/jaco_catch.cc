@@ -10,24 +10,23 @@
 #include "tasks/jaco_catch.h"
 
 #include "env/config.h"
+#include "tasks/demo_start.h"
 #include "tasks/jaco_completion.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_catch.h"
 #include "tasks/jaco_task.h"
+#include "tasks/task_config.h"
 
 namespace sb::tasks {
 
 namespace {
 
 constexpr int kVersion = 2;
-const Eigen::Vector3d kThrowStart(0.0, 2.0, 1.5);
 
-template <class Config>
-Config Resolve(const TaskOptions& options) {
-  Config c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
+DemoStartKeys DemoStartKeysOf(const JacoCatchConfig& c) {
+  return {c.demo_start_prob, c.demo_start_min_steps, c.demo_start_max_steps};
 }
+const Eigen::Vector3d kThrowStart(0.0, 2.0, 1.5);
 
 // in_hand / in_air / on_ground and the catch terms of one step
 struct CatchStep {
@@ -49,14 +48,8 @@ CatchStep EvalCatch(const JacoWorld& w, const Eigen::Vector3d& hold_target, doub
 }
 
 JacoCatchConfig ResolveCatch(const TaskOptions& options) {
-  JacoCatchConfig c = Resolve<JacoCatchConfig>(options);
-  if (!(c.demo_start_prob >= 0.0 && c.demo_start_prob <= 1.0))
-    throw InputError("jaco-catch: demo_start_prob " + std::to_string(c.demo_start_prob) +
-                     " must be in [0, 1]");
-  if (c.demo_start_min_steps < 0 || c.demo_start_max_steps < c.demo_start_min_steps)
-    throw InputError("jaco-catch: demo_start_min_steps " + std::to_string(c.demo_start_min_steps) +
-                     " and demo_start_max_steps " + std::to_string(c.demo_start_max_steps) +
-                     " must satisfy 0 <= min <= max");
+  JacoCatchConfig c = ConfigFrom<JacoCatchConfig>(options);
+  CheckDemoStartKeys("jaco-catch", DemoStartKeysOf(c));
   return c;
 }
 
@@ -89,13 +82,12 @@ class JacoCatch final : public JacoTask<env::Env> {
   // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
   // A box the demonstration drops is left on the ground: that episode ends at its first step.
   bool MaybeStartAlongDemo() {
-    if (rng_.Uniform(0.0, 1.0) >= config_.demo_start_prob) return true;
-    const int lo = config_.demo_start_min_steps, hi = config_.demo_start_max_steps;
-    const int steps = std::min(hi, lo + static_cast<int>(rng_.Uniform(0.0, hi - lo + 1.0)));
+    const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
+    if (!steps) return true;
     ScriptedCatch demo(kinematics_);
     Eigen::VectorXd obs = Observe(false);
     demo.Reset(obs);
-    for (int s = 0; s < steps && world_.ObjectPos().z() > 0.05; ++s) {
+    for (int s = 0; s < *steps && world_.ObjectPos().z() > 0.05; ++s) {
       if (!world_.Simulate(demo.Act(obs))) return false;
       obs = Observe(false);
     }
@@ -121,7 +113,7 @@ class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
  public:
   explicit JacoKeepCatch(const TaskOptions& options)
       : JacoTask(JacoKeepCatchSpec(options), JacoScene(JacoXml::kPick), true, options.randomize),
-        config_(Resolve<JacoKeepCatchConfig>(options)),
+        config_(ConfigFrom<JacoKeepCatchConfig>(options)),
         dense_(options.dense_reward),
         catch_done_(HoldCompletion::kCatch, config_.hold_duration) {
     Reset(0);
@@ -213,15 +205,15 @@ class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
 }  // namespace
 
 env::EnvSpec JacoCatchSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-catch", kVersion, Resolve<JacoCatchConfig>(options).max_episode_steps,
-                      true);
+  return MakeJacoSpec("jaco-catch", kVersion,
+                      ConfigFrom<JacoCatchConfig>(options).max_episode_steps, true);
 }
 std::unique_ptr<env::Env> MakeJacoCatch(const TaskOptions& options) {
   return std::make_unique<JacoCatch>(options);
 }
 env::EnvSpec JacoKeepCatchSpec(const TaskOptions& options) {
   return MakeJacoSpec("jaco-repetitive-catch", kVersion,
-                      Resolve<JacoKeepCatchConfig>(options).max_episode_steps, true,
+                      ConfigFrom<JacoKeepCatchConfig>(options).max_episode_steps, true,
                       {"jaco-catch"});
 }
 std::unique_ptr<env::ComplexEnv> MakeJacoKeepCatch(const TaskOptions& options) {

@@ -13,11 +13,13 @@
 #include <algorithm>
 
 #include "env/config.h"
+#include "tasks/demo_start.h"
 #include "tasks/jaco_completion.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_pick_logic.h"
 #include "tasks/jaco_scripted_pick.h"
 #include "tasks/jaco_task.h"
+#include "tasks/task_config.h"
 
 namespace sb::tasks {
 
@@ -25,10 +27,13 @@ namespace {
 
 constexpr int kVersion = 2;
 
+DemoStartKeys DemoStartKeysOf(const JacoPickConfig& c) {
+  return {c.demo_start_prob, c.demo_start_min_steps, c.demo_start_max_steps};
+}
+
 template <class Config>
 Config Resolve(const TaskOptions& options, const char* task) {
-  Config c;
-  env::ApplyOverrides(options.overrides, &c);
+  Config c = ConfigFrom<Config>(options);
   if (c.hold_duration < 1)
     throw InputError(std::string(task) + ": hold_duration " + std::to_string(c.hold_duration) +
                      " must be positive");
@@ -37,14 +42,20 @@ Config Resolve(const TaskOptions& options, const char* task) {
 
 JacoPickConfig ResolvePick(const TaskOptions& options) {
   JacoPickConfig c = Resolve<JacoPickConfig>(options, "jaco-pick");
-  if (!(c.demo_start_prob >= 0.0 && c.demo_start_prob <= 1.0))
-    throw InputError("jaco-pick: demo_start_prob " + std::to_string(c.demo_start_prob) +
-                     " must be in [0, 1]");
-  if (c.demo_start_min_steps < 0 || c.demo_start_max_steps < c.demo_start_min_steps)
-    throw InputError("jaco-pick: demo_start_min_steps " + std::to_string(c.demo_start_min_steps) +
-                     " and demo_start_max_steps " + std::to_string(c.demo_start_max_steps) +
-                     " must satisfy 0 <= min <= max");
+  CheckDemoStartKeys("jaco-pick", DemoStartKeysOf(c));
   return c;
+}
+
+// A Pick or KeepPick config's pick, hold, guide and success terms (box_time_limit: the pick's).
+template <class Config>
+PickRewardConfig PickRewardsOf(const Config& c) {
+  PickRewardConfig r;
+  r.pick_reward = c.pick_reward;
+  r.hold_reward = c.hold_reward;
+  r.guide_reward = c.guide_reward;
+  r.success_reward = c.success_reward;
+  r.hold_duration = c.hold_duration;
+  return r;
 }
 
 class JacoPick final : public JacoTask<env::Env> {
@@ -54,11 +65,7 @@ class JacoPick final : public JacoTask<env::Env> {
                  options.randomize),
         config_(ResolvePick(options)),
         kinematics_(world_.sim().robot()) {
-    rewards_.pick_reward = config_.pick_reward;
-    rewards_.hold_reward = config_.hold_reward;
-    rewards_.guide_reward = config_.guide_reward;
-    rewards_.success_reward = config_.success_reward;
-    rewards_.hold_duration = config_.hold_duration;
+    rewards_ = PickRewardsOf(config_);
     Reset(0);
   }
 
@@ -82,13 +89,12 @@ class JacoPick final : public JacoTask<env::Env> {
 
   // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
   bool MaybeStartAlongDemo() {
-    if (rng_.Uniform(0.0, 1.0) >= config_.demo_start_prob) return true;
-    const int lo = config_.demo_start_min_steps, hi = config_.demo_start_max_steps;
-    const int steps = std::min(hi, lo + static_cast<int>(rng_.Uniform(0.0, hi - lo + 1.0)));
+    const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
+    if (!steps) return true;
     ScriptedPick demo(kinematics_);
     Eigen::VectorXd obs = Observe(false);
     demo.Reset(obs);
-    for (int s = 0; s < steps; ++s) {
+    for (int s = 0; s < *steps; ++s) {
       if (!world_.Simulate(demo.Act(obs))) return false;
       obs = Observe(false);
     }
@@ -122,11 +128,7 @@ class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
         config_(Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick")),
         dense_(options.dense_reward),
         pick_done_(HoldCompletion::kPick, config_.hold_duration) {
-    rewards_.pick_reward = config_.pick_reward;
-    rewards_.hold_reward = config_.hold_reward;
-    rewards_.guide_reward = config_.guide_reward;
-    rewards_.success_reward = config_.success_reward;
-    rewards_.hold_duration = config_.hold_duration;
+    rewards_ = PickRewardsOf(config_);
     rewards_.box_time_limit = config_.box_time_limit;
     Reset(0);
   }

@@ -8,6 +8,7 @@
 #include "tasks/walker_balance.h"
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_task.h"
 
 namespace sb::tasks {
@@ -16,17 +17,11 @@ namespace {
 
 constexpr int kVersion = 3;
 
-WalkerBalanceConfig ResolveConfig(const TaskOptions& options) {
-  WalkerBalanceConfig c;
-  env::ApplyOverrides(options.overrides, &c);
-  return c;
-}
-
 class WalkerBalance final : public WalkerTask<env::Env> {
  public:
   explicit WalkerBalance(const TaskOptions& options)
       : WalkerTask(WalkerBalanceSpec(options), WalkerSceneSpec{}, options.randomize),
-        config_(ResolveConfig(options)) {
+        config_(ConfigFrom<WalkerBalanceConfig>(options)) {
     Reset(0);
   }
 
@@ -42,7 +37,7 @@ class WalkerBalance final : public WalkerTask<env::Env> {
     AddCommonNoise(config_.init_randomness);
     world_.Place(world_.target_forward(), 0.0, 0.0);
     world_.Place(world_.target_backward(), 0.0, 0.0);
-    return CommonPreSteps(config_.random_steps);
+    return PreSteps(config_.random_steps);
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
@@ -79,7 +74,8 @@ class WalkerBalance final : public WalkerTask<env::Env> {
 }  // namespace
 
 env::EnvSpec WalkerBalanceSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-balance", kVersion, ResolveConfig(options).max_episode_steps);
+  return MakeWalkerSpec("walker-balance", kVersion,
+                        ConfigFrom<WalkerBalanceConfig>(options).max_episode_steps);
 }
 std::unique_ptr<env::Env> MakeWalkerBalance(const TaskOptions& options) {
   return std::make_unique<WalkerBalance>(options);
