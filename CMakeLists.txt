@@ -47,6 +47,13 @@ if(NOT MUJOCO_INCLUDE_DIR OR NOT MUJOCO_LIBRARY)
   message(FATAL_ERROR "MuJoCo (Debian libmujoco-dev) not found: run scripts/setup.sh")
 endif()
 find_package(Threads REQUIRED)
+# Training over MPI ranks (docs/distributed.md): Debian's Open MPI (libopenmpi-dev), on when found.
+# A plain run of an MPI build makes no MPI call (src/dist/mpi_session.h).
+find_package(MPI COMPONENTS C QUIET)
+option(SKILLBRIDGE_MPI "train over MPI ranks under mpirun (Open MPI)" ${MPI_C_FOUND})
+if(SKILLBRIDGE_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "SKILLBRIDGE_MPI=ON but MPI was not found: run scripts/setup.sh")
+endif()
 
 set(SB_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 configure_file(src/common/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)
@@ -75,6 +82,12 @@ sb_library(sb_tasks tasks sb_env sb_physics)
 sb_library(sb_rl src/rl sb_env Threads::Threads)
 # the paper's method (transition policies, proximity predictors, HrlTrainer) on the learning core
 sb_library(sb_hrl src/hrl sb_rl)
+# the MPI layer: an rl::Collective on Open MPI; src/rl itself never includes mpi.h
+sb_library(sb_dist src/dist sb_rl)
+if(SKILLBRIDGE_MPI)
+  target_link_libraries(sb_dist PUBLIC MPI::MPI_C)
+  target_compile_definitions(sb_dist PRIVATE SB_HAVE_MPI=1)
+endif()
 sb_library(sb_render render sb_common PkgConfig::OSMESA assimp::assimp Threads::Threads)
 sb_library(sb_app src/app sb_tasks sb_hrl sb_render)
 sb_library(sb_fidelity src/fidelity sb_tasks ${MUJOCO_LIBRARY})
@@ -82,7 +95,7 @@ target_include_directories(sb_fidelity PUBLIC ${MUJOCO_INCLUDE_DIR})
 
 file(GLOB _cli_srcs CONFIGURE_DEPENDS src/cli/*.cc)
 add_executable(skillbridge ${_cli_srcs})
-target_link_libraries(skillbridge PRIVATE sb_app sb_tasks sb_hrl sb_rl sb_render sb_fidelity CLI11::CLI11
+target_link_libraries(skillbridge PRIVATE sb_app sb_tasks sb_hrl sb_dist sb_rl sb_render sb_fidelity CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(skillbridge PRIVATE SB_HAVE_MUJOCO=1)
 

@@ -13,7 +13,8 @@
 // background thread (app/training_video.h; passed on to train-skill for ppo | trpo).
 // SIGINT/SIGTERM finish the iteration in progress, write a checkpoint and exit 0; --resume
 // continues from DIR/latest.sbck (buffers included unless the run was started with
-// --no-buffers-in-checkpoint, in which case they restart empty).
+// --no-buffers-in-checkpoint, in which case they restart empty). Under mpirun only the flat
+// baselines run over the ranks (docs/distributed.md); the transition methods are refused.
 #include <atomic>
 #include <filesystem>
 #include <iostream>
@@ -31,6 +32,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/paths.h"
+#include "dist/mpi_session.h"
 #include "env/config_parse.h"
 #include "hrl/hrl_trainer.h"
 #include "hrl/skill_library.h"
@@ -261,6 +263,14 @@ void RunTrain(const TrainArgs& args) {
     return;
   }
   hrl::ParseHrlMethod(args.method, "--method");
+  // why refused: HrlTrainer has no rank-combined update yet (docs/distributed.md, "What is not
+  // distributed"); N ranks would train N separate runs into one directory
+  if (dist::LaunchedRanks() > 1)
+    throw InputError("--method " + args.method + ": training transition policies over " +
+                     std::to_string(dist::LaunchedRanks()) +
+                     " MPI ranks is not supported yet (HrlTrainer combines no updates across "
+                     "ranks; docs/distributed.md); run it as one process with --workers N, or "
+                     "train the flat baselines (--method ppo | trpo) under mpirun");
   RunHrlTrain(args);
 }
 

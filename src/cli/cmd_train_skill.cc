@@ -6,7 +6,8 @@
 // a configuration that differs from the run's, naming the key (except a larger max_iters for a
 // TRPO run, which extends it). --video-every K records an evaluation episode of the current
 // policy into DIR/videos/iter_NNNNN.mp4 every K iterations on a background thread
-// (app/training_video.h); SIGINT/SIGTERM discard the video in progress.
+// (app/training_video.h); SIGINT/SIGTERM discard the video in progress. Under mpirun the run
+// spans the ranks (--workers per rank; docs/distributed.md): rank 0 writes and prints.
 
 #include <atomic>
 #include <chrono>
@@ -16,6 +17,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/training_video.h"
@@ -24,7 +27,10 @@
 #include "cli/train_skill.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "dist/build_identity.h"
+#include "dist/mpi_session.h"
 #include "hrl/skill_library.h"
+#include "rl/collective.h"
 #include "rl/run_dir.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
@@ -50,7 +56,8 @@ void ApplyItem(const env::ConfigOverride& item, hrl::RunConfig* config) {
 }
 
 // Defaults, then --config, then the flags, then --set items.
-hrl::RunConfig ResolveConfig(const TrainSkillArgs& args) {
+// ranks: --workers is per rank, num_workers the run's total (docs/distributed.md).
+hrl::RunConfig ResolveConfig(const TrainSkillArgs& args, int ranks) {
   hrl::RunConfig config;
   config.task = args.task;
   config.reward = args.reward;
@@ -60,7 +67,7 @@ hrl::RunConfig ResolveConfig(const TrainSkillArgs& args) {
       ApplyItem(item, &config);
   // flags win over the file
   config.trainer.algorithm = args.algo;
-  config.trainer.num_workers = args.workers;
+  config.trainer.num_workers = args.workers * ranks;
   config.trainer.seed = args.seed;
   if (args.checkpoint_every > 0) config.trainer.save_every = args.checkpoint_every;
   for (const auto& s : args.sets)
@@ -95,28 +102,95 @@ nlohmann::json NumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json
 
 }  // namespace
 
-void RunTrainSkill(const TrainSkillArgs& args) {
-  if (args.algo != "trpo" && args.algo != "ppo")
-    throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
-  hrl::RunConfig config = ResolveConfig(args);
-  config.init_from = args.init_from;
-  const tasks::TaskOptions options = OptionsOf(config);
-  // an unknown task or task key fails here, before the run directory is touched
-  tasks::MakeTask(config.task, options);
+// Over ranks (docs/distributed.md): every rank must run the same binary on the same task and
+// configuration; rank 0 compares, and names the first rank that differs.
+void RequireRanksAgree(rl::Collective& comm, const hrl::RunConfig& config,
+                       const TrainSkillArgs& args, int task_version) {
+  std::ostringstream flags;
+  flags << hrl::FormatRunConfig(config) << "\nrun=" << args.run_dir << " resume=" << args.resume
+        << " init_from=" << args.init_from << " max_iterations=" << args.max_iterations
+        << " video_every=" << args.video.every;
+  const std::vector<std::string> mine = {dist::Fnv1aHex(flags.str()),
+                                         config.task + " v" + std::to_string(task_version),
+                                         dist::ExecutableDigest()};
+  std::string packed;
+  for (const std::string& m : mine) packed += m + "\n";
+  const std::vector<std::string> all = comm.AllGather(packed);
+  std::string problem;
+  if (all[comm.rank()] != all[0]) {
+    std::istringstream first(all[0]);
+    std::string theirs[3];
+    for (std::string& t : theirs) std::getline(first, t);
+    const char* what[3] = {
+        "configuration and flags (digest of config.toml's text and --run, "
+        "--resume, --init-from, --max-iterations, --video-every)",
+        "task version", "skillbridge binary (digest of the executable)"};
+    for (int k = 0; k < 3 && problem.empty(); ++k)
+      if (mine[k] != theirs[k])
+        problem = std::string("its ") + what[k] + " is " + mine[k] + ", rank 0's is " + theirs[k] +
+                  ": every rank must run the same build with the same command";
+  }
+  rl::RequireAllRanksOk(comm, problem);
+}
+
+// Over ranks: rank 0 writes a token into the run directory and every other rank must read it
+// back, so a directory that is not shared (or synced) fails before any work.
+void RequireSharedRunDir(rl::Collective& comm, const std::string& run_dir) {
+  const std::string token_path = run_dir + "/.mpi_token";
+  std::string token;
+  if (comm.rank() == 0) {
+    token =
+        dist::Fnv1aHex(std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
+                       "/" + std::to_string(::getpid()));
+    fs::create_directories(run_dir);
+    WriteFileAtomic(token_path, token);
+  }
+  token = comm.AllGather(token)[0];
+  std::string problem;
+  if (comm.rank() != 0) {
+    std::string seen;
+    if (fs::exists(token_path)) seen = ReadFile(token_path);
+    if (seen != token) {
+      char host[256] = "?";
+      gethostname(host, sizeof(host) - 1);
+      problem = "--run " + run_dir + ": on host " + host + " this rank does not see " + token_path +
+                " that rank 0 wrote" + (seen.empty() ? std::string() : " (it sees another token)") +
+                ": every rank needs the same run directory, shared or synced "
+                "(docs/distributed.md)";
+    }
+  }
+  try {
+    rl::RequireAllRanksOk(comm, problem);
+  } catch (...) {
+    if (comm.rank() == 0) fs::remove(token_path);
+    throw;
+  }
+  if (comm.rank() == 0) fs::remove(token_path);
+}
+
+struct Prepared {
+  hrl::RunConfig config;
+  bool has_checkpoint = false;
+  bool extend = false;
+};
+
+// The checks of a new or resumed run, reading files only. Over ranks every rank runs them on
+// the shared run directory and so reaches the same verdict.
+Prepared PrepareRun(const TrainSkillArgs& args, const hrl::RunConfig& resolved, int ranks) {
+  Prepared p{resolved};
+  hrl::RunConfig& config = p.config;
   const std::string config_path = args.run_dir + "/" + hrl::kRunConfigFile;
   const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
-
   // a new run, or a resumed one with the same configuration
-  const bool has_checkpoint = fs::exists(latest);
-  if (!args.resume && (has_checkpoint || fs::exists(config_path)))
+  p.has_checkpoint = fs::exists(latest);
+  if (!args.resume && (p.has_checkpoint || fs::exists(config_path)))
     throw InputError(args.run_dir + ": already holds a run; pass --resume to continue it, or " +
                      "choose another --run directory");
-  if (!args.init_from.empty() && args.resume && has_checkpoint)
+  if (!args.init_from.empty() && args.resume && p.has_checkpoint)
     throw InputError("--init-from: " + args.run_dir + " already has a checkpoint; a resumed run " +
                      "continues from its own (drop --init-from)");
   if (!args.init_from.empty() && !fs::exists(args.init_from))
     throw InputError("--init-from: " + args.init_from + ": no such checkpoint");
-  bool extend = false;
   if (args.resume && fs::exists(config_path)) {
     hrl::RunConfig stored = hrl::ReadRunConfig(args.run_dir);
     if (config.init_from.empty()) config.init_from = stored.init_from;
@@ -125,8 +199,21 @@ void RunTrainSkill(const TrainSkillArgs& args) {
     if (stored.trainer.algorithm == "trpo" && config.trainer.algorithm == "trpo" &&
         config.trainer.max_iters > stored.trainer.max_iters) {
       stored.trainer.max_iters = config.trainer.max_iters;
-      extend = true;
+      p.extend = true;
     }
+    // over ranks the run's workers are split among them: a checkpoint of S workers is the
+    // single-process one, so any ranks x --workers giving S resume it bit for bit
+    const int total = stored.trainer.num_workers;
+    if (ranks > 1 && total != config.trainer.num_workers)
+      throw InputError(
+          config_path + ": key 'num_workers': the run has " + std::to_string(total) +
+          " workers, this command " + std::to_string(ranks) + " ranks x --workers " +
+          std::to_string(args.workers) + " = " + std::to_string(config.trainer.num_workers) +
+          (total % ranks == 0
+               ? "; resume it with --workers " + std::to_string(total / ranks) + " on " +
+                     std::to_string(ranks) + " ranks"
+               : "; " + std::to_string(total) + " workers cannot be split over " +
+                     std::to_string(ranks) + " ranks (use a rank count that divides it)"));
     const auto diffs = hrl::RunConfigDifferences(stored, config);
     if (!diffs.empty()) {
       std::string text;
@@ -135,36 +222,90 @@ void RunTrainSkill(const TrainSkillArgs& args) {
                        "value vs this command's):" + text);
     }
   }
-  // ffmpeg and DIR/videos are checked before anything is written
-  app::TrainingVideoRecorder video({.every = args.video.every,
+  return p;
+}
+
+// Runs fn; over ranks an InputError on any rank stops all of them together (AgreedInputError).
+template <typename Fn>
+void Agreed(rl::Collective& comm, Fn&& fn) {
+  if (comm.size() == 1) return fn();
+  std::string problem;
+  try {
+    fn();
+  } catch (const InputError& e) {
+    problem = e.what();
+  }
+  rl::RequireAllRanksOk(comm, problem);
+}
+
+void TrainOnRanks(const TrainSkillArgs& args, rl::Collective& comm) {
+  const int ranks = comm.size();
+  const bool lead = comm.rank() == 0;  // writes files and prints
+  const bool quiet = args.quiet || !lead;
+  hrl::RunConfig config;
+  tasks::TaskOptions options;
+  int task_version = 0;
+  Agreed(comm, [&] {
+    if (args.algo != "trpo" && args.algo != "ppo")
+      throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
+    config = ResolveConfig(args, ranks);
+    config.init_from = args.init_from;
+    options = OptionsOf(config);
+    // an unknown task or task key fails here, before the run directory is touched
+    task_version = tasks::MakeTask(config.task, options)->spec().version;
+  });
+  if (ranks > 1) {
+    RequireRanksAgree(comm, config, args, task_version);
+    RequireSharedRunDir(comm, args.run_dir);
+  }
+  const std::string config_path = args.run_dir + "/" + hrl::kRunConfigFile;
+  const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
+  Prepared prepared;
+  Agreed(comm, [&] { prepared = PrepareRun(args, config, ranks); });
+  config = prepared.config;
+  const bool has_checkpoint = prepared.has_checkpoint;
+
+  // ffmpeg and DIR/videos are checked before anything is written (rank 0 records)
+  app::TrainingVideoRecorder video({.every = lead ? args.video.every : 0,
                                     .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
                                     .seed = config.trainer.seed,
                                     .max_steps = args.video.max_steps},
-                                   args.quiet ? nullptr : &std::cerr);
-  rl::Trainer trainer(config.trainer, [&](int) { return tasks::MakeTask(config.task, options); });
-  if (args.resume)
-    if (const int stale = RemoveStaleTempFiles(args.run_dir); stale > 0 && !args.quiet)
+                                   quiet ? nullptr : &std::cerr);
+  std::unique_ptr<rl::Trainer> trainer_ptr;
+  Agreed(comm, [&] {
+    trainer_ptr = std::make_unique<rl::Trainer>(
+        config.trainer, [&](int) { return tasks::MakeTask(config.task, options); }, &comm);
+  });
+  rl::Trainer& trainer = *trainer_ptr;
+  if (args.resume && lead)
+    if (const int stale = RemoveStaleTempFiles(args.run_dir); stale > 0 && !quiet)
       std::cerr << "removed " << stale << " temporary file(s) that a killed run left in "
                 << args.run_dir << "\n";
   if (args.resume && has_checkpoint) {
-    trainer.LoadCheckpoint(latest);
-    rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
+    Agreed(comm, [&] { trainer.LoadCheckpoint(latest); });
+    if (lead) rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
   } else {
     // validated before the run directory gets its config, so a refused warm start leaves none
-    if (!config.init_from.empty()) trainer.InitPolicyFrom(config.init_from);
+    if (!config.init_from.empty()) Agreed(comm, [&] { trainer.InitPolicyFrom(config.init_from); });
     // a run killed before its first checkpoint: start its log again
-    if (fs::exists(args.run_dir + "/progress.csv")) fs::remove(args.run_dir + "/progress.csv");
+    if (lead && fs::exists(args.run_dir + "/progress.csv"))
+      fs::remove(args.run_dir + "/progress.csv");
   }
-  fs::create_directories(args.run_dir);
-  if (!fs::exists(config_path) || extend)
-    WriteFileAtomic(config_path, hrl::FormatRunConfig(config));
+  if (lead) {
+    fs::create_directories(args.run_dir);
+    if (!fs::exists(config_path) || prepared.extend)
+      WriteFileAtomic(config_path, hrl::FormatRunConfig(config));
+  }
   const env::EnvSpec& spec = trainer.spec();
   const int64_t per_iter =
       static_cast<int64_t>(config.trainer.num_workers) * config.trainer.steps_per_worker;
-  if (!args.quiet)
+  if (!quiet)
     std::cerr << "train-skill: task " << spec.task << " v" << spec.version << ", "
-              << config.trainer.algorithm << ", W = " << config.trainer.num_workers << " x "
-              << config.trainer.steps_per_worker << " steps, " << config.trainer.max_iters
+              << config.trainer.algorithm << ", W = " << config.trainer.num_workers
+              << (ranks > 1 ? " (" + std::to_string(ranks) + " MPI ranks x " +
+                                  std::to_string(config.trainer.num_workers / ranks) + ")"
+                            : std::string())
+              << " x " << config.trainer.steps_per_worker << " steps, " << config.trainer.max_iters
               << " iterations (" << config.trainer.max_iters * per_iter << " env steps), seed "
               << config.trainer.seed << ", checkpoints every " << config.trainer.save_every
               << " iterations, run " << args.run_dir
@@ -180,27 +321,30 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   rl::IterationStats last;
   // this call's iteration wall time, and the part of it spent collecting rollouts
-  double iterations_s = 0.0, collect_s = 0.0;
+  double iterations_s = 0.0, collect_s = 0.0, comm_s = 0.0;
   const std::string caption =
       tasks::FindTask(config.task).complex ? "flat " + config.trainer.algorithm : config.task;
   const auto on_iteration = [&](const rl::IterationStats& s) {
     last = s;
     iterations_s += s.iteration_s;
     collect_s += s.collect_s;
+    comm_s += s.comm_s;
     video.OnIteration(s.iteration, [&] {
       return app::SnapshotPolicy(trainer.policy(), config.task, options, caption);
     });
-    if (args.quiet) return;
+    if (quiet) return;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const int done = s.iteration - start_iteration;
     const double eta = elapsed / done * (config.trainer.max_iters - s.iteration);
+    char comm_part[48] = "";
+    if (ranks > 1) std::snprintf(comm_part, sizeof(comm_part), "  comm %.3f s", s.comm_s);
     char line[256];
     std::snprintf(line, sizeof(line),
-                  "it %d/%d  steps %lld  success %.2f  return %.1f  length %.0f  %.0f steps/s  "
+                  "it %d/%d  steps %lld  success %.2f  return %.1f  length %.0f  %.0f steps/s%s  "
                   "ETA %s\n",
                   s.iteration, config.trainer.max_iters, static_cast<long long>(s.env_steps),
-                  s.success_rate, s.mean_return, s.mean_length, s.steps_per_s,
+                  s.success_rate, s.mean_return, s.mean_length, s.steps_per_s, comm_part,
                   FormatDuration(eta).c_str());
     std::cerr << line << std::flush;
   };
@@ -211,38 +355,59 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const int64_t steps_now = trainer.env_steps() - start_steps;
   if (video.enabled()) {
-    if (!args.quiet && video.busy())
+    if (!quiet && video.busy())
       std::cerr << "train-skill: " << (stop.load() ? "discarding" : "finishing")
                 << " the video in progress\n";
     stop.load() ? video.Cancel() : video.Finish();
     const app::TrainingVideoRecorder::Stats v = video.stats();
-    if (!args.quiet)
+    if (!quiet)
       std::cerr << "train-skill: videos in " << video.options().dir << ": " << v.written
                 << " written, " << v.skipped << " skipped (recorder busy), " << v.failed
                 << " failed, " << v.cancelled << " discarded\n";
   }
-  if (!args.quiet)
+  if (!quiet)
     std::cerr << "train-skill: " << (stop.load() ? "stopped by signal" : "done") << " after "
               << trainer.iteration() << " iterations, " << trainer.env_steps()
               << " env steps; checkpoint " << latest << "\n";
-  if (args.json) {
-    std::cout << nlohmann::json{{"task", spec.task},
-                                {"algorithm", config.trainer.algorithm},
-                                {"workers", config.trainer.num_workers},
-                                {"env_steps", trainer.env_steps()},
-                                {"iterations", trainer.iteration()},
-                                {"iterations_this_call", ran},
-                                {"env_steps_this_call", steps_now},
-                                {"wall_s", wall},
-                                {"train_wall_s_total", last.wall_s},
-                                {"iterations_wall_s_this_call", iterations_s},
-                                {"collect_wall_s_this_call", collect_s},
-                                {"env_steps_per_s", wall > 0 ? steps_now / wall : 0.0},
-                                {"success_rate", NumberOrNull(ran > 0 ? last.success_rate : NAN)},
-                                {"mean_return", NumberOrNull(ran > 0 ? last.mean_return : NAN)},
-                                {"stopped_by_signal", stop.load()}}
-                     .dump()
-              << "\n";
+  if (args.json && lead) {
+    nlohmann::json summary{{"task", spec.task},
+                           {"algorithm", config.trainer.algorithm},
+                           {"workers", config.trainer.num_workers},
+                           {"env_steps", trainer.env_steps()},
+                           {"iterations", trainer.iteration()},
+                           {"iterations_this_call", ran},
+                           {"env_steps_this_call", steps_now},
+                           {"wall_s", wall},
+                           {"train_wall_s_total", last.wall_s},
+                           {"iterations_wall_s_this_call", iterations_s},
+                           {"collect_wall_s_this_call", collect_s},
+                           {"env_steps_per_s", wall > 0 ? steps_now / wall : 0.0},
+                           {"success_rate", NumberOrNull(ran > 0 ? last.success_rate : NAN)},
+                           {"mean_return", NumberOrNull(ran > 0 ? last.mean_return : NAN)},
+                           {"stopped_by_signal", stop.load()}};
+    if (ranks > 1) {
+      summary["ranks"] = ranks;
+      summary["comm_wall_s_this_call"] = comm_s;
+    }
+    std::cout << summary.dump() << "\n";
+  }
+}
+
+void RunTrainSkill(const TrainSkillArgs& args) {
+  dist::MpiSession mpi;
+  if (mpi.size() == 1) return TrainOnRanks(args, mpi.collective());
+  try {
+    TrainOnRanks(args, mpi.collective());
+  } catch (const rl::AgreedInputError&) {
+    // every rank stops with this error: rank 0 reports it, all of them finalise MPI
+    if (mpi.rank() == 0) throw;
+    throw SilentFailure();
+  } catch (const std::exception& e) {
+    // this rank alone: the others may be waiting for it in a collective
+    std::cerr << "skillbridge: error on MPI rank " << mpi.rank() << " of " << mpi.size() << ": "
+              << e.what() << " (ending every rank)\n"
+              << std::flush;
+    mpi.Abort(1);
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "build_info.h"
 #include "cli/commands.h"
+#include "cli/train_skill.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"skillbridge: composing robot skills with learned transition policies, on Bullet"};
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const sb::cli::SilentFailure&) {
+    return 1;  // another MPI rank has reported the error
   } catch (const std::exception& e) {
     std::cerr << "skillbridge: error: " << e.what() << "\n";
     return 1;

@@ -28,8 +28,12 @@ struct TrainSkillArgs {
   VideoArgs video;
 };
 
+// Thrown on MPI ranks other than 0 when every rank stopped on the same error, which rank 0
+// prints: main() exits 1 without printing it again.
+struct SilentFailure {};
+
 // Trains (or resumes) the run args describe; InputError for bad arguments or a run directory
-// that holds another configuration.
+// that holds another configuration. Under mpirun the run spans the ranks (docs/distributed.md).
 void RunTrainSkill(const TrainSkillArgs& args);
 
 }  // namespace sb::cli

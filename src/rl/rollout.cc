@@ -107,9 +107,14 @@ void RolloutWorker::Restore(const State& state, const std::string& source) {
 
 std::vector<std::unique_ptr<RolloutWorker>> MakeWorkers(const EnvFactory& factory, int num_workers,
                                                         uint64_t seed) {
-  SB_CHECK(num_workers >= 1, "need at least one worker");
+  return MakeWorkers(factory, 0, num_workers, seed);
+}
+
+std::vector<std::unique_ptr<RolloutWorker>> MakeWorkers(const EnvFactory& factory, int first,
+                                                        int count, uint64_t seed) {
+  SB_CHECK(count >= 1 && first >= 0, "need at least one worker");
   std::vector<std::unique_ptr<RolloutWorker>> workers;
-  for (int w = 0; w < num_workers; ++w)
+  for (int w = first; w < first + count; ++w)
     workers.push_back(std::make_unique<RolloutWorker>(w, factory(w), MixSeed(seed, w)));
   return workers;
 }

@@ -84,6 +84,10 @@ class RolloutWorker {
 // Makes W workers: worker w gets factory(w) and seed MixSeed(seed, w).
 std::vector<std::unique_ptr<RolloutWorker>> MakeWorkers(const EnvFactory& factory, int num_workers,
                                                         uint64_t seed);
+// Workers first .. first + count - 1 of a run (one rank's share, docs/distributed.md): worker w
+// gets factory(w) and MixSeed(seed, w), as in a process that makes them all.
+std::vector<std::unique_ptr<RolloutWorker>> MakeWorkers(const EnvFactory& factory, int first,
+                                                        int count, uint64_t seed);
 
 // Runs Collect on every worker, one pool task per worker (in order on this thread when pool is
 // null or has one thread); (*segments)[w] is worker w's. Each worker owns its env, Rng and

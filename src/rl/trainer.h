@@ -8,6 +8,12 @@
 //
 // RNG streams: worker w samples from Rng(MixSeed(seed, w)); network initialisation uses
 // Rng(MixSeed(seed, kInitStream)); minibatch shuffles use Rng(MixSeed(seed, kUpdateStream)).
+//
+// Over N ranks (a Collective, docs/distributed.md) config.num_workers is the run's total: rank r
+// hosts workers r*W .. r*W + W - 1 (W = num_workers / N), every rank gathers all workers'
+// batches in worker order and runs the same update, so the ranks keep identical parameters and
+// the run is the single-process run of num_workers workers, bit for bit. Run, SaveCheckpoint
+// and LoadCheckpoint are then collective (every rank calls them); only rank 0 writes files.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -19,6 +25,7 @@
 #include "env/env.h"
 #include "rl/actor_critic.h"
 #include "rl/adam.h"
+#include "rl/collective.h"
 #include "rl/rollout.h"
 #include "rl/trainer_config.h"
 #include "rl/training_log.h"
@@ -38,8 +45,10 @@ class Trainer {
     int max_iterations = -1;                  // at most this many in this call; -1 = no limit
   };
 
-  // Validates config, makes the W workers from factory and initialises the networks.
-  Trainer(const TrainerConfig& config, const EnvFactory& factory);
+  // Validates config, makes this rank's workers from factory and initialises the networks.
+  // collective: the ranks the run spans (not owned; must outlive the trainer); null = one
+  // process. Throws InputError when num_workers is not a multiple of the rank count.
+  Trainer(const TrainerConfig& config, const EnvFactory& factory, Collective* collective = nullptr);
 
   const TrainerConfig& config() const { return config_; }
   const env::EnvSpec& spec() const { return spec_; }
@@ -55,6 +64,7 @@ class Trainer {
   int Run(const RunOptions& options);
 
   // Versioned, checksummed, atomic (checkpoint.h); see trainer_checkpoint.cc for the fields.
+  // Over ranks: gathers every worker's state; rank 0 writes the file.
   void SaveCheckpoint(const std::string& path) const;
   // Restores a checkpoint of this task and shape. Throws InputError naming the file and field
   // for another task, observation layout, network shape, algorithm or worker count, or a
@@ -89,8 +99,19 @@ class Trainer {
 
  private:
   double LrMult() const;
+  Collective& comm() const { return collective_ != nullptr ? *collective_ : single_; }
+  // Every rank's share of the batch (columns of the first four, this rank's filled) to every
+  // rank, in worker order; returns the seconds it took.
+  double GatherBatch(std::vector<EpisodeRecord>* episodes, int* physics_diverged,
+                     Eigen::MatrixXd* obs, Eigen::MatrixXd* actions, Eigen::VectorXd* advantages,
+                     Eigen::VectorXd* returns) const;
+  // Every worker's state in worker order (collective over ranks).
+  std::vector<RolloutWorker::State> AllWorkerStates() const;
 
   TrainerConfig config_;
+  Collective* collective_ = nullptr;
+  mutable SingleProcess single_;
+  int first_worker_ = 0;  // this rank's first worker
   env::EnvSpec spec_;
   std::vector<std::unique_ptr<RolloutWorker>> workers_;
   ActorCritic ac_;

@@ -29,9 +29,55 @@ std::string WorkerKey(int w, const char* field) {
   return "worker." + std::to_string(w) + "." + field;
 }
 
+void PutWorkerState(int i, const RolloutWorker::State& s, CheckpointWriter* out) {
+  PutRngState(WorkerKey(i, "rng"), s.rng, out);
+  out->PutInt(WorkerKey(i, "started"), s.started ? 1 : 0);
+  out->PutU64s(WorkerKey(i, "episode_seed"), {s.episode_seed});
+  out->PutDoubles(WorkerKey(i, "actions"), s.actions);
+  out->PutDoubles(
+      WorkerKey(i, "episode"),
+      std::vector<double>{s.episode.episode_return, static_cast<double>(s.episode.length),
+                          static_cast<double>(s.episode.successes)});
+  out->PutDoubles(WorkerKey(i, "obs"), s.obs);
+}
+
+RolloutWorker::State GetWorkerState(const CheckpointReader& in, int i, int obs_dim) {
+  RolloutWorker::State s;
+  s.rng = GetRngState(in, WorkerKey(i, "rng"));
+  s.started = in.GetInt(WorkerKey(i, "started")) != 0;
+  s.episode_seed = in.GetU64s(WorkerKey(i, "episode_seed"), 1)[0];
+  const Eigen::VectorXd actions = in.GetDoubles(WorkerKey(i, "actions"));
+  s.actions.assign(actions.data(), actions.data() + actions.size());
+  const Eigen::VectorXd episode = in.GetDoubles(WorkerKey(i, "episode"), 3);
+  s.episode = {episode[0], static_cast<int>(episode[1]), static_cast<int>(episode[2])};
+  s.obs = in.GetDoubles(WorkerKey(i, "obs"), s.started ? obs_dim : 0);
+  return s;
+}
+
 }  // namespace
 
+std::vector<RolloutWorker::State> Trainer::AllWorkerStates() const {
+  std::vector<RolloutWorker::State> states;
+  if (comm().size() == 1) {
+    for (const auto& w : workers_) states.push_back(w->GetState());
+    return states;
+  }
+  CheckpointWriter mine;
+  for (const auto& w : workers_) PutWorkerState(w->index(), w->GetState(), &mine);
+  const std::vector<std::string> all = comm().AllGather(mine.Serialize());
+  const int local = static_cast<int>(workers_.size());
+  for (int r = 0; r < static_cast<int>(all.size()); ++r) {
+    const CheckpointReader in("rank " + std::to_string(r) + "'s workers", all[r]);
+    for (int i = r * local; i < (r + 1) * local; ++i)
+      states.push_back(GetWorkerState(in, i, spec_.obs_dim));
+  }
+  return states;
+}
+
 void Trainer::SaveCheckpoint(const std::string& path) const {
+  // collective first: every rank takes part, whatever the checks below find
+  const std::vector<RolloutWorker::State> worker_states = AllWorkerStates();
+  if (comm().rank() != 0) return;
   RequireFiniteForCheckpoint(path, "policy.pi.params", ac_.pi().params(), iteration_);
   RequireFiniteForCheckpoint(path, "policy.logstd", ac_.logstd(), iteration_);
   RequireFiniteForCheckpoint(path, "policy.vf.params", ac_.vf().params(), iteration_);
@@ -71,19 +117,8 @@ void Trainer::SaveCheckpoint(const std::string& path) const {
   out.PutInt("optimizer.t", adam_.t());
   PutRngState("rng.update", update_rng_.GetState(), &out);
 
-  for (const auto& w : workers_) {
-    const RolloutWorker::State s = w->GetState();
-    const int i = w->index();
-    PutRngState(WorkerKey(i, "rng"), s.rng, &out);
-    out.PutInt(WorkerKey(i, "started"), s.started ? 1 : 0);
-    out.PutU64s(WorkerKey(i, "episode_seed"), {s.episode_seed});
-    out.PutDoubles(WorkerKey(i, "actions"), s.actions);
-    out.PutDoubles(
-        WorkerKey(i, "episode"),
-        std::vector<double>{s.episode.episode_return, static_cast<double>(s.episode.length),
-                            static_cast<double>(s.episode.successes)});
-    out.PutDoubles(WorkerKey(i, "obs"), s.obs);
-  }
+  for (size_t i = 0; i < worker_states.size(); ++i)
+    PutWorkerState(static_cast<int>(i), worker_states[i], &out);
   out.PutInt("counters.iteration", iteration_);
   out.PutInt("counters.env_steps", env_steps_);
   out.PutDouble("counters.wall_s", wall_s_);
@@ -191,25 +226,22 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   const int64_t t = in.GetInt("optimizer.t");
   const Rng::State update_rng = GetRngState(in, "rng.update");
   std::vector<RolloutWorker::State> worker_states;
-  for (const auto& w : workers_) {
-    const int i = w->index();
-    RolloutWorker::State s;
-    s.rng = GetRngState(in, WorkerKey(i, "rng"));
-    s.started = in.GetInt(WorkerKey(i, "started")) != 0;
-    s.episode_seed = in.GetU64s(WorkerKey(i, "episode_seed"), 1)[0];
-    const Eigen::VectorXd actions = in.GetDoubles(WorkerKey(i, "actions"));
-    s.actions.assign(actions.data(), actions.data() + actions.size());
-    const Eigen::VectorXd episode = in.GetDoubles(WorkerKey(i, "episode"), 3);
-    s.episode = {episode[0], static_cast<int>(episode[1]), static_cast<int>(episode[2])};
-    s.obs = in.GetDoubles(WorkerKey(i, "obs"), s.started ? spec_.obs_dim : 0);
-    worker_states.push_back(std::move(s));
-  }
+  for (const auto& w : workers_)
+    worker_states.push_back(GetWorkerState(in, w->index(), spec_.obs_dim));
   const int64_t iteration = in.GetInt("counters.iteration");
   const int64_t env_steps = in.GetInt("counters.env_steps");
   const double wall_s = in.GetDouble("counters.wall_s");
 
-  // replay the workers' episodes first: the only step that can still fail
-  for (size_t k = 0; k < workers_.size(); ++k) workers_[k]->Restore(worker_states[k], path);
+  // replay the workers' episodes first: the only step that can still fail (over ranks, all of
+  // them learn whether any failed, so none trains on alone)
+  std::string replay_problem;
+  try {
+    for (size_t k = 0; k < workers_.size(); ++k) workers_[k]->Restore(worker_states[k], path);
+  } catch (const InputError& e) {
+    if (comm().size() == 1) throw;
+    replay_problem = e.what();
+  }
+  if (comm().size() > 1) RequireAllRanksOk(comm(), replay_problem);
   ac_.mutable_pi().SetParams(pi);
   ac_.mutable_logstd() = logstd;
   ac_.mutable_vf().SetParams(vf);

@@ -22,6 +22,7 @@ struct IterationStats {
   int physics_diverged = 0;  // steps whose env reported a physics blow-up
   double iteration_s = 0.0;  // this iteration's wall time (not in the CSV: wall_s sums them)
   double collect_s = 0.0;    // the part of it spent collecting rollouts (not in the CSV)
+  double comm_s = 0.0;       // the part spent gathering other ranks' batches (not in the CSV)
   UpdateStats update;
 };
 

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Training over MPI ranks against threads (docs/distributed.md): env steps per second over whole
+# iterations for 1 process x 2 threads and for `mpirun -np 2` x 1 thread each, the same task,
+# seed and steps (the two runs compute the same numbers bit for bit), and the seconds per
+# iteration the 2-rank run spends in communication (the gather of the batch, train-skill --json's
+# comm_wall_s_this_call). Rates are env steps / the iterations' own wall time
+# (iterations_wall_s_this_call: no process start, MPI start-up or network initialisation).
+# The work runs in REPEATS rounds, threads then ranks back to back in each; the median over
+# rounds of each rate and of their ratio is printed. Needs 2 free cores.
+#
+#   scripts/bench_mpi.sh [task]    (env: SB, ALGO=trpo, ITERS=3, REPEATS=3, STEPS_PER_WORKER=5000)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+SB=${SB:-$root/build/skillbridge}
+task=${1:-walker-forward}
+ALGO=${ALGO:-trpo}
+ITERS=${ITERS:-3}
+REPEATS=${REPEATS:-3}
+STEPS_PER_WORKER=${STEPS_PER_WORKER:-5000}
+[[ -x $SB ]] || { echo "bench_mpi.sh: no skillbridge binary at $SB (set SB=...)" >&2; exit 1; }
+command -v mpirun >/dev/null || { echo "bench_mpi.sh: no mpirun (scripts/setup.sh)" >&2; exit 1; }
+mpi=(mpirun -np 2 --oversubscribe)
+[[ $(id -u) -eq 0 ]] && mpi+=(--allow-run-as-root)
+work=$(mktemp -d /tmp/sb-bench-mpi.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+cd "$root"
+args=(train-skill --task "$task" --algo "$ALGO" --seed 1 --quiet --json
+  --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS" --checkpoint-every 1000)
+
+echo "bench_mpi: $task, $ALGO, $ITERS iterations of 2 x $STEPS_PER_WORKER steps, $REPEATS rounds"
+echo "round,threads_steps_per_s,ranks_steps_per_s,ratio,comm_s_per_iteration"
+for ((r = 1; r <= REPEATS; r++)); do
+  "$SB" "${args[@]}" --workers 2 --run "$work/t$r" >"$work/t$r.json"
+  "${mpi[@]}" "$SB" "${args[@]}" --workers 1 --run "$work/m$r" >"$work/m$r.json"
+  /usr/bin/python3 - "$work/t$r.json" "$work/m$r.json" "$r" <<'PY'
+import json, sys
+t, m = (json.loads(open(p).read().strip().splitlines()[-1]) for p in sys.argv[1:3])
+rate = lambda j: j["env_steps_this_call"] / j["iterations_wall_s_this_call"]
+comm = m["comm_wall_s_this_call"] / m["iterations_this_call"]
+print(f"{sys.argv[3]},{rate(t):.0f},{rate(m):.0f},{rate(m) / rate(t):.3f},{comm:.4f}")
+PY
+done | tee "$work/rounds.csv"
+/usr/bin/python3 - "$work/rounds.csv" <<'PY'
+import statistics, sys
+rows = [l.split(",") for l in open(sys.argv[1]).read().split()]
+med = lambda k: statistics.median(float(r[k]) for r in rows)
+print(f"median: 1 process x 2 threads {med(1):.0f} steps/s, 2 ranks x 1 thread {med(2):.0f} "
+      f"steps/s, ratio {med(3):.3f} (target >= 0.9); communication {med(4) * 1000:.1f} ms per "
+      "iteration")
+PY

@@ -1,0 +1,25 @@
+#include "rl/collective.h"
+
+namespace sb::rl {
+
+bool AnyRank(Collective& c, bool mine) {
+  if (c.size() == 1) return mine;
+  for (const std::string& b : c.AllGather(mine ? "1" : "0"))
+    if (b == "1") return true;
+  return false;
+}
+
+void RequireAllRanksOk(Collective& c, const std::string& problem) {
+  if (c.size() == 1) {
+    if (!problem.empty()) throw InputError(problem);
+    return;
+  }
+  const std::vector<std::string> all = c.AllGather(problem);
+  bool same = true;
+  for (const std::string& p : all) same = same && p == all[0];
+  for (size_t r = 0; r < all.size(); ++r)
+    if (!all[r].empty())
+      throw AgreedInputError(same ? all[r] : "rank " + std::to_string(r) + ": " + all[r]);
+}
+
+}  // namespace sb::rl
