@@ -18,7 +18,7 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SB = os.environ.get("SKILLBRIDGE_BIN", os.path.join(ROOT, "build", "skillbridge"))
+SB = os.path.abspath(os.environ.get("SKILLBRIDGE_BIN", os.path.join(ROOT, "build", "skillbridge")))
 DIFF = os.path.join(ROOT, "scripts", "checkpoint_diff.py")
 # a bound on a hang (the killed-rank scenario), not a speed requirement: ctest's TIMEOUT is the
 # same guard for the whole scenario
@@ -103,7 +103,8 @@ def resume(work):
     single(s, iters=4, extra=["--resume"])
     same_run(ref, s, "a 2-rank run resumed by 1 process with --workers 2")
     expect_error(ranks(2, s, workers=2, iters=4, ok=False, extra=["--resume"]),
-                 "the run has 2 workers", "resume with --workers 2", what="2 ranks x 2 workers")
+                 "the run has 2 workers", "resume it with --workers 1 on 2 ranks",
+                 what="2 ranks x --workers 2 on a 2-worker run")
     expect_error(ranks(3, s, workers=1, iters=4, ok=False, extra=["--resume"]),
                  "cannot be split over 3 ranks", what="3 ranks on a 2-worker run")
 
