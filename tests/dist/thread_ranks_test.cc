@@ -65,7 +65,7 @@ TrainerConfig Config(const std::string& algorithm, int workers) {
   c.seed = 11;
   c.num_workers = workers;
   c.steps_per_worker = 64;
-  c.max_iters = 3;
+  c.max_iters = 4;  // the tests run 3, then resume for the 4th
   c.save_every = 0;
   c.update_threads = 1;
   return c;
@@ -149,9 +149,7 @@ TEST_CASE("2 ranks x 2 workers train the 4-worker run bit for bit, checkpoint in
     for (int r = 0; r < 2; ++r)
       ranks.emplace_back([&, r] {
         ThreadRank comm(&again, r);
-        TrainerConfig c = Config(algorithm, 4);
-        c.max_iters = 4;
-        Trainer t(c, PointMass(), &comm);
+        Trainer t(Config(algorithm, 4), PointMass(), &comm);
         t.LoadCheckpoint(dir + "/ranks.sbck");
         t.Run({.max_iterations = 1});
         resumed[r] = t.policy().pi().params();
