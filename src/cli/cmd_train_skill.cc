@@ -232,6 +232,8 @@ void Agreed(rl::Collective& comm, Fn&& fn) {
   std::string problem;
   try {
     fn();
+  } catch (const rl::AgreedInputError&) {
+    throw;  // fn has already agreed with the other ranks (a collective inside it)
   } catch (const InputError& e) {
     problem = e.what();
   }
@@ -398,9 +400,11 @@ void RunTrainSkill(const TrainSkillArgs& args) {
   if (mpi.size() == 1) return TrainOnRanks(args, mpi.collective());
   try {
     TrainOnRanks(args, mpi.collective());
-  } catch (const rl::AgreedInputError&) {
-    // every rank stops with this error: rank 0 reports it, all of them finalise MPI
-    if (mpi.rank() == 0) throw;
+  } catch (const rl::AgreedInputError& e) {
+    // every rank stops with this error: rank 0 reports it, and only then (a barrier) may any
+    // rank exit non-zero, since mpirun ends the job at the first such exit
+    if (mpi.rank() == 0) std::cerr << "skillbridge: error: " << e.what() << "\n" << std::flush;
+    mpi.collective().AllGather("");
     throw SilentFailure();
   } catch (const std::exception& e) {
     // this rank alone: the others may be waiting for it in a collective
