@@ -1,6 +1,7 @@
 #pragma once
 // The scripted demonstration controllers `skillbridge bc` clones, by name, each with the tasks
 // it drives. Header-only so the tests can use the same wiring as the command.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,22 @@ inline std::vector<DemoControllerInfo> DemoControllers() {
   return {{"scripted-pick", {"jaco-pick"}},
           {"stateless-pick", {"jaco-pick"}},
           {"scripted-catch", {"jaco-catch"}}};
+}
+
+// A scripted controller built on its own kinematics of `model`, shared by the returned
+// functions; kResets: whether it is told of each episode's first observation.
+template <class Controller, bool kResets>
+rl::DemoController OnOwnKinematics(const std::string& name, const physics::RobotModel& model) {
+  struct State {
+    explicit State(const physics::RobotModel& m) : kin(m), controller(kin) {}
+    tasks::JacoKinematics kin;
+    Controller controller;  // holds a pointer to kin: State is never moved
+  };
+  auto state = std::make_shared<State>(model);
+  std::function<void(const Eigen::VectorXd&)> reset = [](const Eigen::VectorXd&) {};
+  if constexpr (kResets)
+    reset = [state](const Eigen::VectorXd& obs) { state->controller.Reset(obs); };
+  return {name, reset, [state](const Eigen::VectorXd& obs) { return state->controller.Act(obs); }};
 }
 
 // The controller `name` for an env of `task` (which must outlive it). InputError for an unknown
@@ -52,36 +69,13 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
                      "' (" + name + " drives: " + tasks + ")");
   const auto* sim = dynamic_cast<const tasks::SimulatedTask*>(&env);
   SB_CHECK(sim != nullptr, task << " is not a simulated task");
-  if (name == "stateless-pick") {
-    // a function of the observation: reset has nothing to do
-    struct State {
-      explicit State(const physics::RobotModel& model) : kin(model), pick(kin) {}
-      tasks::JacoKinematics kin;
-      StatelessPick pick;  // holds a pointer to kin: State is never moved
-    };
-    auto state = std::make_shared<State>(sim->simulation().robot());
-    return {name, [](const Eigen::VectorXd&) {},
-            [state](const Eigen::VectorXd& obs) { return state->pick.Act(obs); }};
-  }
-  if (name == "scripted-catch") {
-    struct State {
-      explicit State(const physics::RobotModel& model) : kin(model), catcher(kin) {}
-      tasks::JacoKinematics kin;
-      tasks::ScriptedCatch catcher;  // holds a pointer to kin: State is never moved
-    };
-    auto state = std::make_shared<State>(sim->simulation().robot());
-    return {name, [state](const Eigen::VectorXd& obs) { state->catcher.Reset(obs); },
-            [state](const Eigen::VectorXd& obs) { return state->catcher.Act(obs); }};
-  }
+  const physics::RobotModel& model = sim->simulation().robot();
+  // a function of the observation: reset has nothing to do
+  if (name == "stateless-pick") return OnOwnKinematics<StatelessPick, false>(name, model);
+  // a plan made at reset from the first observation (the throw's flight)
+  if (name == "scripted-catch") return OnOwnKinematics<tasks::ScriptedCatch, true>(name, model);
   // scripted-pick: IK + joint PD on the env's own robot model, with a phase clock
-  struct State {
-    explicit State(const physics::RobotModel& model) : kin(model), pick(kin) {}
-    tasks::JacoKinematics kin;
-    tasks::ScriptedPick pick;  // holds a pointer to kin: State is never moved
-  };
-  auto state = std::make_shared<State>(sim->simulation().robot());
-  return {name, [state](const Eigen::VectorXd& obs) { state->pick.Reset(obs); },
-          [state](const Eigen::VectorXd& obs) { return state->pick.Act(obs); }};
+  return OnOwnKinematics<tasks::ScriptedPick, true>(name, model);
 }
 
 }  // namespace sb::cli
