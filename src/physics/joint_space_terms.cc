@@ -57,7 +57,9 @@ JointSpaceTerms::JointSpaceTerms(btMultiBody* body, std::vector<JointSpaceDof> d
   }
   mass_.resize(n_, n_);
   mass_plus_.resize(n_, n_);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
+  // why: a factorisation of the identity sizes the storage; Eigen 3.4's LLT(size) leaves its
+  // status unset, and moving it into llt_ reads that status (UBSan: invalid enum load)
+  llt_.compute(Eigen::MatrixXd::Identity(n_, n_));
   unit_n_ = Eigen::VectorXd::Zero(n_);
   rows_.reserve(2 * dofs_.size());
   w_.resize(n_, 2 * num_dofs);
