@@ -22,6 +22,7 @@ namespace sb::tasks {
 namespace {
 
 constexpr int kVersion = 2;
+constexpr double kOnGroundHeight = 0.05;  // m, box centre at or below: on the ground (7.2)
 
 DemoStartKeys DemoStartKeysOf(const JacoCatchConfig& c) {
   return {c.demo_start_prob, c.demo_start_min_steps, c.demo_start_max_steps};
@@ -38,7 +39,7 @@ CatchStep EvalCatch(const JacoWorld& w, const Eigen::Vector3d& hold_target, doub
   CatchStep s;
   const Eigen::Vector3d box = w.ObjectPos();
   const bool in_hand = (box - w.HandPos()).norm() < kInHandDistance;
-  s.on_ground = box.z() <= 0.05;
+  s.on_ground = box.z() <= kOnGroundHeight;
   s.held = in_hand && !s.on_ground;
   if (s.held) {
     s.catch_term = catch_reward;
@@ -87,7 +88,7 @@ class JacoCatch final : public JacoTask<env::Env> {
     ScriptedCatch demo(kinematics_);
     Eigen::VectorXd obs = Observe(false);
     demo.Reset(obs);
-    for (int s = 0; s < *steps && world_.ObjectPos().z() > 0.05; ++s) {
+    for (int s = 0; s < *steps && world_.ObjectPos().z() > kOnGroundHeight; ++s) {
       if (!world_.Simulate(demo.Act(obs))) return false;
       obs = Observe(false);
     }

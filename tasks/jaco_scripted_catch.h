@@ -15,7 +15,7 @@ namespace sb::tasks {
 struct ScriptedCatchConfig {
   // why: lower intercepts leave the arm more time (the box falls through 0.35 m about 44 env
   // steps after the throw) and a more upward-facing palm; below 0.3 m the hand starts to meet
-  // the box near the ground. 20 / 40 held episodes at 0.25-0.3 m against 27-31 / 40 at 0.35 m.
+  // the box near the ground (docs/tasks_jaco.md: how the parameters were chosen).
   double intercept_height = 0.35;  // m, box centre height where the hand meets it
   double gain_scale = 2.0;         // of the PD gains: the hand must travel ~0.5 m in ~40 steps
   int travel_steps = 20;           // env steps of the straight-line move to the intercept
