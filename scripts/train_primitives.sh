@@ -67,7 +67,9 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # reference's reset.
 # The reverse curriculum's checks fell as the window moved back (0.87 at 75-130, 0.43-0.7 at
 # 55-110, 0.17-0.3 at 30-90, 0.03-0.13 at 0-60), so jaco-catch's curriculum comes first and
-# pick's last two rows wait behind it. jaco-catch's is the same with the scripted catch
+# pick's last rows wait behind it: a second, finer reverse curriculum from the 75-130 stage
+# (65-120, 58-115, 50-105, 40-95; each hands over at 0.85), then half of the episodes from
+# starts anywhere, then the reference's reset. jaco-catch's is the same with the scripted catch
 # (docs/tasks_jaco.md): starts anywhere in its first 80 steps (5 M: 0.2-0.47, and by start
 # step 0 of 10 from 35 steps or earlier, 7-8 of 10 from 45 and 60, the box then in the hand),
 # half of the episodes (stopped at 2 M: 0.07-0.23), a reverse curriculum over the window
@@ -95,7 +97,11 @@ LIBRARY=(
   "v2-jaco-catch-rc0 jaco-catch trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=40 runs/v2-jaco-catch-rc20/latest.sbck"
   "v2-jaco-catch-half jaco-catch trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-catch-rc0/latest.sbck"
   "v2-jaco-catch jaco-catch trpo 20000000 - - skill - runs/v2-jaco-catch-half/latest.sbck"
-  "v2-jaco-pick-demo-half jaco-pick trpo 5000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-rc0/latest.sbck"
+  "v2-jaco-pick-rc65 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=65,task.demo_start_max_steps=120 runs/v2-jaco-pick-rc75/latest.sbck"
+  "v2-jaco-pick-rc58 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=58,task.demo_start_max_steps=115 runs/v2-jaco-pick-rc65/latest.sbck"
+  "v2-jaco-pick-rc50 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=105 runs/v2-jaco-pick-rc58/latest.sbck"
+  "v2-jaco-pick-rc40 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=40,task.demo_start_max_steps=95 runs/v2-jaco-pick-rc50/latest.sbck"
+  "v2-jaco-pick-demo-half jaco-pick trpo 5000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-rc40/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - runs/v2-jaco-pick-demo-half/latest.sbck"
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
   "v2-jaco-toss jaco-toss trpo 20000000 - - skill - -"
