@@ -96,7 +96,7 @@ LIBRARY=(
   "v2-jaco-catch-rc20 jaco-catch trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=20,task.demo_start_max_steps=55 runs/v2-jaco-catch-rc35/latest.sbck"
   "v2-jaco-catch-rc0 jaco-catch trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=40 runs/v2-jaco-catch-rc20/latest.sbck"
   "v2-jaco-catch-half jaco-catch trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-catch-rc0/latest.sbck"
-  "v2-jaco-catch jaco-catch trpo 20000000 - - skill - runs/v2-jaco-catch-half/latest.sbck"
+  "v2-jaco-catch jaco-catch trpo 30000000 - - skill - runs/v2-jaco-catch-half/latest.sbck"
   "v2-jaco-pick-rc65 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=65,task.demo_start_max_steps=120 runs/v2-jaco-pick-rc75/latest.sbck"
   "v2-jaco-pick-rc58 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=58,task.demo_start_max_steps=115 runs/v2-jaco-pick-rc65/latest.sbck"
   "v2-jaco-pick-rc50 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=105 runs/v2-jaco-pick-rc58/latest.sbck"
