@@ -48,7 +48,10 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # The library: one recipe per skill, under the current task versions (walker 3, jaco 2: the
 # joint-space armature and soft limits). Columns: name task algo env-steps min-speed max-speed
 # role settings init-from. role "skill" installs the run into robots/<robot>/skills/<task> when
-# it reaches the criterion; "stage" is a step of a curriculum (it only records REACHED, and the
+# it reaches the criterion (and is skipped while a skill of the current task version is there);
+# "reskill" does the same over an installed skill, to replace it with one trained further (it is
+# skipped once the installed skill's reached.json names its run; give it no settings, so that
+# its criterion and installed config are the reference's); "stage" is a step of a curriculum (it only records REACHED, and the
 # next row starts from it); "stage:X" also ends, as DONE, once a 30-episode check's sampled
 # success reaches X. settings: a train-skill --set list ("-" = none), e.g.
 # seed=2,num_workers=4 or task.curb_height=0.05; init-from: a checkpoint, relative to the
@@ -73,7 +76,10 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # (docs/tasks_jaco.md): starts anywhere in its first 80 steps (5 M: 0.2-0.47, and by start
 # step 0 of 10 from 35 steps or earlier, 7-8 of 10 from 45 and 60, the box then in the hand),
 # half of the episodes (stopped at 2 M: 0.07-0.23), a reverse curriculum over the window
-# (35-70, 20-55, 0-40), half of the episodes again, then the reference's reset.
+# (35-70, 20-55, 0-40), half of the episodes again, then the reference's reset (reached 0.90 at
+# 18.7 M). That skill catches no box of jaco-repetitive-catch, whose throws start from rest and
+# fly ~0.2 m higher, so a stage trains on half such throws (task.still_throw_prob) and a
+# "reskill" row then checks and installs it on the reference's reset.
 LIBRARY=(
   "v3-walker-forward walker-forward trpo 10000000 2 - skill - robots/walker2d/skills/walker-forward/latest.sbck"
   "v3-walker-backward walker-backward trpo 10000000 - -2 skill - robots/walker2d/skills/walker-backward/latest.sbck"
@@ -97,6 +103,8 @@ LIBRARY=(
   "v2-jaco-catch-rc0 jaco-catch trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=40 runs/v2-jaco-catch-rc20/latest.sbck"
   "v2-jaco-catch-half jaco-catch trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-catch-rc0/latest.sbck"
   "v2-jaco-catch jaco-catch trpo 30000000 - - skill - runs/v2-jaco-catch-half/latest.sbck"
+  "v2-jaco-catch-still jaco-catch trpo 8000000 - - stage:0.9 task.still_throw_prob=0.5 runs/v2-jaco-catch/latest.sbck"
+  "v2-jaco-catch-r2 jaco-catch trpo 5000000 - - reskill - runs/v2-jaco-catch-still/latest.sbck"
   "v2-jaco-pick-rc65 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=65,task.demo_start_max_steps=120 runs/v2-jaco-pick-rc75/latest.sbck"
   "v2-jaco-pick-rc58 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=58,task.demo_start_max_steps=115 runs/v2-jaco-pick-rc65/latest.sbck"
   "v2-jaco-pick-rc50 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=105 runs/v2-jaco-pick-rc58/latest.sbck"
@@ -185,6 +193,15 @@ skill_current() {
   [[ $(python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("task_version", 0))' "$file") == "$(task_version "$task")" ]]
 }
 
+# Whether the installed skill of this task (current version) was trained by run NAME: its
+# reached.json's command names runs/NAME.
+installed_by() {
+  local task=$1 name=$2 file
+  skill_current "$task" || return 1
+  file=$root/robots/$(robot_of "$task")/skills/$task/reached.json
+  python3 -c 'import json,sys; sys.exit(" --run runs/%s " % sys.argv[2] not in json.load(open(sys.argv[1]))["command"] + " ")' "$file" "$name"
+}
+
 # The train-skill command a run is trained with, as reached.json records it.
 run_command() {
   local name=$1 task=$2 algo=$3 steps=$4 settings=$5 init=$6
@@ -222,6 +239,10 @@ train_one() {
   [[ -f $dir/REACHED ]] && return 0
   if [[ $role == skill ]] && skill_current "$task"; then
     log "$name: robots/$(robot_of "$task")/skills/$task is current; skipped"
+    return 0
+  fi
+  if [[ $role == reskill ]] && installed_by "$task" "$name"; then
+    log "$name: robots/$(robot_of "$task")/skills/$task was installed by this row; skipped"
     return 0
   fi
   # a run that used up its steps is done unless its table now gives it more (TRPO runs extend)
@@ -281,7 +302,7 @@ train_one() {
         local wall
         wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
         echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall}" >"$dir/REACHED"
-        if [[ $role != skill ]]; then
+        if [[ $role != skill && $role != reskill ]]; then
           log "$name: criterion reached at $env_steps env steps (comparison run: not installed)"
           return 0
         fi

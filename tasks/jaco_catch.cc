@@ -51,6 +51,9 @@ CatchStep EvalCatch(const JacoWorld& w, const Eigen::Vector3d& hold_target, doub
 JacoCatchConfig ResolveCatch(const TaskOptions& options) {
   JacoCatchConfig c = ConfigFrom<JacoCatchConfig>(options);
   CheckDemoStartKeys("jaco-catch", DemoStartKeysOf(c));
+  if (!(c.still_throw_prob >= 0.0 && c.still_throw_prob <= 1.0))
+    throw InputError("jaco-catch: still_throw_prob " + std::to_string(c.still_throw_prob) +
+                     " must be in [0, 1]");
   return c;
 }
 
@@ -74,7 +77,10 @@ class JacoCatch final : public JacoTask<env::Env> {
     q.segment<3>(9) = kThrowStart;  // the quaternion keeps its noise
     world_.SetState(q, v);
     hold_ = 0;
-    if (!PreSteps(config_.random_steps)) return false;
+    // drawn only when on, so the reference's reset keeps its stream
+    const bool still = config_.still_throw_prob > 0.0 && randomize_ &&
+                       Uniform(0.0, 1.0) < config_.still_throw_prob;
+    if (!still && !PreSteps(config_.random_steps)) return false;
     const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
     if (!world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy)) return false;
     return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;

@@ -24,6 +24,10 @@ struct JacoCatchConfig {
   double demo_start_prob = 0.0;
   int demo_start_min_steps = 0;
   int demo_start_max_steps = 80;
+  // Also not the reference's (0 = off): this share of resets throws the box at once from rest,
+  // without the random pre-steps, as jaco-repetitive-catch throws every box (tasks.md 7.6). Such
+  // a box has not fallen for 0.08 s before the throw, so it flies about 0.2 m higher.
+  double still_throw_prob = 0.0;
 
   template <class V>
   void Visit(V& v) {
@@ -40,6 +44,9 @@ struct JacoCatchConfig {
       "curriculum: fewest scripted-catch steps before such a start");
     v("demo_start_max_steps", demo_start_max_steps,
       "curriculum: most scripted-catch steps before such a start, U{min..max}");
+    v("still_throw_prob", still_throw_prob,
+      "curriculum: share of resets thrown from rest without the pre-steps, as "
+      "jaco-repetitive-catch throws (0: the reference's)");
   }
 };
 
