@@ -78,8 +78,11 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # half of the episodes (stopped at 2 M: 0.07-0.23), a reverse curriculum over the window
 # (35-70, 20-55, 0-40), half of the episodes again, then the reference's reset (reached 0.90 at
 # 18.7 M). That skill catches no box of jaco-repetitive-catch, whose throws start from rest and
-# fly ~0.2 m higher, so a stage trains on half such throws (task.still_throw_prob) and a
-# "reskill" row then checks and installs it on the reference's reset.
+# fly ~0.2 m higher. Half such throws (task.still_throw_prob=0.5) from that skill alone did not
+# teach them (runs/v2-jaco-catch-still-try1, stopped at 3.5 M: checks 0.57 -> 0.33, no still throw
+# caught), so demonstration starts come back for both kinds of throw (the scripted catch holds
+# 26 of 40 still throws), then half still throws alone, and a "reskill" row checks and installs
+# the result on the reference's reset.
 LIBRARY=(
   "v3-walker-forward walker-forward trpo 10000000 2 - skill - robots/walker2d/skills/walker-forward/latest.sbck"
   "v3-walker-backward walker-backward trpo 10000000 - -2 skill - robots/walker2d/skills/walker-backward/latest.sbck"
@@ -103,8 +106,9 @@ LIBRARY=(
   "v2-jaco-catch-rc0 jaco-catch trpo 3000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=40 runs/v2-jaco-catch-rc20/latest.sbck"
   "v2-jaco-catch-half jaco-catch trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-catch-rc0/latest.sbck"
   "v2-jaco-catch jaco-catch trpo 30000000 - - skill - runs/v2-jaco-catch-half/latest.sbck"
-  "v2-jaco-catch-still jaco-catch trpo 8000000 - - stage:0.9 task.still_throw_prob=0.5 runs/v2-jaco-catch/latest.sbck"
-  "v2-jaco-catch-r2 jaco-catch trpo 5000000 - - reskill - runs/v2-jaco-catch-still/latest.sbck"
+  "v2-jaco-catch-still-demo jaco-catch trpo 8000000 - - stage:0.85 task.still_throw_prob=0.5,task.demo_start_prob=0.5 runs/v2-jaco-catch/latest.sbck"
+  "v2-jaco-catch-still2 jaco-catch trpo 8000000 - - stage:0.9 task.still_throw_prob=0.5 runs/v2-jaco-catch-still-demo/latest.sbck"
+  "v2-jaco-catch-r2 jaco-catch trpo 5000000 - - reskill - runs/v2-jaco-catch-still2/latest.sbck"
   "v2-jaco-pick-rc65 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=65,task.demo_start_max_steps=120 runs/v2-jaco-pick-rc75/latest.sbck"
   "v2-jaco-pick-rc58 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=58,task.demo_start_max_steps=115 runs/v2-jaco-pick-rc65/latest.sbck"
   "v2-jaco-pick-rc50 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=105 runs/v2-jaco-pick-rc58/latest.sbck"
