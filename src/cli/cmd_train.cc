@@ -13,8 +13,14 @@
 // background thread (app/training_video.h; passed on to train-skill for ppo | trpo).
 // SIGINT/SIGTERM finish the iteration in progress, write a checkpoint and exit 0; --resume
 // continues from DIR/latest.sbck (buffers included unless the run was started with
-// --no-buffers-in-checkpoint, in which case they restart empty). Under mpirun only the flat
-// baselines run over the ranks (docs/distributed.md); the transition methods are refused.
+// --no-buffers-in-checkpoint, in which case they restart empty).
+// Under mpirun -np N every method but no-tp runs over the ranks (docs/distributed.md): --workers
+// is per rank and the run has N x W workers; the ranks exchange their segments so the transition
+// policies' PPO is the whole run's, while each rank keeps its own replay buffers and the ranks
+// average their predictor gradients (hrl/hrl_trainer.h). Rank 0 writes config.toml, progress.csv,
+// the checkpoint and the videos and prints; each rank writes its buffers beside the checkpoint
+// (DIR/ranks/). The ranks must agree on the configuration, task version and binary and share the
+// run directory; a run with per-rank buffers resumes only on its own rank count.
 #include <atomic>
 #include <filesystem>
 #include <iostream>
@@ -33,9 +39,11 @@
 #include "common/error.h"
 #include "common/paths.h"
 #include "dist/mpi_session.h"
+#include "dist/rank_checks.h"
 #include "env/config_parse.h"
 #include "hrl/hrl_trainer.h"
 #include "hrl/skill_library.h"
+#include "rl/collective.h"
 #include "rl/run_dir.h"
 #include "tasks/registry.h"
 
@@ -90,13 +98,14 @@ void RunFlatBaseline(const TrainArgs& args) {
   RunTrainSkill(flat);
 }
 
-HrlRunConfig ResolveConfig(const TrainArgs& args, const env::EnvSpec& spec) {
+// ranks: --workers is per rank, num_workers the run's total (docs/distributed.md).
+HrlRunConfig ResolveConfig(const TrainArgs& args, const env::EnvSpec& spec, int ranks) {
   HrlRunConfig c;
   c.task = args.task;
   c.skills_dir = args.skills_dir.empty() ? hrl::DefaultSkillsDir(spec.robot) : args.skills_dir;
   c.skills_dir = fs::absolute(c.skills_dir).lexically_normal().string();
   c.hrl.method = args.method;
-  c.hrl.num_workers = args.workers;
+  c.hrl.num_workers = args.workers * ranks;
   c.hrl.seed = args.seed;
   if (args.buffer_capacity > 0) c.hrl.buffer_capacity = args.buffer_capacity;
   if (args.no_buffers_in_checkpoint) c.hrl.buffers_in_checkpoint = false;
@@ -128,15 +137,25 @@ std::string Differences(const HrlRunConfig& a, const HrlRunConfig& b) {
 
 // The run's configuration: this command's for a new run, checked against the stored one (and
 // keeping its budget unless --steps is given) for --resume.
-HrlRunConfig ResolveRunConfig(const TrainArgs& args, const env::EnvSpec& spec,
-                              bool has_checkpoint) {
-  HrlRunConfig config = ResolveConfig(args, spec);
+HrlRunConfig ResolveRunConfig(const TrainArgs& args, const env::EnvSpec& spec, bool has_checkpoint,
+                              int ranks) {
+  HrlRunConfig config = ResolveConfig(args, spec, ranks);
   const std::string config_path = args.run_dir + "/" + hrl::kRunConfigFile;
   if (!args.resume && (has_checkpoint || fs::exists(config_path)))
     throw InputError(args.run_dir + ": already holds a run; pass --resume to continue it, or " +
                      "choose another --run directory");
   if (args.resume && fs::exists(config_path)) {
     const HrlRunConfig stored = ReadHrlRunConfig(args.run_dir);
+    const int total = stored.hrl.num_workers;
+    if (ranks > 1 && total != config.hrl.num_workers)
+      throw InputError(
+          config_path + ": key 'num_workers': the run has " + std::to_string(total) +
+          " workers, this command " + std::to_string(ranks) + " ranks x --workers " +
+          std::to_string(args.workers) + " = " + std::to_string(config.hrl.num_workers) +
+          (total % ranks == 0 ? "; resume it with --workers " + std::to_string(total / ranks) +
+                                    " on " + std::to_string(ranks) + " ranks"
+                              : "; " + std::to_string(total) + " workers cannot be split over " +
+                                    std::to_string(ranks) + " ranks"));
     const std::string diffs = Differences(stored, config);
     if (!diffs.empty())
       throw InputError(config_path + ": --resume with a different configuration (key: run's " +
@@ -150,13 +169,16 @@ HrlRunConfig ResolveRunConfig(const TrainArgs& args, const env::EnvSpec& spec,
 }
 
 void PrintStart(const HrlRunConfig& config, const env::EnvSpec& spec, const LoadedSkills& skills,
-                const hrl::HrlTrainer& trainer, const std::string& run_dir) {
+                const hrl::HrlTrainer& trainer, const std::string& run_dir, int ranks) {
   const hrl::HrlConfig& c = config.hrl;
   if (!hrl::UsesTransitions(c.Method()))
     std::cerr << "train: no-tp trains nothing; this writes the run for `skillbridge eval`\n";
   std::cerr << "train: task " << spec.task << " v" << spec.version << ", method " << c.method
-            << ", W = " << c.num_workers << " x >= " << c.steps_per_worker
-            << " steps per iteration, budget "
+            << ", W = " << c.num_workers
+            << (ranks > 1 ? " (" + std::to_string(ranks) + " MPI ranks x " +
+                                std::to_string(c.num_workers / ranks) + ")"
+                          : std::string())
+            << " x >= " << c.steps_per_worker << " steps per iteration, budget "
             << (c.max_env_steps > 0 ? std::to_string(c.max_env_steps) + " env steps"
                                     : std::to_string(c.max_iters) + " iterations")
             << ", seed " << c.seed << ", buffers " << c.buffer_capacity << " rows per FIFO"
@@ -183,78 +205,143 @@ void FinishVideos(app::TrainingVideoRecorder* video, bool stopped, bool quiet) {
 
 void PrintJsonSummary(const env::EnvSpec& spec, const HrlRunConfig& config,
                       const hrl::HrlTrainer& trainer, int ran, const hrl::HrlIterationStats& last,
-                      bool stopped) {
-  std::cout << nlohmann::json{{"task", spec.task},
-                              {"method", config.hrl.method},
-                              {"iterations", trainer.iteration()},
-                              {"iterations_this_call", ran},
-                              {"env_steps", trainer.env_steps()},
-                              {"mean_successes", ran > 0 && std::isfinite(last.mean_successes)
-                                                     ? nlohmann::json(last.mean_successes)
-                                                     : nlohmann::json(nullptr)},
-                              {"stopped_by_signal", stopped}}
-                   .dump()
-            << "\n";
+                      bool stopped, double comm_s) {
+  nlohmann::json summary{{"task", spec.task},
+                         {"method", config.hrl.method},
+                         {"iterations", trainer.iteration()},
+                         {"iterations_this_call", ran},
+                         {"env_steps", trainer.env_steps()},
+                         {"mean_successes", ran > 0 && std::isfinite(last.mean_successes)
+                                                ? nlohmann::json(last.mean_successes)
+                                                : nlohmann::json(nullptr)},
+                         {"stopped_by_signal", stopped}};
+  if (trainer.ranks() > 1) {
+    summary["ranks"] = trainer.ranks();
+    summary["comm_wall_s_this_call"] = comm_s;
+  }
+  std::cout << summary.dump() << "\n";
 }
 
-void RunHrlTrain(const TrainArgs& args) {
-  const tasks::TaskEntry& entry = tasks::FindTask(args.task);
-  if (!entry.complex)
-    throw InputError("--task: value '" + args.task + "': a primitive; `train` takes a complex " +
-                     "task (train primitives with `train-skill`)");
-  const env::EnvSpec spec = entry.spec(tasks::TaskOptions{});
+// Runs fn; over ranks an InputError on any rank stops all of them together (AgreedInputError).
+template <typename Fn>
+void Agreed(rl::Collective& comm, Fn&& fn) {
+  if (comm.size() == 1) return fn();
+  std::string problem;
+  try {
+    fn();
+  } catch (const rl::AgreedInputError&) {
+    throw;  // fn has already agreed with the other ranks (a collective inside it)
+  } catch (const InputError& e) {
+    problem = e.what();
+  }
+  rl::RequireAllRanksOk(comm, problem);
+}
+
+// Over ranks, before any work: the same binary, task and command on every rank, one run
+// directory that every rank sees, and a checkpoint whose per-rank buffers fit the rank count.
+void RequireRunSpansRanks(rl::Collective& comm, const TrainArgs& args, const HrlRunConfig& config,
+                          const env::EnvSpec& spec, bool has_checkpoint) {
+  std::ostringstream flags;
+  flags << FormatHrlRunConfig(config) << "\nrun=" << args.run_dir << " resume=" << args.resume
+        << " max_iterations=" << args.max_iterations << " video_every=" << args.video.every;
+  dist::RequireRanksAgree(
+      comm, dist::ThisRankIdentity(flags.str(), spec.task, spec.version),
+      "digest of config.toml's text and --run, --resume, --max-iterations, --video-every");
+  dist::RequireSharedRunDir(comm, args.run_dir);
+  if (!args.resume || !has_checkpoint) return;
   const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
-  const bool has_checkpoint = fs::exists(latest);
-  const HrlRunConfig config = ResolveRunConfig(args, spec, has_checkpoint);
+  Agreed(comm, [&] {
+    const int stored = hrl::HrlTrainer::ReadCheckpointRanks(latest);
+    if (stored != comm.size() && (stored > 1 || hrl::UsesPredictors(config.hrl.Method())))
+      throw InputError(latest +
+                       ": field 'ranks': " + hrl::HrlTrainer::RanksMismatch(stored, comm.size()));
+  });
+}
+
+void RunHrlTrain(const TrainArgs& args, rl::Collective& comm) {
+  const int ranks = comm.size();
+  const bool lead = comm.rank() == 0;  // writes files and prints
+  const bool quiet = args.quiet || !lead;
+  const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
+  env::EnvSpec spec;
+  HrlRunConfig config;
+  bool has_checkpoint = false;
+  Agreed(comm, [&] {
+    // why refused: no-tp trains nothing, so there is nothing to spread over ranks
+    if (ranks > 1 && !hrl::UsesTransitions(hrl::ParseHrlMethod(args.method, "--method")))
+      throw InputError(
+          "--method no-tp: trains nothing (it writes the run for `skillbridge "
+          "eval`); run it without mpirun");
+    const tasks::TaskEntry& entry = tasks::FindTask(args.task);
+    if (!entry.complex)
+      throw InputError("--task: value '" + args.task + "': a primitive; `train` takes a " +
+                       "complex task (train primitives with `train-skill`)");
+    spec = entry.spec(tasks::TaskOptions{});
+    has_checkpoint = fs::exists(latest);
+    config = ResolveRunConfig(args, spec, has_checkpoint, ranks);
+  });
+  if (ranks > 1) RequireRunSpansRanks(comm, args, config, spec, has_checkpoint);
 
   // ffmpeg and DIR/videos are checked before the primitives load or anything is written
-  app::TrainingVideoRecorder video({.every = args.video.every,
+  app::TrainingVideoRecorder video({.every = lead ? args.video.every : 0,
                                     .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
                                     .seed = config.hrl.seed,
                                     .max_steps = args.video.max_steps},
-                                   args.quiet ? nullptr : &std::cerr);
+                                   quiet ? nullptr : &std::cerr);
   // the primitives (and their initiation sets) once; each worker gets its own env and wrappers
   const bool predictors = hrl::UsesPredictors(config.hrl.Method());
-  const LoadedSkills skills = LoadSkillsFor(spec, config.skills_dir, predictors);
-  hrl::HrlTrainer trainer(
-      config.hrl, [&](int) { return MakeHrlWorkerParts(config.task, skills); },
-      predictors ? skills.initiation_sets : std::vector<Eigen::MatrixXd>{});
+  LoadedSkills skills;
+  Agreed(comm, [&] { skills = LoadSkillsFor(spec, config.skills_dir, predictors); });
+  std::unique_ptr<hrl::HrlTrainer> trainer_ptr;
+  Agreed(comm, [&] {
+    trainer_ptr = std::make_unique<hrl::HrlTrainer>(
+        config.hrl, [&](int) { return MakeHrlWorkerParts(config.task, skills); },
+        predictors ? skills.initiation_sets : std::vector<Eigen::MatrixXd>{}, &comm);
+  });
+  hrl::HrlTrainer& trainer = *trainer_ptr;
   trainer.set_metadata({{"skills", ToStoredPath(config.skills_dir)}});  // no machine paths
-  fs::create_directories(args.run_dir);
-  WriteFileAtomic(args.run_dir + "/" + hrl::kRunConfigFile, FormatHrlRunConfig(config));
-  if (args.resume)
-    if (const int stale = RemoveStaleTempFiles(args.run_dir); stale > 0 && !args.quiet)
-      std::cerr << "removed " << stale << " temporary file(s) that a killed run left in "
-                << args.run_dir << "\n";
+  if (lead) {
+    fs::create_directories(args.run_dir);
+    WriteFileAtomic(args.run_dir + "/" + hrl::kRunConfigFile, FormatHrlRunConfig(config));
+  }
+  if (args.resume && lead)
+    for (const std::string& dir : {args.run_dir, args.run_dir + "/ranks"})
+      if (const int stale = RemoveStaleTempFiles(dir); stale > 0 && !quiet)
+        std::cerr << "removed " << stale << " temporary file(s) that a killed run left in " << dir
+                  << "\n";
   if (args.resume && has_checkpoint) {
-    trainer.LoadCheckpoint(latest);
-    rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
-  } else if (fs::exists(args.run_dir + "/progress.csv")) {
+    Agreed(comm, [&] { trainer.LoadCheckpoint(latest); });
+    if (lead) rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
+  } else if (lead && fs::exists(args.run_dir + "/progress.csv")) {
     fs::remove(args.run_dir + "/progress.csv");  // killed before its first checkpoint
   }
-  if (!args.quiet) PrintStart(config, spec, skills, trainer, args.run_dir);
+  if (!quiet) PrintStart(config, spec, skills, trainer, args.run_dir, ranks);
 
   std::atomic<bool> stop{false};
   ScopedStopSignals signals(&stop);
   hrl::HrlIterationStats last;
+  double comm_s = 0.0;
   const int ran = trainer.Run({.out_dir = args.run_dir,
                                .on_iteration =
                                    [&](const hrl::HrlIterationStats& s) {
                                      last = s;
+                                     comm_s += s.comm_s;
                                      video.OnIteration(s.iteration, [&] {
                                        return app::SnapshotHrlModels(trainer, config.task, skills);
                                      });
-                                     if (!args.quiet)
-                                       std::cerr << hrl::HrlSummaryLine(s) << "\n" << std::flush;
+                                     if (quiet) return;
+                                     std::cerr << hrl::HrlSummaryLine(s);
+                                     if (ranks > 1) std::cerr << "\n    comm " << s.comm_s << " s";
+                                     std::cerr << "\n" << std::flush;
                                    },
                                .stop = &stop,
                                .max_iterations = args.max_iterations});
-  FinishVideos(&video, stop.load(), args.quiet);
-  if (!args.quiet)
+  FinishVideos(&video, stop.load(), quiet);
+  if (!quiet)
     std::cerr << "train: " << (stop.load() ? "stopped by signal" : "done") << " after "
               << trainer.iteration() << " iterations, " << trainer.env_steps()
               << " env steps; checkpoint " << latest << "\n";
-  if (args.json) PrintJsonSummary(spec, config, trainer, ran, last, stop.load());
+  if (args.json && lead) PrintJsonSummary(spec, config, trainer, ran, last, stop.load(), comm_s);
 }
 
 void RunTrain(const TrainArgs& args) {
@@ -263,15 +350,23 @@ void RunTrain(const TrainArgs& args) {
     return;
   }
   hrl::ParseHrlMethod(args.method, "--method");
-  // why refused: HrlTrainer has no rank-combined update yet (docs/distributed.md, "What is not
-  // distributed"); N ranks would train N separate runs into one directory
-  if (dist::LaunchedRanks() > 1)
-    throw InputError("--method " + args.method + ": training transition policies over " +
-                     std::to_string(dist::LaunchedRanks()) +
-                     " MPI ranks is not supported yet (HrlTrainer combines no updates across "
-                     "ranks; docs/distributed.md); run it as one process with --workers N, or "
-                     "train the flat baselines (--method ppo | trpo) under mpirun");
-  RunHrlTrain(args);
+  dist::MpiSession mpi;
+  if (mpi.size() == 1) return RunHrlTrain(args, mpi.collective());
+  try {
+    RunHrlTrain(args, mpi.collective());
+  } catch (const rl::AgreedInputError& e) {
+    // every rank stops with this error: rank 0 reports it, and only then (a barrier) may any
+    // rank exit non-zero, since mpirun ends the job at the first such exit
+    if (mpi.rank() == 0) std::cerr << "skillbridge: error: " << e.what() << "\n" << std::flush;
+    mpi.collective().AllGather("");
+    throw SilentFailure();
+  } catch (const std::exception& e) {
+    // this rank alone: the others may be waiting for it in a collective
+    std::cerr << "skillbridge: error on MPI rank " << mpi.rank() << " of " << mpi.size() << ": "
+              << e.what() << " (ending every rank)\n"
+              << std::flush;
+    mpi.Abort(1);
+  }
 }
 
 }  // namespace
@@ -288,7 +383,7 @@ void AddTrainCommand(CLI::App& app) {
                   "Skills directory with the primitives (default robots/<robot>/skills)");
   cmd->add_option("--steps", args->steps, "Total env-step budget (0: the config's max_iters)")
       ->capture_default_str();
-  cmd->add_option("--workers", args->workers, "W rollout threads")
+  cmd->add_option("--workers", args->workers, "W rollout threads (per rank under mpirun)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "Run seed")->capture_default_str();

@@ -9,10 +9,14 @@
 //   buf.<p>.{success,failure}.{size,head,data}, buf.<p>.success.labels
 //                                                float32 rows as raw little-endian bytes
 //   rng.update, rng.predictor.<p>, worker.<w>.rng, counters.{iteration,env_steps,wall_s}
-#include <bit>
-#include <cstring>
+// Over N > 1 ranks with predictors (hrl_rank_state.cc) the buffers and rng.predictor.<p> are
+// each rank's, in its own file, and the checkpoint holds instead
+//   ranks                                         N
+//   ranks.files                                   the N rank files, relative to its directory
+#include <filesystem>
 
 #include "common/error.h"
+#include "hrl/buffer_fields.h"
 #include "hrl/hrl_trainer.h"
 #include "rl/checkpoint.h"
 #include "rl/checkpoint_fields.h"
@@ -20,22 +24,6 @@
 namespace sb::hrl {
 
 namespace {
-
-std::string FloatsToBytes(const std::vector<float>& v) {
-  static_assert(std::endian::native == std::endian::little, "checkpoints are little-endian");
-  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float));
-}
-
-std::vector<float> BytesToFloats(const rl::CheckpointReader& in, const std::string& name,
-                                 int64_t count) {
-  const std::string bytes = in.GetString(name);
-  if (static_cast<int64_t>(bytes.size()) != count * static_cast<int64_t>(sizeof(float)))
-    in.Fail(name, std::to_string(bytes.size()) + " bytes, expected " +
-                      std::to_string(count * sizeof(float)));
-  std::vector<float> out(static_cast<size_t>(count));
-  if (count > 0) std::memcpy(out.data(), bytes.data(), bytes.size());
-  return out;
-}
 
 std::string P(const char* prefix, int p, const char* field) {
   return std::string(prefix) + "." + std::to_string(p) + "." + field;
@@ -112,12 +100,29 @@ void GetPredictor(const rl::CheckpointReader& in, int p, ProximityPredictor* pp)
 }  // namespace
 
 void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) const {
+  // the parameters are the same on every rank, so every rank refuses a non-finite one together
   for (int p = 0; p < num_primitives(); ++p)
     rl::RequireFiniteForCheckpoint(path, P("tp", p, "params"), transitions_[p].GetParams(),
                                    iteration_);
   for (size_t p = 0; p < predictors_.size(); ++p)
     rl::RequireFiniteForCheckpoint(path, P("pp", static_cast<int>(p), "params"),
                                    predictors_[p].net().params(), iteration_);
+  const std::vector<Rng::State> worker_rngs = AllWorkerRngs();  // collective
+  const bool per_rank = PerRankState();
+  if (per_rank) {
+    SaveRankState(path, with_buffers);
+    comm().AllGather("");  // every rank file is in place before the checkpoint names them
+  }
+  if (comm().rank() == 0) WriteMainCheckpoint(path, with_buffers, worker_rngs);
+  if (per_rank) {
+    comm().AllGather("");  // the checkpoint names the new rank files: the older may go
+    RemoveOlderRankStates(path);
+  }
+}
+
+void HrlTrainer::WriteMainCheckpoint(const std::string& path, bool with_buffers,
+                                     const std::vector<Rng::State>& worker_rngs) const {
+  const bool per_rank = PerRankState();
   rl::CheckpointWriter out;
   out.PutString("kind", "hrl-trainer");
   rl::PutEnvLayout(spec_, &out);
@@ -161,26 +166,34 @@ void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) cons
     PutAdam(P("pp", i, "adam"), predictor_adam_[p], &out);
     out.PutInt(P("pp", i, "initiation.rows"), initiation_rows_[p]);
     out.PutInt(P("pp", i, "initiation.crc"), initiation_crc_[p]);
-    if (!config_.buffers_in_checkpoint || !with_buffers) continue;
-    const StateBuffer& s = buffers_[p].success();
-    const StateBuffer& f = buffers_[p].failure();
-    out.PutInt(P("buf", i, "success.size"), s.size());
-    out.PutInt(P("buf", i, "success.head"), s.head());
-    out.PutString(P("buf", i, "success.data"), FloatsToBytes(s.data()));
-    out.PutString(P("buf", i, "success.labels"), FloatsToBytes(s.labels()));
-    out.PutInt(P("buf", i, "failure.size"), f.size());
-    out.PutInt(P("buf", i, "failure.head"), f.head());
-    out.PutString(P("buf", i, "failure.data"), FloatsToBytes(f.data()));
+    if (!config_.buffers_in_checkpoint || !with_buffers || per_rank) continue;
+    PutBufferFields(i, buffers_[p], &out);
   }
   rl::PutRngState("rng.update", update_rng_.GetState(), &out);
-  for (size_t p = 0; p < predictor_rngs_.size(); ++p)
-    rl::PutRngState("rng.predictor." + std::to_string(p), predictor_rngs_[p].GetState(), &out);
-  for (const auto& w : workers_)
-    rl::PutRngState("worker." + std::to_string(w->index) + ".rng", w->rng.GetState(), &out);
+  if (!per_rank)
+    for (size_t p = 0; p < predictor_rngs_.size(); ++p)
+      rl::PutRngState("rng.predictor." + std::to_string(p), predictor_rngs_[p].GetState(), &out);
+  for (size_t w = 0; w < worker_rngs.size(); ++w)
+    rl::PutRngState("worker." + std::to_string(w) + ".rng", worker_rngs[w], &out);
+  if (per_rank) {
+    out.PutInt("ranks", ranks());
+    std::vector<std::string> files;
+    for (int r = 0; r < ranks(); ++r)
+      files.push_back(std::filesystem::path(RankStatePath(path, r, iteration_))
+                          .lexically_relative(std::filesystem::path(path).parent_path())
+                          .string());
+    out.PutStrings("ranks.files", files);
+  }
   out.PutInt("counters.iteration", iteration_);
   out.PutInt("counters.env_steps", env_steps_);
   out.PutDouble("counters.wall_s", wall_s_);
   out.WriteAtomic(path);
+}
+
+int HrlTrainer::ReadCheckpointRanks(const std::string& path) {
+  const rl::CheckpointReader in = rl::CheckpointReader::Open(path);
+  in.ExpectString("kind", "hrl-trainer");
+  return in.Has("ranks") ? static_cast<int>(in.GetInt("ranks")) : 1;
 }
 
 HrlConfig HrlTrainer::ReadCheckpointConfig(const std::string& path) {
@@ -201,6 +214,11 @@ void HrlTrainer::LoadCheckpoint(const std::string& path) {
          std::to_string(config_.num_workers));
   expect("config.buffer_capacity", std::to_string(stored.buffer_capacity),
          std::to_string(config_.buffer_capacity));
+  // per-rank buffers cannot be dealt out to another number of ranks
+  const int stored_ranks = in.Has("ranks") ? static_cast<int>(in.GetInt("ranks")) : 1;
+  if ((stored_ranks > 1 || PerRankState()) && stored_ranks != ranks())
+    in.Fail("ranks", RanksMismatch(stored_ranks, ranks()));
+  const int64_t iteration = in.GetInt("counters.iteration");
 
   // read everything into copies first, so a bad field leaves the trainer as it was
   std::vector<TransitionPolicy> transitions = transitions_;
@@ -220,28 +238,26 @@ void HrlTrainer::LoadCheckpoint(const std::string& path) {
         static_cast<uint32_t>(in.GetInt(P("pp", i, "initiation.crc"))) != initiation_crc_[p])
       in.Fail(P("pp", i, "initiation.rows"),
               "the run was trained with another initiation set for " + primitive_specs_[p].task);
-    if (!in.Has(P("buf", i, "success.size"))) continue;  // saved without buffers
-    const int d = buffers[p].dim();
-    const int64_t ns = in.GetInt(P("buf", i, "success.size"));
-    const int64_t nf = in.GetInt(P("buf", i, "failure.size"));
-    if (ns < 0 || ns > config_.buffer_capacity)
-      in.Fail(P("buf", i, "success.size"), "out of range");
-    if (nf < 0 || nf > config_.buffer_capacity)
-      in.Fail(P("buf", i, "failure.size"), "out of range");
-    buffers[p].mutable_success().SetState(BytesToFloats(in, P("buf", i, "success.data"), ns * d),
-                                          BytesToFloats(in, P("buf", i, "success.labels"), ns), ns,
-                                          in.GetInt(P("buf", i, "success.head")));
-    buffers[p].mutable_failure().SetState(BytesToFloats(in, P("buf", i, "failure.data"), nf * d),
-                                          {}, nf, in.GetInt(P("buf", i, "failure.head")));
+    if (stored_ranks > 1 || !HasBufferFields(in, i)) continue;  // per rank, or saved without
+    GetBufferFields(in, i, config_.buffer_capacity, &buffers[p]);
   }
   const Rng::State update = rl::GetRngState(in, "rng.update");
   std::vector<Rng::State> predictor_rngs;
-  for (size_t p = 0; p < predictor_rngs_.size(); ++p)
-    predictor_rngs.push_back(rl::GetRngState(in, "rng.predictor." + std::to_string(p)));
+  if (stored_ranks > 1) {
+    const std::vector<std::string> files = in.GetStrings("ranks.files");
+    if (static_cast<int>(files.size()) != stored_ranks)
+      in.Fail("ranks.files", std::to_string(files.size()) + " files for " +
+                                 std::to_string(stored_ranks) + " ranks");
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    LoadRankState((dir / files[comm().rank()]).string(), static_cast<int>(iteration),
+                  &predictor_rngs, &buffers);
+  } else {
+    for (size_t p = 0; p < predictor_rngs_.size(); ++p)
+      predictor_rngs.push_back(rl::GetRngState(in, "rng.predictor." + std::to_string(p)));
+  }
   std::vector<Rng::State> worker_rngs;
   for (const auto& w : workers_)
     worker_rngs.push_back(rl::GetRngState(in, "worker." + std::to_string(w->index) + ".rng"));
-  const int64_t iteration = in.GetInt("counters.iteration");
   const int64_t env_steps = in.GetInt("counters.env_steps");
   const double wall_s = in.GetDouble("counters.wall_s");
   std::vector<std::pair<std::string, std::string>> meta = MetaFrom(in);

@@ -34,6 +34,7 @@ struct HrlIterationStats {
   double mean_length = 0.0;
   int physics_diverged = 0;
   double lrmult = 1.0;
+  double comm_s = 0.0;  // seconds spent exchanging with the other ranks (0 in one process)
   std::vector<PrimitiveIterationStats> primitives;
 };
 

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common/error.h"
+#include "hrl/segment_bytes.h"
 #include "hrl/transition_labels.h"
 #include "rl/checkpoint.h"
 #include "rl/run_dir.h"
@@ -45,14 +46,22 @@ std::vector<std::string> TransitionInputGroups(const env::EnvSpec& complex_spec,
 }
 
 HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
-                       const std::vector<Eigen::MatrixXd>& initiation_sets)
-    : config_(config), update_rng_(MixSeed(config.seed, kUpdateStream)) {
+                       const std::vector<Eigen::MatrixXd>& initiation_sets,
+                       rl::Collective* collective)
+    : config_(config), collective_(collective), update_rng_(MixSeed(config.seed, kUpdateStream)) {
   config_.Validate();
   method_ = config_.Method();
-  if (config_.num_workers > 1) pool_ = std::make_unique<rl::WorkerPool>(config_.num_workers);
+  const int ranks = comm().size();
+  if (config_.num_workers % ranks != 0)
+    throw InputError("num_workers: value '" + std::to_string(config_.num_workers) +
+                     "': not a multiple of the " + std::to_string(ranks) +
+                     " MPI ranks (each rank hosts num_workers / ranks workers)");
+  const int local = config_.num_workers / ranks;
+  first_worker_ = comm().rank() * local;
+  if (local > 1) pool_ = std::make_unique<rl::WorkerPool>(local);
 
-  // workers, each with its own env, primitives and stream
-  for (int w = 0; w < config_.num_workers; ++w) {
+  // this rank's workers, each with its own env, primitives and stream
+  for (int w = first_worker_; w < first_worker_ + local; ++w) {
     auto worker = std::make_unique<Worker>();
     worker->index = w;
     worker->parts = factory(w);
@@ -88,7 +97,10 @@ HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
                          " values is longer than the task's (" + std::to_string(spec_.obs_dim) +
                          ")");
       predictors_.emplace_back(n, config_.proximity, &init_rng);
-      predictor_rngs_.emplace_back(MixSeed(MixSeed(config_.seed, kPredictorStream), p));
+      // per rank, as the buffers it samples; rank 0's is the single process's
+      const uint64_t stream = MixSeed(MixSeed(config_.seed, kPredictorStream), p);
+      predictor_rngs_.emplace_back(
+          comm().rank() == 0 ? stream : MixSeed(stream, static_cast<uint64_t>(comm().rank())));
       predictor_adam_.push_back(MakeProximityAdam(predictors_.back(), config_.proximity));
       buffers_.emplace_back(n, config_.buffer_capacity);
       const Eigen::MatrixXd none(n, 0);
@@ -153,13 +165,42 @@ void HrlTrainer::Collect() {
   });
 }
 
-int64_t HrlTrainer::SummariseEpisodes(HrlIterationStats* stats) const {
+double HrlTrainer::AllSegments(std::vector<CompositeSegment>* remote,
+                               std::vector<const CompositeSegment*>* segments) const {
+  segments->clear();
+  if (comm().size() == 1) {
+    for (const auto& w : workers_) segments->push_back(&w->segment);
+    return 0.0;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string mine;
+  for (const auto& w : workers_) AppendSegmentBytes(w->segment, &mine);
+  const std::vector<std::string> all = comm().AllGather(mine);
+  const int local = static_cast<int>(workers_.size());
+  remote->clear();
+  remote->reserve(static_cast<size_t>(local) * (all.size() - 1));
+  for (int r = 0; r < static_cast<int>(all.size()); ++r) {
+    if (r == comm().rank()) {
+      for (const auto& w : workers_) segments->push_back(&w->segment);
+      continue;
+    }
+    for (CompositeSegment& s :
+         SegmentsFromBytes(all[r], local, "rank " + std::to_string(r) + "'s segments")) {
+      remote->push_back(std::move(s));
+      segments->push_back(&remote->back());  // reserved: no reallocation moves it
+    }
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int64_t HrlTrainer::SummariseEpisodes(const std::vector<const CompositeSegment*>& segments,
+                                      HrlIterationStats* stats) const {
   double succ_sum = 0.0, succ_sq = 0.0, ret_sum = 0.0, len_sum = 0.0;
   int64_t steps = 0;
-  for (const auto& w : workers_) {
-    steps += w->segment.env_steps;
-    stats->physics_diverged += w->segment.physics_diverged;
-    for (const rl::EpisodeRecord& e : w->segment.episodes) {
+  for (const CompositeSegment* seg : segments) {
+    steps += seg->env_steps;
+    stats->physics_diverged += seg->physics_diverged;
+    for (const rl::EpisodeRecord& e : seg->episodes) {
       ++stats->episodes;
       succ_sum += e.successes;
       succ_sq += static_cast<double>(e.successes) * e.successes;
@@ -204,7 +245,7 @@ void HrlTrainer::GatherRows(const CompositeSegment& seg,
   }
 }
 
-void HrlTrainer::LabelTransitions(const CompositeSegment& seg, HrlIterationStats* stats,
+void HrlTrainer::LabelTransitions(const CompositeSegment& seg, bool local, HrlIterationStats* stats,
                                   std::vector<PrimitiveBatch>* batches) {
   for (const TransitionRecord& rec : seg.transitions) {
     SB_CHECK(rec.resolved, "transition left without a label");
@@ -217,6 +258,7 @@ void HrlTrainer::LabelTransitions(const CompositeSegment& seg, HrlIterationStats
     if (!UsesPredictors(method_)) continue;
     for (const LabelledState& ls : LabelTransition(rec, config_.label)) {
       b.new_states.push_back(ls.state->head(predictors_[p].input_dim()));
+      if (!local) continue;  // another rank's: its buffers are that rank's
       if (ls.success)
         buffers_[p].AddSuccess(*ls.state, ls.label);
       else
@@ -275,7 +317,7 @@ void HrlTrainer::TrainPredictor(int p, const PrimitiveBatch& batch, PrimitiveIte
 
 void HrlTrainer::TrainTransitions(const std::vector<PrimitiveBatch>& batches,
                                   HrlIterationStats* stats) {
-  const int W = static_cast<int>(workers_.size());
+  const int W = config_.num_workers;  // over ranks too: the batch is the whole run's
   for (int p = 0; p < num_primitives(); ++p) {
     const PrimitiveBatch& b = batches[p];
     const int n = static_cast<int>(b.rows.size());
@@ -315,14 +357,27 @@ HrlIterationStats HrlTrainer::RunIteration() {
   stats.primitives.resize(K);
 
   Collect();
-  const int64_t steps = SummariseEpisodes(&stats);
+  std::vector<CompositeSegment> remote;  // the other ranks' workers' segments
+  std::vector<const CompositeSegment*> segments;
+  stats.comm_s = AllSegments(&remote, &segments);
+  const int64_t steps = SummariseEpisodes(segments, &stats);
   // per primitive, over the workers in order: PPO rows, labels, buffers, statistics
   std::vector<PrimitiveBatch> batches(K);
-  for (const auto& w : workers_) {
-    GatherRows(w->segment, &batches);
-    LabelTransitions(w->segment, &stats, &batches);
+  for (size_t w = 0; w < segments.size(); ++w) {
+    const int worker = static_cast<int>(w);
+    const bool local = worker >= first_worker_ && worker < first_worker_ + local_workers();
+    GatherRows(*segments[w], &batches);
+    LabelTransitions(*segments[w], local, &stats, &batches);
   }
   SummarisePrimitives(batches, &stats);
+
+  if (comm().size() > 1) {
+    // the predictors step in lockstep with the other ranks, which only this (the main) thread
+    // may talk to; the PPO update needs no collective (every rank holds the whole batch)
+    TrainTransitions(batches, &stats);
+    if (UsesPredictors(method_)) stats.comm_s += TrainPredictorsOnRanks(batches, &stats);
+    return FinishIteration(t0, steps, &stats);
+  }
 
   // Each predictor and the transition policies train on disjoint state with their own RNG
   // streams (this iteration's rewards were computed at collection), so they run as independent
@@ -334,21 +389,26 @@ HrlIterationStats HrlTrainer::RunIteration() {
     else
       TrainPredictor(task - 1, batches[task - 1], &stats.primitives[task - 1]);
   });
+  return FinishIteration(t0, steps, &stats);
+}
 
+HrlIterationStats HrlTrainer::FinishIteration(std::chrono::steady_clock::time_point t0,
+                                              int64_t steps, HrlIterationStats* stats) {
   ++iteration_;
   env_steps_ += steps;
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   wall_s_ += dt;
-  stats.iteration = iteration_;
-  stats.env_steps = env_steps_;
-  stats.wall_s = wall_s_;
-  stats.steps_per_s = dt > 0.0 ? steps / dt : 0.0;
-  return stats;
+  stats->iteration = iteration_;
+  stats->env_steps = env_steps_;
+  stats->wall_s = wall_s_;
+  stats->steps_per_s = dt > 0.0 ? steps / dt : 0.0;
+  return *stats;
 }
 
 int HrlTrainer::Run(const RunOptions& options) {
+  // over ranks rank 0 writes the log; every rank takes part in each checkpoint
   std::ofstream csv;
-  if (!options.out_dir.empty()) {
+  if (!options.out_dir.empty() && comm().rank() == 0) {
     std::vector<std::string> names;
     for (const env::EnvSpec& s : primitive_specs_) names.push_back(s.task);
     csv = rl::OpenProgressCsv(options.out_dir, HrlCsvHeader(names));
@@ -360,8 +420,9 @@ int HrlTrainer::Run(const RunOptions& options) {
   };
   int ran = 0;
   bool saved_last = false;
+  // the stop flag is combined over ranks, so that they all stop after the same iteration
   while (!Finished() && (options.max_iterations < 0 || ran < options.max_iterations) &&
-         !(options.stop != nullptr && options.stop->load())) {
+         !rl::AnyRank(comm(), options.stop != nullptr && options.stop->load())) {
     const HrlIterationStats s = RunIteration();
     ++ran;
     saved_last = false;

@@ -15,7 +15,18 @@
 // shuffles from MixSeed(seed, kUpdateStream), predictor p's buffer sampling from
 // MixSeed(MixSeed(seed, kPredictorStream), p); so a run is reproducible for a given (seed, W), and
 // a checkpoint (which holds every state, the buffers included) resumes it bit for bit.
+//
+// Over N ranks (a Collective, docs/distributed.md) config.num_workers is the run's total: rank r
+// hosts workers r*W .. r*W + W - 1 (W = num_workers / N). Every rank gathers all workers'
+// segments in worker order (segment_bytes.h), so the transition policies' PPO, the predictors'
+// normalisers and the statistics are the single process's, on every rank. The replay buffers
+// stay with their rank, as in the reference: each rank adds its own workers' states, draws its
+// predictor batches (its own stream, MixSeed(..., p) on rank 0 as in one process) and the ranks
+// average their predictor gradients in rank order before one Adam step (MpiAdam's scheme), so
+// the parameters stay identical on every rank. SaveCheckpoint and Run are then collective; rank 0
+// writes the checkpoint, each rank its own buffers and streams beside it (hrl_rank_state.cc).
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -34,6 +45,7 @@
 #include "hrl/proximity_predictor.h"
 #include "hrl/transition_policy.h"
 #include "rl/adam.h"
+#include "rl/collective.h"
 #include "rl/parallel_for.h"
 
 namespace sb::hrl {
@@ -66,9 +78,12 @@ class HrlTrainer {
 
   // initiation_sets: per primitive, states as columns (at least the primitive's obs_dim rows),
   // or an empty matrix for none. Validates config. A no-tp trainer trains nothing (Finished() is
-  // true); its checkpoint records the run for evaluation.
+  // true); its checkpoint records the run for evaluation. collective: the ranks the run spans
+  // (not owned; must outlive the trainer); null = one process. Throws InputError when
+  // num_workers is not a multiple of the rank count.
   HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
-             const std::vector<Eigen::MatrixXd>& initiation_sets);
+             const std::vector<Eigen::MatrixXd>& initiation_sets,
+             rl::Collective* collective = nullptr);
   ~HrlTrainer();
 
   const HrlConfig& config() const { return config_; }
@@ -77,7 +92,9 @@ class HrlTrainer {
   const std::vector<env::EnvSpec>& primitive_specs() const { return primitive_specs_; }
   const std::vector<TransitionPolicy>& transitions() const { return transitions_; }
   const std::vector<ProximityPredictor>& predictors() const { return predictors_; }
+  // this rank's buffers (the run's, in one process)
   const std::vector<ProximityBuffers>& buffers() const { return buffers_; }
+  int ranks() const { return comm().size(); }
   CompositeModels models() const;
   int iteration() const { return iteration_; }
   int64_t env_steps() const { return env_steps_; }
@@ -94,11 +111,23 @@ class HrlTrainer {
   // with_buffers: include the replay buffers (when config().buffers_in_checkpoint). Run() writes
   // them into latest.sbck only; the numbered checkpoint_NNNNN.sbck files hold everything but the
   // buffers, so keeping them costs kilobytes, not the buffers' hundreds of megabytes each.
+  // Over ranks with predictors it is collective: every rank writes its buffers and predictor
+  // streams to its own file (RankStatePath), then rank 0 the checkpoint that names them.
   void SaveCheckpoint(const std::string& path, bool with_buffers = true) const;
   // Restores a checkpoint written for this task, primitives, method and W; InputError naming the
-  // file and field otherwise. Without stored buffers the buffers are left empty.
+  // file and field otherwise. Without stored buffers the buffers are left empty. Over ranks each
+  // rank reads the checkpoint and its own rank file (no collective); a run with per-rank state
+  // resumes only on its own rank count.
   void LoadCheckpoint(const std::string& path);
   static HrlConfig ReadCheckpointConfig(const std::string& path);
+  // The rank count a checkpoint's per-rank state was written for: 1 when it has none (one
+  // process, or a method without predictors, whose checkpoint any split of its workers resumes).
+  static int ReadCheckpointRanks(const std::string& path);
+  // Where rank `rank` keeps its part of the checkpoint `path` at `iteration`:
+  // <dir>/ranks/<stem>.rank<R>.<iteration>.sbck.
+  static std::string RankStatePath(const std::string& path, int rank, int iteration);
+  // Why a run whose checkpoint has per-rank state for `stored` ranks cannot resume on `have`.
+  static std::string RanksMismatch(int stored, int have);
 
  private:
   struct Worker {
@@ -117,20 +146,52 @@ class HrlTrainer {
     double length_sum = 0.0, reward_sum = 0.0;
   };
 
+  rl::Collective& comm() const { return collective_ != nullptr ? *collective_ : single_; }
+  bool PerRankState() const { return ranks() > 1 && UsesPredictors(method_); }
+
   // The named steps of RunIteration, in order.
   void Collect();
-  int64_t SummariseEpisodes(HrlIterationStats* stats) const;  // returns the env steps
+  // Every worker's segment in worker order: this rank's, and (over ranks) the others' gathered
+  // into *remote; returns the seconds spent in the gather.
+  double AllSegments(std::vector<CompositeSegment>* remote,
+                     std::vector<const CompositeSegment*>* segments) const;
+  int64_t SummariseEpisodes(const std::vector<const CompositeSegment*>& segments,
+                            HrlIterationStats* stats) const;  // returns the env steps
   void GatherRows(const CompositeSegment& segment, std::vector<PrimitiveBatch>* batches) const;
-  void LabelTransitions(const CompositeSegment& segment, HrlIterationStats* stats,
+  // local: the segment is this rank's, so its states go to this rank's buffers
+  void LabelTransitions(const CompositeSegment& segment, bool local, HrlIterationStats* stats,
                         std::vector<PrimitiveBatch>* batches);
   void SummarisePrimitives(const std::vector<PrimitiveBatch>& batches,
                            HrlIterationStats* stats) const;
   void TrainPredictor(int p, const PrimitiveBatch& batch, PrimitiveIterationStats* stats);
+  // Over ranks: every predictor's Adam steps in lockstep, the ranks' gradients averaged in rank
+  // order (hrl_rank_predictors.cc). Returns the seconds spent in collectives.
+  double TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& batches,
+                                HrlIterationStats* stats);
   void TrainTransitions(const std::vector<PrimitiveBatch>& batches, HrlIterationStats* stats);
+  // The counters and timings that end RunIteration.
+  HrlIterationStats FinishIteration(std::chrono::steady_clock::time_point t0, int64_t steps,
+                                    HrlIterationStats* stats);
+  int local_workers() const { return static_cast<int>(workers_.size()); }
   double LrMult() const;
+
+  // The checkpoint's per-rank part (hrl_rank_state.cc): this rank's predictor streams and buffers.
+  void SaveRankState(const std::string& path, bool with_buffers) const;
+  void LoadRankState(const std::string& path, int iteration, std::vector<Rng::State>* rngs,
+                     std::vector<ProximityBuffers>* buffers) const;
+  // Every worker's stream in worker order (collective over ranks).
+  std::vector<Rng::State> AllWorkerRngs() const;
+  // Rank 0's part of SaveCheckpoint.
+  void WriteMainCheckpoint(const std::string& path, bool with_buffers,
+                           const std::vector<Rng::State>& worker_rngs) const;
+  // Removes this rank's files of `path` other than the current iteration's.
+  void RemoveOlderRankStates(const std::string& path) const;
 
   HrlConfig config_;
   HrlMethod method_;
+  rl::Collective* collective_ = nullptr;
+  mutable rl::SingleProcess single_;
+  int first_worker_ = 0;  // this rank's first worker
   env::EnvSpec spec_;
   std::vector<env::EnvSpec> primitive_specs_;
   std::vector<std::unique_ptr<Worker>> workers_;

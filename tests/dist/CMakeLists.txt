@@ -10,7 +10,7 @@ if(SKILLBRIDGE_MPI)
 else()
   set(_mpi OFF)
 endif()
-foreach(_scenario identity resume killed-rank bad-input)
+foreach(_scenario identity resume killed-rank bad-input hrl-identity hrl-resume hrl-killed-rank)
   add_test(NAME "dist: ${_scenario}"
            COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train_test.py ${_scenario})
   set_tests_properties("dist: ${_scenario}" PROPERTIES

@@ -1,12 +1,16 @@
 #!/usr/bin/python3
 """Training over MPI ranks (docs/distributed.md), end to end with mpirun -np 2 --oversubscribe.
 
-    tests/dist/mpi_train_test.py SCENARIO     (identity | resume | killed-rank | bad-input)
+    tests/dist/mpi_train_test.py SCENARIO
+        (identity | resume | killed-rank | bad-input | hrl-identity | hrl-resume | hrl-killed-rank)
 
 SKILLBRIDGE_BIN names the binary, SKILLBRIDGE_MPI is ON or OFF (how it was built); with OFF,
 or without mpirun on PATH, every scenario prints SKIP and exits 77 (ctest's SKIP_RETURN_CODE).
 Runs are walker-forward, 2 workers of 200 steps, a checkpoint every iteration; a 2-rank run has
---workers 1 per rank and must equal the 1-process --workers 2 run bit for bit.
+--workers 1 per rank and must equal the 1-process --workers 2 run bit for bit. The hrl-*
+scenarios train transition policies on walker-patrol (a small budget): tp-task over 2 ranks must
+equal 1 process x 2 workers; tp-dense, whose replay buffers stay per rank, must resume bit for
+bit on 2 ranks and be refused on another rank count.
 """
 import csv
 import os
@@ -54,6 +58,24 @@ def ranks(n, run_dir, workers=1, ok=True, **kw):
     extra = list(kw.pop("extra", ()))
     return run(mpirun(n, SB, *train(extra=["--workers", str(workers), "--run", run_dir] + extra,
                                     **kw)), ok=ok)
+
+
+def hrl(method, iters=3, extra=()):
+    return ["train", "--task", "walker-patrol", "--method", method, "--seed", "5",
+            "--set", f"steps_per_worker=300,max_iters={iters},proximity.steps=30,ppo.max_steps=50",
+            "--checkpoint-every", "1", "--quiet", *extra]
+
+
+def hrl_single(method, run_dir, workers=2, ok=True, **kw):
+    extra = list(kw.pop("extra", ()))
+    return run([SB] + hrl(method, extra=["--workers", str(workers), "--run", run_dir] + extra,
+                          **kw), ok=ok)
+
+
+def hrl_ranks(n, method, run_dir, workers=1, ok=True, **kw):
+    extra = list(kw.pop("extra", ()))
+    return run(mpirun(n, SB, *hrl(method, extra=["--workers", str(workers), "--run", run_dir] +
+                                  extra, **kw)), ok=ok)
 
 
 def strip_wall(path):
@@ -145,11 +167,18 @@ def killed_rank(work):
     single(ref, iters=iters)
     job = subprocess.Popen(mpirun(2, SB, *train(iters=iters, extra=["--workers", "1", "--run", r])),
                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    # kill rank 1 once two iterations are checkpointed
+    done = kill_after_checkpoints(job, r, 2)
+    ranks(2, r, iters=iters, extra=["--resume"])
+    same_run(ref, r, f"killed after {done} iterations and resumed on 2 ranks")
+
+
+def kill_after_checkpoints(job, r, n):
+    """Kills rank 1 of job once n iterations of run r are logged; checks that the job ends."""
     while True:
         if job.poll() is not None:
             sys.exit(f"FAIL: the 2-rank run ended before the kill:\n{job.stderr.read()[-2000:]}")
-        if os.path.exists(f"{r}/progress.csv") and len(open(f"{r}/progress.csv").readlines()) >= 3:
+        if (os.path.exists(f"{r}/progress.csv") and
+                len(open(f"{r}/progress.csv").readlines()) >= n + 1):
             break
         time.sleep(0.05)
     pids = rank_pids(job.pid)
@@ -172,9 +201,7 @@ def killed_rank(work):
     print(f"ok: killing rank 1 ended the job (exit {job.returncode}) after {took:.1f} s: {line}")
     if any(p for p in _alive(pids.values())):
         sys.exit(f"FAIL: rank processes still alive after the job ended: {pids}")
-    done = len(open(f"{r}/progress.csv").readlines()) - 1
-    ranks(2, r, iters=iters, extra=["--resume"])
-    same_run(ref, r, f"killed after {done} iterations and resumed on 2 ranks")
+    return len(open(f"{r}/progress.csv").readlines()) - 1
 
 
 def _alive(pids):
@@ -207,10 +234,68 @@ def bad_input(work):
                  what="a run directory not shared")
     if os.path.exists(f"{a}/run/config.toml"):
         sys.exit("FAIL: a refused run wrote config.toml")
-    # HRL training has no rank-combined update yet: refused, not half-run
-    p = run(mpirun(2, SB, "train", "--task", "walker-patrol", "--method", "tp-dense", "--workers",
-                   "1", "--run", f"{work}/hrl", "--quiet"), ok=False)
-    expect_error(p, "is not supported yet", what="mpirun train --method tp-dense")
+    # the same checks for `train` (transition policies): another seed on rank 1
+    base = hrl("tp-dense", extra=["--workers", "1", "--run", f"{work}/hrl-mixed"])
+    other = [("6" if a == "5" else a) for a in base]
+    cmd = mpirun(1, SB, *base) + [":", "-np", "1", SB, *other]
+    expect_error(run(cmd, ok=False), "rank 1: its configuration", what="train: ranks on other seeds")
+    if os.path.exists(f"{work}/hrl-mixed/config.toml"):
+        sys.exit("FAIL: a refused train run wrote config.toml")
+    # no-tp trains nothing: refused under mpirun rather than run twice
+    p = run(mpirun(2, SB, "train", "--task", "walker-patrol", "--method", "no-tp", "--workers",
+                   "1", "--run", f"{work}/no-tp", "--quiet"), ok=False)
+    expect_error(p, "run it without mpirun", what="mpirun train --method no-tp")
+
+
+def hrl_identity(work):
+    hrl_single("tp-task", f"{work}/threads")
+    hrl_ranks(2, "tp-task", f"{work}/ranks")
+    same_run(f"{work}/threads", f"{work}/ranks",
+             "train tp-task: 2 ranks x 1 worker vs 1 process x 2 workers")
+    # tp-dense: two 2-rank runs are the same run (per-rank buffers: not the 2-thread run's bits)
+    hrl_ranks(2, "tp-dense", f"{work}/dense-a")
+    hrl_ranks(2, "tp-dense", f"{work}/dense-b")
+    same_run(f"{work}/dense-a", f"{work}/dense-b", "train tp-dense: two 2-rank runs")
+    for r in (0, 1):
+        for a, b in ((f"{work}/dense-a", f"{work}/dense-b"),):
+            fa = f"{a}/ranks/latest.rank{r}.00003.sbck"
+            fb = f"{b}/ranks/latest.rank{r}.00003.sbck"
+            p = subprocess.run(["/usr/bin/python3", DIFF, fa, fb], capture_output=True, text=True)
+            if p.returncode != 0:
+                sys.exit(f"FAIL: rank {r}'s buffers differ between two 2-rank runs:\n{p.stdout}")
+    print("ok: train tp-dense: each rank's buffer file is the same in both runs")
+
+
+def hrl_resume(work):
+    ref, r = f"{work}/ref", f"{work}/ranks"
+    hrl_ranks(2, "tp-dense", ref, iters=4)
+    hrl_ranks(2, "tp-dense", r, iters=4, extra=["--max-iterations", "2"])
+    hrl_ranks(2, "tp-dense", r, iters=4, extra=["--resume"])
+    same_run(ref, r, "train tp-dense: a 2-rank run stopped after 2 of 4 iterations and resumed")
+    s = f"{work}/split"
+    hrl_ranks(2, "tp-dense", s, iters=4, extra=["--max-iterations", "2"])
+    expect_error(hrl_single("tp-dense", s, workers=2, iters=4, ok=False, extra=["--resume"]),
+                 "trained over 2 MPI ranks", "resume it with mpirun -np 2",
+                 what="a 2-rank tp-dense run resumed by 1 process")
+    expect_error(hrl_ranks(2, "tp-dense", s, workers=2, iters=4, ok=False, extra=["--resume"]),
+                 "the run has 2 workers", what="2 ranks x --workers 2 on a 2-worker run")
+    one = f"{work}/one"
+    hrl_single("tp-dense", one, iters=4, extra=["--max-iterations", "1"])
+    expect_error(hrl_ranks(2, "tp-dense", one, iters=4, ok=False, extra=["--resume"]),
+                 "trained in one process", "resume it without mpirun",
+                 what="a 1-process tp-dense run resumed on 2 ranks")
+
+
+def hrl_killed_rank(work):
+    ref, r = f"{work}/ref", f"{work}/ranks"
+    iters = 8
+    hrl_ranks(2, "tp-dense", ref, iters=iters)
+    job = subprocess.Popen(mpirun(2, SB, *hrl("tp-dense", iters=iters,
+                                              extra=["--workers", "1", "--run", r])),
+                           cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    kill_after_checkpoints(job, r, 2)
+    hrl_ranks(2, "tp-dense", r, iters=iters, extra=["--resume"])
+    same_run(ref, r, "train tp-dense: killed and resumed on 2 ranks")
 
 
 def main():
@@ -224,7 +309,8 @@ def main():
     work = tempfile.mkdtemp(prefix=f"sb-mpi-{scenario}-")
     try:
         {"identity": identity, "resume": resume, "killed-rank": killed_rank,
-         "bad-input": bad_input}[scenario](work)
+         "bad-input": bad_input, "hrl-identity": hrl_identity, "hrl-resume": hrl_resume,
+         "hrl-killed-rank": hrl_killed_rank}[scenario](work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print(f"PASS: {scenario}")

@@ -1,63 +1,25 @@
 // The trainer over ranks without MPI: ranks as threads of this process behind an in-memory
 // rl::Collective, so the gather, the checkpoint gather and the rank-agreement helpers are tested
 // in every build (the mpirun runs themselves: mpi_train_test.py).
-#include <condition_variable>
 #include <filesystem>
-#include <mutex>
-#include <sstream>
 #include <thread>
 
 #include <doctest/doctest.h>
 
 #include "../rl/point_mass_env.h"
+#include "dist/build_identity.h"
+#include "dist/rank_checks.h"
 #include "rl/checkpoint.h"
 #include "rl/collective.h"
 #include "rl/trainer.h"
+#include "same_checkpoint.h"
+#include "thread_group.h"
 
 namespace sb::rl {
 namespace {
 
-// An all-gather among n threads.
-class ThreadGroup {
- public:
-  explicit ThreadGroup(int n) : slots_(n) {}
-  int size() const { return static_cast<int>(slots_.size()); }
-  std::vector<std::string> AllGather(int rank, const std::string& mine) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    const uint64_t round = round_;
-    slots_[rank] = mine;
-    if (++arrived_ == size()) {
-      result_ = slots_;
-      arrived_ = 0;
-      ++round_;
-      done_.notify_all();
-      return result_;
-    }
-    done_.wait(lock, [&] { return round_ != round; });
-    return result_;  // not overwritten before every thread has arrived again
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable done_;
-  std::vector<std::string> slots_, result_;
-  int arrived_ = 0;
-  uint64_t round_ = 0;
-};
-
-class ThreadRank final : public Collective {
- public:
-  ThreadRank(ThreadGroup* group, int rank) : group_(group), rank_(rank) {}
-  int rank() const override { return rank_; }
-  int size() const override { return group_->size(); }
-  std::vector<std::string> AllGather(const std::string& mine) override {
-    return group_->AllGather(rank_, mine);
-  }
-
- private:
-  ThreadGroup* group_;
-  int rank_;
-};
+using sb::testing::ThreadGroup;
+using sb::testing::ThreadRank;
 
 TrainerConfig Config(const std::string& algorithm, int workers) {
   TrainerConfig c;
@@ -80,33 +42,6 @@ std::string Temp(const std::string& name) {
                  ("sb_dist_test_" + std::to_string(::getpid())) / name;
   std::filesystem::create_directories(p);
   return p.string();
-}
-
-// Every record of two checkpoints but the wall clock, value for value.
-void CheckSameCheckpoint(const std::string& a, const std::string& b) {
-  const CheckpointReader ra = CheckpointReader::Open(a), rb = CheckpointReader::Open(b);
-  REQUIRE(ra.FieldNames() == rb.FieldNames());
-  std::istringstream lines(ra.Describe());
-  std::string line;
-  std::getline(lines, line);  // the header names the file
-  int compared = 0;
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string name, type;
-    words >> name >> type;
-    CAPTURE(name);
-    if (name == "counters.wall_s") continue;
-    if (type.rfind("float64", 0) == 0)
-      CHECK(ra.GetDoubles(name) == rb.GetDoubles(name));
-    else if (type.rfind("int64", 0) == 0)
-      CHECK(ra.GetInts(name) == rb.GetInts(name));
-    else if (type.rfind("uint64", 0) == 0)
-      CHECK(ra.GetU64s(name) == rb.GetU64s(name));
-    else
-      CHECK(ra.GetStrings(name) == rb.GetStrings(name));
-    ++compared;
-  }
-  CHECK(compared > 20);
 }
 
 }  // namespace
@@ -139,7 +74,7 @@ TEST_CASE("2 ranks x 2 workers train the 4-worker run bit for bit, checkpoint in
       CHECK(vf[r] == single.policy().vf().params());
       CHECK(steps[r] == single.env_steps());
     }
-    CheckSameCheckpoint(dir + "/single.sbck", dir + "/ranks.sbck");
+    CHECK(sb::testing::CheckSameCheckpoint(dir + "/single.sbck", dir + "/ranks.sbck") > 20);
 
     // the 2-rank checkpoint resumes on 2 ranks as the single process continues
     single.Run({.max_iterations = 1});
@@ -188,6 +123,55 @@ TEST_CASE("RequireAllRanksOk: one rank's problem stops every rank, naming it") {
   SingleProcess one;
   CHECK_NOTHROW(RequireAllRanksOk(one, ""));
   CHECK_THROWS_WITH_AS(RequireAllRanksOk(one, "bad"), "bad", InputError);
+}
+
+TEST_CASE("RequireRanksAgree: a rank on another binary, task version or command is refused") {
+  const dist::RankIdentity same = dist::ThisRankIdentity("seed = 1", "walker-patrol", 3);
+  CHECK(same.binary == dist::ExecutableDigest());
+  CHECK(same.binary != "unknown");
+  struct Case {
+    const char* what;
+    dist::RankIdentity rank1;
+    const char* needle;
+  };
+  dist::RankIdentity binary = same, task = same, config = same;
+  binary.binary = "0123456789abcdef";  // forged: as another build's executable would digest
+  task.task = "walker-patrol v4";
+  config = dist::ThisRankIdentity("seed = 2", "walker-patrol", 3);
+  for (const Case& c :
+       {Case{"binary", binary,
+             "rank 1: its skillbridge binary (digest of the "
+             "executable) is 0123456789abcdef, rank 0's is "},
+        Case{"task", task,
+             "rank 1: its task version is walker-patrol v4, "
+             "rank 0's is walker-patrol v3"},
+        Case{"config", config, "rank 1: its configuration and flags (the flags)"}}) {
+    CAPTURE(c.what);
+    ThreadGroup group(2);
+    std::vector<std::string> seen(2);
+    std::vector<std::thread> ranks;
+    for (int r = 0; r < 2; ++r)
+      ranks.emplace_back([&, r] {
+        ThreadRank comm(&group, r);
+        try {
+          dist::RequireRanksAgree(comm, r == 1 ? c.rank1 : same, "the flags");
+        } catch (const AgreedInputError& e) {
+          seen[r] = e.what();
+        }
+      });
+    for (auto& t : ranks) t.join();
+    CHECK(seen[0].find(c.needle) != std::string::npos);
+    CHECK(seen[1] == seen[0]);  // every rank stops, with the same message
+  }
+  // the same identity on every rank passes
+  ThreadGroup group(2);
+  std::vector<std::thread> ranks;
+  for (int r = 0; r < 2; ++r)
+    ranks.emplace_back([&, r] {
+      ThreadRank comm(&group, r);
+      CHECK_NOTHROW(dist::RequireRanksAgree(comm, same, "the flags"));
+    });
+  for (auto& t : ranks) t.join();
 }
 
 }  // namespace sb::rl
