@@ -115,6 +115,7 @@ TEST_CASE(
 
   struct Seen {
     std::vector<Eigen::VectorXd> tp1, tp, pp, norm;
+    Eigen::VectorXd pp1, norm1;  // predictor 1 after the first iteration
     int64_t failures = 0;
     HrlIterationStats first;
   };
@@ -124,6 +125,8 @@ TEST_CASE(
       s.first = t.RunIteration();
       s.tp1 = {t.transitions()[0].GetParams(), t.transitions()[1].GetParams()};
       s.failures = t.buffers()[1].failure().size();
+      s.pp1 = t.predictors()[1].net().params();
+      s.norm1 = t.predictors()[1].normalizer().sum();
       for (int i = 0; i < 2; ++i) t.RunIteration();
       for (int p = 0; p < 2; ++p) {
         s.tp.push_back(t.transitions()[p].GetParams());
@@ -139,6 +142,7 @@ TEST_CASE(
   // are the shared initial ones), and the buffers are split: each rank holds its worker's states
   for (int r = 0; r < 2; ++r) {
     CHECK(a[r].tp1[1] == single.transitions()[1].GetParams());
+    CHECK(a[r].norm1 == single.predictors()[1].normalizer().sum());
     CHECK(a[r].first.primitives[1].failure_buffer == s1.primitives[1].failure_buffer);
   }
   CHECK(a[0].failures + a[1].failures == single.buffers()[1].failure().size());
@@ -154,7 +158,7 @@ TEST_CASE(
     CHECK(a[0].pp[p] == b[0].pp[p]);
   }
   // but the predictors learnt from per-rank batches: not the single process's bits
-  CHECK(a[0].pp[1] != single.predictors()[1].net().params());
+  CHECK(a[0].pp1 != single.predictors()[1].net().params());
 }
 
 TEST_CASE("tp-dense over 2 ranks: per-rank checkpoint files resume bit for bit on 2 ranks only") {
