@@ -1,10 +1,14 @@
 // HrlTrainer::TrainPredictorsOnRanks: the proximity predictors' update when the run spans ranks
-// (docs/distributed.md). Each rank keeps its own replay buffers, so it draws its own batches and
-// computes its own gradient; per Adam step the ranks exchange their gradients (one all-gather
-// for all K predictors), sum them in rank order and divide by the number of ranks that could
-// sample, and every rank takes the same Adam step. This is the reference's MpiAdam (sum / W),
-// except that a rank whose buffers cannot sample yet contributes nothing instead of a zero
-// gradient that would dilute the others' (in one process the pooled buffers never dilute).
+// (docs/distributed.md). Each rank keeps its own replay buffers and draws its own batches, and
+// each Adam step uses the mean of the ranks' gradients on their batches, summed in rank order
+// over the ranks that could sample: the reference's MpiAdam (sum / W), except that a rank whose
+// buffers cannot sample yet contributes nothing instead of a zero gradient that would dilute the
+// others' (in one process the pooled buffers never dilute).
+// why the batches travel, not the gradients: one exchange per Adam step (785 per iteration) is
+// latency-bound, and on an oversubscribed host each costs a scheduler slice; the draws do not
+// depend on the parameters, so each rank draws all its steps' batches first, one all-gather
+// carries them, and every rank computes every rank's gradient (the same numbers as exchanging
+// them, at N times the predictor arithmetic).
 #include <chrono>
 #include <cstdint>
 #include <cstring>
@@ -18,15 +22,6 @@ namespace {
 
 void AppendDoubles(const double* v, size_t n, std::string* out) {
   out->append(reinterpret_cast<const char*>(v), n * sizeof(double));
-}
-
-// Adds the n doubles at bytes[at] to *sum (in place, in index order).
-void AddDoubles(const std::string& bytes, size_t at, Eigen::Ref<Eigen::VectorXd> sum) {
-  const size_t n = static_cast<size_t>(sum.size());
-  SB_CHECK(at + n * sizeof(double) <= bytes.size(), "a rank's predictor gradients end early");
-  Eigen::VectorXd v(sum.size());
-  std::memcpy(v.data(), bytes.data() + at, n * sizeof(double));
-  sum += v;
 }
 
 }  // namespace
@@ -52,15 +47,34 @@ double HrlTrainer::TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& bat
     pred.mutable_normalizer().Update(X);
   }
 
-  // which ranks can sample each predictor's buffers, and the run's buffer rows (summed)
+  // One message per rank: for each predictor whether its buffers can sample and their rows,
+  // then the batches of every step (the draws do not depend on the parameters, so a rank draws
+  // them all before the update, and one all-gather replaces one exchange per Adam step).
+  const int n = config_.proximity.batch_size * local_workers();
+  const int steps = config_.proximity.steps;
+  std::vector<std::string> draws(K);
+  rl::ParallelFor(pool_.get(), K, [&](int p) {
+    if (!buffers_[p].CanSample() || steps == 0) return;
+    Eigen::MatrixXd Xs, Xf;
+    Eigen::VectorXd v;
+    for (int s = 0; s < steps; ++s) {
+      buffers_[p].SampleFailure(n, &predictor_rngs_[p], &Xf);
+      buffers_[p].SampleSuccess(n, &predictor_rngs_[p], &Xs, &v);
+      AppendDoubles(Xf.data(), static_cast<size_t>(Xf.size()), &draws[p]);
+      AppendDoubles(Xs.data(), static_cast<size_t>(Xs.size()), &draws[p]);
+      AppendDoubles(v.data(), static_cast<size_t>(v.size()), &draws[p]);
+    }
+  });
   std::string mine;
   for (int p = 0; p < K; ++p) {
     const int64_t row[3] = {buffers_[p].CanSample() ? 1 : 0, buffers_[p].success().size(),
                             buffers_[p].failure().size()};
     mine.append(reinterpret_cast<const char*>(row), sizeof(row));
   }
-  const std::vector<std::string> status = gather(mine);
-  const int ranks = static_cast<int>(status.size());
+  for (const std::string& d : draws) mine += d;
+  const std::vector<std::string> all = gather(mine);
+  const int ranks = static_cast<int>(all.size());
+  const size_t header = static_cast<size_t>(K) * 3 * sizeof(int64_t);
   std::vector<std::vector<bool>> can(ranks, std::vector<bool>(K));
   std::vector<int> contributors(K, 0);
   for (int p = 0; p < K; ++p) {
@@ -68,77 +82,74 @@ double HrlTrainer::TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& bat
     ps.success_buffer = ps.failure_buffer = 0;
     ps.initiation_set = buffers_[p].initiation().size();  // the same set on every rank
     for (int r = 0; r < ranks; ++r) {
-      SB_CHECK(status[r].size() == K * 3 * sizeof(int64_t), "rank " << r << "'s buffer status");
+      SB_CHECK(all[r].size() >= header, "rank " << r << "'s predictor batches");
       int64_t row[3];
-      std::memcpy(row, status[r].data() + p * sizeof(row), sizeof(row));
+      std::memcpy(row, all[r].data() + p * sizeof(row), sizeof(row));
       can[r][p] = row[0] != 0;
       contributors[p] += can[r][p] ? 1 : 0;
       ps.success_buffer += row[1];
       ps.failure_buffer += row[2];
     }
   }
-  if (config_.proximity.steps == 0) return comm_s;
-
-  // per predictor: its parameters, tensors, this rank's gradient and the step's loss terms
-  const int me = comm().rank();
-  const int n = config_.proximity.batch_size * local_workers();
-  std::vector<Eigen::VectorXd> theta(K), grad(K);
-  std::vector<std::vector<rl::ParamSegment>> tensors(K);
-  std::vector<ProximityLossTerms> terms(K);
-  std::vector<ProximityPredictor::Workspace> ws(K);
-  std::vector<double> loss(K, 0.0), f_success(K, 0.0), f_failure(K, 0.0);
-  std::vector<size_t> size(K);  // one predictor's bytes in a rank's message
-  for (int p = 0; p < K; ++p) {
-    theta[p] = predictors_[p].net().params();
-    tensors[p] = predictors_[p].net().Tensors();
-    size[p] = (static_cast<size_t>(theta[p].size()) + 3) * sizeof(double);
-  }
-  Eigen::VectorXd g;
-  for (int s = 0; s < config_.proximity.steps; ++s) {
-    rl::ParallelFor(pool_.get(), K, [&](int p) {
-      if (!can[me][p]) return;
-      Eigen::MatrixXd Xs, Xf;
-      Eigen::VectorXd v;
-      buffers_[p].SampleFailure(n, &predictor_rngs_[p], &Xf);
-      buffers_[p].SampleSuccess(n, &predictor_rngs_[p], &Xs, &v);
-      terms[p] = ProximityLoss(predictors_[p], Xs, v, Xf, &ws[p], &grad[p]);
-    });
-    mine.clear();
+  if (steps == 0) return comm_s;
+  // where predictor p's batches start in rank r's message
+  std::vector<size_t> draw_bytes(K);
+  for (int p = 0; p < K; ++p)
+    draw_bytes[p] =
+        static_cast<size_t>(steps) * (2 * predictors_[p].input_dim() + 1) * n * sizeof(double);
+  std::vector<std::vector<size_t>> start(ranks, std::vector<size_t>(K));
+  for (int r = 0; r < ranks; ++r) {
+    size_t at = header;
     for (int p = 0; p < K; ++p) {
-      if (!can[me][p]) continue;
-      AppendDoubles(grad[p].data(), static_cast<size_t>(grad[p].size()), &mine);
-      const double t[3] = {terms[p].total, terms[p].mean_f_success, terms[p].mean_f_failure};
-      AppendDoubles(t, 3, &mine);
+      start[r][p] = at;
+      at += can[r][p] ? draw_bytes[p] : 0;
     }
-    const std::vector<std::string> all = gather(mine);
-    for (int p = 0; p < K; ++p) {
-      if (contributors[p] == 0) continue;
-      g.setZero(theta[p].size());
-      Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    SB_CHECK(at == all[r].size(), "rank " << r << "'s predictor batches: " << all[r].size()
+                                          << " bytes, expected " << at);
+  }
+
+  // every rank computes every rank's gradient on its batch, sums them in rank order and takes
+  // the same Adam step: the predictors train as independent tasks on this rank's threads
+  rl::ParallelFor(pool_.get(), K, [&](int p) {
+    if (contributors[p] == 0) return;
+    ProximityPredictor& pred = predictors_[p];
+    const int d = pred.input_dim();
+    const std::vector<rl::ParamSegment> tensors = pred.net().Tensors();
+    ProximityPredictor::Workspace ws;
+    Eigen::VectorXd theta = pred.net().params(), g(theta.size()), grad;
+    Eigen::MatrixXd Xs(d, n), Xf(d, n);
+    Eigen::VectorXd v(n);
+    double loss = 0.0, f_success = 0.0, f_failure = 0.0;
+    const size_t step_bytes = draw_bytes[p] / steps;
+    for (int s = 0; s < steps; ++s) {
+      g.setZero();
+      double t[3] = {0.0, 0.0, 0.0};
       for (int r = 0; r < ranks; ++r) {  // rank order: the same sum on every rank
         if (!can[r][p]) continue;
-        size_t at = 0;
-        for (int q = 0; q < p; ++q) at += can[r][q] ? size[q] : 0;
-        AddDoubles(all[r], at, g);
-        AddDoubles(all[r], at + theta[p].size() * sizeof(double), t);
+        const char* at = all[r].data() + start[r][p] + s * step_bytes;
+        std::memcpy(Xf.data(), at, Xf.size() * sizeof(double));
+        at += Xf.size() * sizeof(double);
+        std::memcpy(Xs.data(), at, Xs.size() * sizeof(double));
+        at += Xs.size() * sizeof(double);
+        std::memcpy(v.data(), at, v.size() * sizeof(double));
+        const ProximityLossTerms terms = ProximityLoss(pred, Xs, v, Xf, &ws, &grad);
+        g += grad;
+        t[0] += terms.total;
+        t[1] += terms.mean_f_success;
+        t[2] += terms.mean_f_failure;
       }
       g /= contributors[p];
-      t /= contributors[p];
-      predictor_adam_[p].Step(g, config_.proximity.learning_rate, tensors[p], theta[p]);
-      predictors_[p].mutable_net().SetParams(theta[p]);
-      loss[p] += t[0];
-      f_success[p] += t[1];
-      f_failure[p] += t[2];
+      predictor_adam_[p].Step(g, config_.proximity.learning_rate, tensors, theta);
+      pred.mutable_net().SetParams(theta);
+      loss += t[0] / contributors[p];
+      f_success += t[1] / contributors[p];
+      f_failure += t[2] / contributors[p];
     }
-  }
-  const double steps_done = config_.proximity.steps;
-  for (int p = 0; p < K; ++p) {
-    if (contributors[p] == 0) continue;
     PrimitiveIterationStats& ps = stats->primitives[p];
-    ps.predictor_loss = loss[p] / steps_done;
-    ps.mean_p_success = f_success[p] / steps_done;
-    ps.mean_p_failure = f_failure[p] / steps_done;
-  }
+    ps.predictor_loss = loss / steps;
+    ps.mean_p_success = f_success / steps;
+    ps.mean_p_failure = f_failure / steps;
+  });
   return comm_s;
 }
 
