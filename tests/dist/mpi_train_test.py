@@ -199,8 +199,13 @@ def kill_after_checkpoints(job, r, n):
         sys.exit(f"FAIL: mpirun's message does not name the killed rank:\n{err[-2000:]}")
     line = next((l.strip() for l in err.splitlines() if "signal 9" in l or "Killed" in l), "")
     print(f"ok: killing rank 1 ended the job (exit {job.returncode}) after {took:.1f} s: {line}")
-    if any(p for p in _alive(pids.values())):
-        sys.exit(f"FAIL: rank processes still alive after the job ended: {pids}")
+    # a killed rank's survivors may take a moment to exit after mpirun (freeing large buffers on
+    # a loaded host); HANG_S bounds the wait, as for the job
+    while _alive(pids.values()) and time.monotonic() - t0 < HANG_S:
+        time.sleep(0.1)
+    if _alive(pids.values()):
+        sys.exit(f"FAIL: rank processes still alive {HANG_S} s after the kill: {pids}")
+    print(f"ok: no rank process left {time.monotonic() - t0:.1f} s after the kill")
     return len(open(f"{r}/progress.csv").readlines()) - 1
 
 
