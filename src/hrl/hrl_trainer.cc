@@ -372,8 +372,9 @@ HrlIterationStats HrlTrainer::RunIteration() {
   SummarisePrimitives(batches, &stats);
 
   if (comm().size() > 1) {
-    // the predictors step in lockstep with the other ranks, which only this (the main) thread
-    // may talk to; the PPO update needs no collective (every rank holds the whole batch)
+    // only this (the main) thread may talk to the other ranks (MPI_THREAD_FUNNELED), so the
+    // PPO update (no collective: every rank holds the whole batch) runs before the predictors'
+    // exchange rather than beside it
     TrainTransitions(batches, &stats);
     if (UsesPredictors(method_)) stats.comm_s += TrainPredictorsOnRanks(batches, &stats);
     return FinishIteration(t0, steps, &stats);

@@ -164,8 +164,9 @@ class HrlTrainer {
   void SummarisePrimitives(const std::vector<PrimitiveBatch>& batches,
                            HrlIterationStats* stats) const;
   void TrainPredictor(int p, const PrimitiveBatch& batch, PrimitiveIterationStats* stats);
-  // Over ranks: every predictor's Adam steps in lockstep, the ranks' gradients averaged in rank
-  // order (hrl_rank_predictors.cc). Returns the seconds spent in collectives.
+  // Over ranks: every predictor's Adam steps, each on the mean of the ranks' gradients on their
+  // own batches, summed in rank order (hrl_rank_predictors.cc). Returns the seconds spent in
+  // collectives.
   double TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& batches,
                                 HrlIterationStats* stats);
   void TrainTransitions(const std::vector<PrimitiveBatch>& batches, HrlIterationStats* stats);
