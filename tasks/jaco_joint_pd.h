@@ -30,6 +30,17 @@ inline void ArmPdControls(const JacoKinematics& kin, const Eigen::VectorXd& q,
   }
 }
 
+// ArmPdControls tracking a moving target: the damping acts on the rate error qd_des - qd, so a
+// joint following q_des at qd_des feels no drag (the fast throws of the scripted toss and hit).
+inline void ArmPdRateControls(const JacoKinematics& kin, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& qd, const Eigen::VectorXd& q_des,
+                              const Eigen::VectorXd& qd_des, double gain_scale,
+                              Eigen::VectorXd* a) {
+  Eigen::VectorXd qd_err = qd;
+  for (int i = 0; i < 6; ++i) qd_err[i] = qd[i] - qd_des[i];
+  ArmPdControls(kin, q, qd_err, q_des, gain_scale, a);
+}
+
 // A finger's control that holds it near angle `target` (rad) while open.
 inline double FingerHoldControl(double target, double q, double qd) {
   return std::clamp(1.0 * (target - q) - 0.04 * qd, -1.0, 1.0);

@@ -12,6 +12,10 @@
 #include <cmath>
 
 #include "env/config.h"
+#include "tasks/demo_start.h"
+#include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted_hit.h"
+#include "tasks/jaco_scripted_toss.h"
 #include "tasks/jaco_task.h"
 #include "tasks/jaco_toss_phase.h"
 #include "tasks/task_config.h"
@@ -22,11 +26,23 @@ namespace {
 
 constexpr int kVersion = 2;
 
+template <class Config>
+DemoStartKeys DemoStartKeysOf(const Config& c) {
+  return {c.demo_start_prob, c.demo_start_min_steps, c.demo_start_max_steps};
+}
+template <class Config>
+Config Resolve(const TaskOptions& options, const std::string& task) {
+  Config c = ConfigFrom<Config>(options);
+  CheckDemoStartKeys(task, DemoStartKeysOf(c));
+  return c;
+}
+
 class JacoToss final : public JacoTask<env::Env> {
  public:
   explicit JacoToss(const TaskOptions& options)
       : JacoTask(JacoTossSpec(options), JacoScene(JacoXml::kToss), false, options.randomize),
-        config_(ConfigFrom<JacoTossConfig>(options)) {
+        config_(Resolve<JacoTossConfig>(options, "jaco-toss")),
+        kinematics_(world_.sim().robot()) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
@@ -48,11 +64,34 @@ class JacoToss final : public JacoTask<env::Env> {
     for (int i = 9; i < 12; ++i) v[i] += Uniform(-config_.init_randomness, config_.init_randomness);
     world_.SetState(q, v);
     toss_.Reset(q.segment<3>(9) + Eigen::Vector3d(0, 0, kBallRadius), world_.HandPos());
+    return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;
+  }
+
+  // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
+  // The toss bookkeeping runs along (its terms unpaid), so that a start in flight knows the
+  // release and the apex; a demonstration that ends or fails stops there, and the episode ends
+  // at its first step.
+  bool MaybeStartAlongDemo() {
+    const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
+    if (!steps) return true;
+    ScriptedToss demo(kinematics_);
+    Eigen::VectorXd obs = Observe(false);
+    demo.Reset(obs);
+    for (int s = 0; s < *steps; ++s) {
+      if (!world_.Simulate(demo.Act(obs))) return false;
+      obs = Observe(false);
+      if (Evaluate().done) break;
+    }
     return true;
   }
 
-  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
-    if (!RunSimulation(a, out)) return;
+  struct TossStep {
+    TossTerms t;
+    double stable = 0.0, success_term = 0.0;
+    bool done = false, success = false;
+  };
+  // The step rule after the simulation; advances the toss bookkeeping.
+  TossStep Evaluate() {
     const JacoTossConfig& c = config_;
     const Eigen::Vector3d ball = world_.ObjectPos();
     const double z = ball.z();
@@ -61,28 +100,36 @@ class JacoToss final : public JacoTask<env::Env> {
     b.in_air = z > kBallRadius + 0.03;
     b.in_hand = (ball - world_.HandPos()).norm() < 0.10;
     b.d_top = (world_.HandPos() - toss_.ball_top()).norm();
-    const TossTerms t = toss_.Step(c, b);
-    bool done = t.done, success = false;
-    double stable = 0, success_term = 0;
+    TossStep s;
+    s.t = toss_.Step(c, b);
+    s.done = s.t.done;
     if (toss_.picked())
-      stable = -c.pos_stable_reward * (std::abs(ball.x() - 0.4) + std::abs(ball.y() - 0.3) - 0.5);
+      s.stable = -c.pos_stable_reward * (std::abs(ball.x() - 0.4) + std::abs(ball.y() - 0.3) - 0.5);
     if (toss_.falling() && z < c.release_height) {
-      done = true;
-      success = std::abs(ball.x() - 0.4) < 0.1 && std::abs(ball.y() - 0.3) < 0.1;
-      if (success) success_term = c.success_reward;
+      s.done = true;
+      s.success = std::abs(ball.x() - 0.4) < 0.1 && std::abs(ball.y() - 0.3) < 0.1;
+      if (s.success) s.success_term = c.success_reward;
     }
-    out->terms = {{"ctrl", world_.ControlPenalty(a, c.ctrl_reward)},
+    return s;
+  }
+
+  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+    if (!RunSimulation(a, out)) return;
+    const TossStep s = Evaluate();
+    const TossTerms& t = s.t;
+    out->terms = {{"ctrl", world_.ControlPenalty(a, config_.ctrl_reward)},
                   {"guide", t.guide},
                   {"pick", t.pick},
                   {"release", t.release},
                   {"up", t.up},
-                  {"pos_stable", stable},
-                  {"success_bonus", success_term}};
-    out->success = success;
-    out->terminated = done;
+                  {"pos_stable", s.stable},
+                  {"success_bonus", s.success_term}};
+    out->success = s.success;
+    out->terminated = s.done;
   }
 
   JacoTossConfig config_;
+  JacoKinematics kinematics_;  // the scripted toss's, for demonstration starts
   TossPhase toss_;
 };
 
@@ -90,7 +137,8 @@ class JacoHit final : public JacoTask<env::Env> {
  public:
   explicit JacoHit(const TaskOptions& options)
       : JacoTask(JacoHitSpec(options), JacoScene(JacoXml::kHit), false, options.randomize),
-        config_(ConfigFrom<JacoHitConfig>(options)) {
+        config_(Resolve<JacoHitConfig>(options, "jaco-hit")),
+        kinematics_(world_.sim().robot()) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
@@ -112,54 +160,83 @@ class JacoHit final : public JacoTask<env::Env> {
     world_.sim().SetStaticPose(world_.target(), At({0.4, 2.0, config_.target_height}));
     hit_box_ = hit_target_ = false;
     min_dist_target_ = 5.0;
-    return PreSteps(config_.random_steps);
+    if (!PreSteps(config_.random_steps)) return false;
+    return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;
   }
 
-  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+  // The curriculum start, as jaco-toss's: the hit bookkeeping runs along (its terms unpaid), and
+  // a demonstration that ends (the ball at the target, or down) stops there.
+  bool MaybeStartAlongDemo() {
+    const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
+    if (!steps) return true;
+    ScriptedHit demo(kinematics_);
+    Eigen::VectorXd obs = Observe(false);
+    demo.Reset(obs);
+    for (int s = 0; s < *steps; ++s) {
+      const double x_before = world_.ObjectPos().x();
+      if (!world_.Simulate(demo.Act(obs))) return false;
+      obs = Observe(false);
+      if (Evaluate(x_before).done) break;
+    }
+    return true;
+  }
+
+  struct HitStep {
+    double hit_term = 0, x_vel_term = 0, target_term = 0, success_term = 0;
+    bool done = false, success = false;
+  };
+  // The step rule after the simulation (x_before: the ball's x before it); advances the flags.
+  HitStep Evaluate(double x_before) {
     const JacoHitConfig& c = config_;
-    const double x_before = world_.ObjectPos().x();
-    if (!RunSimulation(a, out)) return;
     const Eigen::Vector3d ball = world_.ObjectPos();
     const double x_vel = (ball.x() - x_before) / kJacoDt;
     const bool on_ground = ball.z() < kBallRadius + 0.03;
     const bool hit = (ball - world_.HandPos()).norm() < 0.12;
-    double hit_term = 0, x_vel_term = 0, target_term = 0, success_term = 0;
-    bool done = false, success = false;
+    HitStep s;
     if (hit && !hit_box_) {
-      hit_term = c.hit_reward * (1.0 - std::abs(ball.z() - c.hit_height));
+      s.hit_term = c.hit_reward * (1.0 - std::abs(ball.z() - c.hit_height));
       if (std::abs(ball.z() - c.hit_height) < c.hit_threshold) {
         hit_box_ = true;
-        hit_term += c.hit_reward;
+        s.hit_term += c.hit_reward;
       } else {
-        done = true;
+        s.done = true;
       }
     }
     if (hit_box_ && !hit_target_) {
-      x_vel_term = -c.x_vel_reward * std::abs(x_vel);
+      s.x_vel_term = -c.x_vel_reward * std::abs(x_vel);
       const double dist = (target() - ball).norm();
       min_dist_target_ = std::min(min_dist_target_, dist);
       if (dist < c.target_threshold) {
         hit_target_ = true;
-        target_term = c.target_reward;
-        success_term = c.success_reward;
-        success = done = true;
+        s.target_term = c.target_reward;
+        s.success_term = c.success_reward;
+        s.success = s.done = true;
       }
     }
     if (on_ground) {
-      done = true;
-      if (hit_box_ && !hit_target_) target_term = c.target_reward * (2.0 - min_dist_target_) / 2.0;
+      s.done = true;
+      if (hit_box_ && !hit_target_)
+        s.target_term = c.target_reward * (2.0 - min_dist_target_) / 2.0;
     }
-    out->terms = {{"ctrl", world_.ControlPenalty(a, c.ctrl_reward)},
-                  {"hit", hit_term},
-                  {"x_vel", x_vel_term},
-                  {"target", target_term},
+    return s;
+  }
+
+  void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+    const double x_before = world_.ObjectPos().x();
+    if (!RunSimulation(a, out)) return;
+    const HitStep s = Evaluate(x_before);
+    out->terms = {{"ctrl", world_.ControlPenalty(a, config_.ctrl_reward)},
+                  {"hit", s.hit_term},
+                  {"x_vel", s.x_vel_term},
+                  {"target", s.target_term},
                   {"return", 0.0},
-                  {"success_bonus", success_term}};
-    out->success = success;
-    out->terminated = done;
+                  {"success_bonus", s.success_term}};
+    out->success = s.success;
+    out->terminated = s.done;
   }
 
   JacoHitConfig config_;
+  JacoKinematics kinematics_;  // the scripted hit's, for demonstration starts
   bool hit_box_ = false, hit_target_ = false;
   double min_dist_target_ = 5.0;
 };

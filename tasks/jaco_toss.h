@@ -22,6 +22,12 @@ struct JacoTossConfig {
   double random_box = 0.04;     // m, U(+-) on the ball's start x and y
   double init_randomness = 0.005;
   int max_episode_steps = 200;
+  // A curriculum over the reset distribution (not the reference's; 0 = off), as jaco-catch's:
+  // this share of resets then runs the scripted toss (tasks/jaco_scripted_toss.h) for
+  // U{min..max} env steps, and the episode starts there (docs/tasks_jaco.md).
+  double demo_start_prob = 0.0;
+  int demo_start_min_steps = 0;
+  int demo_start_max_steps = 100;
 
   template <class V>
   void Visit(V& v) {
@@ -37,6 +43,12 @@ struct JacoTossConfig {
     v("random_box", random_box, "m, U(+-) on the ball's start x, y");
     v("init_randomness", init_randomness, "U(+-r) reset noise");
     v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+    v("demo_start_prob", demo_start_prob,
+      "curriculum: share of resets that start along the scripted toss (0: the reference's)");
+    v("demo_start_min_steps", demo_start_min_steps,
+      "curriculum: fewest scripted-toss steps before such a start");
+    v("demo_start_max_steps", demo_start_max_steps,
+      "curriculum: most scripted-toss steps before such a start, U{min..max}");
   }
 };
 
@@ -54,6 +66,11 @@ struct JacoHitConfig {
   double init_randomness = 0.005;
   int random_steps = 10;
   int max_episode_steps = 200;
+  // The curriculum of JacoTossConfig, with the scripted hit (tasks/jaco_scripted_hit.h), run
+  // after the reference's reset including its random steps.
+  double demo_start_prob = 0.0;
+  int demo_start_min_steps = 0;
+  int demo_start_max_steps = 60;
 
   template <class V>
   void Visit(V& v) {
@@ -70,6 +87,12 @@ struct JacoHitConfig {
     v("init_randomness", init_randomness, "U(+-r) reset noise");
     v("random_steps", random_steps, "random-action steps at reset");
     v("max_episode_steps", max_episode_steps, "episode limit (truncated)");
+    v("demo_start_prob", demo_start_prob,
+      "curriculum: share of resets that start along the scripted hit (0: the reference's)");
+    v("demo_start_min_steps", demo_start_min_steps,
+      "curriculum: fewest scripted-hit steps before such a start");
+    v("demo_start_max_steps", demo_start_max_steps,
+      "curriculum: most scripted-hit steps before such a start, U{min..max}");
   }
 };
 

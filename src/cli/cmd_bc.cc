@@ -274,7 +274,7 @@ void AddBcCommand(CLI::App& app) {
                          "Behaviour cloning from a scripted controller: a trainer checkpoint for "
                          "train-skill --init-from");
   cmd->add_option("--task", args->task, "Primitive task (see `skillbridge tasks`)")->required();
-  cmd->add_option("--demo", args->demo, "Demonstration controller (scripted-pick, stateless-pick, scripted-catch)")->required();
+  cmd->add_option("--demo", args->demo, "Demonstration controller (scripted-pick, stateless-pick, scripted-catch, scripted-toss, scripted-hit)")->required();
   cmd->add_option("--episodes", args->episodes, "Demonstration episodes attempted")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed,

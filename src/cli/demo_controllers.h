@@ -12,7 +12,9 @@
 #include "rl/demonstrations.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_catch.h"
+#include "tasks/jaco_scripted_hit.h"
 #include "tasks/jaco_scripted_pick.h"
+#include "tasks/jaco_scripted_toss.h"
 #include "tasks/task.h"
 
 namespace sb::cli {
@@ -25,7 +27,9 @@ struct DemoControllerInfo {
 inline std::vector<DemoControllerInfo> DemoControllers() {
   return {{"scripted-pick", {"jaco-pick"}},
           {"stateless-pick", {"jaco-pick"}},
-          {"scripted-catch", {"jaco-catch"}}};
+          {"scripted-catch", {"jaco-catch"}},
+          {"scripted-toss", {"jaco-toss"}},
+          {"scripted-hit", {"jaco-hit"}}};
 }
 
 // A scripted controller built on its own kinematics of `model`, shared by the returned
@@ -74,6 +78,8 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
   if (name == "stateless-pick") return OnOwnKinematics<StatelessPick, false>(name, model);
   // a plan made at reset from the first observation (the throw's flight)
   if (name == "scripted-catch") return OnOwnKinematics<tasks::ScriptedCatch, true>(name, model);
+  if (name == "scripted-toss") return OnOwnKinematics<tasks::ScriptedToss, true>(name, model);
+  if (name == "scripted-hit") return OnOwnKinematics<tasks::ScriptedHit, true>(name, model);
   // scripted-pick: IK + joint PD on the env's own robot model, with a phase clock
   return OnOwnKinematics<tasks::ScriptedPick, true>(name, model);
 }

@@ -1,0 +1,73 @@
+#pragma once
+// A scripted hitting controller for jaco-hit (tasks.md 7.4). The ball falls from about 2 m;
+// from the first observation the controller predicts its free fall, holds the hand palm up
+// with open fingers where the ball will be at the hit height, so that the ball lands in the
+// palm (the ball-robot contact is inelastic: it stops there), closes the fingers on it, winds
+// back and throws it along a straight line toward the target on the wall: the hand
+// accelerates until the ball's velocity reaches the planned launch speed, then brakes, and the
+// ball flies on out of the opened fingers. It reads only the 39-d observation of tasks.md 6.
+// Used as a demonstration (the curriculum's starts, `skillbridge bc`) and by the tests; not
+// part of any reward.
+#include <Eigen/Core>
+
+#include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted_toss.h"
+
+namespace sb::tasks {
+
+struct ScriptedHitConfig {
+  double catch_height = 1.0;     // m, ball centre where it meets the palm
+  double palm_offset = 0.08;     // m, hand point below the ball centre at the meeting
+  int travel_steps = 30;         // env steps of the straight-line move under the ball
+  double gain_scale = 2.0;       // of the PD gains
+  double grip = 0.5;             // finger control while holding
+  double close_distance = 0.06;  // m, ball-hand distance that closes the fingers
+  int hold_steps = 2;            // env steps holding the caught ball before the wind-up
+  int windup_steps = 25;         // env steps of the move to the throw's start
+  int settle_steps = 8;          // env steps at the start before the throw
+  // the throw: the ball aimed at `aim` with the launch elevation `elevation`
+  double aim_x = 0.4, aim_y = 1.88, aim_z = 1.2;        // m
+  double elevation = 0.7;                               // rad above the horizontal
+  double start_x = 0.4, start_y = 0.0, start_z = 0.62;  // m, hand point at the throw's start
+  double accel = 40.0;                                  // m/s^2 of the commanded hand
+  double brake = 60.0;                                  // m/s^2 after the release
+  double elevation_bias = 0.2;  // rad, the hand's line above the planned launch
+  double azimuth_bias = 0.0;    // rad, the hand's line turned about the vertical
+  // m: the hand brakes once the ball's free flight would pass the aim's plane no lower than
+  // this below the aim (it gains a little more while the hand slows)
+  double release_margin = 0.1;
+};
+
+class ScriptedHit {
+ public:
+  enum Phase { kCatch, kHold, kWindup, kThrow, kRelease };
+  ScriptedHit(const JacoKinematics& kinematics, const ScriptedHitConfig& config = {});
+
+  // Plans the catch from the first observation (39-d: ball position 9..11, velocity 21..23).
+  void Reset(const Eigen::VectorXd& obs);
+  // The action for this observation (39-d); advances the clock by one env step.
+  Eigen::VectorXd Act(const Eigen::VectorXd& obs);
+  Phase phase() const { return phase_; }
+  double launch_speed() const { return launch_speed_; }
+
+ private:
+  const JacoKinematics* kin_;
+  ScriptedHitConfig config_;
+  Phase phase_ = kCatch;
+  int steps_ = 0, phase_steps_ = 0;
+  bool closed_ = false;
+  double launch_speed_ = 0.0;
+  physics::Vec3 hand0_ = physics::Vec3::Zero(), catch_ = physics::Vec3::Zero();
+  physics::Vec3 held_ = physics::Vec3::Zero();  // hand point when the wind-up starts
+  physics::Quat R0_ = physics::Quat::Identity(), R_catch_ = physics::Quat::Identity();
+  ThrowMotion throw_;
+  // Chooses throw_, launch_speed_ and q_start_ for a ball at `offset` from the hand point.
+  void PlanThrow(const physics::Vec3& offset, const Eigen::VectorXd& seed);
+  // Whether the ball's free flight from (ball, v) passes the aim's y high enough.
+  bool WillReach(const physics::Vec3& ball, const physics::Vec3& v) const;
+
+  Eigen::VectorXd q_ik_, q0_, q_catch_;  // IK seed; joints at Reset and at the catch
+  Eigen::VectorXd q_held_, q_start_;     // joints at the wind-up's ends
+};
+
+}  // namespace sb::tasks
