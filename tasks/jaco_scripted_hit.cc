@@ -54,8 +54,6 @@ ScriptedHit::ScriptedHit(const JacoKinematics& kinematics, const ScriptedHitConf
 void ScriptedHit::Reset(const Eigen::VectorXd& obs) {
   SB_CHECK(obs.size() == 39, "ScriptedHit needs the 39-d observation, got " << obs.size());
   q_ik_ = q0_ = obs.head(9);
-  hand0_ = kin_->HandPoint(q_ik_);
-  R0_ = kin_->HandRotation(q_ik_);
   phase_ = kCatch;
   steps_ = phase_steps_ = 0;
   closed_ = false;

@@ -1,11 +1,12 @@
 #pragma once
 // A scripted hitting controller for jaco-hit (tasks.md 7.4). The ball falls from about 2 m;
-// from the first observation the controller predicts its free fall, holds the hand palm up
-// with open fingers where the ball will be at the hit height, so that the ball lands in the
-// palm (the ball-robot contact is inelastic: it stops there), closes the fingers on it, winds
-// back and throws it along a straight line toward the target on the wall: the hand
-// accelerates until the ball's velocity reaches the planned launch speed, then brakes, and the
-// ball flies on out of the opened fingers. It reads only the 39-d observation of tasks.md 6.
+// from the first observation the controller predicts its free fall and holds the hand palm up,
+// fingers open, below the point where the ball will be at the hit height, so that the ball
+// lands in the palm (the ball-robot contact is inelastic: it stops there); it closes the
+// fingers on it, winds back in joint space to the start of a straight throw line with the palm
+// facing the launch direction, and throws (ThrowMotion, tasks/jaco_scripted_toss.h): the hand
+// accelerates until the ball's free flight would reach the aim on the wall, then brakes with
+// the fingers open, and the ball flies on. It reads only the 39-d observation of tasks.md 6.
 // Used as a demonstration (the curriculum's starts, `skillbridge bc`) and by the tests; not
 // part of any reward.
 #include <Eigen/Core>
@@ -18,7 +19,7 @@ namespace sb::tasks {
 struct ScriptedHitConfig {
   double catch_height = 1.0;     // m, ball centre where it meets the palm
   double palm_offset = 0.08;     // m, hand point below the ball centre at the meeting
-  int travel_steps = 30;         // env steps of the straight-line move under the ball
+  int travel_steps = 30;         // env steps of the joint-space move to the catch pose
   double gain_scale = 2.0;       // of the PD gains
   double grip = 0.5;             // finger control while holding
   double close_distance = 0.06;  // m, ball-hand distance that closes the fingers
@@ -57,9 +58,8 @@ class ScriptedHit {
   int steps_ = 0, phase_steps_ = 0;
   bool closed_ = false;
   double launch_speed_ = 0.0;
-  physics::Vec3 hand0_ = physics::Vec3::Zero(), catch_ = physics::Vec3::Zero();
-  physics::Vec3 held_ = physics::Vec3::Zero();  // hand point when the wind-up starts
-  physics::Quat R0_ = physics::Quat::Identity(), R_catch_ = physics::Quat::Identity();
+  physics::Vec3 catch_ = physics::Vec3::Zero();  // hand point at the catch
+  physics::Quat R_catch_ = physics::Quat::Identity();
   ThrowMotion throw_;
   // Chooses throw_, launch_speed_ and q_start_ for a ball at `offset` from the hand point.
   void PlanThrow(const physics::Vec3& offset, const Eigen::VectorXd& seed);
