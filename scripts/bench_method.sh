@@ -22,6 +22,7 @@
 # time goes") a round with ITERS=2 took about 6 minutes.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/bench_lib.sh"
 SB=${SB:-$root/build/skillbridge}
 ROUNDS=${ROUNDS:-3}
 ITERS=${ITERS:-3}
@@ -31,15 +32,7 @@ TASK=${TASK:-walker-patrol}
 METHOD=${METHOD:-tp-dense}
 SKILL=${SKILL:-walker-forward}
 [ "$ITERS" -ge 2 ] || { echo "ITERS must be >= 2 (iterations 2..ITERS are the steady state)" >&2; exit 2; }
-[ -x /usr/bin/time ] || { echo "needs /usr/bin/time (Debian package: time)" >&2; exit 2; }
-[ -x "$SB" ] || { echo "no skillbridge binary at $SB (set SB=...)" >&2; exit 2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-echo "bench method: train $TASK $METHOD vs train-skill $SKILL, W = $WORKERS, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $ROUNDS rounds"
-echo "binary: $SB ($("$SB" --version))"
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+bench_start "bench method: train $TASK $METHOD vs train-skill $SKILL, W = $WORKERS, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $ROUNDS rounds"
 
 # measure NAME COMMAND...: runs the command with --run DIR appended, then appends
 # "<rate all iterations> <rate iterations 2..> <cpu us per env step>" to $tmp/NAME

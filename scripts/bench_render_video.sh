@@ -76,18 +76,25 @@ for label, runs in rows.items():
 PY
 }
 
-echo "train-skill --task $TASK, W = $W x $STEPS_PER_WORKER steps, $ITERS iterations; video every $EVERY"
-results=$tmp/skill.txt
-for r in $(seq 1 "$REPEATS"); do
-  for mode in plain video; do
-    dir=$tmp/skill-$mode-$r
-    extra=()
-    [ "$mode" = video ] && extra=(--video-every "$EVERY")
-    run "$mode" "$dir" "$SB" train-skill --task "$TASK" --workers "$W" --seed 1 --run "$dir" \
-      --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS" --json "${extra[@]}" | tee -a "$results"
+# interleaved NAME EVERY CMD...: REPEATS rounds of CMD --run DIR, plain and then with
+# --video-every EVERY; the rows go to $tmp/NAME.txt, then their summary
+interleaved() {
+  local name=$1 every=$2 r mode dir extra
+  shift 2
+  for r in $(seq 1 "$REPEATS"); do
+    for mode in plain video; do
+      dir=$tmp/$name-$mode-$r
+      extra=()
+      [ "$mode" = video ] && extra=(--video-every "$every")
+      run "$mode" "$dir" "$@" --run "$dir" "${extra[@]}" | tee -a "$tmp/$name.txt"
+    done
   done
-done
-summarise "$results"
+  summarise "$tmp/$name.txt"
+}
+
+echo "train-skill --task $TASK, W = $W x $STEPS_PER_WORKER steps, $ITERS iterations; video every $EVERY"
+interleaved skill "$EVERY" "$SB" train-skill --task "$TASK" --workers "$W" --seed 1 \
+  --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS" --json
 echo "load after skill runs: $(cut -d' ' -f1-3 /proc/loadavg)"
 
 if [ "$HRL" = 1 ]; then
@@ -97,18 +104,7 @@ if [ "$HRL" = 1 ]; then
   "$SB" train-skill --task walker-jump --run "$skills/walker-jump" --workers 1 \
     --set steps_per_worker=200,max_iters=1 --quiet
   echo "train --task walker-hurdle --method tp-dense, W = $W x $HRL_STEPS_PER_WORKER steps, $HRL_ITERS iterations; video every $HRL_EVERY"
-  results=$tmp/hrl.txt
-  for r in $(seq 1 "$REPEATS"); do
-    for mode in plain video; do
-      dir=$tmp/hrl-$mode-$r
-      extra=()
-      [ "$mode" = video ] && extra=(--video-every "$HRL_EVERY")
-      run "$mode" "$dir" "$SB" train --task walker-hurdle --method tp-dense --skills "$skills" \
-        --workers "$W" --seed 1 --run "$dir" \
-        --set "steps_per_worker=$HRL_STEPS_PER_WORKER,max_iters=$HRL_ITERS" --json \
-        "${extra[@]}" | tee -a "$results"
-    done
-  done
-  summarise "$results"
+  interleaved hrl "$HRL_EVERY" "$SB" train --task walker-hurdle --method tp-dense --skills "$skills" \
+    --workers "$W" --seed 1 --set "steps_per_worker=$HRL_STEPS_PER_WORKER,max_iters=$HRL_ITERS" --json
 fi
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -35,6 +35,7 @@
 # Estimated at about 6 minutes on an idle 2-core machine with the defaults.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+. "$root/scripts/bench_lib.sh"
 SB=${SB:-$root/../build-skills/skillbridge}
 task=${1:-walker-forward}
 ITERS=${ITERS:-3}
@@ -46,15 +47,7 @@ INIT=${INIT:-}
 init_args=()
 [ -n "$INIT" ] && init_args=(--init-from "$INIT")
 [ "$ITERS" -ge 2 ] || { echo "ITERS must be >= 2 (a 1-iteration run is subtracted)" >&2; exit 2; }
-[ -x /usr/bin/time ] || { echo "needs /usr/bin/time (Debian package: time)" >&2; exit 2; }
-[ -x "$SB" ] || { echo "no skillbridge binary at $SB (set SB=...)" >&2; exit 2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-
-echo "bench train: task $task, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $REPEATS rounds, ${INIT:+warm start from $INIT}${INIT:-fresh runs}"
-echo "binary: $SB ($("$SB" --version))"
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+bench_start "bench train: task $task, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $REPEATS rounds, ${INIT:+warm start from $INIT}${INIT:-fresh runs}"
 
 raw_rate() {
   "$SB" bench env --task "$task" --steps 5000 --repeats 3 --json |
