@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "mujoco_load.h"
+
 namespace {
 
 using Vec3 = std::array<double, 3>;
@@ -52,16 +54,6 @@ void Expect(bool ok, const std::string& what) {
     ++failures;
     std::printf("**FAIL**: %s\n\n", what.c_str());
   }
-}
-
-mjModel* Load(const std::string& path) {
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-  if (m == nullptr) {
-    std::fprintf(stderr, "cannot load %s: %s\n", path.c_str(), error);
-    std::exit(2);
-  }
-  return m;
 }
 
 int Id(const mjModel* m, mjtObj type, const char* name) {
@@ -501,9 +493,9 @@ void PrintPinch(const mjModel* ref, const mjModel* our) {
 int main(int argc, char** argv) {
   const std::string ref_dir = argc > 1 ? argv[1] : "../shared/reference/mjcf";
   const std::string urdf = argc > 2 ? argv[2] : "robots/jaco/jaco.urdf";
-  mjModel* pick = Load(ref_dir + "/jaco_pick.xml");
-  mjModel* plain = Load(ref_dir + "/jaco.xml");
-  mjModel* ours = Load(urdf);
+  mjModel* pick = LoadOrDie(ref_dir + "/jaco_pick.xml");
+  mjModel* plain = LoadOrDie(ref_dir + "/jaco.xml");
+  mjModel* ours = LoadOrDie(urdf);
   std::printf("## Jaco: %s vs the reference (MuJoCo %d)\n\n", urdf.c_str(), mj_version());
   std::printf(
       "Our model: nq %d, nbody %d (incl. world and %d zero-mass point frames), ngeom %d.\n\n",

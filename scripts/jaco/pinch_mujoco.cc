@@ -24,22 +24,14 @@
 #include <sstream>
 #include <string>
 
+#include "mujoco_load.h"
+
 namespace {
 
 constexpr double kCubeHalf = 0.03;    // m
 constexpr double kCubeMass = 0.216;   // kg, as the reference compiles its cube
 constexpr double kDrop = 0.010;       // m, gap between the palm's lowest point and the cube top
 constexpr double kPalmLow = -0.1113;  // m, lowest point of the hand mesh in the hand frame
-
-mjModel* LoadOrDie(const std::string& path) {
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-  if (m == nullptr) {
-    std::fprintf(stderr, "cannot load %s: %s\n", path.c_str(), error);
-    std::exit(2);
-  }
-  return m;
-}
 
 void ReplaceOnce(std::string* s, const std::string& from, const std::string& to) {
   const size_t at = s->find(from);
