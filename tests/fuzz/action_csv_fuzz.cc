@@ -8,17 +8,16 @@
 #include <string_view>
 
 #include "app/action_csv.h"
-#include "common/error.h"
+#include "fuzz/fuzz_harness.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
   const int dim = 1 + data[0] % 12;
   const std::string_view text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  try {
+  sb::fuzz::ReadOrRefuse([&] {
     for (const Eigen::VectorXd& row : sb::app::ParseActionCsv(text, "fuzz.csv", dim)) {
       if (row.size() != dim || !row.allFinite()) std::abort();
     }
-  } catch (const sb::InputError&) {
-  }
+  });
   return 0;
 }

@@ -5,45 +5,30 @@
 #include <unistd.h>
 
 #include <cstdint>
-#include <cstring>
 #include <fstream>
 #include <string>
 
-#include "common/error.h"
+#include "fuzz/fuzz_harness.h"
 #include "hrl/hrl_trainer.h"
 #include "rl/checkpoint.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
 
-namespace {
-
-template <class F>
-void Expect(F&& f) {
-  try {
-    f();
-  } catch (const sb::InputError&) {
-  }
-}
-
-}  // namespace
+using sb::fuzz::ReadOrRefuse;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  std::string bytes(reinterpret_cast<const char*>(data), size);
-  if (bytes.size() >= 4) {
-    const uint32_t crc = sb::rl::Crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
-    std::memcpy(&bytes[bytes.size() - 4], &crc, 4);  // little-endian, as the format
-  }
-  Expect([&] {
+  const std::string bytes = sb::fuzz::WithValidCrc(data, size);
+  ReadOrRefuse([&] {
     const sb::rl::CheckpointReader in("fuzz.sbck", bytes);
     (void)in.Describe();
     for (const std::string& name : in.FieldNames()) {
-      Expect([&] { (void)in.GetString(name); });
-      Expect([&] { (void)in.GetStrings(name); });
-      Expect([&] { (void)in.GetInt(name); });
-      Expect([&] { (void)in.GetInts(name); });
-      Expect([&] { (void)in.GetU64s(name); });
-      Expect([&] { (void)in.GetDouble(name); });
-      Expect([&] { (void)in.GetDoubles(name); });
+      ReadOrRefuse([&] { (void)in.GetString(name); });
+      ReadOrRefuse([&] { (void)in.GetStrings(name); });
+      ReadOrRefuse([&] { (void)in.GetInt(name); });
+      ReadOrRefuse([&] { (void)in.GetInts(name); });
+      ReadOrRefuse([&] { (void)in.GetU64s(name); });
+      ReadOrRefuse([&] { (void)in.GetDouble(name); });
+      ReadOrRefuse([&] { (void)in.GetDoubles(name); });
     }
   });
   // the readers behind `eval`, `render` and `--resume` take a path; in memory where there is a
@@ -55,9 +40,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const sb::env::EnvSpec hurdle = sb::tasks::FindTask("walker-hurdle").spec({});
   static const std::vector<sb::env::EnvSpec> primitives = {
       forward, sb::tasks::FindTask("walker-jump").spec({})};
-  Expect([&] { (void)sb::rl::Trainer::ReadCheckpointConfig(path); });
-  Expect([&] { (void)sb::rl::Trainer::LoadPolicy(path, forward); });
-  Expect([&] { (void)sb::hrl::HrlTrainer::ReadCheckpointConfig(path); });
-  Expect([&] { (void)sb::hrl::LoadHrlModels(path, hurdle, primitives); });
+  ReadOrRefuse([&] { (void)sb::rl::Trainer::ReadCheckpointConfig(path); });
+  ReadOrRefuse([&] { (void)sb::rl::Trainer::LoadPolicy(path, forward); });
+  ReadOrRefuse([&] { (void)sb::hrl::HrlTrainer::ReadCheckpointConfig(path); });
+  ReadOrRefuse([&] { (void)sb::hrl::LoadHrlModels(path, hurdle, primitives); });
   return 0;
 }

@@ -3,30 +3,20 @@
 #include <cstdint>
 #include <string>
 
-#include "common/error.h"
 #include "env/config_parse.h"
+#include "fuzz/fuzz_harness.h"
 #include "hrl/skill_library.h"
 
-namespace {
-
-template <class F>
-void Expect(F&& f) {
-  try {
-    f();
-  } catch (const sb::InputError&) {
-  }
-}
-
-}  // namespace
+using sb::fuzz::ReadOrRefuse;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  Expect([&] { (void)sb::hrl::ParseRunConfig("fuzz.toml", text); });
-  Expect([&] {
+  ReadOrRefuse([&] { (void)sb::hrl::ParseRunConfig("fuzz.toml", text); });
+  ReadOrRefuse([&] {
     for (const sb::env::ConfigOverride& item : sb::env::ParseConfigList(text, "--set")) {
-      Expect([&] { (void)sb::env::ParseConfigValue<double>(item); });
-      Expect([&] { (void)sb::env::ParseConfigValue<int>(item); });
-      Expect([&] { (void)sb::env::ParseConfigValue<bool>(item); });
+      ReadOrRefuse([&] { (void)sb::env::ParseConfigValue<double>(item); });
+      ReadOrRefuse([&] { (void)sb::env::ParseConfigValue<int>(item); });
+      ReadOrRefuse([&] { (void)sb::env::ParseConfigValue<bool>(item); });
     }
   });
   return 0;

@@ -16,7 +16,7 @@
 #include <map>
 #include <string>
 
-#include "common/error.h"
+#include "fuzz/fuzz_harness.h"
 #include "physics/urdf_loader.h"
 
 #define LoadMeshVertices LoadMeshVerticesUncached
@@ -51,14 +51,13 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const char* dir = std::getenv("SB_FUZZ_MESH_DIR");
   const std::string xml(reinterpret_cast<const char*>(data), size);
-  try {
+  sb::fuzz::ReadOrRefuse([&] {
     const sb::physics::RobotModel model =
         sb::physics::LoadUrdfString(xml, "fuzz.urdf", dir ? dir : ".");
     // touch what the loader built, so a bad index shows here
     double mass = model.TotalMass();
     for (int d : model.dof_joints) mass += model.links.at(model.joints.at(d).child_link).mass;
     if (mass < 0) std::abort();
-  } catch (const sb::InputError&) {
-  }
+  });
   return 0;
 }
