@@ -43,20 +43,6 @@ void Expect(bool ok, const std::string& what) {
   }
 }
 
-const char* TypeName(sp::JointType t) {
-  switch (t) {
-    case sp::JointType::kFixed:
-      return "fixed";
-    case sp::JointType::kRevolute:
-      return "revolute";
-    case sp::JointType::kContinuous:
-      return "continuous";
-    case sp::JointType::kPrismatic:
-      return "prismatic";
-  }
-  return "?";
-}
-
 const char* ShapeName(sp::ShapeType t) {
   switch (t) {
     case sp::ShapeType::kBox:
@@ -106,7 +92,7 @@ void PrintModel(const sp::RobotModel& m) {
     const sp::JointSpec& j = m.joints[m.actuator_joints[a]];
     std::printf(
         "| %d | %s | %s | %s | %g | %g | %g | %g | [%g, %g] |\n", a, j.name.c_str(),
-        TypeName(j.type),
+        sp::JointTypeName(j.type),
         j.limited ? ("[" + std::to_string(j.lower) + ", " + std::to_string(j.upper) + "]").c_str()
                   : "unlimited",
         j.damping, j.armature, j.ref, j.actuator->gear, j.actuator->ctrl_min, j.actuator->ctrl_max);

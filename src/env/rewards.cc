@@ -2,15 +2,19 @@
 
 #include <cmath>
 
+#include "common/enum_names.h"
 #include "common/error.h"
 
 namespace sb::env {
 
 namespace {
 
-constexpr Sigmoid kAllSigmoids[] = {Sigmoid::kGaussian,   Sigmoid::kHyperbolic, Sigmoid::kLongTail,
-                                    Sigmoid::kReciprocal, Sigmoid::kCosine,     Sigmoid::kLinear,
-                                    Sigmoid::kQuadratic,  Sigmoid::kTanhSquared};
+// dm_control's names, in the enum's order
+constexpr EnumName<Sigmoid> kSigmoidNames[] = {
+    {Sigmoid::kGaussian, "gaussian"},   {Sigmoid::kHyperbolic, "hyperbolic"},
+    {Sigmoid::kLongTail, "long_tail"},  {Sigmoid::kReciprocal, "reciprocal"},
+    {Sigmoid::kCosine, "cosine"},       {Sigmoid::kLinear, "linear"},
+    {Sigmoid::kQuadratic, "quadratic"}, {Sigmoid::kTanhSquared, "tanh_squared"}};
 
 // Maps a scaled distance x >= 0 to (0, 1], with f(0) = 1 and f(1) = value_at_1.
 double ApplySigmoid(double x, double value_at_1, Sigmoid sigmoid) {
@@ -57,35 +61,12 @@ double ApplySigmoid(double x, double value_at_1, Sigmoid sigmoid) {
 
 }  // namespace
 
-const char* SigmoidName(Sigmoid s) {
-  switch (s) {
-    case Sigmoid::kGaussian:
-      return "gaussian";
-    case Sigmoid::kHyperbolic:
-      return "hyperbolic";
-    case Sigmoid::kLongTail:
-      return "long_tail";
-    case Sigmoid::kReciprocal:
-      return "reciprocal";
-    case Sigmoid::kCosine:
-      return "cosine";
-    case Sigmoid::kLinear:
-      return "linear";
-    case Sigmoid::kQuadratic:
-      return "quadratic";
-    case Sigmoid::kTanhSquared:
-      return "tanh_squared";
-  }
-  return "?";
-}
+const char* SigmoidName(Sigmoid s) { return NameOf(kSigmoidNames, s); }
 
 Sigmoid ParseSigmoid(const std::string& name) {
-  std::string all;
-  for (Sigmoid s : kAllSigmoids) {
-    if (name == SigmoidName(s)) return s;
-    all += (all.empty() ? "" : ", ") + std::string(SigmoidName(s));
-  }
-  throw InputError("sigmoid '" + name + "': unknown (expected one of " + all + ")");
+  if (const auto s = ValueOf(kSigmoidNames, name)) return *s;
+  throw InputError("sigmoid '" + name + "': unknown (expected one of " + NameList(kSigmoidNames) +
+                   ")");
 }
 
 double Tolerance(double x, Bounds bounds, double margin, Sigmoid sigmoid, double value_at_margin) {

@@ -1,20 +1,19 @@
 #include "physics/robot_model.h"
 
+#include "common/enum_names.h"
+
 namespace sb::physics {
 
-const char* JointTypeName(JointType type) {
-  switch (type) {
-    case JointType::kFixed:
-      return "fixed";
-    case JointType::kRevolute:
-      return "revolute";
-    case JointType::kContinuous:
-      return "continuous";
-    case JointType::kPrismatic:
-      return "prismatic";
-  }
-  return "unknown";
-}
+namespace {
+
+constexpr EnumName<JointType> kJointTypeNames[] = {{JointType::kFixed, "fixed"},
+                                                   {JointType::kRevolute, "revolute"},
+                                                   {JointType::kContinuous, "continuous"},
+                                                   {JointType::kPrismatic, "prismatic"}};
+
+}  // namespace
+
+const char* JointTypeName(JointType type) { return NameOf(kJointTypeNames, type, "unknown"); }
 
 int RobotModel::LinkIndex(const std::string& link_name) const {
   for (size_t i = 0; i < links.size(); ++i)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "common/enum_names.h"
 #include "common/error.h"
 #include "rl/fast_tanh.h"
 #include "rl/small_gemm.h"
@@ -62,24 +63,15 @@ void Product(const double* x, int m, int k, std::ptrdiff_t ldx, const double* y,
 
 }  // namespace
 
-const char* ActivationName(Activation activation) {
-  switch (activation) {
-    case Activation::kIdentity:
-      return "identity";
-    case Activation::kTanh:
-      return "tanh";
-    case Activation::kRelu:
-      return "relu";
-  }
-  return "?";
-}
+constexpr EnumName<Activation> kActivationNames[] = {
+    {Activation::kIdentity, "identity"}, {Activation::kTanh, "tanh"}, {Activation::kRelu, "relu"}};
+
+const char* ActivationName(Activation activation) { return NameOf(kActivationNames, activation); }
 
 Activation ParseActivation(const std::string& name, const std::string& field) {
-  if (name == "identity") return Activation::kIdentity;
-  if (name == "tanh") return Activation::kTanh;
-  if (name == "relu") return Activation::kRelu;
-  throw InputError("field '" + field + "': value '" + name +
-                   "': expected one of identity, tanh, relu");
+  if (const auto a = ValueOf(kActivationNames, name)) return *a;
+  throw InputError("field '" + field + "': value '" + name + "': expected one of " +
+                   NameList(kActivationNames));
 }
 
 Mlp::Mlp(std::vector<int> layer_sizes, std::vector<Activation> activations)

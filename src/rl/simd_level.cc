@@ -1,5 +1,6 @@
 #include "rl/simd_level.h"
 
+#include "common/enum_names.h"
 #include "common/error.h"
 
 namespace sb::rl {
@@ -25,17 +26,11 @@ bool SimdLevelSupported(SimdLevel level) {
   return static_cast<int>(level) <= static_cast<int>(ActiveSimdLevel());
 }
 
-const char* SimdLevelName(SimdLevel level) {
-  switch (level) {
-    case SimdLevel::kBaseline:
-      return "baseline";
-    case SimdLevel::kAvx2:
-      return "avx2";
-    case SimdLevel::kAvx512:
-      return "avx512f";
-  }
-  return "?";
-}
+constexpr EnumName<SimdLevel> kSimdLevelNames[] = {{SimdLevel::kBaseline, "baseline"},
+                                                   {SimdLevel::kAvx2, "avx2"},
+                                                   {SimdLevel::kAvx512, "avx512f"}};
+
+const char* SimdLevelName(SimdLevel level) { return NameOf(kSimdLevelNames, level); }
 
 void RequireSimdLevel(SimdLevel level) {
   SB_CHECK(SimdLevelSupported(level), "this CPU lacks " << SimdLevelName(level));
