@@ -110,27 +110,29 @@ namespace {
   throw InputError(OverrideLocation(item) + ": key '" + item.key + "': value '" + item.value +
                    "': " + what);
 }
+
+// The whole value as a T by std::from_chars; else an InputError saying it is `not_a`.
+template <class T>
+T ParseWhole(const ConfigOverride& item, const char* not_a) {
+  T v = 0;
+  const char* b = item.value.data();
+  const char* e = b + item.value.size();
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || ptr != e) ThrowBadValue(item, not_a);
+  return v;
+}
 }  // namespace
 
 template <>
 double ParseConfigValue<double>(const ConfigOverride& item) {
-  double v = 0.0;
-  const char* b = item.value.data();
-  const char* e = b + item.value.size();
-  const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || ptr != e) ThrowBadValue(item, "not a number");
+  const double v = ParseWhole<double>(item, "not a number");
   if (!std::isfinite(v)) ThrowBadValue(item, "not finite");
   return v;
 }
 
 template <>
 int ParseConfigValue<int>(const ConfigOverride& item) {
-  int v = 0;
-  const char* b = item.value.data();
-  const char* e = b + item.value.size();
-  const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || ptr != e) ThrowBadValue(item, "not an integer");
-  return v;
+  return ParseWhole<int>(item, "not an integer");
 }
 
 template <>
