@@ -245,12 +245,22 @@ std::string CheckpointReader::GetString(const std::string& name) const {
   return GetStrings(name)[0];
 }
 
+namespace {
+
+// `count` values of type T, 8 bytes each from `offset`, into an Out (std::vector, Eigen vector).
+template <class T, class Out>
+Out LoadArray(const std::string& bytes, size_t offset, uint64_t count) {
+  Out out(static_cast<Eigen::Index>(count));
+  for (uint64_t i = 0; i < count; ++i) out[i] = Load<T>(bytes, offset + 8 * i);
+  return out;
+}
+
+}  // namespace
+
 std::vector<int64_t> CheckpointReader::GetInts(const std::string& name,
                                                int64_t expected_count) const {
   const Field& f = Find(name, kI64, expected_count);
-  std::vector<int64_t> out(f.count);
-  for (uint64_t i = 0; i < f.count; ++i) out[i] = Load<int64_t>(bytes_, f.offset + 8 * i);
-  return out;
+  return LoadArray<int64_t, std::vector<int64_t>>(bytes_, f.offset, f.count);
 }
 
 int64_t CheckpointReader::GetInt(const std::string& name) const { return GetInts(name, 1)[0]; }
@@ -258,17 +268,13 @@ int64_t CheckpointReader::GetInt(const std::string& name) const { return GetInts
 std::vector<uint64_t> CheckpointReader::GetU64s(const std::string& name,
                                                 int64_t expected_count) const {
   const Field& f = Find(name, kU64, expected_count);
-  std::vector<uint64_t> out(f.count);
-  for (uint64_t i = 0; i < f.count; ++i) out[i] = Load<uint64_t>(bytes_, f.offset + 8 * i);
-  return out;
+  return LoadArray<uint64_t, std::vector<uint64_t>>(bytes_, f.offset, f.count);
 }
 
 Eigen::VectorXd CheckpointReader::GetDoubles(const std::string& name,
                                              int64_t expected_count) const {
   const Field& f = Find(name, kF64, expected_count);
-  Eigen::VectorXd out(static_cast<Eigen::Index>(f.count));
-  for (uint64_t i = 0; i < f.count; ++i) out[i] = Load<double>(bytes_, f.offset + 8 * i);
-  return out;
+  return LoadArray<double, Eigen::VectorXd>(bytes_, f.offset, f.count);
 }
 
 double CheckpointReader::GetDouble(const std::string& name) const { return GetDoubles(name, 1)[0]; }
