@@ -14,6 +14,7 @@
 #include "rl/adam.h"
 #include "rl/parallel_for.h"
 #include "rl/training_batch.h"
+#include "rl/visit_nested.h"
 
 namespace sb::rl {
 
@@ -38,10 +39,7 @@ struct PpoConfig {
     v("value_coef", value_coef);
     v("gae_lambda", gae_lambda);
     v("adv_min_std", adv_min_std);
-    v("adam.beta1", adam.beta1);
-    v("adam.beta2", adam.beta2);
-    v("adam.epsilon", adam.epsilon);
-    v("adam.grad_clip", adam.grad_clip);
+    VisitNested(v, "adam.", adam);
   }
 };
 

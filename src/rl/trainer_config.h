@@ -9,6 +9,7 @@
 #include "rl/actor_critic.h"
 #include "rl/ppo.h"
 #include "rl/trpo.h"
+#include "rl/visit_nested.h"
 
 namespace sb::rl {
 
@@ -54,13 +55,6 @@ struct TrainerConfig {
 
   // Throws InputError naming the field for values no run can use.
   void Validate() const;
-
- private:
-  template <class V, class C>
-  static void VisitNested(V& v, const std::string& prefix, C& nested) {
-    auto prefixed = [&](const std::string& name, auto& field) { v(prefix + name, field); };
-    nested.Visit(prefixed);
-  }
 };
 
 // Every field as (name, value text), in Visit order; doubles print with 17 significant digits

@@ -30,6 +30,7 @@
 #include "rl/adam.h"
 #include "rl/parallel_for.h"
 #include "rl/training_batch.h"
+#include "rl/visit_nested.h"
 
 namespace sb::rl {
 
@@ -60,10 +61,7 @@ struct TrpoConfig {
     v("vf_stepsize", vf_stepsize);
     v("vf_iters", vf_iters);
     v("vf_minibatch_size", vf_minibatch_size);
-    v("vf_adam.beta1", vf_adam.beta1);
-    v("vf_adam.beta2", vf_adam.beta2);
-    v("vf_adam.epsilon", vf_adam.epsilon);
-    v("vf_adam.grad_clip", vf_adam.grad_clip);
+    VisitNested(v, "vf_adam.", vf_adam);
   }
 };
 
