@@ -296,6 +296,27 @@ struct Simulation::Impl {
                                 btCollisionObject::CF_HAS_FRICTION_ANCHOR);
   }
 
+  // A static body (the floor, a curb; `what` names it in the capacity error): a collision object
+  // with its shape at X_WB in the static group, colliding with the robot and the free bodies,
+  // owned by static_objects.
+  BodyId AddStaticBody(const std::string& name, const std::string& what, BodyKind kind,
+                       const Shape& shape, const Pose& X_WB, const Surface& surface) {
+    CheckBroadphaseRoom(1, what);
+    const BodyId id = NewBody(name, kind);
+    auto object = std::make_unique<btCollisionObject>();
+    object->setCollisionShape(MakeShape(shape));
+    object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+    object->setWorldTransform(ToBt(X_WB));
+    ApplySurface(object.get(), surface);
+    object->setUserIndex(id);
+    world->addCollisionObject(object.get(), kGroupStatic, kGroupRobot | kGroupFree);
+    body[id].object = object.get();
+    body[id].shape = shape;
+    body[id].static_pose = X_WB;
+    static_objects.push_back(std::move(object));
+    return id;
+  }
+
   void EnsureKinematics() const {
     if (!kinematics_dirty || !multibody) return;
     multibody->forwardKinematics(scratch_q, scratch_m);
@@ -577,46 +598,22 @@ void Simulation::AddRobot(const RobotModel& model, const Pose& X_WBase) {
 
 BodyId Simulation::AddPlane(const std::string& name, const Surface& surface,
                             const Eigen::Vector4d& rgba) {
-  Impl& s = *impl_;
-  s.CheckBroadphaseRoom(1, "plane '" + name + "'");
-  const BodyId id = s.NewBody(name, BodyKind::kPlane);
   Shape shape;
   shape.type = ShapeType::kPlane;
   shape.rgba = rgba;
-  auto object = std::make_unique<btCollisionObject>();
-  object->setCollisionShape(s.MakeShape(shape));
-  object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
-  s.ApplySurface(object.get(), surface);
-  object->setUserIndex(id);
-  s.world->addCollisionObject(object.get(), kGroupStatic, kGroupRobot | kGroupFree);
-  s.body[id].object = object.get();
-  s.body[id].shape = shape;
-  s.static_objects.push_back(std::move(object));
-  return id;
+  return impl_->AddStaticBody(name, "plane '" + name + "'", BodyKind::kPlane, shape, Pose{},
+                              surface);
 }
 
 BodyId Simulation::AddStaticBox(const std::string& name, const Vec3& half_extents, const Pose& X_WB,
                                 const Surface& surface, const Eigen::Vector4d& rgba) {
-  Impl& s = *impl_;
-  s.CheckBroadphaseRoom(1, "static box '" + name + "'");
-  const BodyId id = s.NewBody(name, BodyKind::kStaticBox);
   Shape shape;
   shape.type = ShapeType::kBox;
   shape.size = half_extents;
   shape.rgba = rgba;
   shape.name = name;
-  auto object = std::make_unique<btCollisionObject>();
-  object->setCollisionShape(s.MakeShape(shape));
-  object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
-  object->setWorldTransform(ToBt(X_WB));
-  s.ApplySurface(object.get(), surface);
-  object->setUserIndex(id);
-  s.world->addCollisionObject(object.get(), kGroupStatic, kGroupRobot | kGroupFree);
-  s.body[id].object = object.get();
-  s.body[id].shape = shape;
-  s.body[id].static_pose = X_WB;
-  s.static_objects.push_back(std::move(object));
-  return id;
+  return impl_->AddStaticBody(name, "static box '" + name + "'", BodyKind::kStaticBox, shape, X_WB,
+                              surface);
 }
 
 BodyId Simulation::AddFreeBody(const std::string& name, const FreeBodySpec& spec,
