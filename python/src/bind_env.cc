@@ -16,22 +16,6 @@
 namespace sb::py {
 namespace {
 
-// Marks the env busy for the duration of a call. why: the GIL is released while C++ steps, so
-// another Python thread could otherwise step or close the same env at once.
-class BusyGuard {
- public:
-  explicit BusyGuard(std::atomic<bool>* busy) : busy_(busy) {
-    if (busy_->exchange(true))
-      throw pyb::value_error("the env is in use by another thread (one call at a time)");
-  }
-  ~BusyGuard() { busy_->store(false); }
-  BusyGuard(const BusyGuard&) = delete;
-  BusyGuard& operator=(const BusyGuard&) = delete;
-
- private:
-  std::atomic<bool>* busy_;
-};
-
 class PyEnv {
  public:
   PyEnv(const std::string& task, const MakeOptions& options)
@@ -42,7 +26,7 @@ class PyEnv {
   pyb::dict spec() const { return SpecToDict(handle_.spec(), handle_.reward_term_names()); }
 
   pyb::array_t<double> Reset(std::optional<uint64_t> seed) {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     {
       pyb::gil_scoped_release release;
       handle_.Reset(seed);
@@ -51,7 +35,7 @@ class PyEnv {
   }
 
   pyb::tuple Step(pyb::handle action) {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     CopyFloatArray(action, {handle_.spec().act_dim}, "action", action_.data());
     const env::StepResult* r = nullptr;
     {
@@ -62,7 +46,7 @@ class PyEnv {
   }
 
   void Close() {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     renderer_.reset();
     handle_.Close();
   }
@@ -78,20 +62,20 @@ class PyEnv {
   // --- physics access ---
   // Reads take the busy flag too: a step on another thread rewrites these (contacts reallocate).
   pyb::array_t<double> qpos() {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     return ToNumpy(Sim().qpos());
   }
   pyb::array_t<double> qvel() {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     return ToNumpy(Sim().qvel());
   }
   double time() {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     return Sim().time();
   }
 
   void SetState(pyb::handle qpos, pyb::handle qvel) {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     const physics::Simulation& sim = Sim();
     Eigen::VectorXd q(sim.nq()), v(sim.nv());
     CopyFloatArray(qpos, {sim.nq()}, "qpos", q.data());
@@ -103,7 +87,7 @@ class PyEnv {
 
   // (links x 7): x y z qw qx qy qz of each robot link frame in the world, link order.
   pyb::array_t<double> LinkPoses() {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     const physics::Simulation& sim = Sim();
     const int n = static_cast<int>(sim.robot().links.size());
     pyb::array_t<double> out({n, 7});
@@ -117,7 +101,7 @@ class PyEnv {
   }
 
   pyb::list Contacts() {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     const physics::Simulation& sim = Sim();
     const auto& bodies = sim.bodies();
     pyb::list out;
@@ -136,7 +120,7 @@ class PyEnv {
 
   // The robot model: links with masses, and the moving joints in qpos order.
   pyb::dict Robot() {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     const physics::Simulation& sim = Sim();
     const physics::RobotModel& model = sim.robot();
     pyb::list links;
@@ -182,7 +166,7 @@ class PyEnv {
 
   // --- complex tasks ---
   int NextPrimitive(pyb::handle obs, int prev) {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     env::ComplexEnv& env = handle_.complex();
     const int n = static_cast<int>(handle_.spec().primitives.size());
     if (prev < -1 || prev >= n)
@@ -191,7 +175,7 @@ class PyEnv {
     return env.NextPrimitive(Obs(obs), prev);
   }
   bool PrimitiveDone(int p, pyb::handle obs, bool init) {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     env::ComplexEnv& env = handle_.complex();
     const int n = static_cast<int>(handle_.spec().primitives.size());
     if (p < 0 || p >= n)
@@ -202,7 +186,7 @@ class PyEnv {
 
   // --- rendering: H x W x 3 uint8 through the OSMesa renderer ---
   pyb::array_t<uint8_t> Render(int width, int height, const std::string& camera) {
-    BusyGuard busy(&busy_);
+    BusyGuard busy(&busy_, "env");
     const physics::Simulation& sim = Sim();
     if (width < 1 || width > 8192 || height < 1 || height > 8192)
       throw InputError("render: size " + std::to_string(width) + "x" + std::to_string(height) +

@@ -25,7 +25,7 @@ class PyVecEnv {
 
   // seeds: one per sub-env (None: its own stream).
   pyb::array_t<double> Reset(const std::vector<std::optional<uint64_t>>& seeds) {
-    Busy busy(&busy_);
+    BusyGuard busy(&busy_, "vector env");
     if (static_cast<int>(seeds.size()) != vec_.num_envs())
       throw InputError("reset: " + std::to_string(seeds.size()) + " seeds for " +
                        std::to_string(vec_.num_envs()) + " sub-envs");
@@ -41,7 +41,7 @@ class PyVecEnv {
   // (obs, rewards, terminated, truncated, success, physics_diverged, reset, terms, final_obs);
   // final_obs is None in next-step mode
   pyb::tuple Step(pyb::handle actions) {
-    Busy busy(&busy_);
+    BusyGuard busy(&busy_, "vector env");
     const int n = vec_.num_envs(), obs_dim = vec_.spec().obs_dim;
     const int k = static_cast<int>(vec_.reward_term_names().size());
     CopyFloatArray(actions, {n, vec_.spec().act_dim}, "actions", actions_.data());
@@ -75,24 +75,12 @@ class PyVecEnv {
   }
 
   void Close() {
-    Busy busy(&busy_);
+    BusyGuard busy(&busy_, "vector env");
     vec_.Close();
   }
   bool closed() const { return vec_.closed(); }
 
  private:
-  // why: the GIL is released while stepping; a second Python thread must not enter at once
-  struct Busy {
-    explicit Busy(std::atomic<bool>* b) : b_(b) {
-      if (b_->exchange(true))
-        throw pyb::value_error("the vector env is in use by another thread (one call at a time)");
-    }
-    ~Busy() { b_->store(false); }
-    Busy(const Busy&) = delete;
-    Busy& operator=(const Busy&) = delete;
-    std::atomic<bool>* b_;
-  };
-
   VecEnv vec_;
   std::vector<double> actions_;
   std::atomic<bool> busy_{false};

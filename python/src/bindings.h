@@ -2,6 +2,7 @@
 // What the binding files share: one Bind* function per Python type, and the conversions every
 // one of them uses. Only the binding files include pybind11; env_handle and vec_env stay plain
 // C++ so they can be reasoned about (and stepped without the GIL) on their own.
+#include <atomic>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,5 +36,23 @@ void CopyFloatArray(pyb::handle value, const std::vector<pyb::ssize_t>& shape, c
 
 // The spec as a dict (the Python side wraps it in skillbridge.TaskSpec).
 pyb::dict SpecToDict(const env::EnvSpec& spec, const std::vector<std::string>& reward_terms);
+
+// Marks an object (an env, a vector env: `what`) busy for the duration of a call; a call from
+// another thread meanwhile raises ValueError. why: the GIL is released while C++ steps, so a
+// second Python thread could otherwise step or close the same object at once.
+class BusyGuard {
+ public:
+  BusyGuard(std::atomic<bool>* busy, const char* what) : busy_(busy) {
+    if (busy_->exchange(true))
+      throw pyb::value_error(std::string("the ") + what +
+                             " is in use by another thread (one call at a time)");
+  }
+  ~BusyGuard() { busy_->store(false); }
+  BusyGuard(const BusyGuard&) = delete;
+  BusyGuard& operator=(const BusyGuard&) = delete;
+
+ private:
+  std::atomic<bool>* busy_;
+};
 
 }  // namespace sb::py
