@@ -4,6 +4,7 @@ import dataclasses
 import numpy as np
 
 from . import _core
+from ._closing import Closing
 from ._config import check_seed, config_items
 from ._core import InputError
 from ._gym import gymnasium
@@ -53,7 +54,7 @@ class Physics:
         return [link["name"] for link in self._core.robot()["links"]]
 
 
-class SkillbridgeEnv(_EnvBase):
+class SkillbridgeEnv(Closing, _EnvBase):
     """A skillbridge task. reset(seed=s) starts exactly the episode the C++ commands start with
     seed s; later reset() calls draw their seeds from a stream seeded by s."""
 
@@ -132,13 +133,6 @@ class SkillbridgeEnv(_EnvBase):
             raise InputError("render: make the env with render_mode='rgb_array'")
         return self._core.render(*self._render_args)
 
-    def close(self):
-        self._core.close()
-
-    @property
-    def closed(self):
-        return self._core.closed
-
     @property
     def elapsed_steps(self):
         return self._core.elapsed_steps
@@ -154,17 +148,6 @@ class SkillbridgeEnv(_EnvBase):
 
     def primitive_done(self, primitive, obs, init=False):
         return self._core.primitive_done(primitive, obs, init)
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *args):
-        self.close()
-        return False
 
     def __repr__(self):
         return f"<SkillbridgeEnv {self.spec.task}>"

@@ -9,6 +9,7 @@ carry the reset's episode_seed instead (as gymnasium.vector.SyncVectorEnv merges
 import numpy as np
 
 from . import _core
+from ._closing import Closing
 from ._config import check_seed, config_items
 from ._core import InputError
 from ._gym import gymnasium
@@ -36,7 +37,7 @@ def _mode_word(mode):
     raise InputError(f"autoreset_mode: value {mode!r}: expected 'next_step' or 'same_step'")
 
 
-class SkillbridgeVecEnv(_VecBase):
+class SkillbridgeVecEnv(Closing, _VecBase):
     """The batches are the same bits for every num_threads (each sub-env owns its env and seed
     stream). reset(seed=s) seeds sub-env i with s + i (Gymnasium's rule)."""
 
@@ -121,24 +122,6 @@ class SkillbridgeVecEnv(_VecBase):
             "physics_diverged": diverged,
             "_physics_diverged": has,
         }
-
-    def close(self, **kwargs):
-        self._core.close()
-
-    @property
-    def closed(self):
-        return self._core.closed
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *args):
-        self.close()
-        return False
 
     def __repr__(self):
         return f"<SkillbridgeVecEnv {self.spec.task} x{self.num_envs}, {self.num_threads} threads>"
