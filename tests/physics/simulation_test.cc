@@ -414,17 +414,26 @@ TEST_CASE("static boxes move between episodes and block the walker") {
   CHECK(sim.InContactWithAny(curb));
 }
 
-TEST_CASE("Reset returns to the model's default state, keeping moved scenery") {
-  Simulation sim = MakeWalkerScene();
+namespace {
+
+// The scenery of the reset and restore tests: a 0.1 m ball, free, at (3, 0, 1), and a curb.
+const FreeBodySpec kBall = [] {
   FreeBodySpec spec;
   spec.shape.type = ShapeType::kSphere;
   spec.shape.size = Vec3(0.1, 0, 0);
-  Pose start;
-  start.p = Vec3(3, 0, 1);
-  const BodyId ball = sim.AddFreeBody("ball", spec, start);
-  Pose curb_pose;
-  curb_pose.p = Vec3(-5, 0, 0.2);
-  const BodyId curb = sim.AddStaticBox("curb", Vec3(0.1, 2, 0.2), curb_pose, Surface{});
+  return spec;
+}();
+const Pose kBallStart{Vec3(3, 0, 1), Quat::Identity()};
+const Vec3 kCurbHalfExtents(0.1, 2, 0.2);
+const Pose kCurbStart{Vec3(-5, 0, 0.2), Quat::Identity()};
+
+}  // namespace
+
+TEST_CASE("Reset returns to the model's default state, keeping moved scenery") {
+  Simulation sim = MakeWalkerScene();
+  const BodyId ball = sim.AddFreeBody("ball", kBall, kBallStart);
+  Pose curb_pose = kCurbStart;
+  const BodyId curb = sim.AddStaticBox("curb", kCurbHalfExtents, curb_pose, Surface{});
   const SimState fresh = sim.SaveState();
   curb_pose.p.x() = 7.0;
   sim.SetStaticPose(curb, curb_pose);
@@ -437,13 +446,13 @@ TEST_CASE("Reset returns to the model's default state, keeping moved scenery") {
   CHECK(sim.qvel().isZero());
   CHECK(sim.ctrl().isZero());
   CHECK(sim.time() == 0.0);
-  CHECK(sim.GetFreeBodyState(ball).X_WB.p == start.p);
+  CHECK(sim.GetFreeBodyState(ball).X_WB.p == kBallStart.p);
   CHECK(sim.BodyPose(curb).p.x() == 7.0);
   // and stepping from a reset matches stepping a fresh simulation set to the same scenery
   for (int i = 0; i < 100; ++i) sim.Substep();
   Simulation other = MakeWalkerScene();
-  other.AddFreeBody("ball", spec, start);
-  other.AddStaticBox("curb", Vec3(0.1, 2, 0.2), curb_pose, Surface{});
+  other.AddFreeBody("ball", kBall, kBallStart);
+  other.AddStaticBox("curb", kCurbHalfExtents, curb_pose, Surface{});
   for (int i = 0; i < 100; ++i) other.Substep();
   CHECK((sim.qpos().array() == other.qpos().array()).all());
 }
@@ -472,13 +481,8 @@ bool SameState(const SimState& a, const SimState& b) {
 
 TEST_CASE("RestoreState refuses any size mismatch and then leaves the simulation as it was") {
   Simulation sim = MakeWalkerScene();
-  FreeBodySpec spec;
-  spec.shape.type = ShapeType::kSphere;
-  spec.shape.size = Vec3(0.1, 0, 0);
-  Pose start;
-  start.p = Vec3(3, 0, 1);
-  sim.AddFreeBody("ball", spec, start);
-  sim.AddStaticBox("curb", Vec3(0.1, 2, 0.2), Pose{Vec3(-5, 0, 0.2), Quat::Identity()}, Surface{});
+  sim.AddFreeBody("ball", kBall, kBallStart);
+  sim.AddStaticBox("curb", kCurbHalfExtents, kCurbStart, Surface{});
   const SimState saved = sim.SaveState();
   for (int i = 0; i < 30; ++i) sim.Substep();
   const SimState now = sim.SaveState();
