@@ -268,21 +268,21 @@ TEST_CASE("urdf refusals: meshes assimp cannot read, or empty ones") {
     CHECK(Has(msg, "bad.urdf:4: link 'a' collision"));
     CHECK(Has(msg, "'/dev/zero' is not a regular file"));
   }
-  SUBCASE("empty STL") {
-    const TempFile mesh("sb_refusal_empty.stl", "solid empty\nendsolid empty\n");
-    const std::string msg = ErrorOf(WithGeometry("<mesh filename=\"" + mesh.path + "\"/>"));
-    CAPTURE(msg);
-    CHECK(Has(msg, "bad.urdf:4: link 'a' collision"));
-    CHECK(Has(msg, mesh.path));
-    CHECK(Has(msg, "no vertices"));
-  }
-  SUBCASE("OBJ with vertices and no faces") {
-    const TempFile mesh("sb_refusal_points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
-    const std::string msg = ErrorOf(WithGeometry("<mesh filename=\"" + mesh.path + "\"/>"));
-    CAPTURE(msg);
-    CHECK(Has(msg, "bad.urdf:4"));
-    CHECK(Has(msg, mesh.path));
-    CHECK(Has(msg, "no faces"));
+  SUBCASE("collision meshes that read but hold nothing to collide with") {
+    struct Case {
+      const char *file, *contents, *where, *why;
+    };
+    for (const Case& c :
+         {Case{"sb_refusal_empty.stl", "solid empty\nendsolid empty\n",
+               "bad.urdf:4: link 'a' collision", "no vertices"},
+          Case{"sb_refusal_points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "bad.urdf:4", "no faces"}}) {
+      const TempFile mesh(c.file, c.contents);
+      const std::string msg = ErrorOf(WithGeometry("<mesh filename=\"" + mesh.path + "\"/>"));
+      CAPTURE(msg);
+      CHECK(Has(msg, c.where));
+      CHECK(Has(msg, mesh.path));
+      CHECK(Has(msg, c.why));
+    }
   }
 }
 
