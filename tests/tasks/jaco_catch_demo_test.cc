@@ -47,12 +47,7 @@ TEST_CASE("scripted catch: catches and holds the thrown box out of the reset dis
 }
 
 TEST_CASE("jaco-catch demo starts: zero demonstration steps leave the reference's reset as it is") {
-  auto reference = MakeJacoCatch(Options());
-  auto zero_steps = MakeJacoCatch(Options("demo_start_prob=1,demo_start_max_steps=0"));
-  for (uint64_t seed : {1u, 2u, 3u}) {
-    const Eigen::VectorXd a = reference->Reset(seed), b = zero_steps->Reset(seed);
-    CHECK((a.array() == b.array()).all());
-  }
+  testing::CheckZeroDemoStepsKeepReset("jaco-catch");
 }
 
 TEST_CASE("jaco-catch demo starts: late starts begin with the box in the hand, the count afresh") {

@@ -22,13 +22,7 @@ Start Observed(const Eigen::VectorXd& obs) {
 }
 
 TEST_CASE("jaco-pick demo starts: zero demonstration steps leave the reference's reset as it is") {
-  auto reference = MakeJacoPick(Options());
-  auto zero_steps = MakeJacoPick(Options("demo_start_prob=1,demo_start_max_steps=0"));
-  for (uint64_t seed : {1u, 2u, 3u}) {
-    const Eigen::VectorXd a = reference->Reset(seed), b = zero_steps->Reset(seed);
-    CHECK((a.array() == b.array()).all());
-    CHECK(zero_steps->elapsed_steps() == 0);
-  }
+  testing::CheckZeroDemoStepsKeepReset("jaco-pick");
 }
 
 TEST_CASE("jaco-pick demo starts: the scripted pick carries the start towards the grasp") {

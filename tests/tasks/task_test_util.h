@@ -71,6 +71,20 @@ inline Record RunEpisode(env::Env& e, uint64_t seed, int max_steps, uint64_t act
   return r;
 }
 
+// A demonstration-start curriculum with no demonstration steps (demo_start_prob=1,
+// demo_start_max_steps=0) resets `task` to the reference's observation, seed for seed, with the
+// episode clock at zero.
+inline void CheckZeroDemoStepsKeepReset(const std::string& task) {
+  const auto reference = MakeTask(task, Options());
+  const auto zero_steps = MakeTask(task, Options("demo_start_prob=1,demo_start_max_steps=0"));
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    CAPTURE(seed);
+    const Eigen::VectorXd a = reference->Reset(seed), b = zero_steps->Reset(seed);
+    CHECK((a.array() == b.array()).all());
+    CHECK(zero_steps->elapsed_steps() == 0);
+  }
+}
+
 inline double Term(const env::StepResult& r, const std::string& name) {
   for (const auto& [n, v] : r.info.reward_terms)
     if (n == name) return v;
