@@ -54,18 +54,15 @@ JacoCatchConfig ResolveCatch(const TaskOptions& options) {
   return c;
 }
 
-class JacoCatch final : public JacoTask<env::Env> {
+class JacoCatch final : public ConfiguredTask<JacoTask<env::Env>, JacoCatchConfig> {
  public:
   explicit JacoCatch(const TaskOptions& options)
-      : JacoTask(JacoCatchSpec(options), JacoScene(JacoXml::kPick), true, options.randomize),
-        config_(ResolveCatch(options)),
+      : ConfiguredTask(ResolveCatch(options), JacoCatchSpec(options), JacoScene(JacoXml::kPick),
+                       true, options.randomize),
         kinematics_(world_.sim().robot()) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override { return {"ctrl", "catch", "hold"}; }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
-  }
 
  private:
   bool DoReset() override {
@@ -105,16 +102,15 @@ class JacoCatch final : public JacoTask<env::Env> {
                   {"catch", s.catch_term},
                   {"hold", s.hold_term}};
   }
-  JacoCatchConfig config_;
   JacoKinematics kinematics_;  // the scripted catch's, for demonstration starts
   int hold_ = 0;
 };
 
-class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
+class JacoKeepCatch final : public ConfiguredTask<JacoTask<env::ComplexEnv>, JacoKeepCatchConfig> {
  public:
   explicit JacoKeepCatch(const TaskOptions& options)
-      : JacoTask(JacoKeepCatchSpec(options), JacoScene(JacoXml::kPick), true, options.randomize),
-        config_(ConfigFrom<JacoKeepCatchConfig>(options)),
+      : ConfiguredTask(ConfigFrom<JacoKeepCatchConfig>(options), JacoKeepCatchSpec(options),
+                       JacoScene(JacoXml::kPick), true, options.randomize),
         dense_(options.dense_reward),
         catch_done_(HoldCompletion::kCatch, config_.hold_duration) {
     Reset(0);
@@ -122,9 +118,6 @@ class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
     return {"ctrl", "catch", "hold"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
   int NextPrimitive(const Eigen::VectorXd& obs, int prev) override { return 0; }  // 'catch'
   bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
@@ -196,7 +189,6 @@ class JacoKeepCatch final : public JacoTask<env::ComplexEnv> {
       NewBox();
     }
   }
-  JacoKeepCatchConfig config_;
   bool dense_;
   HoldCompletion catch_done_;
   Eigen::VectorXd box_q_, box_v_;  // the waiting box's stored pose (7) and velocity (6)

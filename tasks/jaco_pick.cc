@@ -58,12 +58,11 @@ PickRewardConfig PickRewardsOf(const Config& c) {
   return r;
 }
 
-class JacoPick final : public JacoTask<env::Env> {
+class JacoPick final : public ConfiguredTask<JacoTask<env::Env>, JacoPickConfig> {
  public:
   explicit JacoPick(const TaskOptions& options)
-      : JacoTask(JacoPickSpec(options), JacoScene(JacoXml::kPick), /*with_rot=*/true,
-                 options.randomize),
-        config_(ResolvePick(options)),
+      : ConfiguredTask(ResolvePick(options), JacoPickSpec(options), JacoScene(JacoXml::kPick),
+                       /*with_rot=*/true, options.randomize),
         kinematics_(world_.sim().robot()) {
     rewards_ = PickRewardsOf(config_);
     Reset(0);
@@ -71,9 +70,6 @@ class JacoPick final : public JacoTask<env::Env> {
 
   std::vector<std::string> RewardTermNames() const override {
     return {"ctrl", "pick", "hold", "guide", "success_bonus"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
   const PickTracker& tracker() const { return tracker_; }
 
@@ -114,18 +110,17 @@ class JacoPick final : public JacoTask<env::Env> {
     out->terminated = s.success || s.dropped;
   }
 
-  JacoPickConfig config_;
   JacoKinematics kinematics_;
   PickRewardConfig rewards_;
   PickTracker tracker_;
 };
 
-class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
+class JacoKeepPick final : public ConfiguredTask<JacoTask<env::ComplexEnv>, JacoKeepPickConfig> {
  public:
   explicit JacoKeepPick(const TaskOptions& options)
-      : JacoTask(JacoKeepPickSpec(options), JacoScene(JacoXml::kPick), /*with_rot=*/true,
-                 options.randomize),
-        config_(Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick")),
+      : ConfiguredTask(Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick"),
+                       JacoKeepPickSpec(options), JacoScene(JacoXml::kPick), /*with_rot=*/true,
+                       options.randomize),
         dense_(options.dense_reward),
         pick_done_(HoldCompletion::kPick, config_.hold_duration) {
     rewards_ = PickRewardsOf(config_);
@@ -136,9 +131,6 @@ class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
     return {"ctrl", "pick", "hold", "guide", "success_bonus"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
   int NextPrimitive(const Eigen::VectorXd& obs, int prev) override { return 0; }  // 'pick'
   bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
@@ -180,7 +172,6 @@ class JacoKeepPick final : public JacoTask<env::ComplexEnv> {
     }
   }
 
-  JacoKeepPickConfig config_;
   bool dense_;
   PickRewardConfig rewards_;
   PickTracker tracker_;

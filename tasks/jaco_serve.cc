@@ -36,12 +36,11 @@ JacoServeConfig ResolveConfig(const TaskOptions& options) {
   return c;
 }
 
-class JacoServe final : public JacoTask<env::ComplexEnv> {
+class JacoServe final : public ConfiguredTask<JacoTask<env::ComplexEnv>, JacoServeConfig> {
  public:
   explicit JacoServe(const TaskOptions& options)
-      : JacoTask(JacoServeSpec(options), JacoScene(JacoXml::kServe), /*with_rot=*/false,
-                 options.randomize),
-        config_(ResolveConfig(options)),
+      : ConfiguredTask(ResolveConfig(options), JacoServeSpec(options), JacoScene(JacoXml::kServe),
+                       /*with_rot=*/false, options.randomize),
         dense_(options.dense_reward) {
     Reset(0);
   }
@@ -50,9 +49,6 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
     if (!dense_) return {"subgoal"};
     return {"ctrl",  "guide",  "pick",   "release",       "up",          "pos_stable", "hit",
             "x_vel", "target", "return", "success_bonus", "success_toss"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
   int NextPrimitive(const Eigen::VectorXd& obs, int prev) override {
     return ServeNextPrimitive(toss_.released());
@@ -161,7 +157,6 @@ class JacoServe final : public JacoTask<env::ComplexEnv> {
     out->terminated = done;
   }
 
-  JacoServeConfig config_;
   bool dense_;
   TossPhase toss_;
   double min_dist_target_ = 5.0;

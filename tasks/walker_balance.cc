@@ -17,19 +17,16 @@ namespace {
 
 constexpr int kVersion = 3;
 
-class WalkerBalance final : public WalkerTask<env::Env> {
+class WalkerBalance final : public ConfiguredTask<WalkerTask<env::Env>, WalkerBalanceConfig> {
  public:
   explicit WalkerBalance(const TaskOptions& options)
-      : WalkerTask(WalkerBalanceSpec(options), WalkerSceneSpec{}, options.randomize),
-        config_(ConfigFrom<WalkerBalanceConfig>(options)) {
+      : ConfiguredTask(ConfigFrom<WalkerBalanceConfig>(options), WalkerBalanceSpec(options),
+                       WalkerSceneSpec{}, options.randomize) {
     Reset(0);
   }
 
   std::vector<std::string> RewardTermNames() const override {
     return {"x_vel", "alive", "angle", "height", "ctrl", "foot"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
 
  private:
@@ -67,8 +64,6 @@ class WalkerBalance final : public WalkerTask<env::Env> {
       RunSimulation(random_action, out);
     }
   }
-
-  WalkerBalanceConfig config_;
 };
 
 }  // namespace

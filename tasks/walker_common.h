@@ -65,8 +65,9 @@ struct WalkerMotion {
   double foot_vel = 0.0;  // |d ankle| / dt + |d ankle_left| / dt (rad/s)
   double y_vel = 0.0;     // clip(d height / dt, -y_vel_limit, y_vel_limit) (m/s)
 };
+inline constexpr double kDefaultYVelLimit = 2.0;  // m/s
 WalkerMotion ComputeMotion(const WalkerFrames& before, const WalkerFrames& after,
-                           double y_vel_limit = 2.0);
+                           double y_vel_limit = kDefaultYVelLimit);
 
 // vclip(u) = limit - |u - limit|: peaks at `limit` when u = limit, linear without a floor.
 inline double VClip(double u, double limit) { return limit - std::abs(u - limit); }

@@ -21,19 +21,16 @@ WalkerSceneSpec Scene() {
   return s;
 }
 
-class WalkerCrawl final : public WalkerTask<env::Env> {
+class WalkerCrawl final : public ConfiguredTask<WalkerTask<env::Env>, WalkerCrawlConfig> {
  public:
   explicit WalkerCrawl(const TaskOptions& options)
-      : WalkerTask(WalkerCrawlSpec(options), Scene(), options.randomize),
-        config_(ConfigFrom<WalkerCrawlConfig>(options)) {
+      : ConfiguredTask(ConfigFrom<WalkerCrawlConfig>(options), WalkerCrawlSpec(options), Scene(),
+                       options.randomize) {
     Reset(0);
   }
 
   std::vector<std::string> RewardTermNames() const override {
     return {"x_vel", "collision", "angle", "ctrl", "alive", "foot"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
 
  private:
@@ -47,12 +44,9 @@ class WalkerCrawl final : public WalkerTask<env::Env> {
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
-    const WalkerFrames before = world_.Frames();
-    if (!RunSimulation(a, out)) return;
-    const WalkerFrames after = world_.Frames();
-    RedrawPush(config_);
-
-    const WalkerMotion m = ComputeMotion(before, after);
+    WalkerStep s;
+    if (!SimulateWithPush(a, config_, out, &s)) return;
+    const WalkerMotion& m = s.m;
     double collision = 0.0;
     if (world_.TouchesAny(world_.all_ceilings())) {
       collided_ = true;
@@ -70,7 +64,6 @@ class WalkerCrawl final : public WalkerTask<env::Env> {
     out->success = !out->terminated && clock_.steps() >= spec_.max_episode_steps;
   }
 
-  WalkerCrawlConfig config_;
   bool collided_ = false;
 };
 

@@ -26,21 +26,17 @@ WalkerSceneSpec Scene(const WalkerJumpConfig& c) {
   return s;
 }
 
-class WalkerJump final : public WalkerTask<env::Env> {
+class WalkerJump final : public ConfiguredTask<WalkerTask<env::Env>, WalkerJumpConfig> {
  public:
   explicit WalkerJump(const TaskOptions& options)
-      : WalkerTask(WalkerJumpSpec(options), Scene(ConfigFrom<WalkerJumpConfig>(options)),
-                   options.randomize),
-        config_(ConfigFrom<WalkerJumpConfig>(options)) {
+      : ConfiguredTask(ConfigFrom<WalkerJumpConfig>(options), WalkerJumpSpec(options),
+                       Scene(ConfigFrom<WalkerJumpConfig>(options)), options.randomize) {
     Reset(0);
   }
 
   std::vector<std::string> RewardTermNames() const override {
     return {"alive",  "ctrl",  "collision",     "pass", "x_vel",
             "height", "angle", "success_bonus", "jump", "foot"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
 
  private:
@@ -69,14 +65,11 @@ class WalkerJump final : public WalkerTask<env::Env> {
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
-    const WalkerFrames before = world_.Frames();
-    const int stage_before = Stage(before.x_agent());
-    if (!RunSimulation(a, out)) return;
-    const WalkerFrames after = world_.Frames();
-    const int stage_after = Stage(after.x_agent());
-    RedrawPush(config_);
-
-    const WalkerMotion m = ComputeMotion(before, after, config_.y_vel_limit);
+    WalkerStep s;
+    if (!SimulateWithPush(a, config_, out, &s, config_.y_vel_limit)) return;
+    const WalkerFrames &before = s.before, &after = s.after;
+    const WalkerMotion& m = s.m;
+    const int stage_before = Stage(before.x_agent()), stage_after = Stage(after.x_agent());
     // the one-off pass bonus
     double pass = 0.0, jump = 0.0;
     if (stage_before < stage_after && !passed_) {
@@ -108,7 +101,6 @@ class WalkerJump final : public WalkerTask<env::Env> {
         m.height < config_.min_height || success || (config_.done_when_collide && collided_);
   }
 
-  WalkerJumpConfig config_;
   double curb_x_ = 0.0;  // m, this episode's curb centre
   bool passed_ = false;
   bool collided_ = false;

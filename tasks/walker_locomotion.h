@@ -14,22 +14,19 @@ namespace sb::tasks::internal {
 
 inline constexpr int kLocomotionVersion = 3;
 
-class WalkerLocomotion final : public WalkerTask<env::Env> {
+class WalkerLocomotion final : public ConfiguredTask<WalkerTask<env::Env>, WalkerForwardConfig> {
  public:
   WalkerLocomotion(const std::string& name, double direction, const TaskOptions& options)
-      : WalkerTask(MakeWalkerSpec(name, kLocomotionVersion,
-                                  ConfigFrom<WalkerForwardConfig>(options).max_episode_steps),
-                   WalkerSceneSpec{}, options.randomize),
-        config_(ConfigFrom<WalkerForwardConfig>(options)),
+      : ConfiguredTask(ConfigFrom<WalkerForwardConfig>(options),
+                       MakeWalkerSpec(name, kLocomotionVersion,
+                                      ConfigFrom<WalkerForwardConfig>(options).max_episode_steps),
+                       WalkerSceneSpec{}, options.randomize),
         direction_(direction) {
     Reset(0);
   }
 
   std::vector<std::string> RewardTermNames() const override {
     return {"x_vel", "angle", "height", "ctrl", "alive", "foot"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
 
  private:
@@ -41,12 +38,9 @@ class WalkerLocomotion final : public WalkerTask<env::Env> {
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
-    const WalkerFrames before = world_.Frames();
-    if (!RunSimulation(a, out)) return;
-    const WalkerFrames after = world_.Frames();
-    RedrawPush(config_);
-
-    const WalkerMotion m = ComputeMotion(before, after);
+    WalkerStep s;
+    if (!SimulateWithPush(a, config_, out, &s)) return;
+    const WalkerMotion& m = s.m;
     const double v = direction_ * m.v;
     out->terms = {
         {"x_vel", config_.x_vel_reward * VClip(v, config_.x_vel_limit)},
@@ -60,7 +54,6 @@ class WalkerLocomotion final : public WalkerTask<env::Env> {
     out->success = !out->terminated && clock_.steps() >= spec_.max_episode_steps;
   }
 
-  WalkerForwardConfig config_;
   double direction_;  // +1 forward, -1 backward
 };
 

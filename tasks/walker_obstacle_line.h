@@ -8,28 +8,30 @@
 #include <vector>
 
 #include "env/config.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_obstacles.h"
 #include "tasks/walker_task.h"
 
 namespace sb::tasks {
 
 template <class Config>
-class ObstacleLineTask : public WalkerTask<env::ComplexEnv> {
+class ObstacleLineTask : public ConfiguredTask<WalkerTask<env::ComplexEnv>, Config> {
+  using Base = ConfiguredTask<WalkerTask<env::ComplexEnv>, Config>;
+
  public:
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
     return ObstacleDenseTermNames();
   }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
-  }
 
  protected:
+  using Base::config_;
+  using Base::world_;
+  using typename Base::WalkerStep;
+
   ObstacleLineTask(env::EnvSpec spec, const WalkerSceneSpec& scene, const TaskOptions& options,
                    const Config& config)
-      : WalkerTask(std::move(spec), scene, options.randomize),
-        config_(config),
-        dense_(options.dense_reward) {}
+      : Base(config, std::move(spec), scene, options.randomize), dense_(options.dense_reward) {}
 
   // Advances the stage if the walker is past the current obstacle, as the reference refreshes
   // its obstacle observation before each meta-policy decision.
@@ -44,12 +46,10 @@ class ObstacleLineTask : public WalkerTask<env::ComplexEnv> {
     track_ = std::move(track);
     passes_.Reset();
     meta_stage_ = -1;
-    AddCommonNoise(config_.init_randomness);
+    this->AddCommonNoise(config_.init_randomness);
   }
 
-  struct LineStep {
-    WalkerFrames before, after;
-    WalkerMotion m;
+  struct LineStep : WalkerStep {
     PassLog::Pass passed;
   };
   // The step up to the task's own terms: the pass clock, the stage before and after the
@@ -59,11 +59,11 @@ class ObstacleLineTask : public WalkerTask<env::ComplexEnv> {
     s->before = world_.Frames();
     track_.Update(s->before.x_agent());
     const int stage_before = track_.stage();
-    if (!RunSimulation(a, out)) return false;
+    if (!this->RunSimulation(a, out)) return false;
     s->after = world_.Frames();
     track_.Update(s->after.x_agent());
     const int stage_after = track_.stage();
-    RedrawPush(config_);
+    this->RedrawPush(config_);
     s->m = ComputeMotion(s->before, s->after, config_.y_vel_limit);
     s->passed = passes_.Record(stage_before, stage_after, track_.num_real(), s->after.x, kWalkerDt,
                                config_.min_interval_speed, config_.max_success);
@@ -90,7 +90,6 @@ class ObstacleLineTask : public WalkerTask<env::ComplexEnv> {
     out->terminated = terminated;
   }
 
-  Config config_;
   bool dense_;
   ObstacleTrack track_;
   PassLog passes_;

@@ -26,11 +26,11 @@ namespace {
 
 constexpr int kVersion = 3;
 
-class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
+class WalkerPatrol final : public ConfiguredTask<WalkerTask<env::ComplexEnv>, WalkerPatrolConfig> {
  public:
   explicit WalkerPatrol(const TaskOptions& options)
-      : WalkerTask(WalkerPatrolSpec(options), WalkerSceneSpec{}, options.randomize),
-        config_(ConfigFrom<WalkerPatrolConfig>(options)),
+      : ConfiguredTask(ConfigFrom<WalkerPatrolConfig>(options), WalkerPatrolSpec(options),
+                       WalkerSceneSpec{}, options.randomize),
         dense_(options.dense_reward),
         balance_(config_.balance_success_length, config_.balance_min_height) {
     Reset(0);
@@ -39,9 +39,6 @@ class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
     return {"x_vel", "angle", "height", "alive", "foot", "ctrl", "success_bonus"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
 
   int NextPrimitive(const Eigen::VectorXd& obs, int prev) override {
@@ -83,18 +80,15 @@ class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
   }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
-    const WalkerFrames before = world_.Frames();
-    if (!RunSimulation(a, out)) return;
-    const WalkerFrames after = world_.Frames();
-    RedrawPush(config_);
-
-    const WalkerMotion m = ComputeMotion(before, after);
+    WalkerStep s;
+    if (!SimulateWithPush(a, config_, out, &s)) return;
+    const WalkerMotion& m = s.m;
     const double u = m.v * direction_;
     bool terminated = m.height < config_.min_height;
     if (--leg_timer_ <= 0) terminated = true;
     // the turn check
     bool success = false;
-    if (direction_ * after.x > config_.track_length) {
+    if (direction_ * s.after.x > config_.track_length) {
       if (VClip(u, config_.x_vel_limit) < config_.min_turn_vclip) {
         terminated = true;
       } else {
@@ -124,7 +118,6 @@ class WalkerPatrol final : public WalkerTask<env::ComplexEnv> {
     out->terminated = terminated;
   }
 
-  WalkerPatrolConfig config_;
   bool dense_;
   BalanceCompletion balance_;
   double direction_ = 1.0;  // +1: heading to +track_length

@@ -42,6 +42,24 @@ class WalkerTask : public SimTask<Interface, WalkerWorld> {
     MaybeDisturb(c.prob_apply_force, c.apply_force);
   }
 
+  // One step's readings: the frames around its simulation and the motion between them.
+  struct WalkerStep {
+    WalkerFrames before, after;
+    WalkerMotion m;
+  };
+  // The step up to a task's own terms: `a` simulated between two frame readings, then the next
+  // push drawn from `c` (RedrawPush) and the motion. False if the simulation diverged (`out` is
+  // marked, as by RunSimulation).
+  bool SimulateWithPush(const Eigen::VectorXd& a, const WalkerConfigBase& c, StepOutcome* out,
+                        WalkerStep* s, double y_vel_limit = kDefaultYVelLimit) {
+    s->before = this->world_.Frames();
+    if (!this->RunSimulation(a, out)) return false;
+    s->after = this->world_.Frames();
+    RedrawPush(c);
+    s->m = ComputeMotion(s->before, s->after, y_vel_limit);
+    return true;
+  }
+
  private:
   void WriteObservation(Eigen::Ref<Eigen::VectorXd> obs) const final {
     this->world_.BaseObservation(obs.head(kWalkerBaseObs));
