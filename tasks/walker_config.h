@@ -44,4 +44,27 @@ struct WalkerConfigBase {
   }
 };
 
+// What Walker2dHurdle and Walker2dObstacleCourse (tasks.md 4.7, 4.8) share: the fields their
+// ObstacleLineTask reads (tasks/walker_obstacle_line.h) and the curb, with the defaults of both
+// references. Each task's Visit lists them where its reference's list has them.
+struct WalkerObstacleLineConfig : WalkerConfigBase {
+  double height_reward = 2.0;            // weight of -|1.1 - delta_h| (per m)
+  double jump_reward = 100.0;            // per m/s of vertical torso speed at a torso crossing
+  double pass_reward = 200.0;            // per obstacle passed; k/3 of it per curb foot crossing
+  double collision_penalty = 10.0;       // on an obstacle contact
+  double x_vel_limit = 3.0;              // m/s, peak of vclip
+  double y_vel_limit = 2.0;              // m/s, clip of the vertical torso speed
+  double curb_height = 0.2;              // m, curb half height
+  double success_dist_after_curb = 1.5;  // m past a curb's back face to pass it
+  double min_interval_speed = 2.0;       // m/s mean speed between passes; slower ends (0 disables)
+  bool done_when_collide = true;         // an obstacle contact terminates
+  int max_success = 5;                   // passes that end the episode
+
+  WalkerObstacleLineConfig() {
+    apply_force = 0.0;  // never applied (p = 0)
+    prob_apply_force = 0.0;
+    max_episode_steps = 5000;
+  }
+};
+
 }  // namespace sb::tasks

@@ -9,28 +9,13 @@
 
 namespace sb::tasks {
 
-struct WalkerHurdleConfig : WalkerConfigBase {
-  double height_reward = 2.0;            // weight of -|1.1 - delta_h| (per m)
-  double jump_reward = 100.0;            // per m/s of vertical torso speed at a torso crossing
-  double pass_reward = 200.0;            // per curb passed; k/3 of it per foot crossing
-  double collision_penalty = 10.0;       // on a curb contact
-  double x_vel_limit = 3.0;              // m/s, peak of vclip
-  double y_vel_limit = 2.0;              // m/s, clip of the vertical torso speed
-  double first_curb_x = 8.0;             // m, nominal centre of curb 1
-  double curb_spacing = 10.0;            // m between nominal centres (8, 18, 28, 38, 48)
-  double curb_randomness = 0.5;          // m, U(+-) on each centre
-  double curb_height = 0.2;              // m, curb half height
-  double curb_detect_dist = 4.0;         // m, detection range of the curb observation
-  double success_dist_after_curb = 1.5;  // m past the back face to pass a curb
-  double min_interval_speed = 2.0;       // m/s mean speed between passes; slower ends (0 disables)
-  bool done_when_collide = true;         // a curb contact terminates
-  int max_success = 5;                   // curbs that end the episode
-
-  WalkerHurdleConfig() {
-    apply_force = 0.0;  // never applied (p = 0)
-    prob_apply_force = 0.0;
-    max_episode_steps = 5000;
-  }
+// The obstacles are five curbs (WalkerObstacleLineConfig has the rewards, the pass rule and the
+// curb height).
+struct WalkerHurdleConfig : WalkerObstacleLineConfig {
+  double first_curb_x = 8.0;      // m, nominal centre of curb 1
+  double curb_spacing = 10.0;     // m between nominal centres (8, 18, 28, 38, 48)
+  double curb_randomness = 0.5;   // m, U(+-) on each centre
+  double curb_detect_dist = 4.0;  // m, detection range of the curb observation
 
   template <class V>
   void Visit(V& v) {

@@ -10,32 +10,17 @@
 
 namespace sb::tasks {
 
-struct WalkerObstacleCourseConfig : WalkerConfigBase {
-  double height_reward = 2.0;       // weight of -|1.1 - delta_h| near ceilings (per m)
-  double jump_reward = 100.0;       // per m/s of vertical torso speed at a torso crossing
-  double pass_reward = 200.0;       // per obstacle passed; k/3 of it per foot crossing of a curb
-  double collision_penalty = 10.0;  // on a curb or ceiling contact
-  double x_vel_limit = 3.0;         // m/s, peak of vclip
-  double y_vel_limit = 2.0;         // m/s, clip of the vertical torso speed
-  double first_slot_x = 8.0;        // m, nominal centre of slot 1
-  double slot_spacing = 11.0;       // m between nominal slot centres (8, 19, 30, 41, 52)
-  double obs_randomness = 0.5;      // m, U(+-) on each slot centre
-  double curb_height = 0.2;         // m, curb half height
-  double ceil_height = 1.0;         // m, ceiling centre height (underside 0.9 m)
-  double ceil_size = 1.5;           // m, ceiling half length along x
-  double ob_detect_dist = 3.0;      // m, detection range of the obstacle observation
-  double success_dist_after_curb = 1.5;  // m past a curb's back face to pass it
+// The obstacles are three curbs and two ceilings in five slots (WalkerObstacleLineConfig has the
+// rewards, the pass rule and the curb height; the height term applies near ceilings only).
+struct WalkerObstacleCourseConfig : WalkerObstacleLineConfig {
+  double first_slot_x = 8.0;             // m, nominal centre of slot 1
+  double slot_spacing = 11.0;            // m between nominal slot centres (8, 19, 30, 41, 52)
+  double obs_randomness = 0.5;           // m, U(+-) on each slot centre
+  double ceil_height = 1.0;              // m, ceiling centre height (underside 0.9 m)
+  double ceil_size = 1.5;                // m, ceiling half length along x
+  double ob_detect_dist = 3.0;           // m, detection range of the obstacle observation
   double ceiling_pass_margin = 0.15;     // m past a ceiling's far end to pass it
-  double min_interval_speed = 2.0;       // m/s mean speed between passes; slower ends (0 disables)
   double min_height_near_ceiling = 0.3;  // m, terminated below while near a ceiling
-  bool done_when_collide = true;         // an obstacle contact terminates
-  int max_success = 5;                   // obstacles that end the episode
-
-  WalkerObstacleCourseConfig() {
-    apply_force = 0.0;  // never applied (p = 0)
-    prob_apply_force = 0.0;
-    max_episode_steps = 5000;
-  }
 
   template <class V>
   void Visit(V& v) {
