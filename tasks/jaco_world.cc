@@ -47,7 +47,7 @@ physics::SimConfig JacoSimConfig() {
   c.substep = 0.002;  // MuJoCo's timestep in the reference
   c.friction_anchors = true;
   c.deterministic_pairs = true;
-  c.solver_iterations = 20;  // why: the grasp was tuned and tested at 20 (the walker runs 10)
+  c.solver_iterations = 20;   // why: the grasp was tuned and tested at 20 (the walker runs 10)
   c.implicit_damping = true;  // the Jaco scenes run MuJoCo's default Euler integrator
   return c;
 }
@@ -194,15 +194,6 @@ bool JacoWorld::Simulate(const Eigen::VectorXd& ctrl) {
   for (int i = 0; i < substeps_; ++i) {
     object_before_ = sim_.GetFreeBodyState(object_);
     if (!sim_.Substep()) return false;
-  }
-  return true;
-}
-
-bool JacoWorld::RandomSteps(Rng* rng, int n) {
-  Eigen::VectorXd a(kJacoNu);
-  for (int s = 0; s < n; ++s) {
-    for (int i = 0; i < kJacoNu; ++i) a[i] = rng->Uniform(-1.0, 1.0);
-    if (!Simulate(a)) return false;
   }
   return true;
 }

@@ -80,8 +80,6 @@ class JacoWorld {
   // --- stepping ---
   // Holds ctrl (clamped) for one env step; false (and stops) on divergence.
   bool Simulate(const Eigen::VectorXd& ctrl);
-  // `n` env steps of a uniform random action in [-1, 1]^9; false on divergence.
-  bool RandomSteps(Rng* rng, int n);
   // The Catch throw (tasks.md 7.2): force 110 N toward base_point + (dx, dy, 1) on the object
   // for one env step of a random action (zero if rng is null), then cleared. False on
   // divergence.

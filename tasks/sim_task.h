@@ -29,7 +29,7 @@ struct StepOutcome {
 };
 
 // Interface: env::Env or env::ComplexEnv. World: the robot's scene (WalkerWorld, JacoWorld),
-// built from its Scene spec, with sim(), ResetModel(), Simulate(ctrl) and RandomSteps(rng, n).
+// built from its Scene spec, with sim(), ResetModel() and Simulate(ctrl).
 template <class Interface, class World>
 class SimTask : public Interface, public SimulatedTask {
  public:
@@ -99,8 +99,17 @@ class SimTask : public Interface, public SimulatedTask {
   double Uniform(double lo, double hi) {
     return randomize_ ? rng_.Uniform(lo, hi) : 0.5 * (lo + hi);
   }
-  // Random-action pre-steps at reset (none when !randomize); false if they diverged.
-  bool PreSteps(int n) { return randomize_ ? world_.RandomSteps(&rng_, n) : true; }
+  // Random-action pre-steps at reset, n env steps of U(-1, 1)^act_dim with no reward and no
+  // push (none when !randomize); false if they diverged.
+  bool PreSteps(int n) {
+    if (!randomize_) return true;
+    Eigen::VectorXd a(spec_.act_dim);
+    for (int s = 0; s < n; ++s) {
+      for (int i = 0; i < a.size(); ++i) a[i] = rng_.Uniform(-1.0, 1.0);
+      if (!world_.Simulate(a)) return false;
+    }
+    return true;
+  }
 
   Eigen::VectorXd Observe(bool sanitize) const {
     Eigen::VectorXd obs(spec_.obs_dim);

@@ -114,15 +114,6 @@ void WalkerWorld::SetState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& q
   sim_.SetRobotState(qpos, qvel);
 }
 
-bool WalkerWorld::RandomSteps(Rng* rng, int n) {
-  Eigen::VectorXd a(kWalkerNu);
-  for (int s = 0; s < n; ++s) {
-    for (int i = 0; i < kWalkerNu; ++i) a[i] = rng->Uniform(-1.0, 1.0);
-    if (!Simulate(a)) return false;
-  }
-  return true;
-}
-
 bool WalkerWorld::Simulate(const Eigen::VectorXd& ctrl, int substeps) {
   sim_.SetControl(ctrl);
   for (int i = 0; i < substeps; ++i)

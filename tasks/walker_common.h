@@ -90,8 +90,6 @@ class WalkerWorld {
   // qpos = qpos0 + U(+-r)^9 and qvel = U(+-r)^9 (qpos draws first), then set.
   void AddResetNoise(Rng* rng, double r);
   void SetState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel);
-  // `n` steps of a uniform random action in [-1, 1]^6, no reward, no force. False on divergence.
-  bool RandomSteps(Rng* rng, int n);
 
   // --- stepping ---
   // Holds `ctrl` for `substeps` substeps; false (and stops) as soon as a substep diverges.
