@@ -1,7 +1,6 @@
 #include "tasks/jaco_world.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include "common/error.h"
 #include "common/paths.h"
@@ -14,12 +13,7 @@ using physics::Pose;
 using physics::Quat;
 using physics::Vec3;
 
-std::string JacoUrdfPath() {
-  const std::string path = RepoPath("robots/jaco/jaco.urdf");
-  if (!std::filesystem::exists(path))
-    throw InputError(path + ": Jaco URDF not found (set SKILLBRIDGE_ROOT to the repository)");
-  return path;
-}
+std::string JacoUrdfPath() { return RequiredRepoFile("robots/jaco/jaco.urdf", "Jaco URDF"); }
 
 JacoSceneSpec JacoScene(JacoXml xml) {
   JacoSceneSpec s;  // jaco_pick.xml: the cube at (0.5, 0.2, 1.03)

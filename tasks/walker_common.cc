@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "common/error.h"
 #include "common/paths.h"
@@ -15,10 +14,7 @@ using physics::Pose;
 using physics::Vec3;
 
 std::string WalkerUrdfPath() {
-  const std::string path = RepoPath("robots/walker2d/walker2d.urdf");
-  if (!std::filesystem::exists(path))
-    throw InputError(path + ": walker URDF not found (set SKILLBRIDGE_ROOT to the repository)");
-  return path;
+  return RequiredRepoFile("robots/walker2d/walker2d.urdf", "walker URDF");
 }
 
 WalkerMotion ComputeMotion(const WalkerFrames& before, const WalkerFrames& after,

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "build_info.h"
+#include "common/error.h"
 
 namespace sb {
 
@@ -15,6 +16,15 @@ inline std::string RepoRoot() {
 }
 
 inline std::string RepoPath(const std::string& relative) { return RepoRoot() + "/" + relative; }
+
+// RepoPath(relative) of a file the program cannot do without; an InputError naming it (`what`)
+// and SKILLBRIDGE_ROOT when it is missing.
+inline std::string RequiredRepoFile(const std::string& relative, const std::string& what) {
+  const std::string path = RepoPath(relative);
+  if (!std::filesystem::exists(path))
+    throw InputError(path + ": " + what + " not found (set SKILLBRIDGE_ROOT to the repository)");
+  return path;
+}
 
 // How files the project writes for others name a path: relative to the repository when it lies
 // inside it (robots/walker2d/skills), absolute otherwise. FromStoredPath undoes it.
