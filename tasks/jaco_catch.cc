@@ -83,13 +83,8 @@ class JacoCatch final : public ConfiguredTask<JacoTask<env::Env>, JacoCatchConfi
     const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
     if (!steps) return true;
     ScriptedCatch demo(kinematics_);
-    Eigen::VectorXd obs = Observe(false);
-    demo.Reset(obs);
-    for (int s = 0; s < *steps && world_.ObjectPos().z() > kOnGroundHeight; ++s) {
-      if (!world_.Simulate(demo.Act(obs))) return false;
-      obs = Observe(false);
-    }
-    return true;
+    return RunDemonstration(demo, *steps,
+                            [this] { return !(world_.ObjectPos().z() > kOnGroundHeight); });
   }
   void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
     if (!RunSimulation(a, out)) return;

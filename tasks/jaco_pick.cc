@@ -88,12 +88,7 @@ class JacoPick final : public ConfiguredTask<JacoTask<env::Env>, JacoPickConfig>
     const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
     if (!steps) return true;
     ScriptedPick demo(kinematics_);
-    Eigen::VectorXd obs = Observe(false);
-    demo.Reset(obs);
-    for (int s = 0; s < *steps; ++s) {
-      if (!world_.Simulate(demo.Act(obs))) return false;
-      obs = Observe(false);
-    }
+    if (!RunDemonstration(demo, *steps, [] { return false; })) return false;
     tracker_.RestartCounters(world_);
     return true;
   }

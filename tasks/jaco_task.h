@@ -44,6 +44,20 @@ class JacoTask : public SimTask<Interface, JacoWorld> {
     this->world_.SetState(q, v);
   }
 
+  // A demonstration start (docs/tasks_jaco.md): `demo`, a scripted controller with Reset(obs)
+  // and Act(obs), run from the current state for `steps` env steps or until `stop()` holds;
+  // false if the simulation diverged.
+  template <class Demo, class Stop>
+  bool RunDemonstration(Demo& demo, int steps, Stop&& stop) {
+    Eigen::VectorXd obs = this->Observe(false);
+    demo.Reset(obs);
+    for (int s = 0; s < steps && !stop(); ++s) {
+      if (!this->world_.Simulate(demo.Act(obs))) return false;
+      obs = this->Observe(false);
+    }
+    return true;
+  }
+
   bool with_rot_ = true;
 
  private:
