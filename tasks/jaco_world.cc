@@ -1,7 +1,6 @@
 #include "tasks/jaco_world.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include "common/error.h"
 #include "common/paths.h"
@@ -14,12 +13,7 @@ using physics::Pose;
 using physics::Quat;
 using physics::Vec3;
 
-std::string JacoUrdfPath() {
-  const std::string path = RepoPath("robots/jaco/jaco.urdf");
-  if (!std::filesystem::exists(path))
-    throw InputError(path + ": Jaco URDF not found (set SKILLBRIDGE_ROOT to the repository)");
-  return path;
-}
+std::string JacoUrdfPath() { return RequiredRepoFile("robots/jaco/jaco.urdf", "Jaco URDF"); }
 
 JacoSceneSpec JacoScene(JacoXml xml) {
   JacoSceneSpec s;  // jaco_pick.xml: the cube at (0.5, 0.2, 1.03)
@@ -47,7 +41,7 @@ physics::SimConfig JacoSimConfig() {
   c.substep = 0.002;  // MuJoCo's timestep in the reference
   c.friction_anchors = true;
   c.deterministic_pairs = true;
-  c.solver_iterations = 20;  // why: the grasp was tuned and tested at 20 (the walker runs 10)
+  c.solver_iterations = 20;   // why: the grasp was tuned and tested at 20 (the walker runs 10)
   c.implicit_damping = true;  // the Jaco scenes run MuJoCo's default Euler integrator
   return c;
 }
@@ -194,15 +188,6 @@ bool JacoWorld::Simulate(const Eigen::VectorXd& ctrl) {
   for (int i = 0; i < substeps_; ++i) {
     object_before_ = sim_.GetFreeBodyState(object_);
     if (!sim_.Substep()) return false;
-  }
-  return true;
-}
-
-bool JacoWorld::RandomSteps(Rng* rng, int n) {
-  Eigen::VectorXd a(kJacoNu);
-  for (int s = 0; s < n; ++s) {
-    for (int i = 0; i < kJacoNu; ++i) a[i] = rng->Uniform(-1.0, 1.0);
-    if (!Simulate(a)) return false;
   }
   return true;
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "common/error.h"
 #include "common/paths.h"
@@ -15,10 +14,7 @@ using physics::Pose;
 using physics::Vec3;
 
 std::string WalkerUrdfPath() {
-  const std::string path = RepoPath("robots/walker2d/walker2d.urdf");
-  if (!std::filesystem::exists(path))
-    throw InputError(path + ": walker URDF not found (set SKILLBRIDGE_ROOT to the repository)");
-  return path;
+  return RequiredRepoFile("robots/walker2d/walker2d.urdf", "walker URDF");
 }
 
 WalkerMotion ComputeMotion(const WalkerFrames& before, const WalkerFrames& after,
@@ -112,15 +108,6 @@ void WalkerWorld::AddResetNoise(Rng* rng, double r) {
 
 void WalkerWorld::SetState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel) {
   sim_.SetRobotState(qpos, qvel);
-}
-
-bool WalkerWorld::RandomSteps(Rng* rng, int n) {
-  Eigen::VectorXd a(kWalkerNu);
-  for (int s = 0; s < n; ++s) {
-    for (int i = 0; i < kWalkerNu; ++i) a[i] = rng->Uniform(-1.0, 1.0);
-    if (!Simulate(a)) return false;
-  }
-  return true;
 }
 
 bool WalkerWorld::Simulate(const Eigen::VectorXd& ctrl, int substeps) {

@@ -65,8 +65,9 @@ struct WalkerMotion {
   double foot_vel = 0.0;  // |d ankle| / dt + |d ankle_left| / dt (rad/s)
   double y_vel = 0.0;     // clip(d height / dt, -y_vel_limit, y_vel_limit) (m/s)
 };
+inline constexpr double kDefaultYVelLimit = 2.0;  // m/s
 WalkerMotion ComputeMotion(const WalkerFrames& before, const WalkerFrames& after,
-                           double y_vel_limit = 2.0);
+                           double y_vel_limit = kDefaultYVelLimit);
 
 // vclip(u) = limit - |u - limit|: peaks at `limit` when u = limit, linear without a floor.
 inline double VClip(double u, double limit) { return limit - std::abs(u - limit); }
@@ -89,8 +90,6 @@ class WalkerWorld {
   // qpos = qpos0 + U(+-r)^9 and qvel = U(+-r)^9 (qpos draws first), then set.
   void AddResetNoise(Rng* rng, double r);
   void SetState(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel);
-  // `n` steps of a uniform random action in [-1, 1]^6, no reward, no force. False on divergence.
-  bool RandomSteps(Rng* rng, int n);
 
   // --- stepping ---
   // Holds `ctrl` for `substeps` substeps; false (and stops) as soon as a substep diverges.
