@@ -17,8 +17,6 @@
 #include <iostream>
 #include <sstream>
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include "app/training_video.h"
@@ -27,8 +25,8 @@
 #include "cli/train_skill.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "dist/build_identity.h"
 #include "dist/mpi_session.h"
+#include "dist/rank_checks.h"
 #include "hrl/skill_library.h"
 #include "rl/collective.h"
 #include "rl/run_dir.h"
@@ -110,62 +108,9 @@ void RequireRanksAgree(rl::Collective& comm, const hrl::RunConfig& config,
   flags << hrl::FormatRunConfig(config) << "\nrun=" << args.run_dir << " resume=" << args.resume
         << " init_from=" << args.init_from << " max_iterations=" << args.max_iterations
         << " video_every=" << args.video.every;
-  const std::vector<std::string> mine = {dist::Fnv1aHex(flags.str()),
-                                         config.task + " v" + std::to_string(task_version),
-                                         dist::ExecutableDigest()};
-  std::string packed;
-  for (const std::string& m : mine) packed += m + "\n";
-  const std::vector<std::string> all = comm.AllGather(packed);
-  std::string problem;
-  if (all[comm.rank()] != all[0]) {
-    std::istringstream first(all[0]);
-    std::string theirs[3];
-    for (std::string& t : theirs) std::getline(first, t);
-    const char* what[3] = {
-        "configuration and flags (digest of config.toml's text and --run, "
-        "--resume, --init-from, --max-iterations, --video-every)",
-        "task version", "skillbridge binary (digest of the executable)"};
-    for (int k = 0; k < 3 && problem.empty(); ++k)
-      if (mine[k] != theirs[k])
-        problem = std::string("its ") + what[k] + " is " + mine[k] + ", rank 0's is " + theirs[k] +
-                  ": every rank must run the same build with the same command";
-  }
-  rl::RequireAllRanksOk(comm, problem);
-}
-
-// Over ranks: rank 0 writes a token into the run directory and every other rank must read it
-// back, so a directory that is not shared (or synced) fails before any work.
-void RequireSharedRunDir(rl::Collective& comm, const std::string& run_dir) {
-  const std::string token_path = run_dir + "/.mpi_token";
-  std::string token;
-  if (comm.rank() == 0) {
-    token =
-        dist::Fnv1aHex(std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) +
-                       "/" + std::to_string(::getpid()));
-    fs::create_directories(run_dir);
-    WriteFileAtomic(token_path, token);
-  }
-  token = comm.AllGather(token)[0];
-  std::string problem;
-  if (comm.rank() != 0) {
-    std::string seen;
-    if (fs::exists(token_path)) seen = ReadFile(token_path);
-    if (seen != token) {
-      char host[256] = "?";
-      gethostname(host, sizeof(host) - 1);
-      problem = "--run " + run_dir + ": on host " + host + " this rank does not see " + token_path +
-                " that rank 0 wrote" + (seen.empty() ? std::string() : " (it sees another token)") +
-                ": every rank needs the same run directory, shared or synced "
-                "(docs/distributed.md)";
-    }
-  }
-  try {
-    rl::RequireAllRanksOk(comm, problem);
-  } catch (...) {
-    if (comm.rank() == 0) fs::remove(token_path);
-    throw;
-  }
-  if (comm.rank() == 0) fs::remove(token_path);
+  dist::RequireRanksAgree(comm, dist::ThisRankIdentity(flags.str(), config.task, task_version),
+                          "digest of config.toml's text and --run, --resume, --init-from, "
+                          "--max-iterations, --video-every");
 }
 
 struct Prepared {
@@ -258,7 +203,7 @@ void TrainOnRanks(const TrainSkillArgs& args, rl::Collective& comm) {
   });
   if (ranks > 1) {
     RequireRanksAgree(comm, config, args, task_version);
-    RequireSharedRunDir(comm, args.run_dir);
+    dist::RequireSharedRunDir(comm, args.run_dir);
   }
   const std::string config_path = args.run_dir + "/" + hrl::kRunConfigFile;
   const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;

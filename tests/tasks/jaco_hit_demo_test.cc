@@ -47,18 +47,7 @@ TEST_CASE("scripted hit: touches the falling ball at the hit height and sends so
 }
 
 TEST_CASE("jaco-hit demo starts: off by default, and zero steps leave the reference's reset") {
-  auto reference = MakeJacoHit(Options());
-  auto zero_steps = MakeJacoHit(Options("demo_start_prob=1,demo_start_max_steps=0"));
-  auto explicit_off = MakeJacoHit(Options("demo_start_prob=0,demo_start_max_steps=60"));
-  for (uint64_t seed : {1u, 2u, 3u}) {
-    const Eigen::VectorXd a = reference->Reset(seed);
-    CHECK((a.array() == zero_steps->Reset(seed).array()).all());
-    CHECK((a.array() == explicit_off->Reset(seed).array()).all());
-    for (int t = 0; t < 20; ++t) {
-      const Eigen::VectorXd act = Eigen::VectorXd::Constant(9, 0.1 * (t % 5) - 0.2);
-      CHECK((reference->Step(act).obs.array() == explicit_off->Step(act).obs.array()).all());
-    }
-  }
+  testing::CheckDemoStartsOffKeepReference("jaco-hit");
 }
 
 TEST_CASE("jaco-hit demo starts: reproducible by seed, the late ones with the ball in the palm") {

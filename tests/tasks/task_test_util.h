@@ -85,6 +85,22 @@ inline void CheckZeroDemoStepsKeepReset(const std::string& task) {
   }
 }
 
+// demo_start_prob=0 leaves `task` the reference's, reset and steps alike, whatever the other
+// demonstration-start keys say; and no demonstration steps leave its reset as well.
+inline void CheckDemoStartsOffKeepReference(const std::string& task) {
+  CheckZeroDemoStepsKeepReset(task);
+  const auto reference = MakeTask(task, Options());
+  const auto explicit_off = MakeTask(task, Options("demo_start_prob=0,demo_start_max_steps=60"));
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    CAPTURE(seed);
+    CHECK((reference->Reset(seed).array() == explicit_off->Reset(seed).array()).all());
+    for (int t = 0; t < 20; ++t) {
+      const Eigen::VectorXd act = Eigen::VectorXd::Constant(9, 0.1 * (t % 5) - 0.2);
+      CHECK((reference->Step(act).obs.array() == explicit_off->Step(act).obs.array()).all());
+    }
+  }
+}
+
 inline double Term(const env::StepResult& r, const std::string& name) {
   for (const auto& [n, v] : r.info.reward_terms)
     if (n == name) return v;
