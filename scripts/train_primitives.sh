@@ -81,8 +81,10 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # fly ~0.2 m higher. Half such throws (task.still_throw_prob=0.5) from that skill alone did not
 # teach them (runs/v2-jaco-catch-still-try1, stopped at 3.5 M: checks 0.57 -> 0.33, no still throw
 # caught), so demonstration starts come back for both kinds of throw (the scripted catch holds
-# 26 of 40 still throws), then half still throws alone, and a "reskill" row checks and installs
-# the result on the reference's reset.
+# 26 of 40 still throws; 8 M steps: none of the still throws caught from the reference's reset),
+# then a reverse curriculum over the still throws' start window (35-70, 20-55, 0-40), half
+# still throws alone, and a "reskill" row checks and installs the result on the reference's
+# reset.
 LIBRARY=(
   "v3-walker-forward walker-forward trpo 10000000 2 - skill - robots/walker2d/skills/walker-forward/latest.sbck"
   "v3-walker-backward walker-backward trpo 10000000 - -2 skill - robots/walker2d/skills/walker-backward/latest.sbck"
@@ -107,7 +109,10 @@ LIBRARY=(
   "v2-jaco-catch-half jaco-catch trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-catch-rc0/latest.sbck"
   "v2-jaco-catch jaco-catch trpo 30000000 - - skill - runs/v2-jaco-catch-half/latest.sbck"
   "v2-jaco-catch-still-demo jaco-catch trpo 8000000 - - stage:0.85 task.still_throw_prob=0.5,task.demo_start_prob=0.5 runs/v2-jaco-catch/latest.sbck"
-  "v2-jaco-catch-still2 jaco-catch trpo 8000000 - - stage:0.9 task.still_throw_prob=0.5 runs/v2-jaco-catch-still-demo/latest.sbck"
+  "v2-jaco-catch-still-rc35 jaco-catch trpo 3000000 - - stage:0.8 task.still_throw_prob=1,task.demo_start_prob=1,task.demo_start_min_steps=35,task.demo_start_max_steps=70 runs/v2-jaco-catch-still-demo/latest.sbck"
+  "v2-jaco-catch-still-rc20 jaco-catch trpo 3000000 - - stage:0.8 task.still_throw_prob=1,task.demo_start_prob=1,task.demo_start_min_steps=20,task.demo_start_max_steps=55 runs/v2-jaco-catch-still-rc35/latest.sbck"
+  "v2-jaco-catch-still-rc0 jaco-catch trpo 3000000 - - stage:0.8 task.still_throw_prob=1,task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=40 runs/v2-jaco-catch-still-rc20/latest.sbck"
+  "v2-jaco-catch-still2 jaco-catch trpo 8000000 - - stage:0.9 task.still_throw_prob=0.5 runs/v2-jaco-catch-still-rc0/latest.sbck"
   "v2-jaco-catch-r2 jaco-catch trpo 5000000 - - reskill - runs/v2-jaco-catch-still2/latest.sbck"
   "v2-jaco-pick-rc65 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=65,task.demo_start_max_steps=120 runs/v2-jaco-pick-rc75/latest.sbck"
   "v2-jaco-pick-rc58 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=58,task.demo_start_max_steps=115 runs/v2-jaco-pick-rc65/latest.sbck"
