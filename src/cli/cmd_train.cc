@@ -32,13 +32,13 @@
 #include "app/training_video.h"
 #include "cli/commands.h"
 #include "cli/eval_hrl.h"
+#include "cli/run_on_ranks.h"
 #include "cli/stop_signals.h"
 #include "cli/train_skill.h"
 #include "cli/video_args.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/paths.h"
-#include "dist/mpi_session.h"
 #include "dist/rank_checks.h"
 #include "env/config_parse.h"
 #include "hrl/hrl_trainer.h"
@@ -222,21 +222,6 @@ void PrintJsonSummary(const env::EnvSpec& spec, const HrlRunConfig& config,
   std::cout << summary.dump() << "\n";
 }
 
-// Runs fn; over ranks an InputError on any rank stops all of them together (AgreedInputError).
-template <typename Fn>
-void Agreed(rl::Collective& comm, Fn&& fn) {
-  if (comm.size() == 1) return fn();
-  std::string problem;
-  try {
-    fn();
-  } catch (const rl::AgreedInputError&) {
-    throw;  // fn has already agreed with the other ranks (a collective inside it)
-  } catch (const InputError& e) {
-    problem = e.what();
-  }
-  rl::RequireAllRanksOk(comm, problem);
-}
-
 // Over ranks, before any work: the same binary, task and command on every rank, one run
 // directory that every rank sees, and a checkpoint whose per-rank buffers fit the rank count.
 void RequireRunSpansRanks(rl::Collective& comm, const TrainArgs& args, const HrlRunConfig& config,
@@ -350,23 +335,7 @@ void RunTrain(const TrainArgs& args) {
     return;
   }
   hrl::ParseHrlMethod(args.method, "--method");
-  dist::MpiSession mpi;
-  if (mpi.size() == 1) return RunHrlTrain(args, mpi.collective());
-  try {
-    RunHrlTrain(args, mpi.collective());
-  } catch (const rl::AgreedInputError& e) {
-    // every rank stops with this error: rank 0 reports it, and only then (a barrier) may any
-    // rank exit non-zero, since mpirun ends the job at the first such exit
-    if (mpi.rank() == 0) std::cerr << "skillbridge: error: " << e.what() << "\n" << std::flush;
-    mpi.collective().AllGather("");
-    throw SilentFailure();
-  } catch (const std::exception& e) {
-    // this rank alone: the others may be waiting for it in a collective
-    std::cerr << "skillbridge: error on MPI rank " << mpi.rank() << " of " << mpi.size() << ": "
-              << e.what() << " (ending every rank)\n"
-              << std::flush;
-    mpi.Abort(1);
-  }
+  RunOnRanks([&](rl::Collective& comm) { RunHrlTrain(args, comm); });
 }
 
 }  // namespace

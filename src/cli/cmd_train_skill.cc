@@ -21,11 +21,11 @@
 
 #include "app/training_video.h"
 #include "cli/commands.h"
+#include "cli/run_on_ranks.h"
 #include "cli/stop_signals.h"
 #include "cli/train_skill.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
-#include "dist/mpi_session.h"
 #include "dist/rank_checks.h"
 #include "hrl/skill_library.h"
 #include "rl/collective.h"
@@ -168,21 +168,6 @@ Prepared PrepareRun(const TrainSkillArgs& args, const hrl::RunConfig& resolved, 
     }
   }
   return p;
-}
-
-// Runs fn; over ranks an InputError on any rank stops all of them together (AgreedInputError).
-template <typename Fn>
-void Agreed(rl::Collective& comm, Fn&& fn) {
-  if (comm.size() == 1) return fn();
-  std::string problem;
-  try {
-    fn();
-  } catch (const rl::AgreedInputError&) {
-    throw;  // fn has already agreed with the other ranks (a collective inside it)
-  } catch (const InputError& e) {
-    problem = e.what();
-  }
-  rl::RequireAllRanksOk(comm, problem);
 }
 
 void TrainOnRanks(const TrainSkillArgs& args, rl::Collective& comm) {
@@ -341,23 +326,7 @@ void TrainOnRanks(const TrainSkillArgs& args, rl::Collective& comm) {
 }
 
 void RunTrainSkill(const TrainSkillArgs& args) {
-  dist::MpiSession mpi;
-  if (mpi.size() == 1) return TrainOnRanks(args, mpi.collective());
-  try {
-    TrainOnRanks(args, mpi.collective());
-  } catch (const rl::AgreedInputError& e) {
-    // every rank stops with this error: rank 0 reports it, and only then (a barrier) may any
-    // rank exit non-zero, since mpirun ends the job at the first such exit
-    if (mpi.rank() == 0) std::cerr << "skillbridge: error: " << e.what() << "\n" << std::flush;
-    mpi.collective().AllGather("");
-    throw SilentFailure();
-  } catch (const std::exception& e) {
-    // this rank alone: the others may be waiting for it in a collective
-    std::cerr << "skillbridge: error on MPI rank " << mpi.rank() << " of " << mpi.size() << ": "
-              << e.what() << " (ending every rank)\n"
-              << std::flush;
-    mpi.Abort(1);
-  }
+  RunOnRanks([&](rl::Collective& comm) { TrainOnRanks(args, comm); });
 }
 
 void AddTrainSkillCommand(CLI::App& app) {
