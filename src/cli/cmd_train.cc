@@ -146,16 +146,7 @@ HrlRunConfig ResolveRunConfig(const TrainArgs& args, const env::EnvSpec& spec, b
                      "choose another --run directory");
   if (args.resume && fs::exists(config_path)) {
     const HrlRunConfig stored = ReadHrlRunConfig(args.run_dir);
-    const int total = stored.hrl.num_workers;
-    if (ranks > 1 && total != config.hrl.num_workers)
-      throw InputError(
-          config_path + ": key 'num_workers': the run has " + std::to_string(total) +
-          " workers, this command " + std::to_string(ranks) + " ranks x --workers " +
-          std::to_string(args.workers) + " = " + std::to_string(config.hrl.num_workers) +
-          (total % ranks == 0 ? "; resume it with --workers " + std::to_string(total / ranks) +
-                                    " on " + std::to_string(ranks) + " ranks"
-                              : "; " + std::to_string(total) + " workers cannot be split over " +
-                                    std::to_string(ranks) + " ranks"));
+    RequireWorkerSplit(config_path, stored.hrl.num_workers, ranks, args.workers);
     const std::string diffs = Differences(stored, config);
     if (!diffs.empty())
       throw InputError(config_path + ": --resume with a different configuration (key: run's " +

@@ -146,19 +146,7 @@ Prepared PrepareRun(const TrainSkillArgs& args, const hrl::RunConfig& resolved, 
       stored.trainer.max_iters = config.trainer.max_iters;
       p.extend = true;
     }
-    // over ranks the run's workers are split among them: a checkpoint of S workers is the
-    // single-process one, so any ranks x --workers giving S resume it bit for bit
-    const int total = stored.trainer.num_workers;
-    if (ranks > 1 && total != config.trainer.num_workers)
-      throw InputError(
-          config_path + ": key 'num_workers': the run has " + std::to_string(total) +
-          " workers, this command " + std::to_string(ranks) + " ranks x --workers " +
-          std::to_string(args.workers) + " = " + std::to_string(config.trainer.num_workers) +
-          (total % ranks == 0
-               ? "; resume it with --workers " + std::to_string(total / ranks) + " on " +
-                     std::to_string(ranks) + " ranks"
-               : "; " + std::to_string(total) + " workers cannot be split over " +
-                     std::to_string(ranks) + " ranks (use a rank count that divides it)"));
+    RequireWorkerSplit(config_path, stored.trainer.num_workers, ranks, args.workers);
     const auto diffs = hrl::RunConfigDifferences(stored, config);
     if (!diffs.empty()) {
       std::string text;

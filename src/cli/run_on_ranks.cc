@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli/train_skill.h"
 #include "dist/mpi_session.h"
@@ -26,6 +27,21 @@ void RunOnRanks(const std::function<void(rl::Collective&)>& body) {
               << std::flush;
     mpi.Abort(1);
   }
+}
+
+void RequireWorkerSplit(const std::string& config_path, int stored_workers, int ranks,
+                        int workers_per_rank) {
+  const int now = ranks * workers_per_rank;
+  if (ranks <= 1 || stored_workers == now) return;
+  const std::string total = std::to_string(stored_workers), n = std::to_string(ranks);
+  throw InputError(config_path + ": key 'num_workers': the run has " + total +
+                   " workers, this command " + n + " ranks x --workers " +
+                   std::to_string(workers_per_rank) + " = " + std::to_string(now) +
+                   (stored_workers % ranks == 0
+                        ? "; resume it with --workers " + std::to_string(stored_workers / ranks) +
+                              " on " + n + " ranks"
+                        : "; " + total + " workers cannot be split over " + n +
+                              " ranks (use a rank count that divides it)"));
 }
 
 }  // namespace sb::cli

@@ -14,6 +14,12 @@ namespace sb::cli {
 // then throws SilentFailure after a barrier; an error on one rank alone aborts the whole job.
 void RunOnRanks(const std::function<void(rl::Collective&)>& body);
 
+// A resume over `ranks` ranks of `workers_per_rank` each must give the run's stored worker
+// count: a checkpoint of S workers is the single-process one, so any ranks x --workers = S
+// resumes it bit for bit. InputError naming config_path's num_workers otherwise (ranks > 1).
+void RequireWorkerSplit(const std::string& config_path, int stored_workers, int ranks,
+                        int workers_per_rank);
+
 // Runs fn; over ranks an InputError on any rank stops all of them together (AgreedInputError).
 template <typename Fn>
 void Agreed(rl::Collective& comm, Fn&& fn) {
