@@ -18,6 +18,7 @@ from . import ROOT, SweepError, shown_path
 from . import cells as C
 from . import status as S
 from .machine import cpu_model
+from . import ranks as R
 from .spec import shard as shard_cells
 from .tasks import HRL_METHODS, load_tasks, missing_primitives, skills_dir
 
@@ -59,8 +60,11 @@ def record_sweep(sweep):
 
 
 class Runner:
-    def __init__(self, sweep, sb, shard=(1, 1), jobs=None, status_every=60.0, out=print):
+    def __init__(self, sweep, sb, shard=(1, 1), jobs=None, status_every=60.0, out=print,
+                 ranks=None, poll=5.0):
         self.sweep, self.sb, self.shard = sweep, sb, shard
+        self.ranks = ranks  # ranks.RankInfo under `--ranks`: the cells are shared, not sharded
+        self.poll = poll  # seconds between looks for free cells while other ranks run theirs
         self.jobs = jobs or default_jobs(sweep)
         self.status_every = status_every
         self.out = out
@@ -71,8 +75,9 @@ class Runner:
         self.specs = load_tasks(sb)
 
     def log(self, text):
+        who = f" rank {self.ranks.rank}/{self.ranks.size}:" if self.ranks else ""
         with self.lock:
-            self.out(f"[{time.strftime('%H:%M:%S')}] {text}")
+            self.out(f"[{time.strftime('%H:%M:%S')}]{who} {text}")
 
     # --- one cell ---------------------------------------------------------------------------
 
@@ -101,7 +106,10 @@ class Runner:
         return p.returncode, stdout.decode(errors="replace"), new_log
 
     def _fail(self, cell, d, reason):
-        C.write_json(os.path.join(d, "failed.json"), {"reason": reason, "time": time.time()})
+        failed = {"reason": reason, "time": time.time()}
+        if self.ranks:  # no rank of this job tries the cell again
+            failed["job"] = self.ranks.job
+        C.write_json(os.path.join(d, "failed.json"), failed)
         self.log(f"FAILED {cell.name}: {reason}")
         return "failed"
 
@@ -115,6 +123,8 @@ class Runner:
             return "running elsewhere"
         self.locks[cell] = lock.f.fileno()
         try:
+            if self.ranks and self._failed_in_job(d):
+                return "failed"  # another rank failed it after this rank's look at the grid
             return self._run_locked(cell, d)
         except Exception as e:  # one cell's trouble (a full disk, bad JSON) spares the others
             return self._fail(cell, d, f"{type(e).__name__}: {e}")
@@ -213,17 +223,26 @@ class Runner:
                 if p.poll() is None:
                     p.send_signal(signal.SIGTERM)
 
+    def _install_signals(self):
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, self._on_signal)
+
+    def _status_line(self, cells):
+        rows = S.collect(self.sweep.record() | {"jobs": self.jobs}, self.sweep.out, cells)
+        self.log("status: " + S.summary_line(rows, self.jobs))
+
     def run(self):
         sweep = self.sweep
         record_sweep(sweep)
+        if self.ranks:
+            return self._run_ranks()
         mine = shard_cells(sweep.cells, *self.shard)
         done = [c for c in mine if C.state(C.cell_dir(sweep.out, c)) == "done"]
         todo = [c for c in mine if c not in done]
         shard = "" if self.shard == (1, 1) else f", shard {self.shard[0]}/{self.shard[1]}"
         self.log(f"sweep {sweep.name}{shard}: {len(mine)} cells in {shown_path(sweep.out)}, "
                  f"{len(done)} done (skipped), {len(todo)} to run, {self.jobs} at once")
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, self._on_signal)
+        self._install_signals()
         results = {c: "done" for c in done}
         with ThreadPoolExecutor(max_workers=self.jobs) as pool:
             futures = {pool.submit(self.run_cell, c): c for c in todo}
@@ -235,8 +254,7 @@ class Runner:
                     results[futures[f]] = f.result()
                 if pending and time.time() - last >= self.status_every:
                     last = time.time()
-                    rows = S.collect(sweep.record() | {"jobs": self.jobs}, sweep.out, mine)
-                    self.log("status: " + S.summary_line(rows, self.jobs))
+                    self._status_line(mine)
         counts = {k: sum(1 for v in results.values() if v == k)
                   for k in ("done", "failed", "interrupted", "not started", "running elsewhere")}
         self.log(f"sweep {sweep.name}{shard}: " + ", ".join(
@@ -246,5 +264,56 @@ class Runner:
         if failed:
             self.log("failed cells: " + ", ".join(failed) + " (reasons in <cell>/failed.json)")
         if counts["interrupted"] or counts["not started"] or counts["running elsewhere"]:
+            return 3
+        return 1 if failed else 0
+
+    # --- the grid shared by the ranks of one MPI job (--ranks) ---------------------------------
+
+    def _failed_in_job(self, d):
+        return (C.read_json(os.path.join(d, "failed.json")) or {}).get("job") == self.ranks.job
+
+    def _free(self, cell):
+        """True when a rank of this job may take the cell now."""
+        d = C.cell_dir(self.sweep.out, cell)
+        st = C.state(d)
+        return st in ("started", "pending") or (st == "failed" and not self._failed_in_job(d))
+
+    def _run_ranks(self):
+        sweep, ranks = self.sweep, self.ranks
+        R.check_shared(sweep.out, ranks)
+        grid = R.grid_order(sweep.cells, ranks)
+        done = sum(1 for c in grid if C.state(C.cell_dir(sweep.out, c)) == "done")
+        self.log(f"sweep {sweep.name}, one job over {ranks.size} ranks: {len(grid)} cells in "
+                 f"{shown_path(sweep.out)}, {done} done (skipped), {self.jobs} at once on "
+                 f"this rank, each taking the next free cell")
+        self._install_signals()
+        last = time.time()
+        with ThreadPoolExecutor(max_workers=self.jobs) as pool:
+            while not self.stop.is_set():
+                free = [c for c in grid if self._free(c)]
+                if not free:
+                    if not any(C.state(C.cell_dir(sweep.out, c)) == "running" for c in grid):
+                        break
+                    self.stop.wait(self.poll)  # other ranks' cells may yet fail or pause
+                    continue
+                futures = {pool.submit(self.run_cell, c): c for c in free}
+                pending = set(futures)
+                while pending:
+                    finished, pending = wait(pending, timeout=1.0, return_when=FIRST_COMPLETED)
+                    for f in finished:
+                        f.result()  # a cell's trouble is in its failed.json; this re-raises bugs
+                    if ranks.rank == 0 and pending and time.time() - last >= self.status_every:
+                        last = time.time()
+                        self._status_line(grid)
+        states = [C.state(C.cell_dir(sweep.out, c)) for c in grid]
+        failed = [c.name for c, st in zip(grid, states) if st == "failed"]
+        left = len(grid) - states.count("done") - len(failed)
+        self.log(f"sweep {sweep.name}: {states.count('done')} of {len(grid)} cells done, "
+                 f"{len(failed)} failed, {left} left" +
+                 (f"; report: scripts/report {shown_path(sweep.out)}" if ranks.rank == 0 and
+                  states.count("done") else ""))
+        if failed and ranks.rank == 0:
+            self.log("failed cells: " + ", ".join(failed) + " (reasons in <cell>/failed.json)")
+        if self.stop.is_set() or left:
             return 3
         return 1 if failed else 0

@@ -9,5 +9,11 @@ endif()
 add_test(NAME scripts
          COMMAND ${SB_SCRIPTS_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+# SKILLBRIDGE_MPI: test_ranks.py runs one sweep through mpirun when the build has MPI
+if(SKILLBRIDGE_MPI)
+  set(_scripts_mpi ON)
+else()
+  set(_scripts_mpi OFF)
+endif()
 set_tests_properties(scripts PROPERTIES
-                     ENVIRONMENT "SKILLBRIDGE_BIN=$<TARGET_FILE:skillbridge>;MPLBACKEND=Agg")
+                     ENVIRONMENT "SKILLBRIDGE_BIN=$<TARGET_FILE:skillbridge>;MPLBACKEND=Agg;SKILLBRIDGE_MPI=${_scripts_mpi}")

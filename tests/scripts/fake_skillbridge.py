@@ -6,6 +6,7 @@ call's argv as JSON to $FAKE_SB_LOG, and behaves per environment:
   FAKE_SB_FAIL=task/method   train of that cell exits 1 with a message
   FAKE_SB_WAIT=FILE          train writes FILE (started), then waits for SIGTERM, checkpoints
                              half its budget and reports stopped_by_signal
+  FAKE_SB_SLEEP=SECONDS      train takes that long (so that two sweep processes overlap)
 """
 import json
 import os
@@ -67,6 +68,7 @@ def main():
         os.makedirs(run, exist_ok=True)
         with open(os.path.join(run, "config.toml"), "w") as f:
             f.write(f'kind = "hrl"\ntask = "{task}"\nmethod = "{method}"\n')
+        time.sleep(float(os.environ.get("FAKE_SB_SLEEP", "0")))
         stopped = False
         done = budget if method != "no-tp" else 0
         wait_file = os.environ.get("FAKE_SB_WAIT")
