@@ -8,12 +8,21 @@
 # The work runs in REPEATS rounds, threads then ranks back to back in each; the median over
 # rounds of each rate and of their ratio is printed. Needs 2 free cores.
 #
-#   scripts/bench_mpi.sh [task]    (env: SB, ALGO=trpo, ITERS=3, REPEATS=3, STEPS_PER_WORKER=5000)
+# MODE=hrl benchmarks `train` instead (transition policies, default task walker-patrol, METHOD
+# tp-dense, the shipped skills): the rate is env steps / the run's iteration wall time from its
+# progress.csv, and the communication is the gathers of the segments, the predictor batches and
+# the updates' results.
+#
+#   scripts/bench_mpi.sh [task]    (env: SB, MODE=skill|hrl, ALGO=trpo, METHOD=tp-dense, ITERS=3,
+#                                   REPEATS=3, STEPS_PER_WORKER=5000)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 SB=${SB:-$root/build/skillbridge}
-task=${1:-walker-forward}
+MODE=${MODE:-skill}
+[[ $MODE == skill || $MODE == hrl ]] || { echo "bench_mpi.sh: MODE=$MODE: skill or hrl" >&2; exit 1; }
+task=${1:-$([[ $MODE == hrl ]] && echo walker-patrol || echo walker-forward)}
 ALGO=${ALGO:-trpo}
+METHOD=${METHOD:-tp-dense}
 ITERS=${ITERS:-3}
 REPEATS=${REPEATS:-3}
 STEPS_PER_WORKER=${STEPS_PER_WORKER:-5000}
@@ -24,18 +33,31 @@ mpi=(mpirun -np 2 --oversubscribe)
 work=$(mktemp -d /tmp/sb-bench-mpi.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cd "$root"
-args=(train-skill --task "$task" --algo "$ALGO" --seed 1 --quiet --json
-  --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS" --checkpoint-every 1000)
+if [[ $MODE == hrl ]]; then
+  args=(train --task "$task" --method "$METHOD" --seed 1 --quiet --json
+    --steps $((2 * STEPS_PER_WORKER * ITERS)) --set "steps_per_worker=$STEPS_PER_WORKER"
+    --checkpoint-every 1000)
+  what=$METHOD
+else
+  args=(train-skill --task "$task" --algo "$ALGO" --seed 1 --quiet --json
+    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS" --checkpoint-every 1000)
+  what=$ALGO
+fi
 
-echo "bench_mpi: $task, $ALGO, $ITERS iterations of 2 x $STEPS_PER_WORKER steps, $REPEATS rounds"
+echo "bench_mpi: $task, $what, $ITERS iterations of 2 x $STEPS_PER_WORKER steps, $REPEATS rounds"
 echo "round,threads_steps_per_s,ranks_steps_per_s,ratio,comm_s_per_iteration"
 for ((r = 1; r <= REPEATS; r++)); do
   "$SB" "${args[@]}" --workers 2 --run "$work/t$r" >"$work/t$r.json"
   "${mpi[@]}" "$SB" "${args[@]}" --workers 1 --run "$work/m$r" >"$work/m$r.json"
-  /usr/bin/python3 - "$work/t$r.json" "$work/m$r.json" "$r" <<'PY'
-import json, sys
+  /usr/bin/python3 - "$work/t$r.json" "$work/m$r.json" "$r" "$work/t$r" "$work/m$r" <<'PY'
+import csv, json, sys
 t, m = (json.loads(open(p).read().strip().splitlines()[-1]) for p in sys.argv[1:3])
-rate = lambda j: j["env_steps_this_call"] / j["iterations_wall_s_this_call"]
+runs = dict(zip((id(t), id(m)), sys.argv[4:6]))
+def rate(j):
+    if "iterations_wall_s_this_call" in j:  # train-skill
+        return j["env_steps_this_call"] / j["iterations_wall_s_this_call"]
+    last = list(csv.DictReader(open(runs[id(j)] + "/progress.csv")))[-1]  # train: a fresh run
+    return float(last["env_steps"]) / float(last["wall_s"])
 comm = m["comm_wall_s_this_call"] / m["iterations_this_call"]
 print(f"{sys.argv[3]},{rate(t):.0f},{rate(m):.0f},{rate(m) / rate(t):.3f},{comm:.4f}")
 PY

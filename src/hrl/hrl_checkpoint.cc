@@ -23,6 +23,11 @@
 
 namespace sb::hrl {
 
+using rl::GetAdam;
+using rl::GetNormalizer;
+using rl::PutAdam;
+using rl::PutNormalizer;
+
 namespace {
 
 std::string P(const char* prefix, int p, const char* field) {
@@ -41,28 +46,6 @@ void ExpectSpec(const rl::CheckpointReader& in, const env::EnvSpec& spec,
   }
   in.ExpectStrings("primitives.names", pnames);
   in.ExpectInts("primitives.obs_dims", pdims);
-}
-
-void PutNormalizer(const std::string& key, const rl::RunningMeanStd& s, rl::CheckpointWriter* out) {
-  out->PutDoubles(key + ".sum", s.sum());
-  out->PutDoubles(key + ".sumsq", s.sumsq());
-  out->PutDouble(key + ".count", s.count());
-}
-
-void GetNormalizer(const rl::CheckpointReader& in, const std::string& key, rl::RunningMeanStd* s) {
-  s->SetState(in.GetDoubles(key + ".sum", s->dim()), in.GetDoubles(key + ".sumsq", s->dim()),
-              in.GetDouble(key + ".count"));
-}
-
-void PutAdam(const std::string& key, const rl::Adam& a, rl::CheckpointWriter* out) {
-  out->PutDoubles(key + ".m", a.m());
-  out->PutDoubles(key + ".v", a.v());
-  out->PutInt(key + ".t", a.t());
-}
-
-void GetAdam(const rl::CheckpointReader& in, const std::string& key, rl::Adam* a) {
-  a->SetState(in.GetDoubles(key + ".m", a->num_params()),
-              in.GetDoubles(key + ".v", a->num_params()), in.GetInt(key + ".t"));
 }
 
 HrlConfig ConfigFrom(const rl::CheckpointReader& in) {

@@ -1,4 +1,4 @@
-// HrlTrainer::TrainPredictorsOnRanks: the proximity predictors' update when the run spans ranks
+// HrlTrainer::TrainOnRanks: the update when the run spans ranks and trains proximity predictors
 // (docs/distributed.md). Each rank keeps its own replay buffers and draws its own batches, and
 // each Adam step uses the mean of the ranks' gradients on their batches, summed in rank order
 // over the ranks that could sample: the reference's MpiAdam (sum / W), except that a rank whose
@@ -6,15 +6,22 @@
 // others' (in one process the pooled buffers never dilute).
 // why the batches travel, not the gradients: one exchange per Adam step (785 per iteration) is
 // latency-bound, and on an oversubscribed host each costs a scheduler slice; the draws do not
-// depend on the parameters, so each rank draws all its steps' batches first, one all-gather
-// carries them, and every rank computes every rank's gradient (the same numbers as exchanging
-// them, at N times the predictor arithmetic).
+// depend on the parameters, so each rank draws all its steps' batches first and one all-gather
+// carries them.
+// why each update has one owner: with every batch on every rank, any rank can compute any
+// predictor's steps, the same numbers in the same order. So the K predictors and the transition
+// policies' PPO (K + 1 independent tasks, as on the threads of one process) are dealt out to
+// the ranks, task t to rank t mod N, and a second all-gather carries each task's result
+// (parameters, optimiser state, statistics, the PPO's stream) to the others. The ranks then
+// hold the same bits as if each had computed everything, at 1/N of the arithmetic each.
 #include <chrono>
 #include <cstdint>
 #include <cstring>
 
 #include "common/error.h"
 #include "hrl/hrl_trainer.h"
+#include "rl/checkpoint.h"
+#include "rl/checkpoint_fields.h"
 
 namespace sb::hrl {
 
@@ -26,8 +33,8 @@ void AppendDoubles(const double* v, size_t n, std::string* out) {
 
 }  // namespace
 
-double HrlTrainer::TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& batches,
-                                          HrlIterationStats* stats) {
+double HrlTrainer::TrainOnRanks(const std::vector<PrimitiveBatch>& batches,
+                                HrlIterationStats* stats) {
   const int K = num_primitives();
   double comm_s = 0.0;
   const auto gather = [&](const std::string& mine) {
@@ -91,7 +98,10 @@ double HrlTrainer::TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& bat
       ps.failure_buffer += row[2];
     }
   }
-  if (steps == 0) return comm_s;
+  if (steps == 0) {
+    TrainTransitions(batches, stats);  // every rank holds the whole batch: the same step
+    return comm_s;
+  }
   // where predictor p's batches start in rank r's message
   std::vector<size_t> draw_bytes(K);
   for (int p = 0; p < K; ++p)
@@ -108,9 +118,16 @@ double HrlTrainer::TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& bat
                                           << " bytes, expected " << at);
   }
 
-  // every rank computes every rank's gradient on its batch, sums them in rank order and takes
-  // the same Adam step: the predictors train as independent tasks on this rank's threads
-  rl::ParallelFor(pool_.get(), K, [&](int p) {
+  // this rank's tasks, on its threads: predictor p's steps each sum every rank's gradient on its
+  // batch in rank order; task K is the transition policies' PPO
+  const int me = comm().rank();
+  const auto owner = [ranks](int task) { return task % ranks; };
+  rl::ParallelFor(pool_.get(), K + 1, [&](int p) {
+    if (owner(p) != me) return;
+    if (p == K) {
+      TrainTransitions(batches, stats);
+      return;
+    }
     if (contributors[p] == 0) return;
     ProximityPredictor& pred = predictors_[p];
     const int d = pred.input_dim();
@@ -150,7 +167,87 @@ double HrlTrainer::TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& bat
     ps.mean_p_success = f_success / steps;
     ps.mean_p_failure = f_failure / steps;
   });
+
+  // every task's result from its owner, in rank order
+  rl::CheckpointWriter mine_done;
+  for (int task = 0; task <= K; ++task)
+    if (owner(task) == me) PutUpdate(task, *stats, &mine_done);
+  const std::vector<std::string> done = gather(mine_done.Serialize());
+  for (int r = 0; r < ranks; ++r) {
+    if (r == me) continue;
+    const rl::CheckpointReader in("rank " + std::to_string(r) + "'s updates", done[r]);
+    for (int task = 0; task <= K; ++task)
+      if (owner(task) == r) GetUpdate(in, task, stats);
+  }
   return comm_s;
+}
+
+namespace {
+
+std::string Key(const char* kind, int p, const char* field) {
+  return std::string(kind) + "." + std::to_string(p) + "." + field;
+}
+
+}  // namespace
+
+void HrlTrainer::PutUpdate(int task, const HrlIterationStats& stats,
+                           rl::CheckpointWriter* out) const {
+  const int K = num_primitives();
+  if (task < K) {
+    const PrimitiveIterationStats& ps = stats.primitives[task];
+    out->PutDoubles(Key("pp", task, "params"), predictors_[task].net().params());
+    rl::PutAdam(Key("pp", task, "adam"), predictor_adam_[task], out);
+    out->PutDoubles(Key("pp", task, "stats"),
+                    Eigen::Vector3d(ps.predictor_loss, ps.mean_p_success, ps.mean_p_failure));
+    return;
+  }
+  for (int p = 0; p < K; ++p) {
+    const TransitionPolicy& t = transitions_[p];
+    out->PutDoubles(Key("tp", p, "params"), t.GetParams());
+    for (size_t k = 0; k < t.normalizer().groups().size(); ++k)
+      rl::PutNormalizer(Key("tp", p, "norm.") + t.normalizer().groups()[k].name,
+                        t.normalizer().stats()[k], out);
+    rl::PutAdam(Key("tp", p, "adam"), transition_adam_[p], out);
+    const TransitionUpdateStats& u = stats.primitives[p].update;
+    out->PutInts(Key("tp", p, "update.counts"), {u.rows, u.adam_steps});
+    out->PutDoubles(Key("tp", p, "update.losses"),
+                    Eigen::Vector4d(u.policy_loss, u.value_loss, u.entropy, u.clipfrac));
+  }
+  rl::PutRngState("rng.update", update_rng_.GetState(), out);
+}
+
+void HrlTrainer::GetUpdate(const rl::CheckpointReader& in, int task, HrlIterationStats* stats) {
+  const int K = num_primitives();
+  if (task < K) {
+    ProximityPredictor& pred = predictors_[task];
+    pred.mutable_net().SetParams(in.GetDoubles(Key("pp", task, "params"), pred.net().num_params()));
+    rl::GetAdam(in, Key("pp", task, "adam"), &predictor_adam_[task]);
+    const Eigen::VectorXd s = in.GetDoubles(Key("pp", task, "stats"), 3);
+    PrimitiveIterationStats& ps = stats->primitives[task];
+    ps.predictor_loss = s[0];
+    ps.mean_p_success = s[1];
+    ps.mean_p_failure = s[2];
+    return;
+  }
+  for (int p = 0; p < K; ++p) {
+    TransitionPolicy& t = transitions_[p];
+    t.SetParams(in.GetDoubles(Key("tp", p, "params"), t.num_params()));
+    rl::ObsNormalizer& norm = t.mutable_normalizer();
+    for (size_t k = 0; k < norm.groups().size(); ++k)
+      rl::GetNormalizer(in, Key("tp", p, "norm.") + norm.groups()[k].name,
+                        &norm.mutable_stats()[k]);
+    rl::GetAdam(in, Key("tp", p, "adam"), &transition_adam_[p]);
+    const std::vector<int64_t> counts = in.GetInts(Key("tp", p, "update.counts"), 2);
+    const Eigen::VectorXd l = in.GetDoubles(Key("tp", p, "update.losses"), 4);
+    TransitionUpdateStats& u = stats->primitives[p].update;
+    u.rows = static_cast<int>(counts[0]);
+    u.adam_steps = static_cast<int>(counts[1]);
+    u.policy_loss = l[0];
+    u.value_loss = l[1];
+    u.entropy = l[2];
+    u.clipfrac = l[3];
+  }
+  update_rng_.SetState(rl::GetRngState(in, "rng.update"));
 }
 
 }  // namespace sb::hrl

@@ -372,11 +372,10 @@ HrlIterationStats HrlTrainer::RunIteration() {
   SummarisePrimitives(batches, &stats);
 
   if (comm().size() > 1) {
-    // only this (the main) thread may talk to the other ranks (MPI_THREAD_FUNNELED), so the
-    // PPO update (no collective: every rank holds the whole batch) runs before the predictors'
-    // exchange rather than beside it
-    TrainTransitions(batches, &stats);
-    if (UsesPredictors(method_)) stats.comm_s += TrainPredictorsOnRanks(batches, &stats);
+    if (UsesPredictors(method_))
+      stats.comm_s += TrainOnRanks(batches, &stats);
+    else
+      TrainTransitions(batches, &stats);  // every rank holds the whole batch: the same step
     return FinishIteration(t0, steps, &stats);
   }
 

@@ -45,6 +45,7 @@
 #include "hrl/proximity_predictor.h"
 #include "hrl/transition_policy.h"
 #include "rl/adam.h"
+#include "rl/checkpoint.h"
 #include "rl/collective.h"
 #include "rl/parallel_for.h"
 
@@ -164,11 +165,15 @@ class HrlTrainer {
   void SummarisePrimitives(const std::vector<PrimitiveBatch>& batches,
                            HrlIterationStats* stats) const;
   void TrainPredictor(int p, const PrimitiveBatch& batch, PrimitiveIterationStats* stats);
-  // Over ranks: every predictor's Adam steps, each on the mean of the ranks' gradients on their
-  // own batches, summed in rank order (hrl_rank_predictors.cc). Returns the seconds spent in
-  // collectives.
-  double TrainPredictorsOnRanks(const std::vector<PrimitiveBatch>& batches,
-                                HrlIterationStats* stats);
+  // Over ranks, with predictors: every predictor's Adam steps, each on the mean of the ranks'
+  // gradients on their own batches, summed in rank order, and the transition policies' PPO;
+  // each task computed by one rank and its result sent to the others (hrl_rank_predictors.cc).
+  // Returns the seconds spent in collectives.
+  double TrainOnRanks(const std::vector<PrimitiveBatch>& batches, HrlIterationStats* stats);
+  // Task t's result (t < K: predictor t; t = K: the transition policies) to and from the bytes
+  // that the ranks exchange.
+  void PutUpdate(int task, const HrlIterationStats& stats, rl::CheckpointWriter* out) const;
+  void GetUpdate(const rl::CheckpointReader& in, int task, HrlIterationStats* stats);
   void TrainTransitions(const std::vector<PrimitiveBatch>& batches, HrlIterationStats* stats);
   // The counters and timings that end RunIteration.
   HrlIterationStats FinishIteration(std::chrono::steady_clock::time_point t0, int64_t steps,

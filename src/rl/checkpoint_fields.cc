@@ -60,4 +60,26 @@ Rng::State GetRngState(const CheckpointReader& in, const std::string& name) {
   return s;
 }
 
+void PutNormalizer(const std::string& key, const RunningMeanStd& s, CheckpointWriter* out) {
+  out->PutDoubles(key + ".sum", s.sum());
+  out->PutDoubles(key + ".sumsq", s.sumsq());
+  out->PutDouble(key + ".count", s.count());
+}
+
+void GetNormalizer(const CheckpointReader& in, const std::string& key, RunningMeanStd* s) {
+  s->SetState(in.GetDoubles(key + ".sum", s->dim()), in.GetDoubles(key + ".sumsq", s->dim()),
+              in.GetDouble(key + ".count"));
+}
+
+void PutAdam(const std::string& key, const Adam& a, CheckpointWriter* out) {
+  out->PutDoubles(key + ".m", a.m());
+  out->PutDoubles(key + ".v", a.v());
+  out->PutInt(key + ".t", a.t());
+}
+
+void GetAdam(const CheckpointReader& in, const std::string& key, Adam* a) {
+  a->SetState(in.GetDoubles(key + ".m", a->num_params()),
+              in.GetDoubles(key + ".v", a->num_params()), in.GetInt(key + ".t"));
+}
+
 }  // namespace sb::rl

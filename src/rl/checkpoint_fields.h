@@ -5,7 +5,9 @@
 
 #include "common/rng.h"
 #include "env/env.h"
+#include "rl/adam.h"
 #include "rl/checkpoint.h"
+#include "rl/normalizer.h"
 
 namespace sb::rl {
 
@@ -20,5 +22,13 @@ void ExpectEnvLayout(const CheckpointReader& in, const env::EnvSpec& spec,
 // An Rng's whole state as 6 u64: xoshiro s0..s3, the spare normal's bits, has_spare.
 void PutRngState(const std::string& name, const Rng::State& state, CheckpointWriter* out);
 Rng::State GetRngState(const CheckpointReader& in, const std::string& name);
+
+// A running mean and variance as key.{sum,sumsq,count}; Get checks the sizes against s.
+void PutNormalizer(const std::string& key, const RunningMeanStd& s, CheckpointWriter* out);
+void GetNormalizer(const CheckpointReader& in, const std::string& key, RunningMeanStd* s);
+
+// Adam's moments and step count as key.{m,v,t}; Get checks the sizes against a.
+void PutAdam(const std::string& key, const Adam& a, CheckpointWriter* out);
+void GetAdam(const CheckpointReader& in, const std::string& key, Adam* a);
 
 }  // namespace sb::rl

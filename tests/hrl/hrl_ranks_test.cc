@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <thread>
@@ -148,9 +149,18 @@ TEST_CASE(
   CHECK(a[0].failures + a[1].failures == single.buffers()[1].failure().size());
   CHECK(a[0].failures > 0);
   CHECK(a[1].failures > 0);
-  // the ranks stay identical, and a second run gives the same bits
+  // the ranks stay identical, and a second run gives the same bits; each update is computed by
+  // one rank (task t on rank t mod 2: predictor 0 and the PPO on rank 0, predictor 1 on rank 1),
+  // so these also check that the others receive its result whole, statistics included
   for (int p = 0; p < 2; ++p) {
     CAPTURE(p);
+    // NaN where a predictor had nothing to train on (primitive 0: an empty initiation set)
+    const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+    CHECK(same(a[0].first.primitives[p].predictor_loss, a[1].first.primitives[p].predictor_loss));
+    CHECK(same(a[0].first.primitives[p].mean_p_success, a[1].first.primitives[p].mean_p_success));
+    CHECK(a[0].first.primitives[p].update.policy_loss ==
+          a[1].first.primitives[p].update.policy_loss);
+    CHECK(a[0].first.primitives[p].update.adam_steps == a[1].first.primitives[p].update.adam_steps);
     CHECK(a[0].tp[p] == a[1].tp[p]);
     CHECK(a[0].pp[p] == a[1].pp[p]);
     CHECK(a[0].norm[p] == a[1].norm[p]);
@@ -159,6 +169,7 @@ TEST_CASE(
   }
   // but the predictors learnt from per-rank batches: not the single process's bits
   CHECK(a[0].pp1 != single.predictors()[1].net().params());
+  CHECK(std::isfinite(a[1].first.primitives[1].predictor_loss));  // predictor 1 did train
 }
 
 TEST_CASE("tp-dense over 2 ranks: per-rank checkpoint files resume bit for bit on 2 ranks only") {
