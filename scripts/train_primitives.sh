@@ -121,8 +121,18 @@ LIBRARY=(
   "v2-jaco-pick-demo-half jaco-pick trpo 5000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-rc40/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - runs/v2-jaco-pick-demo-half/latest.sbck"
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
-  "v2-jaco-toss jaco-toss trpo 20000000 - - skill - -"
-  "v2-jaco-hit jaco-hit trpo 20000000 - - skill - -"
+  "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
+  "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
+  "v2-jaco-toss-rc15 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=15,task.demo_start_max_steps=45 runs/v2-jaco-toss-rc30/latest.sbck"
+  "v2-jaco-toss-rc0 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=30 runs/v2-jaco-toss-rc15/latest.sbck"
+  "v2-jaco-toss-half jaco-toss trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-toss-rc0/latest.sbck"
+  "v2-jaco-toss jaco-toss trpo 20000000 - - skill - runs/v2-jaco-toss-half/latest.sbck"
+  "v2-jaco-hit-rc40 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=40,task.demo_start_max_steps=60 -"
+  "v2-jaco-hit-rc25 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=25,task.demo_start_max_steps=50 runs/v2-jaco-hit-rc40/latest.sbck"
+  "v2-jaco-hit-rc10 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=10,task.demo_start_max_steps=35 runs/v2-jaco-hit-rc25/latest.sbck"
+  "v2-jaco-hit-rc0 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=20 runs/v2-jaco-hit-rc10/latest.sbck"
+  "v2-jaco-hit-half jaco-hit trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-hit-rc0/latest.sbck"
+  "v2-jaco-hit jaco-hit trpo 20000000 - - skill - runs/v2-jaco-hit-half/latest.sbck"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
