@@ -6,11 +6,15 @@ element's) line is found by scanning the text.
 """
 import os
 import re
+import reprlib
 import tomllib
 from dataclasses import dataclass, field
 
 from . import ROOT, SweepError, shown_path
 from .tasks import METHODS, load_tasks
+
+_SHOWN = reprlib.Repr()  # how a bad value is shown in an error (bounded depth and length)
+_SHOWN.maxstring = _SHOWN.maxother = 80
 
 # key: (meaning, default or REQUIRED)
 REQUIRED = object()
@@ -109,7 +113,9 @@ class _Lines:
         return start
 
     def fail(self, line, key, value, problem):
-        shown = f" value {value!r}:" if value is not None else ""
+        # reprlib bounds the depth and length shown: a value nested thousands deep would
+        # otherwise exceed Python's recursion limit inside repr() (found by tests/fuzz)
+        shown = f" value {_SHOWN.repr(value)}:" if value is not None else ""
         raise SweepError(f"{self.path}:{line}: field '{key}':{shown} {problem}")
 
 
@@ -156,6 +162,8 @@ def load(path, sb, out=None):
         raise SweepError(f"{lines.path}{where}: TOML syntax: {e}") from e
     except RecursionError as e:  # tomllib recurses per level of nested arrays and tables
         raise SweepError(f"{lines.path}: TOML syntax: arrays or tables nested too deeply") from e
+    except ValueError as e:  # e.g. an integer over Python's 4300-digit conversion limit
+        raise SweepError(f"{lines.path}: a value tomllib cannot convert: {e}") from e
 
     for key, value in data.items():
         if key not in KEYS:
