@@ -6,7 +6,7 @@ random mutations (bytes, TOML tokens, repeated chunks, lines and splices of two 
 corpus that starts from scripts/sweeps/*.toml, tests/fuzz/corpus/sweep and the regression
 inputs tests/fuzz/regressions/sweep_*, guided by coverage (line-to-line edges of spec.py,
 caller-callee pairs of tomllib's functions: an input that reaches a new one joins the corpus). Every input must parse to a consistent grid or raise
-SweepError; any other exception is a crash, an input running over --timeout seconds a hang:
+SweepError; any other exception is a crash, an input using over --timeout seconds of CPU a hang:
 both are saved and fail the run.
 
     tests/fuzz/sweep_fuzz.py [--runs N] [--seconds S] [--seed K] [--sb BINARY] [--out DIR]
@@ -142,7 +142,8 @@ def main():
     ap.add_argument("--seconds", type=float, default=0, help="stop after this long")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--sb", default=None, help="skillbridge binary (default: $SB or build/)")
-    ap.add_argument("--timeout", type=float, default=10, help="seconds before an input is a hang")
+    ap.add_argument("--timeout", type=float, default=10,
+                    help="CPU seconds before an input is a hang")
     ap.add_argument("--out", default=None, help="where crash and hang inputs are saved")
     ap.add_argument("--no-coverage", action="store_true", help="no tracing: faster, blind")
     args = ap.parse_args()
@@ -164,7 +165,8 @@ def main():
     work = tempfile.mkdtemp(prefix="sweep_fuzz_in_", dir=shm)
     path = os.path.join(work, "fuzz.toml")
     load_tasks(sb)  # the binary's task list, read once here (sweeplib.tasks caches it)
-    signal.signal(signal.SIGALRM, _alarm)
+    # CPU time, not wall time: on a loaded machine a 0.1 s input can take 10 s of wall clock
+    signal.signal(signal.SIGVTALRM, _alarm)
 
     execs = crashes = hangs = refused = 0
     start = time.monotonic()
@@ -186,7 +188,7 @@ def main():
                 refused += 1
 
         execs += 1
-        signal.setitimer(signal.ITIMER_REAL, args.timeout)
+        signal.setitimer(signal.ITIMER_VIRTUAL, args.timeout)
         try:
             new = cov.run(one) if cov else one()
             if new:
@@ -205,7 +207,7 @@ def main():
         else:
             saved = None
         finally:
-            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.setitimer(signal.ITIMER_VIRTUAL, 0)
         if saved:
             out = out or tempfile.mkdtemp(prefix="sweep_fuzz_")
             os.makedirs(out, exist_ok=True)

@@ -13,17 +13,29 @@ from sweeplib import spec
 REGRESSIONS = sorted(glob.glob(os.path.join(ROOT, "tests", "fuzz", "regressions", "sweep_*.toml")))
 
 
+# what each input that once failed must give now (found by the fuzzer; each was a traceback
+# instead of an error naming the file)
+EXPECTED = {
+    # tomllib recursed past Python's limit
+    "sweep_deep_inline_tables.toml": r"TOML syntax: .*nested too deeply",
+    "sweep_deep_nesting.toml": r"TOML syntax: .*nested too deeply",
+    # tomllib's int() refused a 5003-digit integer (Python's 4300-digit conversion limit)
+    "sweep_int_over_4300_digits.toml": r"a value tomllib cannot convert: Exceeds the limit",
+    # a dotted key 1000 tables deep: the error message's repr() recursed past the limit
+    "sweep_deep_value_in_message.toml": r":1: field 'tasks': value \{'0-0': \{.*\.\.\..*expected a "
+                                        r"non-empty array",
+}
+
+
 @pytest.mark.parametrize("path", REGRESSIONS, ids=os.path.basename)
-def test_deep_nesting_is_a_sweep_error_not_a_recursion_error(tmp_path, path, fake_sb):
-    # found by the fuzzer: tomllib recursed past Python's limit and the tool died with a
-    # RecursionError traceback instead of naming the file
-    copy = shutil.copy(path, tmp_path / "deep.toml")
-    with pytest.raises(SweepError, match=r"deep\.toml: TOML syntax: .*nested too deeply"):
+def test_each_regression_is_a_sweep_error(tmp_path, path, fake_sb):
+    copy = shutil.copy(path, tmp_path / "input.toml")
+    with pytest.raises(SweepError, match=r"input\.toml.*" + EXPECTED[os.path.basename(path)]):
         spec.load(str(copy), fake_sb[0])
 
 
 def test_regressions_are_there():
-    assert len(REGRESSIONS) == 2
+    assert sorted(os.path.basename(p) for p in REGRESSIONS) == sorted(EXPECTED)
 
 
 def test_bounded_fuzz_run_finds_nothing(real_sb, tmp_path):
