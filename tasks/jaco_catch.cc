@@ -10,7 +10,6 @@
 #include "tasks/jaco_catch.h"
 
 #include "env/config.h"
-#include "tasks/demo_start.h"
 #include "tasks/jaco_completion.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_catch.h"
@@ -24,9 +23,6 @@ namespace {
 constexpr int kVersion = 2;
 constexpr double kOnGroundHeight = 0.05;  // m, box centre at or below: on the ground (7.2)
 
-DemoStartKeys DemoStartKeysOf(const JacoCatchConfig& c) {
-  return {c.demo_start_prob, c.demo_start_min_steps, c.demo_start_max_steps};
-}
 const Eigen::Vector3d kThrowStart(0.0, 2.0, 1.5);
 
 // in_hand / in_air / on_ground and the catch terms of one step
@@ -50,7 +46,7 @@ CatchStep EvalCatch(const JacoWorld& w, const Eigen::Vector3d& hold_target, doub
 
 JacoCatchConfig ResolveCatch(const TaskOptions& options) {
   JacoCatchConfig c = ConfigFrom<JacoCatchConfig>(options);
-  CheckDemoStartKeys("jaco-catch", DemoStartKeysOf(c));
+  CheckDemoStartKeys("jaco-catch", c.demo_start_keys());
   if (!(c.still_throw_prob >= 0.0 && c.still_throw_prob <= 1.0))
     throw InputError("jaco-catch: still_throw_prob " + std::to_string(c.still_throw_prob) +
                      " must be in [0, 1]");
@@ -80,17 +76,11 @@ class JacoCatch final : public ConfiguredTask<JacoTask<env::Env>, JacoCatchConfi
     if (!still && !PreSteps(config_.random_steps)) return false;
     const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
     if (!world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy)) return false;
-    return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;
-  }
-
-  // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
-  // A box the demonstration drops is left on the ground: that episode ends at its first step.
-  bool MaybeStartAlongDemo() {
-    const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
-    if (!steps) return true;
-    ScriptedCatch demo(kinematics_);
-    return RunDemonstration(demo, *steps,
-                            [this] { return !(world_.ObjectPos().z() > kOnGroundHeight); });
+    // a box the scripted catch drops is left on the ground: that episode ends at its first step
+    return MaybeStartAlongDemo<ScriptedCatch>(
+               config_.demo_start_keys(), kinematics_,
+               [this] { return !(world_.ObjectPos().z() > kOnGroundHeight); },
+               [] { return false; }) != DemoStart::kDiverged;
   }
   void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
     if (!RunSimulation(a, out)) return;

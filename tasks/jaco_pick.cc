@@ -13,7 +13,6 @@
 #include <algorithm>
 
 #include "env/config.h"
-#include "tasks/demo_start.h"
 #include "tasks/jaco_completion.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_pick_logic.h"
@@ -27,10 +26,6 @@ namespace {
 
 constexpr int kVersion = 2;
 
-DemoStartKeys DemoStartKeysOf(const JacoPickConfig& c) {
-  return {c.demo_start_prob, c.demo_start_min_steps, c.demo_start_max_steps};
-}
-
 template <class Config>
 Config Resolve(const TaskOptions& options, const char* task) {
   Config c = ConfigFrom<Config>(options);
@@ -42,7 +37,7 @@ Config Resolve(const TaskOptions& options, const char* task) {
 
 JacoPickConfig ResolvePick(const TaskOptions& options) {
   JacoPickConfig c = Resolve<JacoPickConfig>(options, "jaco-pick");
-  CheckDemoStartKeys("jaco-pick", DemoStartKeysOf(c));
+  CheckDemoStartKeys("jaco-pick", c.demo_start_keys());
   return c;
 }
 
@@ -80,17 +75,12 @@ class JacoPick final : public ConfiguredTask<JacoTask<env::Env>, JacoPickConfig>
                       [this](double lo, double hi) { return Uniform(lo, hi); });
     // prev_dist is not refreshed after them (7.1)
     if (!PreSteps(config_.random_steps)) return false;
-    return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;
-  }
-
-  // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
-  bool MaybeStartAlongDemo() {
-    const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
-    if (!steps) return true;
-    ScriptedPick demo(kinematics_);
-    if (!RunDemonstration(demo, *steps, [] { return false; })) return false;
-    tracker_.RestartCounters(world_);
-    return true;
+    // a start along the scripted pick begins its counters afresh
+    const auto never = [] { return false; };
+    const DemoStart start =
+        MaybeStartAlongDemo<ScriptedPick>(config_.demo_start_keys(), kinematics_, never, never);
+    if (start == DemoStart::kStarted) tracker_.RestartCounters(world_);
+    return start != DemoStart::kDiverged;
   }
 
   void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {

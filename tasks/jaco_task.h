@@ -1,6 +1,10 @@
 #pragma once
 // The Jaco tasks' base: SimTask's bookkeeping (tasks/sim_task.h) on a JacoWorld, with the
 // observation of tasks.md 6 and the reset noise of tasks.md 7.1.
+#include <optional>
+
+#include "tasks/demo_start.h"
+#include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_world.h"
 #include "tasks/sim_task.h"
 
@@ -45,17 +49,33 @@ class JacoTask : public SimTask<Interface, JacoWorld> {
   }
 
   // A demonstration start (docs/tasks_jaco.md): `demo`, a scripted controller with Reset(obs)
-  // and Act(obs), run from the current state for `steps` env steps or until `stop()` holds;
-  // false if the simulation diverged.
-  template <class Demo, class Stop>
-  bool RunDemonstration(Demo& demo, int steps, Stop&& stop) {
+  // and Act(obs), run from the current state for `steps` env steps; `stop()` is asked before
+  // each step and `ended()` after it, either ends the run when it holds. False if the
+  // simulation diverged.
+  template <class Demo, class Stop, class Ended>
+  bool RunDemonstration(Demo& demo, int steps, Stop&& stop, Ended&& ended) {
     Eigen::VectorXd obs = this->Observe(false);
     demo.Reset(obs);
     for (int s = 0; s < steps && !stop(); ++s) {
       if (!this->world_.Simulate(demo.Act(obs))) return false;
       obs = this->Observe(false);
+      if (ended()) break;
     }
     return true;
+  }
+
+  enum class DemoStart { kNone, kStarted, kDiverged };
+  // The demonstration-start curriculum at the end of a reset (tasks/demo_start.h): when it is on
+  // (keys.prob > 0 and randomize) one draw decides whether a Demo on `kinematics` runs, as
+  // RunDemonstration. Nothing is drawn when it is off, so the reference's reset keeps its stream.
+  template <class Demo, class Stop, class Ended>
+  DemoStart MaybeStartAlongDemo(const DemoStartKeys& keys, const JacoKinematics& kinematics,
+                                Stop&& stop, Ended&& ended) {
+    if (!(keys.prob > 0.0 && this->randomize_)) return DemoStart::kNone;
+    const std::optional<int> steps = DrawDemoStartSteps(this->rng_, keys);
+    if (!steps) return DemoStart::kNone;
+    Demo demo(kinematics);
+    return RunDemonstration(demo, *steps, stop, ended) ? DemoStart::kStarted : DemoStart::kDiverged;
   }
 
   bool with_rot_ = true;

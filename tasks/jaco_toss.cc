@@ -12,7 +12,6 @@
 #include <cmath>
 
 #include "env/config.h"
-#include "tasks/demo_start.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_hit.h"
 #include "tasks/jaco_scripted_toss.h"
@@ -27,29 +26,22 @@ namespace {
 constexpr int kVersion = 2;
 
 template <class Config>
-DemoStartKeys DemoStartKeysOf(const Config& c) {
-  return {c.demo_start_prob, c.demo_start_min_steps, c.demo_start_max_steps};
-}
-template <class Config>
 Config Resolve(const TaskOptions& options, const std::string& task) {
   Config c = ConfigFrom<Config>(options);
-  CheckDemoStartKeys(task, DemoStartKeysOf(c));
+  CheckDemoStartKeys(task, c.demo_start_keys());
   return c;
 }
 
-class JacoToss final : public JacoTask<env::Env> {
+class JacoToss final : public ConfiguredTask<JacoTask<env::Env>, JacoTossConfig> {
  public:
   explicit JacoToss(const TaskOptions& options)
-      : JacoTask(JacoTossSpec(options), JacoScene(JacoXml::kToss), false, options.randomize),
-        config_(Resolve<JacoTossConfig>(options, "jaco-toss")),
+      : ConfiguredTask(Resolve<JacoTossConfig>(options, "jaco-toss"), JacoTossSpec(options),
+                       JacoScene(JacoXml::kToss), false, options.randomize),
         kinematics_(world_.sim().robot()) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
     return {"ctrl", "guide", "pick", "release", "up", "pos_stable", "success_bonus"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
 
  private:
@@ -64,25 +56,12 @@ class JacoToss final : public JacoTask<env::Env> {
     for (int i = 9; i < 12; ++i) v[i] += Uniform(-config_.init_randomness, config_.init_randomness);
     world_.SetState(q, v);
     toss_.Reset(q.segment<3>(9) + Eigen::Vector3d(0, 0, kBallRadius), world_.HandPos());
-    return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;
-  }
-
-  // The curriculum start: draws only when it is on, so the reference's reset keeps its stream.
-  // The toss bookkeeping runs along (its terms unpaid), so that a start in flight knows the
-  // release and the apex; a demonstration that ends or fails stops there, and the episode ends
-  // at its first step.
-  bool MaybeStartAlongDemo() {
-    const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
-    if (!steps) return true;
-    ScriptedToss demo(kinematics_);
-    Eigen::VectorXd obs = Observe(false);
-    demo.Reset(obs);
-    for (int s = 0; s < *steps; ++s) {
-      if (!world_.Simulate(demo.Act(obs))) return false;
-      obs = Observe(false);
-      if (Evaluate().done) break;
-    }
-    return true;
+    // The toss bookkeeping runs along (its terms unpaid), so that a start in flight knows the
+    // release and the apex; a demonstration that ends or fails stops there, and the episode
+    // ends at its first step.
+    return MaybeStartAlongDemo<ScriptedToss>(
+               config_.demo_start_keys(), kinematics_, [] { return false; },
+               [this] { return Evaluate().done; }) != DemoStart::kDiverged;
   }
 
   struct TossStep {
@@ -128,24 +107,20 @@ class JacoToss final : public JacoTask<env::Env> {
     out->terminated = s.done;
   }
 
-  JacoTossConfig config_;
   JacoKinematics kinematics_;  // the scripted toss's, for demonstration starts
   TossPhase toss_;
 };
 
-class JacoHit final : public JacoTask<env::Env> {
+class JacoHit final : public ConfiguredTask<JacoTask<env::Env>, JacoHitConfig> {
  public:
   explicit JacoHit(const TaskOptions& options)
-      : JacoTask(JacoHitSpec(options), JacoScene(JacoXml::kHit), false, options.randomize),
-        config_(Resolve<JacoHitConfig>(options, "jaco-hit")),
+      : ConfiguredTask(Resolve<JacoHitConfig>(options, "jaco-hit"), JacoHitSpec(options),
+                       JacoScene(JacoXml::kHit), false, options.randomize),
         kinematics_(world_.sim().robot()) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
     return {"ctrl", "hit", "x_vel", "target", "return", "success_bonus"};
-  }
-  std::vector<env::ConfigField> DescribeConfig() const override {
-    return env::DescribeConfig(config_);
   }
   Eigen::Vector3d target() const { return world_.sim().BodyPose(world_.target()).p; }
 
@@ -161,24 +136,16 @@ class JacoHit final : public JacoTask<env::Env> {
     hit_box_ = hit_target_ = false;
     min_dist_target_ = 5.0;
     if (!PreSteps(config_.random_steps)) return false;
-    return config_.demo_start_prob > 0.0 && randomize_ ? MaybeStartAlongDemo() : true;
-  }
-
-  // The curriculum start, as jaco-toss's: the hit bookkeeping runs along (its terms unpaid), and
-  // a demonstration that ends (the ball at the target, or down) stops there.
-  bool MaybeStartAlongDemo() {
-    const std::optional<int> steps = DrawDemoStartSteps(rng_, DemoStartKeysOf(config_));
-    if (!steps) return true;
-    ScriptedHit demo(kinematics_);
-    Eigen::VectorXd obs = Observe(false);
-    demo.Reset(obs);
-    for (int s = 0; s < *steps; ++s) {
-      const double x_before = world_.ObjectPos().x();
-      if (!world_.Simulate(demo.Act(obs))) return false;
-      obs = Observe(false);
-      if (Evaluate(x_before).done) break;
-    }
-    return true;
+    // As jaco-toss's: the hit bookkeeping runs along (its terms unpaid), and a demonstration
+    // that ends (the ball at the target, or down) stops there.
+    double x_before = 0.0;  // the ball's x before each demonstration step
+    return MaybeStartAlongDemo<ScriptedHit>(
+               config_.demo_start_keys(), kinematics_,
+               [&] {
+                 x_before = world_.ObjectPos().x();
+                 return false;
+               },
+               [&] { return Evaluate(x_before).done; }) != DemoStart::kDiverged;
   }
 
   struct HitStep {
@@ -235,7 +202,6 @@ class JacoHit final : public JacoTask<env::Env> {
     out->terminated = s.done;
   }
 
-  JacoHitConfig config_;
   JacoKinematics kinematics_;  // the scripted hit's, for demonstration starts
   bool hit_box_ = false, hit_target_ = false;
   double min_dist_target_ = 5.0;
