@@ -8,15 +8,15 @@
 
 namespace sb::tasks {
 
-struct WalkerBalanceConfig : WalkerConfigBase {
+struct WalkerBalanceConfig : WalkerPrimitiveConfig {
   double height_reward = 0.5;  // weight of -|1.1 - delta_h| (per m)
-  int random_steps = 10;       // random-action steps at reset
 
   WalkerBalanceConfig() {
     x_vel_reward = 1.0;  // here the weight of -|v|
     foot_reward = 0.0;
     apply_force = 400.0;
     prob_apply_force = 0.1;
+    random_steps = 10;
   }
 
   template <class V>
@@ -24,9 +24,7 @@ struct WalkerBalanceConfig : WalkerConfigBase {
     VisitRunning(v, "weight of -|v|, per m/s");
     v("height_reward", height_reward, "weight of -|1.1 - delta_h|, per m");
     VisitCtrl(v);
-    VisitPushes(v, "probability of a push per step");
-    v("random_steps", random_steps, "random-action steps at reset");
-    VisitReset(v);
+    VisitPushesAndReset(v, "probability of a push per step");
   }
 };
 

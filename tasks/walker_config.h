@@ -1,8 +1,9 @@
 #pragma once
 // The fields that every Walker task's Config has (tasks.md 4): the weights of the upright-running
-// reward, the random pushes and the reset. A task's Config derives from WalkerConfigBase, sets
-// its own defaults where the reference's differ from these, and visits these fields where its
-// Visit list has them, through the helpers below (one description each).
+// reward, the random pushes and the reset; and the groups that some share (the primitives'
+// pre-steps, the curb tasks' fields). A task's Config derives from WalkerConfigBase (or a group
+// built on it), sets its own defaults where the reference's differ from these, and visits these
+// fields where its Visit list has them, through the helpers below (one description each).
 
 namespace sb::tasks {
 
@@ -44,10 +45,24 @@ struct WalkerConfigBase {
   }
 };
 
-// What Walker2dHurdle and Walker2dObstacleCourse (tasks.md 4.7, 4.8) share: the fields their
-// ObstacleLineTask reads (tasks/walker_obstacle_line.h) and the curb, with the defaults of both
-// references. Each task's Visit lists them where its reference's list has them.
-struct WalkerObstacleLineConfig : WalkerConfigBase {
+// The primitive tasks' (forward, backward, balance, jump, crawl): random-action pre-steps at
+// reset, listed between the pushes and the reset fields.
+struct WalkerPrimitiveConfig : WalkerConfigBase {
+  int random_steps = 5;  // random-action steps at reset
+
+  template <class V>
+  void VisitPushesAndReset(V& v,
+                           const char* push_what = "probability of a random wrench per step") {
+    VisitPushes(v, push_what);
+    v("random_steps", random_steps, "random-action steps at reset");
+    VisitReset(v);
+  }
+};
+
+// What the curb tasks share (walker-jump, and walker-hurdle and walker-obstacle-course through
+// WalkerObstacleLineConfig): the leap's reward terms, the speed clips, the curb and its pass
+// rule, with the references' defaults.
+struct WalkerCurbFields {
   double height_reward = 2.0;            // weight of -|1.1 - delta_h| (per m)
   double jump_reward = 100.0;            // per m/s of vertical torso speed at a torso crossing
   double pass_reward = 200.0;            // per obstacle passed; k/3 of it per curb foot crossing
@@ -56,9 +71,30 @@ struct WalkerObstacleLineConfig : WalkerConfigBase {
   double y_vel_limit = 2.0;              // m/s, clip of the vertical torso speed
   double curb_height = 0.2;              // m, curb half height
   double success_dist_after_curb = 1.5;  // m past a curb's back face to pass it
-  double min_interval_speed = 2.0;       // m/s mean speed between passes; slower ends (0 disables)
   bool done_when_collide = true;         // an obstacle contact terminates
-  int max_success = 5;                   // passes that end the episode
+
+  // height_reward, jump_reward, pass_reward.
+  template <class V>
+  void VisitLeapRewards(V& v, const char* pass_what,
+                        const char* height_what = "weight of -|1.1 - delta_h|, per m") {
+    v("height_reward", height_reward, height_what);
+    v("jump_reward", jump_reward, "per m/s of vertical torso speed at each torso crossing");
+    v("pass_reward", pass_reward, pass_what);
+  }
+  // x_vel_limit, y_vel_limit.
+  template <class V>
+  void VisitSpeedClips(V& v) {
+    v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
+    v("y_vel_limit", y_vel_limit, "m/s, clip of the vertical torso speed");
+  }
+};
+
+// What Walker2dHurdle and Walker2dObstacleCourse (tasks.md 4.7, 4.8) share: the fields their
+// ObstacleLineTask reads (tasks/walker_obstacle_line.h), with the defaults of both references.
+// Each task's Visit lists them where its reference's list has them.
+struct WalkerObstacleLineConfig : WalkerConfigBase, WalkerCurbFields {
+  double min_interval_speed = 2.0;  // m/s mean speed between passes; slower ends (0 disables)
+  int max_success = 5;              // passes that end the episode
 
   WalkerObstacleLineConfig() {
     apply_force = 0.0;  // never applied (p = 0)

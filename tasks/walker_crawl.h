@@ -8,13 +8,12 @@
 
 namespace sb::tasks {
 
-struct WalkerCrawlConfig : WalkerConfigBase {
+struct WalkerCrawlConfig : WalkerPrimitiveConfig {
   double collision_penalty = 10.0;  // on a ceiling contact
   double x_vel_limit = 3.0;         // m/s, peak of vclip
   double ceil_height = 1.0;         // m, ceiling centre height (underside 0.9 m)
   double ceil_start = 2.0;          // m, x where the ceiling begins (it is 12 m long)
   bool done_when_collide = true;    // a ceiling contact terminates
-  int random_steps = 5;             // random-action steps at reset
 
   WalkerCrawlConfig() {
     apply_force = 300.0;
@@ -30,9 +29,7 @@ struct WalkerCrawlConfig : WalkerConfigBase {
     v("ceil_height", ceil_height, "m, ceiling centre height");
     v("ceil_start", ceil_start, "m, x where the ceiling begins");
     v("done_when_collide", done_when_collide, "a ceiling contact terminates");
-    VisitPushes(v);
-    v("random_steps", random_steps, "random-action steps at reset");
-    VisitReset(v);
+    VisitPushesAndReset(v);
   }
 };
 

@@ -8,10 +8,9 @@
 
 namespace sb::tasks {
 
-struct WalkerForwardConfig : WalkerConfigBase {
+struct WalkerForwardConfig : WalkerPrimitiveConfig {
   double height_reward = 1.0;  // weight of -|1.1 - delta_h| (per m)
   double x_vel_limit = 3.0;    // m/s, peak of vclip
-  int random_steps = 5;        // random-action steps at reset
 
   WalkerForwardConfig() { x_vel_reward = 1.0; }
 
@@ -21,9 +20,7 @@ struct WalkerForwardConfig : WalkerConfigBase {
     v("height_reward", height_reward, "weight of -|1.1 - delta_h|, per m");
     VisitCtrl(v);
     v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
-    VisitPushes(v);
-    v("random_steps", random_steps, "random-action steps at reset");
-    VisitReset(v);
+    VisitPushesAndReset(v);
   }
 };
 using WalkerBackwardConfig = WalkerForwardConfig;

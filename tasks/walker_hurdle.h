@@ -20,13 +20,10 @@ struct WalkerHurdleConfig : WalkerObstacleLineConfig {
   template <class V>
   void Visit(V& v) {
     VisitRunning(v);
-    v("height_reward", height_reward, "weight of -|1.1 - delta_h|, per m");
-    v("jump_reward", jump_reward, "per m/s of vertical torso speed at each torso crossing");
-    v("pass_reward", pass_reward, "per curb passed; k/3 of it per foot crossing");
+    VisitLeapRewards(v, "per curb passed; k/3 of it per foot crossing");
     v("collision_penalty", collision_penalty, "on a curb contact");
     VisitCtrl(v);
-    v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
-    v("y_vel_limit", y_vel_limit, "m/s, clip of the vertical torso speed");
+    VisitSpeedClips(v);
     v("first_curb_x", first_curb_x, "m, nominal centre of curb 1");
     v("curb_spacing", curb_spacing, "m between nominal curb centres");
     v("curb_randomness", curb_randomness, "m, U(+-) on each curb centre");

@@ -25,13 +25,11 @@ struct WalkerObstacleCourseConfig : WalkerObstacleLineConfig {
   template <class V>
   void Visit(V& v) {
     VisitRunning(v);
-    v("height_reward", height_reward, "weight of -|1.1 - delta_h| near ceilings, per m");
-    v("jump_reward", jump_reward, "per m/s of vertical torso speed at each torso crossing");
-    v("pass_reward", pass_reward, "per obstacle passed; k/3 of it per curb foot crossing");
+    VisitLeapRewards(v, "per obstacle passed; k/3 of it per curb foot crossing",
+                     "weight of -|1.1 - delta_h| near ceilings, per m");
     v("collision_penalty", collision_penalty, "on a curb or ceiling contact");
     VisitCtrl(v);
-    v("x_vel_limit", x_vel_limit, "m/s, peak of vclip");
-    v("y_vel_limit", y_vel_limit, "m/s, clip of the vertical torso speed");
+    VisitSpeedClips(v);
     v("first_slot_x", first_slot_x, "m, nominal centre of slot 1");
     v("slot_spacing", slot_spacing, "m between nominal slot centres");
     v("obs_randomness", obs_randomness, "m, U(+-) on each slot centre");
