@@ -52,25 +52,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TrainArgs {
-  std::string task;
+struct TrainArgs : RunArgs {
   std::string method = "tp-dense";
-  std::string skills_dir;  // empty = robots/<robot>/skills
-  int64_t steps = 0;       // 0 = the config's max_iters
-  int workers = 4;
-  uint64_t seed = 123;
-  std::string run_dir;
-  bool resume = false;
+  std::string skills_dir;       // empty = robots/<robot>/skills
   int64_t buffer_capacity = 0;  // 0 = the config's (1e6)
   bool no_buffers_in_checkpoint = false;
-  std::vector<std::string> sets;
-  int checkpoint_every = 0;
-  int max_iterations = -1;
-  bool quiet = false;
-  bool json = false;
-  VideoArgs video;
   // the flags given on the command line that only the transition methods use (by name)
   std::vector<std::string> hrl_only_flags;
+
+  TrainArgs() { workers = 4; }
 };
 
 // ppo | trpo: `skillbridge train-skill ... --reward dense`, with this command's flags.
@@ -80,21 +70,12 @@ void RunFlatBaseline(const TrainArgs& args) {
                      " (a flat baseline trains one policy on the task: no skills, no replay " +
                      "buffers)");
   TrainSkillArgs flat;
-  flat.task = args.task;
+  static_cast<RunArgs&>(flat) = args;  // the run's task, budget, directory and output
   flat.algo = args.method;
   flat.reward = "dense";
-  flat.steps = args.steps;
-  flat.workers = args.workers;
-  flat.seed = args.seed;
-  flat.run_dir = args.run_dir;
-  flat.resume = args.resume;
+  flat.sets.clear();
   if (args.method == "ppo") flat.sets.push_back("ppo.learning_rate=3e-4");
   flat.sets.insert(flat.sets.end(), args.sets.begin(), args.sets.end());
-  flat.checkpoint_every = args.checkpoint_every;
-  flat.max_iterations = args.max_iterations;
-  flat.quiet = args.quiet;
-  flat.json = args.json;
-  flat.video = args.video;
   RunTrainSkill(flat);
 }
 
@@ -341,13 +322,8 @@ void AddTrainCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--skills", args->skills_dir,
                   "Skills directory with the primitives (default robots/<robot>/skills)");
-  cmd->add_option("--steps", args->steps, "Total env-step budget (0: the config's max_iters)")
-      ->capture_default_str();
-  cmd->add_option("--workers", args->workers, "W rollout threads (per rank under mpirun)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "Run seed")->capture_default_str();
-  cmd->add_option("--run", args->run_dir, "Run directory (created)")->required();
+  AddRunOptions(cmd, args.get(), "Total env-step budget (0: the config's max_iters)",
+                "W rollout threads (per rank under mpirun)");
   cmd->add_flag("--resume", args->resume, "Continue from DIR/latest.sbck");
   cmd->add_option("--buffer-capacity", args->buffer_capacity,
                   "Rows per success/failure FIFO per primitive (default 1000000)");
@@ -355,12 +331,7 @@ void AddTrainCommand(CLI::App& app) {
                 "Leave the replay buffers out of checkpoints (smaller files; resume restarts "
                 "them empty)");
   cmd->add_option("--set", args->sets, "Override key=value[,key=value] (hrl/hrl_config.h keys)");
-  cmd->add_option("--checkpoint-every", args->checkpoint_every,
-                  "Iterations between checkpoints (0: the config's save_every, 25)");
-  cmd->add_option("--max-iterations", args->max_iterations,
-                  "Run at most this many iterations in this call (-1: no limit)")
-      ->capture_default_str();
-  cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
+  AddIterationOptions(cmd, args.get(), 25);
   cmd->add_flag("--json", args->json, "One JSON summary on stdout at the end");
   AddVideoOptions(cmd, &args->video, "deterministic");
   cmd->callback([args, cmd] {

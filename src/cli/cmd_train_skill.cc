@@ -324,15 +324,10 @@ void AddTrainSkillCommand(CLI::App& app) {
       "Train a primitive skill (or a flat baseline) with TRPO or PPO into a run dir");
   cmd->add_option("--task", args->task, "Task name (see `skillbridge tasks`)")->required();
   cmd->add_option("--algo", args->algo, "trpo | ppo")->capture_default_str();
-  cmd->add_option("--steps", args->steps,
-                  "Total env steps; sets max_iters = ceil(N / (W x steps_per_worker)) "
-                  "(0: the config's max_iters)")
-      ->capture_default_str();
-  cmd->add_option("--workers", args->workers, "W rollout threads")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "Run seed")->capture_default_str();
-  cmd->add_option("--run", args->run_dir, "Run directory (created)")->required();
+  AddRunOptions(cmd, args.get(),
+                "Total env steps; sets max_iters = ceil(N / (W x steps_per_worker)) "
+                "(0: the config's max_iters)",
+                "W rollout threads");
   cmd->add_option("--config", args->config_file,
                   "TOML file of trainer keys (trainer_config.h) and task.<key> task overrides");
   cmd->add_flag("--resume", args->resume,
@@ -345,13 +340,7 @@ void AddTrainSkillCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--set", args->sets, "Override key=value[,key=value] (trainer or task.<key>)");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout at the end");
-  cmd->add_option("--checkpoint-every", args->checkpoint_every,
-                  "Iterations between checkpoints (0: the config's save_every, 100)")
-      ->capture_default_str();
-  cmd->add_option("--max-iterations", args->max_iterations,
-                  "Run at most this many iterations in this call (-1: no limit)")
-      ->capture_default_str();
-  cmd->add_flag("--quiet", args->quiet, "No progress lines on stderr");
+  AddIterationOptions(cmd, args.get(), 100);
   AddVideoOptions(cmd, &args->video, "mean actions");
   cmd->callback([args] { RunTrainSkill(*args); });
 }
