@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "common/error.h"
 #include "tasks/jaco_catch.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_catch.h"
@@ -15,10 +14,6 @@ namespace {
 
 using testing::Options;
 using testing::Sim;
-
-double HandBoxDistance(const Eigen::VectorXd& obs) {
-  return (obs.segment<3>(9) - obs.segment<3>(46)).norm();
-}
 
 TEST_CASE("scripted catch: catches and holds the thrown box out of the reset distribution") {
   // 78 of 100 with the training's randomisation (bc --demo scripted-catch); the reference's
@@ -58,8 +53,8 @@ TEST_CASE("jaco-catch demo starts: late starts begin with the box in the hand, t
   for (int seed = 1; seed <= 10; ++seed) {
     const Eigen::VectorXd start = demo->Reset(seed);
     // the reference's start has the box 2 m away, just thrown
-    CHECK(HandBoxDistance(reference->Reset(seed)) > 1.0);
-    if (!(HandBoxDistance(start) < 0.06 && start[11] > 0.05)) continue;
+    CHECK(testing::HandObjectDistance(reference->Reset(seed)) > 1.0);
+    if (!(testing::HandObjectDistance(start) < 0.06 && start[11] > 0.05)) continue;
     ++in_hand;
     // held from the first step on, success comes only at the 50th held step of this episode
     int steps = 0;
@@ -76,10 +71,7 @@ TEST_CASE("jaco-catch demo starts: late starts begin with the box in the hand, t
 }
 
 TEST_CASE("jaco-catch demo starts: values outside their range are refused by name") {
-  CHECK_THROWS_WITH_AS(MakeJacoCatch(Options("demo_start_prob=-0.1")),
-                       doctest::Contains("demo_start_prob"), InputError);
-  CHECK_THROWS_WITH_AS(MakeJacoCatch(Options("demo_start_min_steps=50,demo_start_max_steps=40")),
-                       doctest::Contains("demo_start_min_steps"), InputError);
+  testing::CheckDemoStartKeysRefused("jaco-catch");
 }
 
 }  // namespace

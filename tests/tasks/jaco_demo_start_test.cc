@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "common/error.h"
 #include "tasks/jaco_pick.h"
 #include "tests/tasks/task_test_util.h"
 
@@ -60,12 +59,7 @@ TEST_CASE("jaco-pick demo starts: a start in the hand is a fresh episode, not a 
 }
 
 TEST_CASE("jaco-pick demo starts: values outside their range are refused by name") {
-  CHECK_THROWS_WITH_AS(MakeJacoPick(Options("demo_start_prob=1.5")),
-                       doctest::Contains("demo_start_prob"), InputError);
-  CHECK_THROWS_WITH_AS(MakeJacoPick(Options("demo_start_max_steps=-1")),
-                       doctest::Contains("demo_start_max_steps"), InputError);
-  CHECK_THROWS_WITH_AS(MakeJacoPick(Options("demo_start_min_steps=50,demo_start_max_steps=40")),
-                       doctest::Contains("demo_start_min_steps"), InputError);
+  testing::CheckDemoStartKeysRefused("jaco-pick");
 }
 
 TEST_CASE("jaco-pick demo starts: a raised minimum starts every episode later along the pick") {

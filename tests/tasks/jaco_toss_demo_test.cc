@@ -2,7 +2,6 @@
 // (demo_start_*): starts part-way along a scripted toss, drawn after the reference's reset.
 #include <doctest/doctest.h>
 
-#include "common/error.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_toss.h"
 #include "tasks/jaco_toss.h"
@@ -14,10 +13,6 @@ namespace {
 using testing::Options;
 using testing::Sim;
 
-double HandBallDistance(const Eigen::VectorXd& obs) {
-  return (obs.segment<3>(9) - obs.segment<3>(36)).norm();
-}
-
 TEST_CASE("scripted toss: picks the ball and tosses some to the apex and back over the start") {
   // measured 4 of seeds 1-10 (docs/tasks_jaco.md: the 100-episode rate); every episode picks
   // the ball (the pick term), and a success is the reference's whole rule
@@ -26,20 +21,12 @@ TEST_CASE("scripted toss: picks the ball and tosses some to the apex and back ov
   int picked = 0, tossed = 0;
   for (int seed = 1; seed <= 10; ++seed) {
     ScriptedToss toss(kin);
-    Eigen::VectorXd obs = env->Reset(seed);
-    toss.Reset(obs);
-    CHECK(HandBallDistance(obs) > 0.15);
+    const Eigen::VectorXd obs = env->Reset(seed);
+    CHECK(testing::HandObjectDistance(obs) > 0.15);
     double pick = 0.0;
-    for (int t = 0; t < env->spec().max_episode_steps; ++t) {
-      const env::StepResult r = env->Step(toss.Act(obs));
-      obs = r.obs;
-      for (const auto& [name, value] : r.info.reward_terms)
-        if (name == "pick") pick += value;
-      if (r.terminated || r.truncated) {
-        tossed += r.info.success;
-        break;
-      }
-    }
+    tossed += testing::RunScripted(*env, toss, obs, [&](const env::StepResult& r) {
+                pick += testing::Term(r, "pick");
+              }).info.success;
     picked += pick > 0.0;
   }
   CHECK(picked >= 9);
@@ -58,17 +45,14 @@ TEST_CASE("jaco-toss demo starts: reproducible by seed, and they start at the ba
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     const Eigen::VectorXd start = a->Reset(seed);
     CHECK((start.array() == b->Reset(seed).array()).all());
-    CHECK(HandBallDistance(reference->Reset(seed)) > 0.15);
-    at_ball += HandBallDistance(start) < 0.10;
+    CHECK(testing::HandObjectDistance(reference->Reset(seed)) > 0.15);
+    at_ball += testing::HandObjectDistance(start) < 0.10;
   }
   CHECK(at_ball >= 4);
 }
 
 TEST_CASE("jaco-toss demo starts: values outside their range are refused by name") {
-  CHECK_THROWS_WITH_AS(MakeJacoToss(Options("demo_start_prob=-1")),
-                       doctest::Contains("demo_start_prob"), InputError);
-  CHECK_THROWS_WITH_AS(MakeJacoToss(Options("demo_start_min_steps=-1")),
-                       doctest::Contains("demo_start_min_steps"), InputError);
+  testing::CheckDemoStartKeysRefused("jaco-toss");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <doctest/doctest.h>
 #include <Eigen/Core>
 
+#include "common/error.h"
 #include "common/rng.h"
 #include "env/env.h"
 #include "tasks/registry.h"
@@ -99,6 +100,38 @@ inline void CheckDemoStartsOffKeepReference(const std::string& task) {
       CHECK((reference->Step(act).obs.array() == explicit_off->Step(act).obs.array()).all());
     }
   }
+}
+
+// The hand-object distance of a Jaco observation (tasks.md 6): the object's position is
+// obs[9..11], the hand's the last three numbers (49-d with rotations, 39-d without).
+inline double HandObjectDistance(const Eigen::VectorXd& obs) {
+  return (obs.segment<3>(9) - obs.tail<3>()).norm();
+}
+
+// One episode of the scripted controller `demo` (Reset(obs), Act(obs)) from `obs`, `e`'s reset
+// observation, to its end or the task's limit; `on_step(r)` sees every step. The last step.
+template <class Demo, class OnStep>
+env::StepResult RunScripted(env::Env& e, Demo& demo, Eigen::VectorXd obs, OnStep&& on_step) {
+  demo.Reset(obs);
+  env::StepResult r;
+  for (int t = 0; t < e.spec().max_episode_steps; ++t) {
+    r = e.Step(demo.Act(obs));
+    obs = r.obs;
+    on_step(r);
+    if (r.terminated || r.truncated) break;
+  }
+  return r;
+}
+
+// The demonstration-start keys out of their range are refused by name, with InputError.
+inline void CheckDemoStartKeysRefused(const std::string& task) {
+  for (const char* bad : {"demo_start_prob=1.5", "demo_start_prob=-0.1"})
+    CHECK_THROWS_WITH_AS(MakeTask(task, Options(bad)), doctest::Contains("demo_start_prob"),
+                         InputError);
+  for (const char* bad : {"demo_start_max_steps=-1", "demo_start_min_steps=-1",
+                          "demo_start_min_steps=50,demo_start_max_steps=40"})
+    CHECK_THROWS_WITH_AS(MakeTask(task, Options(bad)), doctest::Contains("demo_start_m"),
+                         InputError);
 }
 
 inline double Term(const env::StepResult& r, const std::string& name) {
