@@ -53,12 +53,11 @@ JacoCatchConfig ResolveCatch(const TaskOptions& options) {
   return c;
 }
 
-class JacoCatch final : public ConfiguredTask<JacoTask<env::Env>, JacoCatchConfig> {
+class JacoCatch final : public JacoDemoTask<JacoCatchConfig> {
  public:
   explicit JacoCatch(const TaskOptions& options)
-      : ConfiguredTask(ResolveCatch(options), JacoCatchSpec(options), JacoScene(JacoXml::kPick),
-                       true, options.randomize),
-        kinematics_(world_.sim().robot()) {
+      : JacoDemoTask(ResolveCatch(options), JacoCatchSpec(options), JacoScene(JacoXml::kPick), true,
+                     options.randomize) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override { return {"ctrl", "catch", "hold"}; }
@@ -78,7 +77,6 @@ class JacoCatch final : public ConfiguredTask<JacoTask<env::Env>, JacoCatchConfi
     if (!world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy)) return false;
     // a box the scripted catch drops is left on the ground: that episode ends at its first step
     return MaybeStartAlongDemo<ScriptedCatch>(
-               config_.demo_start_keys(), kinematics_,
                [this] { return !(world_.ObjectPos().z() > kOnGroundHeight); },
                [] { return false; }) != DemoStart::kDiverged;
   }
@@ -93,7 +91,6 @@ class JacoCatch final : public ConfiguredTask<JacoTask<env::Env>, JacoCatchConfi
                   {"catch", s.catch_term},
                   {"hold", s.hold_term}};
   }
-  JacoKinematics kinematics_;  // the scripted catch's, for demonstration starts
   int hold_ = 0;
 };
 

@@ -42,23 +42,17 @@ JacoPickConfig ResolvePick(const TaskOptions& options) {
 }
 
 // A Pick or KeepPick config's pick, hold, guide and success terms (box_time_limit: the pick's).
-template <class Config>
-PickRewardConfig PickRewardsOf(const Config& c) {
+PickRewardConfig PickRewardsOf(const JacoPickRewards& c) {
   PickRewardConfig r;
-  r.pick_reward = c.pick_reward;
-  r.hold_reward = c.hold_reward;
-  r.guide_reward = c.guide_reward;
-  r.success_reward = c.success_reward;
-  r.hold_duration = c.hold_duration;
+  static_cast<JacoPickRewards&>(r) = c;
   return r;
 }
 
-class JacoPick final : public ConfiguredTask<JacoTask<env::Env>, JacoPickConfig> {
+class JacoPick final : public JacoDemoTask<JacoPickConfig> {
  public:
   explicit JacoPick(const TaskOptions& options)
-      : ConfiguredTask(ResolvePick(options), JacoPickSpec(options), JacoScene(JacoXml::kPick),
-                       /*with_rot=*/true, options.randomize),
-        kinematics_(world_.sim().robot()) {
+      : JacoDemoTask(ResolvePick(options), JacoPickSpec(options), JacoScene(JacoXml::kPick),
+                     /*with_rot=*/true, options.randomize) {
     rewards_ = PickRewardsOf(config_);
     Reset(0);
   }
@@ -77,8 +71,7 @@ class JacoPick final : public ConfiguredTask<JacoTask<env::Env>, JacoPickConfig>
     if (!PreSteps(config_.random_steps)) return false;
     // a start along the scripted pick begins its counters afresh
     const auto never = [] { return false; };
-    const DemoStart start =
-        MaybeStartAlongDemo<ScriptedPick>(config_.demo_start_keys(), kinematics_, never, never);
+    const DemoStart start = MaybeStartAlongDemo<ScriptedPick>(never, never);
     if (start == DemoStart::kStarted) tracker_.RestartCounters(world_);
     return start != DemoStart::kDiverged;
   }
@@ -95,7 +88,6 @@ class JacoPick final : public ConfiguredTask<JacoTask<env::Env>, JacoPickConfig>
     out->terminated = s.success || s.dropped;
   }
 
-  JacoKinematics kinematics_;
   PickRewardConfig rewards_;
   PickTracker tracker_;
 };

@@ -3,16 +3,14 @@
 // the table and the per-step pick / hold / guide / success terms.
 #include <Eigen/Core>
 
+#include "tasks/jaco_config.h"
 #include "tasks/jaco_world.h"
 
 namespace sb::tasks {
 
-struct PickRewardConfig {
-  double pick_reward = 100.0;    // per m of new box height (up to pick_height_cap)
-  double hold_reward = 2.0;      // weight of (1 - |target - box|) while held
-  double guide_reward = 2.0;     // per m the hand approaches the box before the pick
-  double success_reward = 1.0;   // times (box_time_limit - t) at success
-  int hold_duration = 50;        // held steps for success
+// The task config's terms (success_reward: times (box_time_limit - t) at success), and the rest of
+// the pick's rule.
+struct PickRewardConfig : JacoPickRewards {
   int box_time_limit = 200;      // env steps; the success bonus counts down from it
   double pick_height_cap = 0.3;  // m
   double hold_height = 0.3;      // m, z of the hold target above the start

@@ -13,34 +13,25 @@ namespace sb::tasks {
 using physics::Quat;
 using physics::Vec3;
 
-namespace {
-
-constexpr double kEnvDt = 0.008;  // s: frame_skip 4 x 2 ms
-constexpr double kGravity = 9.81;
-
-}  // namespace
-
 ScriptedCatch::ScriptedCatch(const JacoKinematics& kinematics, const ScriptedCatchConfig& config)
-    : kin_(&kinematics), config_(config), q_ik_(Eigen::VectorXd::Zero(9)) {}
+    : ScriptedJacoController("ScriptedCatch", kinematics, config) {}
 
 void ScriptedCatch::Reset(const Eigen::VectorXd& obs) {
-  SB_CHECK(obs.size() == 49, "ScriptedCatch needs the 49-d observation, got " << obs.size());
-  q_ik_ = obs.head(9);
-  hand0_ = kin_->HandPoint(q_ik_);
-  R0_ = kin_->HandRotation(q_ik_);
+  CheckObservation(obs);
+  StartAt(obs);
   steps_ = 0;
   closing_ = false;
   // free flight: z(t) = z0 + vz t - g t^2 / 2 falls through the intercept height at the later
   // root (the box may still be rising); a box already below it is met where it is
   const Vec3 box = obs.segment<3>(9), v = obs.segment<3>(25);
-  const double a = -0.5 * kGravity, b = v.z(), c = box.z() - config_.intercept_height;
+  const double a = -0.5 * kScriptedGravity, b = v.z(), c = box.z() - config_.intercept_height;
   const double disc = b * b - 4 * a * c;
   const double t = disc > 0 ? std::max(0.0, (-b - std::sqrt(disc)) / (2 * a)) : 0.0;
-  intercept_step_ = t / kEnvDt;
+  intercept_step_ = t / kScriptedDt;
   const Vec3 meet = box + v * t + Vec3(0, 0, a * t * t);
   // the hand's +z (palm to wrist) along the box's velocity there: the fingers point back up the
   // flight path, and the hand's closing axis x stays horizontal
-  const Vec3 z = (v + Vec3(0, 0, -kGravity * t)).normalized();
+  const Vec3 z = (v + Vec3(0, 0, -kScriptedGravity * t)).normalized();
   const Vec3 x = Vec3::UnitZ().cross(z).normalized();
   Eigen::Matrix3d axes;
   axes << x, z.cross(x), z;
@@ -49,7 +40,7 @@ void ScriptedCatch::Reset(const Eigen::VectorXd& obs) {
 }
 
 Eigen::VectorXd ScriptedCatch::Act(const Eigen::VectorXd& obs) {
-  SB_CHECK(obs.size() == 49, "ScriptedCatch needs the 49-d observation, got " << obs.size());
+  CheckObservation(obs);
   const Eigen::VectorXd q = obs.head(9), qd = obs.segment(16, 9);
   ++steps_;
   const double s = std::min(1.0, steps_ / double(config_.travel_steps));

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted.h"
 
 namespace sb::tasks {
 
@@ -25,7 +26,7 @@ struct ScriptedCatchConfig {
   int close_after_steps = 2;       // env steps after the predicted intercept that close anyway
 };
 
-class ScriptedCatch {
+class ScriptedCatch : ScriptedJacoController<ScriptedCatchConfig, 49> {
  public:
   ScriptedCatch(const JacoKinematics& kinematics, const ScriptedCatchConfig& config = {});
 
@@ -38,16 +39,11 @@ class ScriptedCatch {
   double intercept_step() const { return intercept_step_; }
 
  private:
-  const JacoKinematics* kin_;
-  ScriptedCatchConfig config_;
   int steps_ = 0;
   bool closing_ = false;
   double intercept_step_ = 0.0;
-  physics::Vec3 hand0_ = physics::Vec3::Zero();   // hand point at Reset
   physics::Vec3 target_ = physics::Vec3::Zero();  // hand point at the intercept
-  physics::Quat R0_ = physics::Quat::Identity();  // hand rotation at Reset
   physics::Quat R_ = physics::Quat::Identity();   // hand rotation at the intercept
-  Eigen::VectorXd q_ik_;                          // last IK solution, the next one's seed
 };
 
 }  // namespace sb::tasks

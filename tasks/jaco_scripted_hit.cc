@@ -15,8 +15,6 @@ using physics::Vec3;
 
 namespace {
 
-constexpr double kEnvDt = 0.008;  // s: frame_skip 4 x 2 ms
-constexpr double kGravity = 9.81;
 constexpr double kPalmToBall = 0.07;  // m, hand point to the centre of a ball held palm up
 
 // The hand rotation whose palm faces `normal` (the hand's +z, palm to wrist, is -normal), with
@@ -34,7 +32,7 @@ Quat PalmFacing(const Vec3& normal, double roll = 0.0) {
 double LaunchSpeed(const Vec3& p, const Vec3& aim, double elevation) {
   const double h = (aim - p).head<2>().norm(), dz = aim.z() - p.z();
   const double c = std::cos(elevation), den = 2 * c * c * (h * std::tan(elevation) - dz);
-  return den > 0 ? std::sqrt(kGravity * h * h / den) : std::nan("");
+  return den > 0 ? std::sqrt(kScriptedGravity * h * h / den) : std::nan("");
 }
 
 // The arm joints a share s of the way from a to b (each the short way round), eased in and out
@@ -49,17 +47,17 @@ Eigen::VectorXd JointPath(const Eigen::VectorXd& a, const Eigen::VectorXd& b, do
 }  // namespace
 
 ScriptedHit::ScriptedHit(const JacoKinematics& kinematics, const ScriptedHitConfig& config)
-    : kin_(&kinematics), config_(config), q_ik_(Eigen::VectorXd::Zero(9)) {}
+    : ScriptedJacoController("ScriptedHit", kinematics, config) {}
 
 void ScriptedHit::Reset(const Eigen::VectorXd& obs) {
-  SB_CHECK(obs.size() == 39, "ScriptedHit needs the 39-d observation, got " << obs.size());
+  CheckObservation(obs);
   q_ik_ = q0_ = obs.head(9);
   phase_ = kCatch;
   steps_ = phase_steps_ = 0;
   closed_ = false;
   // free fall to the catch height (the later root; a ball already below is met where it is)
   const Vec3 ball = obs.segment<3>(9), v = obs.segment<3>(21);
-  const double a = -0.5 * kGravity, b = v.z(), c = ball.z() - config_.catch_height;
+  const double a = -0.5 * kScriptedGravity, b = v.z(), c = ball.z() - config_.catch_height;
   const double disc = b * b - 4 * a * c;
   const double t = disc > 0 ? std::max(0.0, (-b - std::sqrt(disc)) / (2 * a)) : 0.0;
   catch_ = ball + v * t + Vec3(0, 0, a * t * t - config_.palm_offset);
@@ -76,7 +74,7 @@ bool ScriptedHit::WillReach(const Vec3& ball, const Vec3& v) const {
   const Vec3 aim(config_.aim_x, config_.aim_y, config_.aim_z);
   if (v.y() < 1.0) return false;
   const double t = (aim.y() - ball.y()) / v.y();
-  return ball.z() + v.z() * t - 0.5 * kGravity * t * t >= aim.z() - config_.release_margin;
+  return ball.z() + v.z() * t - 0.5 * kScriptedGravity * t * t >= aim.z() - config_.release_margin;
 }
 
 void ScriptedHit::PlanThrow(const Vec3& offset, const Eigen::VectorXd& seed) {
@@ -117,7 +115,7 @@ void ScriptedHit::PlanThrow(const Vec3& offset, const Eigen::VectorXd& seed) {
 }
 
 Eigen::VectorXd ScriptedHit::Act(const Eigen::VectorXd& obs) {
-  SB_CHECK(obs.size() == 39, "ScriptedHit needs the 39-d observation, got " << obs.size());
+  CheckObservation(obs);
   const Eigen::VectorXd q = obs.head(9), qd = obs.segment(12, 9);
   const Vec3 ball = obs.segment<3>(9), ball_v = obs.segment<3>(21), hand = obs.segment<3>(36);
   ++steps_;
@@ -151,8 +149,8 @@ Eigen::VectorXd ScriptedHit::Act(const Eigen::VectorXd& obs) {
     }
     case kThrow:
     case kRelease:
-      throw_.Advance(kEnvDt, phase_ == kRelease);
-      ThrowJointTargets(*kin_, throw_, kEnvDt, &q_ik_, &q_des, &qd_des);
+      throw_.Advance(kScriptedDt, phase_ == kRelease);
+      ThrowJointTargets(*kin_, throw_, kScriptedDt, &q_ik_, &q_des, &qd_des);
       finger = -1.0;  // open: the palm pushes the ball, and it leaves between the fingers
       break;
   }

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted.h"
 #include "tasks/jaco_scripted_toss.h"
 
 namespace sb::tasks {
@@ -39,7 +40,7 @@ struct ScriptedHitConfig {
   double release_margin = 0.1;
 };
 
-class ScriptedHit {
+class ScriptedHit : ScriptedJacoController<ScriptedHitConfig, 39> {
  public:
   enum Phase { kCatch, kHold, kWindup, kThrow, kRelease };
   ScriptedHit(const JacoKinematics& kinematics, const ScriptedHitConfig& config = {});
@@ -52,8 +53,6 @@ class ScriptedHit {
   double launch_speed() const { return launch_speed_; }
 
  private:
-  const JacoKinematics* kin_;
-  ScriptedHitConfig config_;
   Phase phase_ = kCatch;
   int steps_ = 0, phase_steps_ = 0;
   bool closed_ = false;
@@ -66,8 +65,8 @@ class ScriptedHit {
   // Whether the ball's free flight from (ball, v) passes the aim's y high enough.
   bool WillReach(const physics::Vec3& ball, const physics::Vec3& v) const;
 
-  Eigen::VectorXd q_ik_, q0_, q_catch_;  // IK seed; joints at Reset and at the catch
-  Eigen::VectorXd q_held_, q_start_;     // joints at the wind-up's ends
+  Eigen::VectorXd q0_, q_catch_;      // joints at Reset and at the catch
+  Eigen::VectorXd q_held_, q_start_;  // joints at the wind-up's ends
 };
 
 }  // namespace sb::tasks

@@ -12,10 +12,10 @@ using physics::Quat;
 using physics::Vec3;
 
 ScriptedPick::ScriptedPick(const JacoKinematics& kinematics, const ScriptedPickConfig& config)
-    : kin_(&kinematics), config_(config), q_ik_(Eigen::VectorXd::Zero(9)) {}
+    : ScriptedJacoController("ScriptedPick", kinematics, config) {}
 
 void ScriptedPick::Reset(const Eigen::VectorXd& obs) {
-  SB_CHECK(obs.size() == 49, "ScriptedPick needs the 49-d observation, got " << obs.size());
+  CheckObservation(obs);
   cube0_ = obs.segment<3>(9);
   // the cube's yaw from its quaternion (w, x, y, z), folded to [-pi/4, pi/4]
   const Quat q(obs[12], obs[13], obs[14], obs[15]);
@@ -24,13 +24,11 @@ void ScriptedPick::Reset(const Eigen::VectorXd& obs) {
   yaw_ = std::remainder(yaw_, M_PI / 2);
   phase_ = kTravel;
   phase_steps_ = 0;
-  q_ik_ = obs.head(9);
-  hand0_ = kin_->HandPoint(q_ik_);
-  R0_ = kin_->HandRotation(q_ik_);
+  StartAt(obs);
 }
 
 Eigen::VectorXd ScriptedPick::Act(const Eigen::VectorXd& obs) {
-  SB_CHECK(obs.size() == 49, "ScriptedPick needs the 49-d observation, got " << obs.size());
+  CheckObservation(obs);
   const Eigen::VectorXd q = obs.head(9), qd = obs.segment(16, 9);
   // hand rotation: yaw with the cube, pitch the fingers from down (0) to horizontal (pi/2), and
   // the closing direction (hand x) across the cube's y faces

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted.h"
 
 namespace sb::tasks {
 
@@ -34,7 +35,7 @@ struct ScriptedPickConfig {
   double gain_scale = 1.0;      // multiplies the per-joint PD gains (see .cc)
 };
 
-class ScriptedPick {
+class ScriptedPick : ScriptedJacoController<ScriptedPickConfig, 49> {
  public:
   enum Phase { kTravel, kInsert, kClose, kLift, kHold };
 
@@ -47,15 +48,10 @@ class ScriptedPick {
   Phase phase() const { return phase_; }
 
  private:
-  const JacoKinematics* kin_;
-  ScriptedPickConfig config_;
   Phase phase_ = kTravel;
   int phase_steps_ = 0;
   Eigen::Vector3d cube0_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d hand0_ = Eigen::Vector3d::Zero();  // hand point at Reset
-  physics::Quat R0_ = physics::Quat::Identity();     // hand rotation at Reset
   double yaw_ = 0.0;
-  Eigen::VectorXd q_ik_;  // last IK solution (9 x 1), the warm start of the next
 };
 
 }  // namespace sb::tasks

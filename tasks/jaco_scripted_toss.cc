@@ -50,9 +50,6 @@ bool ThrowStartJoints(const JacoKinematics& kin, const ThrowMotion& m, double re
 
 namespace {
 
-constexpr double kEnvDt = 0.008;  // s: frame_skip 4 x 2 ms
-constexpr double kGravity = 9.81;
-
 // The scripted pick's hand rotation: yaw about the vertical, the fingers pitched from down (0)
 // through horizontal (pi/2) to up (pi), closing across the ball.
 Quat HandAt(double yaw, double pitch) {
@@ -64,13 +61,11 @@ Quat HandAt(double yaw, double pitch) {
 }  // namespace
 
 ScriptedToss::ScriptedToss(const JacoKinematics& kinematics, const ScriptedTossConfig& config)
-    : kin_(&kinematics), config_(config), q_ik_(Eigen::VectorXd::Zero(9)) {}
+    : ScriptedJacoController("ScriptedToss", kinematics, config) {}
 
 void ScriptedToss::Reset(const Eigen::VectorXd& obs) {
-  SB_CHECK(obs.size() == 39, "ScriptedToss needs the 39-d observation, got " << obs.size());
-  q_ik_ = obs.head(9);
-  hand0_ = kin_->HandPoint(q_ik_);
-  R0_ = kin_->HandRotation(q_ik_);
+  CheckObservation(obs);
+  StartAt(obs);
   ball0_ = obs.segment<3>(9);
   yaw_ = std::atan2(ball0_.y(), ball0_.x());  // the fingers point away from the base
   phase_ = kReach;
@@ -78,7 +73,7 @@ void ScriptedToss::Reset(const Eigen::VectorXd& obs) {
 }
 
 Eigen::VectorXd ScriptedToss::Act(const Eigen::VectorXd& obs) {
-  SB_CHECK(obs.size() == 39, "ScriptedToss needs the 39-d observation, got " << obs.size());
+  CheckObservation(obs);
   const Eigen::VectorXd q = obs.head(9), qd = obs.segment(12, 9);
   const Vec3 ball = obs.segment<3>(9), ball_v = obs.segment<3>(21);
   const ScriptedTossConfig& c = config_;
@@ -104,7 +99,7 @@ Eigen::VectorXd ScriptedToss::Act(const Eigen::VectorXd& obs) {
     const double z0 = ball.z() - obs[38] + c.throw_start;  // the ball's height at the start
     double v = 5.0;
     for (int it = 0; it < 4; ++it)
-      v = std::sqrt(2 * kGravity * std::max(0.1, c.apex - (z0 + v * v / (2 * c.accel))));
+      v = std::sqrt(2 * kScriptedGravity * std::max(0.1, c.apex - (z0 + v * v / (2 * c.accel))));
     v *= c.speed_scale;
     // why: the arm's line leans out; the measured lean is taken off the lateral aim
     const Vec3 lateral =
@@ -115,7 +110,7 @@ Eigen::VectorXd ScriptedToss::Act(const Eigen::VectorXd& obs) {
     next(kThrow);
   }
   if (phase_ == kThrow && ball_v.z() > 1.0 &&
-      (ball.z() + ball_v.z() * ball_v.z() / (2 * kGravity) >= c.apex - c.release_margin ||
+      (ball.z() + ball_v.z() * ball_v.z() / (2 * kScriptedGravity) >= c.apex - c.release_margin ||
        ball.z() >= c.release_height))
     next(kRelease);
 
@@ -143,9 +138,9 @@ Eigen::VectorXd ScriptedToss::Act(const Eigen::VectorXd& obs) {
     }
     case kThrow:
     case kRelease: {
-      throw_.Advance(kEnvDt, phase_ == kRelease);
+      throw_.Advance(kScriptedDt, phase_ == kRelease);
       if (phase_ == kRelease) ++release_steps_;
-      ThrowJointTargets(*kin_, throw_, kEnvDt, &q_ik_, &q_des, &qd_des);
+      ThrowJointTargets(*kin_, throw_, kScriptedDt, &q_ik_, &q_des, &qd_des);
       if (phase_ == kRelease) {  // out of the ball's way: back toward the base
         const Vec3 away = -Vec3(std::cos(yaw_), std::sin(yaw_), 0) * c.escape *
                           std::min(1.0, release_steps_ / 5.0);

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted.h"
 
 namespace sb::tasks {
 
@@ -87,7 +88,7 @@ struct ScriptedTossConfig {
   double lean_x = 0.95, lean_y = -0.1;  // m, the landing's measured offset from the aim
 };
 
-class ScriptedToss {
+class ScriptedToss : ScriptedJacoController<ScriptedTossConfig, 39> {
  public:
   enum Phase { kReach, kInsert, kClose, kLift, kThrow, kRelease };
   ScriptedToss(const JacoKinematics& kinematics, const ScriptedTossConfig& config = {});
@@ -99,15 +100,11 @@ class ScriptedToss {
   Phase phase() const { return phase_; }
 
  private:
-  const JacoKinematics* kin_;
-  ScriptedTossConfig config_;
   Phase phase_ = kReach;
   int phase_steps_ = 0, release_steps_ = 0;
-  physics::Vec3 ball0_ = physics::Vec3::Zero(), hand0_ = physics::Vec3::Zero();
-  physics::Quat R0_ = physics::Quat::Identity();
+  physics::Vec3 ball0_ = physics::Vec3::Zero();
   double yaw_ = 0.0;
   ThrowMotion throw_;
-  Eigen::VectorXd q_ik_;
 };
 
 }  // namespace sb::tasks

@@ -7,6 +7,7 @@
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_world.h"
 #include "tasks/sim_task.h"
+#include "tasks/task_config.h"
 
 namespace sb::tasks {
 
@@ -64,26 +65,41 @@ class JacoTask : public SimTask<Interface, JacoWorld> {
     return true;
   }
 
-  enum class DemoStart { kNone, kStarted, kDiverged };
-  // The demonstration-start curriculum at the end of a reset (tasks/demo_start.h): when it is on
-  // (keys.prob > 0 and randomize) one draw decides whether a Demo on `kinematics` runs, as
-  // RunDemonstration. Nothing is drawn when it is off, so the reference's reset keeps its stream.
-  template <class Demo, class Stop, class Ended>
-  DemoStart MaybeStartAlongDemo(const DemoStartKeys& keys, const JacoKinematics& kinematics,
-                                Stop&& stop, Ended&& ended) {
-    if (!(keys.prob > 0.0 && this->randomize_)) return DemoStart::kNone;
-    const std::optional<int> steps = DrawDemoStartSteps(this->rng_, keys);
-    if (!steps) return DemoStart::kNone;
-    Demo demo(kinematics);
-    return RunDemonstration(demo, *steps, stop, ended) ? DemoStart::kStarted : DemoStart::kDiverged;
-  }
-
   bool with_rot_ = true;
 
  private:
   void WriteObservation(Eigen::Ref<Eigen::VectorXd> obs) const final {
     this->world_.Observe(with_rot_, obs);
   }
+};
+
+// A Jaco primitive with a demonstration-start curriculum (jaco-pick, -catch, -toss, -hit): its
+// Config, a DemoStartConfig, and the kinematics that its scripted controller plans on.
+template <class Config>
+class JacoDemoTask : public ConfiguredTask<JacoTask<env::Env>, Config> {
+ protected:
+  JacoDemoTask(Config config, env::EnvSpec spec, const JacoSceneSpec& scene, bool with_rot,
+               bool randomize)
+      : ConfiguredTask<JacoTask<env::Env>, Config>(std::move(config), std::move(spec), scene,
+                                                   with_rot, randomize),
+        kinematics_(this->world_.sim().robot()) {}
+
+  enum class DemoStart { kNone, kStarted, kDiverged };
+  // The curriculum at the end of a reset (tasks/demo_start.h): when it is on (demo_start_prob > 0
+  // and randomize) one draw decides whether a Demo runs, as RunDemonstration with `stop` and
+  // `ended`. Nothing is drawn when it is off, so the reference's reset keeps its stream.
+  template <class Demo, class Stop, class Ended>
+  DemoStart MaybeStartAlongDemo(Stop&& stop, Ended&& ended) {
+    const DemoStartKeys keys = this->config_.demo_start_keys();
+    if (!(keys.prob > 0.0 && this->randomize_)) return DemoStart::kNone;
+    const std::optional<int> steps = DrawDemoStartSteps(this->rng_, keys);
+    if (!steps) return DemoStart::kNone;
+    Demo demo(kinematics_);
+    return this->RunDemonstration(demo, *steps, stop, ended) ? DemoStart::kStarted
+                                                             : DemoStart::kDiverged;
+  }
+
+  JacoKinematics kinematics_;  // the scripted controller's
 };
 
 // The spec of a Jaco task (tasks.md 6, algorithms.md 0.1): with_rot joint 31, acc 15, hand 3

@@ -32,12 +32,11 @@ Config Resolve(const TaskOptions& options, const std::string& task) {
   return c;
 }
 
-class JacoToss final : public ConfiguredTask<JacoTask<env::Env>, JacoTossConfig> {
+class JacoToss final : public JacoDemoTask<JacoTossConfig> {
  public:
   explicit JacoToss(const TaskOptions& options)
-      : ConfiguredTask(Resolve<JacoTossConfig>(options, "jaco-toss"), JacoTossSpec(options),
-                       JacoScene(JacoXml::kToss), false, options.randomize),
-        kinematics_(world_.sim().robot()) {
+      : JacoDemoTask(Resolve<JacoTossConfig>(options, "jaco-toss"), JacoTossSpec(options),
+                     JacoScene(JacoXml::kToss), false, options.randomize) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
@@ -60,8 +59,7 @@ class JacoToss final : public ConfiguredTask<JacoTask<env::Env>, JacoTossConfig>
     // release and the apex; a demonstration that ends or fails stops there, and the episode
     // ends at its first step.
     return MaybeStartAlongDemo<ScriptedToss>(
-               config_.demo_start_keys(), kinematics_, [] { return false; },
-               [this] { return Evaluate().done; }) != DemoStart::kDiverged;
+               [] { return false; }, [this] { return Evaluate().done; }) != DemoStart::kDiverged;
   }
 
   struct TossStep {
@@ -107,16 +105,14 @@ class JacoToss final : public ConfiguredTask<JacoTask<env::Env>, JacoTossConfig>
     out->terminated = s.done;
   }
 
-  JacoKinematics kinematics_;  // the scripted toss's, for demonstration starts
   TossPhase toss_;
 };
 
-class JacoHit final : public ConfiguredTask<JacoTask<env::Env>, JacoHitConfig> {
+class JacoHit final : public JacoDemoTask<JacoHitConfig> {
  public:
   explicit JacoHit(const TaskOptions& options)
-      : ConfiguredTask(Resolve<JacoHitConfig>(options, "jaco-hit"), JacoHitSpec(options),
-                       JacoScene(JacoXml::kHit), false, options.randomize),
-        kinematics_(world_.sim().robot()) {
+      : JacoDemoTask(Resolve<JacoHitConfig>(options, "jaco-hit"), JacoHitSpec(options),
+                     JacoScene(JacoXml::kHit), false, options.randomize) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
@@ -140,7 +136,6 @@ class JacoHit final : public ConfiguredTask<JacoTask<env::Env>, JacoHitConfig> {
     // that ends (the ball at the target, or down) stops there.
     double x_before = 0.0;  // the ball's x before each demonstration step
     return MaybeStartAlongDemo<ScriptedHit>(
-               config_.demo_start_keys(), kinematics_,
                [&] {
                  x_before = world_.ObjectPos().x();
                  return false;
@@ -202,7 +197,6 @@ class JacoHit final : public ConfiguredTask<JacoTask<env::Env>, JacoHitConfig> {
     out->terminated = s.done;
   }
 
-  JacoKinematics kinematics_;  // the scripted hit's, for demonstration starts
   bool hit_box_ = false, hit_target_ = false;
   double min_dist_target_ = 5.0;
 };
