@@ -32,23 +32,12 @@ constexpr double kSentinelX = 1000.0;       // m, the entry after the last curb
 constexpr double kSentinelHalfSize = 1.0;   // m
 
 WalkerHurdleConfig ResolveConfig(const TaskOptions& options) {
-  WalkerHurdleConfig c = ConfigFrom<WalkerHurdleConfig>(options);
-  if (c.max_success < 1 || c.max_success > 5)
-    throw InputError("walker-hurdle: max_success " + std::to_string(c.max_success) +
-                     " outside [1, 5] (five curbs)");
-  return c;
+  return ResolveObstacleLineConfig<WalkerHurdleConfig>(options, "walker-hurdle", "curbs");
 }
 
 env::EnvSpec SpecOf(const WalkerHurdleConfig& c) {
   return MakeWalkerSpec("walker-hurdle", kVersion, c.max_episode_steps, {{"curb", 2}},
                         {"walker-forward", "walker-jump"});
-}
-
-WalkerSceneSpec Scene(const WalkerHurdleConfig& c) {
-  WalkerSceneSpec s;
-  s.obstacles = true;
-  s.curb_half_height = c.curb_height;
-  return s;
 }
 
 class WalkerHurdle final : public ObstacleLineTask<WalkerHurdleConfig> {
@@ -75,7 +64,7 @@ class WalkerHurdle final : public ObstacleLineTask<WalkerHurdleConfig> {
  private:
   // The configuration is resolved (and validated) once, by the public constructor.
   WalkerHurdle(const TaskOptions& options, const WalkerHurdleConfig& config)
-      : ObstacleLineTask(SpecOf(config), Scene(config), options, config) {
+      : ObstacleLineTask(SpecOf(config), ObstacleLineScene(config), options, config) {
     Reset(0);
   }
 

@@ -41,11 +41,8 @@ constexpr double kSentinelX = 100.0;        // m, the entry after the last obsta
 constexpr double kSentinelHalfSize = 1.0;   // m
 
 WalkerObstacleCourseConfig ResolveConfig(const TaskOptions& options) {
-  WalkerObstacleCourseConfig c = ConfigFrom<WalkerObstacleCourseConfig>(options);
-  if (c.max_success < 1 || c.max_success > kNumSlots)
-    throw InputError("walker-obstacle-course: max_success " + std::to_string(c.max_success) +
-                     " outside [1, 5] (five obstacles)");
-  return c;
+  return ResolveObstacleLineConfig<WalkerObstacleCourseConfig>(options, "walker-obstacle-course",
+                                                               "obstacles");
 }
 
 env::EnvSpec SpecOf(const WalkerObstacleCourseConfig& c) {
@@ -54,9 +51,7 @@ env::EnvSpec SpecOf(const WalkerObstacleCourseConfig& c) {
 }
 
 WalkerSceneSpec Scene(const WalkerObstacleCourseConfig& c) {
-  WalkerSceneSpec s;
-  s.obstacles = true;
-  s.curb_half_height = c.curb_height;
+  WalkerSceneSpec s = ObstacleLineScene(c);
   s.ceiling_half_length = c.ceil_size;
   return s;
 }

@@ -7,12 +7,33 @@
 #include <utility>
 #include <vector>
 
+#include "common/error.h"
 #include "env/config.h"
 #include "tasks/task_config.h"
 #include "tasks/walker_obstacles.h"
 #include "tasks/walker_task.h"
 
 namespace sb::tasks {
+
+// The task's config with its overrides, checked: an InputError naming `task` unless
+// 1 <= max_success <= 5 (`obstacles` says what the five are, "curbs" or "obstacles").
+template <class Config>
+Config ResolveObstacleLineConfig(const TaskOptions& options, const std::string& task,
+                                 const std::string& obstacles) {
+  Config c = ConfigFrom<Config>(options);
+  if (c.max_success < 1 || c.max_success > 5)
+    throw InputError(task + ": max_success " + std::to_string(c.max_success) +
+                     " outside [1, 5] (five " + obstacles + ")");
+  return c;
+}
+
+// The scene with the obstacles, their curbs c.curb_height (half height) tall.
+inline WalkerSceneSpec ObstacleLineScene(const WalkerObstacleLineConfig& c) {
+  WalkerSceneSpec s;
+  s.obstacles = true;
+  s.curb_half_height = c.curb_height;
+  return s;
+}
 
 template <class Config>
 class ObstacleLineTask : public ConfiguredTask<WalkerTask<env::ComplexEnv>, Config> {
