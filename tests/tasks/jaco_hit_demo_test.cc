@@ -39,16 +39,11 @@ TEST_CASE("jaco-hit demo starts: off by default, and zero steps leave the refere
 }
 
 TEST_CASE("jaco-hit demo starts: reproducible by seed, the late ones with the ball in the palm") {
-  const std::string late = "demo_start_prob=1,demo_start_min_steps=55,demo_start_max_steps=55";
-  auto a = MakeJacoHit(Options(late)), b = MakeJacoHit(Options(late));
-  auto reference = MakeJacoHit(Options());
   int in_palm = 0;
-  for (uint64_t seed = 1; seed <= 6; ++seed) {
-    const Eigen::VectorXd start = a->Reset(seed);
-    CHECK((start.array() == b->Reset(seed).array()).all());
+  for (const testing::DemoStartPair& p : testing::LateDemoStarts("jaco-hit", 55, 6)) {
     // the reference's start has the ball about 1.7 m above the hand
-    CHECK(testing::HandObjectDistance(reference->Reset(seed)) > 1.0);
-    if (testing::HandObjectDistance(start) < 0.12 && start[11] > 0.8) ++in_palm;
+    CHECK(testing::HandObjectDistance(p.reference) > 1.0);
+    if (testing::HandObjectDistance(p.start) < 0.12 && p.start[11] > 0.8) ++in_palm;
   }
   CHECK(in_palm >= 3);
 }

@@ -38,15 +38,10 @@ TEST_CASE("jaco-toss demo starts: off by default, and zero steps leave the refer
 }
 
 TEST_CASE("jaco-toss demo starts: reproducible by seed, and they start at the ball") {
-  const std::string late = "demo_start_prob=1,demo_start_min_steps=40,demo_start_max_steps=40";
-  auto a = MakeJacoToss(Options(late)), b = MakeJacoToss(Options(late));
-  auto reference = MakeJacoToss(Options());
   int at_ball = 0;
-  for (uint64_t seed = 1; seed <= 5; ++seed) {
-    const Eigen::VectorXd start = a->Reset(seed);
-    CHECK((start.array() == b->Reset(seed).array()).all());
-    CHECK(testing::HandObjectDistance(reference->Reset(seed)) > 0.15);
-    at_ball += testing::HandObjectDistance(start) < 0.10;
+  for (const testing::DemoStartPair& p : testing::LateDemoStarts("jaco-toss", 40, 5)) {
+    CHECK(testing::HandObjectDistance(p.reference) > 0.15);
+    at_ball += testing::HandObjectDistance(p.start) < 0.10;
   }
   CHECK(at_ball >= 4);
 }

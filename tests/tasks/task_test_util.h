@@ -123,6 +123,29 @@ env::StepResult RunScripted(env::Env& e, Demo& demo, Eigen::VectorXd obs, OnStep
   return r;
 }
 
+// A reset of the reference's distribution and one that starts `steps` demonstration steps along,
+// for the same seed.
+struct DemoStartPair {
+  Eigen::VectorXd reference, start;
+};
+// The pairs of seeds 1..seeds for `task`, each start checked to be reproducible by seed (a second
+// task, reset with the same seed, observes the same).
+inline std::vector<DemoStartPair> LateDemoStarts(const std::string& task, int steps, int seeds) {
+  const std::string n = std::to_string(steps);
+  const std::string late =
+      "demo_start_prob=1,demo_start_min_steps=" + n + ",demo_start_max_steps=" + n;
+  const auto a = MakeTask(task, Options(late)), b = MakeTask(task, Options(late));
+  const auto reference = MakeTask(task, Options());
+  std::vector<DemoStartPair> out;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    CAPTURE(seed);
+    DemoStartPair p{reference->Reset(seed), a->Reset(seed)};
+    CHECK((p.start.array() == b->Reset(seed).array()).all());
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 // The demonstration-start keys out of their range are refused by name, with InputError.
 inline void CheckDemoStartKeysRefused(const std::string& task) {
   for (const char* bad : {"demo_start_prob=1.5", "demo_start_prob=-0.1"})
