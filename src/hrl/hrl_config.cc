@@ -37,30 +37,12 @@ void HrlConfig::Validate() const {
 }
 
 std::vector<std::pair<std::string, std::string>> HrlConfigToStrings(const HrlConfig& config) {
-  std::vector<std::pair<std::string, std::string>> out;
-  HrlConfig copy = config;
-  auto visitor = [&](const std::string& name, auto& field) {
-    out.emplace_back(name, rl::ConfigValueToText(field));
-  };
-  copy.Visit(visitor);
-  return out;
+  return rl::ConfigFieldsToText(config);
 }
 
 void SetHrlConfigField(const std::string& source, const std::string& name, const std::string& text,
                        HrlConfig* config) {
-  bool found = false;
-  auto visitor = [&](const std::string& field_name, auto& field) {
-    if (field_name != name) return;
-    found = true;
-    using T = std::decay_t<decltype(field)>;
-    if (!rl::ConfigValueFromText(text, &field))
-      throw InputError(source + ": field '" + name + "': value '" + text + "': not a valid " +
-                       (std::is_same_v<T, bool>       ? "boolean (true|false)"
-                        : std::is_floating_point_v<T> ? "number"
-                                                      : "integer"));
-  };
-  config->Visit(visitor);
-  if (!found) throw InputError(source + ": field '" + name + "': unknown setting");
+  rl::SetConfigFieldFromText(source, name, text, config);
 }
 
 }  // namespace sb::hrl

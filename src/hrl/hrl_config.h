@@ -12,6 +12,7 @@
 #include "hrl/transition_policy.h"
 #include "hrl/transition_ppo.h"
 #include "hrl/transition_rewards.h"
+#include "rl/visit_nested.h"
 
 namespace sb::hrl {
 
@@ -52,21 +53,14 @@ struct HrlConfig {
     v("transition_at_start", transition_at_start);
     v("transition_between_same", transition_between_same);
     v("transition_exclude_groups", transition_exclude_groups);
-    Nested(v, "transition.", transition);
-    Nested(v, "ppo.", ppo);
-    Nested(v, "proximity.", proximity);
-    Nested(v, "label.", label);
+    rl::VisitNested(v, "transition.", transition);
+    rl::VisitNested(v, "ppo.", ppo);
+    rl::VisitNested(v, "proximity.", proximity);
+    rl::VisitNested(v, "label.", label);
   }
 
   // Throws InputError "config: field 'x': value 'v': problem" for values no run can use.
   void Validate() const;
-
- private:
-  template <class V, class C>
-  static void Nested(V& v, const std::string& prefix, C& nested) {
-    auto prefixed = [&](const std::string& name, auto& field) { v(prefix + name, field); };
-    nested.Visit(prefixed);
-  }
 };
 
 // Every field as (name, text), in Visit order; doubles with 17 significant digits.

@@ -51,13 +51,9 @@ HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
     : config_(config), collective_(collective), update_rng_(MixSeed(config.seed, kUpdateStream)) {
   config_.Validate();
   method_ = config_.Method();
-  const int ranks = comm().size();
-  if (config_.num_workers % ranks != 0)
-    throw InputError("num_workers: value '" + std::to_string(config_.num_workers) +
-                     "': not a multiple of the " + std::to_string(ranks) +
-                     " MPI ranks (each rank hosts num_workers / ranks workers)");
-  const int local = config_.num_workers / ranks;
-  first_worker_ = comm().rank() * local;
+  const rl::RankWorkers mine = rl::WorkersOfRank(comm(), config_.num_workers);
+  const int local = mine.count;
+  first_worker_ = mine.first;
   if (local > 1) pool_ = std::make_unique<rl::WorkerPool>(local);
 
   // this rank's workers, each with its own env, primitives and stream

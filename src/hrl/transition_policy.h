@@ -20,6 +20,7 @@
 #include "rl/actor_critic.h"
 #include "rl/mlp.h"
 #include "rl/normalizer.h"
+#include "rl/visit_nested.h"
 
 namespace sb::hrl {
 
@@ -29,8 +30,7 @@ struct TransitionNetworkConfig {
 
   template <class V>
   void Visit(V& v) {
-    auto prefixed = [&](const std::string& name, auto& field) { v("network." + name, field); };
-    network.Visit(prefixed);
+    rl::VisitNested(v, "network.", network);
     v("term_normc", term_normc);
   }
 };

@@ -2,6 +2,16 @@
 
 namespace sb::rl {
 
+RankWorkers WorkersOfRank(const Collective& c, int num_workers) {
+  const int ranks = c.size();
+  if (num_workers % ranks != 0)
+    throw InputError("num_workers: value '" + std::to_string(num_workers) +
+                     "': not a multiple of the " + std::to_string(ranks) +
+                     " MPI ranks (each rank hosts num_workers / ranks workers)");
+  const int local = num_workers / ranks;
+  return {c.rank() * local, local};
+}
+
 bool AnyRank(Collective& c, bool mine) {
   if (c.size() == 1) return mine;
   for (const std::string& b : c.AllGather(mine ? "1" : "0"))

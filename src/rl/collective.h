@@ -27,6 +27,14 @@ class SingleProcess final : public Collective {
   std::vector<std::string> AllGather(const std::string& mine) override { return {mine}; }
 };
 
+// This rank's share of a run's `num_workers` workers: the first one's global index and how many.
+struct RankWorkers {
+  int first = 0, count = 0;
+};
+// The split of num_workers over the ranks of `c`, num_workers / size each in rank order; an
+// InputError unless num_workers is a multiple of the rank count.
+RankWorkers WorkersOfRank(const Collective& c, int num_workers);
+
 // True on every rank when `mine` is true on any rank (e.g. a stop flag: all ranks then stop
 // after the same iteration).
 bool AnyRank(Collective& c, bool mine);

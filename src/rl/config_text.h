@@ -1,10 +1,14 @@
 #pragma once
-// Text form of config values, shared by every config's Visit-driven text round trip
-// (TrainerConfig, HrlConfig): exact for doubles (%.17g), strict on parse.
+// Text form of config values, and the Visit-driven text round trip of a whole config, shared by
+// TrainerConfig and HrlConfig: exact for doubles (%.17g), strict on parse.
 #include <charconv>
 #include <cstdio>
 #include <string>
 #include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "common/error.h"
 
 namespace sb::rl {
 
@@ -38,6 +42,38 @@ bool ConfigValueFromText(const std::string& text, T* value) {
     const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
     return ec == std::errc() && ptr == end && !text.empty();
   }
+}
+
+// Every field of `config` as (name, text), in Visit order.
+template <class Config>
+std::vector<std::pair<std::string, std::string>> ConfigFieldsToText(const Config& config) {
+  std::vector<std::pair<std::string, std::string>> out;
+  Config copy = config;  // Visit takes its fields by reference
+  auto visitor = [&](const std::string& name, auto& field) {
+    out.emplace_back(name, ConfigValueToText(field));
+  };
+  copy.Visit(visitor);
+  return out;
+}
+
+// Sets field `name` of `config` from text; InputError "<source>: field '<name>': ..." for an
+// unknown name or a text that is not a value of the field's type.
+template <class Config>
+void SetConfigFieldFromText(const std::string& source, const std::string& name,
+                            const std::string& text, Config* config) {
+  bool found = false;
+  auto visitor = [&](const std::string& field_name, auto& field) {
+    if (field_name != name) return;
+    found = true;
+    using T = std::decay_t<decltype(field)>;
+    if (!ConfigValueFromText(text, &field))
+      throw InputError(source + ": field '" + name + "': value '" + text + "': not a valid " +
+                       (std::is_same_v<T, bool>       ? "boolean (true|false)"
+                        : std::is_floating_point_v<T> ? "number"
+                                                      : "integer"));
+  };
+  config->Visit(visitor);
+  if (!found) throw InputError(source + ": field '" + name + "': unknown setting");
 }
 
 }  // namespace sb::rl

@@ -63,13 +63,9 @@ std::string PackShare(const Eigen::MatrixXd& obs, const Eigen::MatrixXd& actions
 Trainer::Trainer(const TrainerConfig& config, const EnvFactory& factory, Collective* collective)
     : config_(config), collective_(collective), update_rng_(MixSeed(config.seed, kUpdateStream)) {
   config_.Validate();
-  const int ranks = comm().size();
-  if (config_.num_workers % ranks != 0)
-    throw InputError("num_workers: value '" + std::to_string(config_.num_workers) +
-                     "': not a multiple of the " + std::to_string(ranks) +
-                     " MPI ranks (each rank hosts num_workers / ranks workers)");
-  const int local = config_.num_workers / ranks;
-  first_worker_ = comm().rank() * local;
+  const RankWorkers mine = WorkersOfRank(comm(), config_.num_workers);
+  const int local = mine.count;
+  first_worker_ = mine.first;
   workers_ = MakeWorkers(factory, first_worker_, local, config_.seed);
   spec_ = workers_[0]->env().spec();
   for (const auto& w : workers_) {
@@ -83,7 +79,7 @@ Trainer::Trainer(const TrainerConfig& config, const EnvFactory& factory, Collect
     adam_ = Adam(ac_.num_params(), config_.ppo.adam);
   else
     adam_ = Adam(ac_.vf().num_params(), config_.trpo.vf_adam);
-  if (const int threads = UpdateThreads(config_, ranks); threads > 1)
+  if (const int threads = UpdateThreads(config_, comm().size()); threads > 1)
     update_.pool = std::make_unique<WorkerPool>(threads);
 }
 

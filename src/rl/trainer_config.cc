@@ -31,29 +31,12 @@ void TrainerConfig::Validate() const {
 }
 
 std::vector<std::pair<std::string, std::string>> ConfigToStrings(const TrainerConfig& config) {
-  std::vector<std::pair<std::string, std::string>> out;
-  TrainerConfig copy = config;
-  auto visitor = [&](const std::string& name, auto& field) {
-    out.emplace_back(name, ConfigValueToText(field));
-  };
-  copy.Visit(visitor);
-  return out;
+  return ConfigFieldsToText(config);
 }
 
 void SetConfigField(const std::string& source, const std::string& name, const std::string& text,
                     TrainerConfig* config) {
-  bool found = false;
-  auto visitor = [&](const std::string& field_name, auto& field) {
-    if (field_name != name) return;
-    found = true;
-    if (!ConfigValueFromText(text, &field))
-      throw InputError(source + ": field '" + name + "': value '" + text + "': not a valid " +
-                       (std::is_same_v<std::decay_t<decltype(field)>, bool> ? "boolean (true|false)"
-                        : std::is_floating_point_v<std::decay_t<decltype(field)>> ? "number"
-                                                                                  : "integer"));
-  };
-  config->Visit(visitor);
-  if (!found) throw InputError(source + ": field '" + name + "': unknown setting");
+  SetConfigFieldFromText(source, name, text, config);
 }
 
 std::vector<std::string> SplitList(const std::string& text) {
