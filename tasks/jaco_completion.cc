@@ -6,18 +6,15 @@ namespace sb::tasks {
 
 bool HoldCompletion::Update(const Eigen::VectorXd& ob, bool init) {
   SB_CHECK(ob.size() >= 15, "HoldCompletion: observation of size " << ob.size());
-  if (init) {
-    count_ = 0;
-    ok_ = true;
-  }
+  if (init) held_.Restart();
   const Eigen::Vector3d box = ob.segment<3>(9);
   const Eigen::Vector3d hand = ob.tail<3>();
   const bool in_hand = (box - hand).norm() < 0.06;
   const bool in_air = box.z() > 0.05;
-  if (kind_ == kPick && !in_hand && count_ > 0) ok_ = false;
-  if (kind_ == kCatch && !in_air && count_ > 0) ok_ = false;
-  if (in_air && in_hand) ++count_;
-  return ok_ && count_ >= success_length_;
+  if (kind_ == kPick && !in_hand && held_.count() > 0) held_.Fail();
+  if (kind_ == kCatch && !in_air && held_.count() > 0) held_.Fail();
+  if (in_air && in_hand) held_.Count();
+  return held_.Done();
 }
 
 bool TossDone(const Eigen::VectorXd& ob, double release_height) {

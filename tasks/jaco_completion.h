@@ -3,6 +3,8 @@
 // algorithms.md 0.5), evaluated on the complex task's flat observation.
 #include <Eigen/Core>
 
+#include "tasks/completion_count.h"
+
 namespace sb::tasks {
 
 // Pick and Catch: the box (ob[9:12]) within 0.06 m of the hand (the last three entries) and
@@ -12,15 +14,13 @@ class HoldCompletion {
  public:
   enum Kind { kPick, kCatch };
   explicit HoldCompletion(Kind kind, int success_length = 50)
-      : kind_(kind), success_length_(success_length) {}
+      : kind_(kind), held_(success_length) {}
   bool Update(const Eigen::VectorXd& ob, bool init);
-  int count() const { return count_; }
+  int count() const { return held_.count(); }
 
  private:
   Kind kind_;
-  int success_length_;
-  int count_ = 0;
-  bool ok_ = true;
+  CompletionCount held_;
 };
 
 // Toss: the ball's z (ob[11]) above the release height.

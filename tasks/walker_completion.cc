@@ -18,15 +18,12 @@ bool BackwardDone(const Eigen::VectorXd& ob) {
 
 bool BalanceCompletion::Update(const Eigen::VectorXd& ob, bool init) {
   SB_CHECK(ob.size() >= 1, "empty observation");
-  if (init) {
-    count_ = 0;
-    ok_ = true;
-  }
+  if (init) upright_.Restart();
   if (ob[0] > min_height_)
-    ++count_;
+    upright_.Count();
   else
-    ok_ = false;
-  return ok_ && count_ >= success_length_;
+    upright_.Fail();
+  return upright_.Done();
 }
 
 bool ObstacleCompletion::Update(const Eigen::VectorXd& ob, bool init) {

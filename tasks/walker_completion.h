@@ -5,6 +5,8 @@
 // evaluates the observation too.
 #include <Eigen/Core>
 
+#include "tasks/completion_count.h"
+
 namespace sb::tasks {
 
 // Forward: 28-d (Hurdle, ObstacleCourse): an obstacle is detected, ob[26] < 5.1.
@@ -18,15 +20,13 @@ bool BackwardDone(const Eigen::VectorXd& ob);
 class BalanceCompletion {
  public:
   explicit BalanceCompletion(int success_length = 100, double min_height = 0.8)
-      : success_length_(success_length), min_height_(min_height) {}
+      : upright_(success_length), min_height_(min_height) {}
   bool Update(const Eigen::VectorXd& ob, bool init);
-  int count() const { return count_; }
+  int count() const { return upright_.count(); }
 
  private:
-  int success_length_;
+  CompletionCount upright_;
   double min_height_;
-  int count_ = 0;
-  bool ok_ = true;
 };
 
 // Jump and Crawl: the obstacle observation ob[26] has been negative (the walker entered the
