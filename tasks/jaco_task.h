@@ -1,8 +1,13 @@
 #pragma once
 // The Jaco tasks' base: SimTask's bookkeeping (tasks/sim_task.h) on a JacoWorld, with the
 // observation of tasks.md 6 and the reset noise of tasks.md 7.1.
+#include <optional>
+
+#include "tasks/demo_start.h"
+#include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_world.h"
 #include "tasks/sim_task.h"
+#include "tasks/task_config.h"
 
 namespace sb::tasks {
 
@@ -45,15 +50,17 @@ class JacoTask : public SimTask<Interface, JacoWorld> {
   }
 
   // A demonstration start (docs/tasks_jaco.md): `demo`, a scripted controller with Reset(obs)
-  // and Act(obs), run from the current state for `steps` env steps or until `stop()` holds;
-  // false if the simulation diverged.
-  template <class Demo, class Stop>
-  bool RunDemonstration(Demo& demo, int steps, Stop&& stop) {
+  // and Act(obs), run from the current state for `steps` env steps; `stop()` is asked before
+  // each step and `ended()` after it, either ends the run when it holds. False if the
+  // simulation diverged.
+  template <class Demo, class Stop, class Ended>
+  bool RunDemonstration(Demo& demo, int steps, Stop&& stop, Ended&& ended) {
     Eigen::VectorXd obs = this->Observe(false);
     demo.Reset(obs);
     for (int s = 0; s < steps && !stop(); ++s) {
       if (!this->world_.Simulate(demo.Act(obs))) return false;
       obs = this->Observe(false);
+      if (ended()) break;
     }
     return true;
   }
@@ -64,6 +71,35 @@ class JacoTask : public SimTask<Interface, JacoWorld> {
   void WriteObservation(Eigen::Ref<Eigen::VectorXd> obs) const final {
     this->world_.Observe(with_rot_, obs);
   }
+};
+
+// A Jaco primitive with a demonstration-start curriculum (jaco-pick, -catch, -toss, -hit): its
+// Config, a DemoStartConfig, and the kinematics that its scripted controller plans on.
+template <class Config>
+class JacoDemoTask : public ConfiguredTask<JacoTask<env::Env>, Config> {
+ protected:
+  JacoDemoTask(Config config, env::EnvSpec spec, const JacoSceneSpec& scene, bool with_rot,
+               bool randomize)
+      : ConfiguredTask<JacoTask<env::Env>, Config>(std::move(config), std::move(spec), scene,
+                                                   with_rot, randomize),
+        kinematics_(this->world_.sim().robot()) {}
+
+  enum class DemoStart { kNone, kStarted, kDiverged };
+  // The curriculum at the end of a reset (tasks/demo_start.h): when it is on (demo_start_prob > 0
+  // and randomize) one draw decides whether a Demo runs, as RunDemonstration with `stop` and
+  // `ended`. Nothing is drawn when it is off, so the reference's reset keeps its stream.
+  template <class Demo, class Stop, class Ended>
+  DemoStart MaybeStartAlongDemo(Stop&& stop, Ended&& ended) {
+    const DemoStartKeys keys = this->config_.demo_start_keys();
+    if (!(keys.prob > 0.0 && this->randomize_)) return DemoStart::kNone;
+    const std::optional<int> steps = DrawDemoStartSteps(this->rng_, keys);
+    if (!steps) return DemoStart::kNone;
+    Demo demo(kinematics_);
+    return this->RunDemonstration(demo, *steps, stop, ended) ? DemoStart::kStarted
+                                                             : DemoStart::kDiverged;
+  }
+
+  JacoKinematics kinematics_;  // the scripted controller's
 };
 
 // The spec of a Jaco task (tasks.md 6, algorithms.md 0.1): with_rot joint 31, acc 15, hand 3
