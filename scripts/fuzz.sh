@@ -5,7 +5,8 @@
 # random, coverage-guided) over the sweep file parser, which libFuzzer cannot drive.
 # Usage: scripts/fuzz.sh [--runs N] [SECONDS] [harness...]
 #   SECONDS per harness (default 60), or --runs N: N executions per harness, the seeds and the
-#   regression inputs first (CI's bounded pass). A harness is the NAME of tests/fuzz/NAME_fuzz.*.
+#   regression inputs first (CI's bounded pass). A harness is the NAME of tests/fuzz/NAME_fuzz.*;
+#   an unknown name is refused.
 # Builds into build-fuzz/, seeds each harness from tests/fuzz/corpus/<harness> and
 # tests/fuzz/regressions/<harness>_* (the URDF harness also from robots/ and tests/data/robots,
 # the sweep harness from scripts/sweeps), keeps the grown corpus in build-fuzz/corpus/<harness>
@@ -19,10 +20,19 @@ if [ "${1:-}" = "--runs" ]; then
   runs=${2:?--runs needs a count}
   shift 2
 fi
-seconds=${1:-60}
-shift || true
+seconds=60
+# SECONDS is a number; a name there is the first harness (`fuzz.sh --runs N sweep` once ran all six)
+if [[ ${1:-} =~ ^[0-9]+$ ]]; then
+  seconds=$1
+  shift
+fi
+[[ $runs =~ ^[1-9][0-9]*$ || $runs == 0 ]] || { echo "fuzz: --runs $runs: not a count" >&2; exit 2; }
+all=(urdf checkpoint initiation_set config action_csv sweep)
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(urdf checkpoint initiation_set config action_csv sweep)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=("${all[@]}")
+for h in "${harnesses[@]}"; do
+  [[ " ${all[*]} " == *" $h "* ]] || { echo "fuzz: unknown harness '$h' (the harnesses: ${all[*]})" >&2; exit 2; }
+done
 
 # clang and its runtimes (libFuzzer, the sanitizers) come from scripts/setup.sh's list
 for p in clang libclang-rt-14-dev; do
