@@ -52,14 +52,14 @@ for ((r = 1; r <= REPEATS; r++)); do
   /usr/bin/python3 - "$work/t$r.json" "$work/m$r.json" "$r" "$work/t$r" "$work/m$r" <<'PY'
 import csv, json, sys
 t, m = (json.loads(open(p).read().strip().splitlines()[-1]) for p in sys.argv[1:3])
-runs = dict(zip((id(t), id(m)), sys.argv[4:6]))
-def rate(j):
+def rate(j, run):
     if "iterations_wall_s_this_call" in j:  # train-skill
         return j["env_steps_this_call"] / j["iterations_wall_s_this_call"]
-    last = list(csv.DictReader(open(runs[id(j)] + "/progress.csv")))[-1]  # train: a fresh run
+    last = list(csv.DictReader(open(run + "/progress.csv")))[-1]  # train: a fresh run
     return float(last["env_steps"]) / float(last["wall_s"])
+rate_t, rate_m = rate(t, sys.argv[4]), rate(m, sys.argv[5])
 comm = m["comm_wall_s_this_call"] / m["iterations_this_call"]
-print(f"{sys.argv[3]},{rate(t):.0f},{rate(m):.0f},{rate(m) / rate(t):.3f},{comm:.4f}")
+print(f"{sys.argv[3]},{rate_t:.0f},{rate_m:.0f},{rate_m / rate_t:.3f},{comm:.4f}")
 PY
 done | tee "$work/rounds.csv"
 /usr/bin/python3 - "$work/rounds.csv" <<'PY'

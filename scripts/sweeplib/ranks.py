@@ -23,9 +23,6 @@ class RankInfo:
         self.rank, self.size, self.job = rank, size, job
         self.local_size = local_size  # ranks on this host, which share its cores
 
-    def __repr__(self):
-        return f"rank {self.rank}/{self.size}"
-
 
 def from_environment(environ=None):
     """The launcher's rank, size and job id, or a SweepError naming what is missing."""

@@ -272,11 +272,10 @@ class Runner:
     def _failed_in_job(self, d):
         return (C.read_json(os.path.join(d, "failed.json")) or {}).get("job") == self.ranks.job
 
-    def _free(self, cell):
-        """True when a rank of this job may take the cell now."""
-        d = C.cell_dir(self.sweep.out, cell)
-        st = C.state(d)
-        return st in ("started", "pending") or (st == "failed" and not self._failed_in_job(d))
+    def _free(self, cell, st):
+        """True when a rank of this job may take the cell, whose state is st, now."""
+        return st in ("started", "pending") or (
+            st == "failed" and not self._failed_in_job(C.cell_dir(self.sweep.out, cell)))
 
     def _run_ranks(self):
         sweep, ranks = self.sweep, self.ranks
@@ -290,9 +289,10 @@ class Runner:
         last = time.time()
         with ThreadPoolExecutor(max_workers=self.jobs) as pool:
             while not self.stop.is_set():
-                free = [c for c in grid if self._free(c)]
+                states = {c: C.state(C.cell_dir(sweep.out, c)) for c in grid}
+                free = [c for c in grid if self._free(c, states[c])]
                 if not free:
-                    if not any(C.state(C.cell_dir(sweep.out, c)) == "running" for c in grid):
+                    if "running" not in states.values():
                         break
                     self.stop.wait(self.poll)  # other ranks' cells may yet fail or pause
                     continue

@@ -18,6 +18,7 @@
 #include "common/error.h"
 #include "hrl/buffer_fields.h"
 #include "hrl/hrl_trainer.h"
+#include "hrl/model_fields.h"
 #include "rl/checkpoint.h"
 #include "rl/checkpoint_fields.h"
 
@@ -29,10 +30,6 @@ using rl::PutAdam;
 using rl::PutNormalizer;
 
 namespace {
-
-std::string P(const char* prefix, int p, const char* field) {
-  return std::string(prefix) + "." + std::to_string(p) + "." + field;
-}
 
 void ExpectSpec(const rl::CheckpointReader& in, const env::EnvSpec& spec,
                 const std::vector<env::EnvSpec>& prims) {
@@ -68,16 +65,15 @@ std::vector<std::pair<std::string, std::string>> MetaFrom(const rl::CheckpointRe
 }
 
 void GetTransition(const rl::CheckpointReader& in, int p, TransitionPolicy* t) {
-  in.ExpectStrings(P("tp", p, "input_groups"), t->input_groups());
-  t->SetParams(in.GetFiniteDoubles(P("tp", p, "params"), t->num_params()));
-  rl::ObsNormalizer& norm = t->mutable_normalizer();
-  for (size_t k = 0; k < norm.groups().size(); ++k)
-    GetNormalizer(in, P("tp", p, "norm.") + norm.groups()[k].name, &norm.mutable_stats()[k]);
+  in.ExpectStrings(ModelField("tp", p, "input_groups"), t->input_groups());
+  t->SetParams(in.GetFiniteDoubles(ModelField("tp", p, "params"), t->num_params()));
+  rl::GetObsNormalizer(in, ModelField("tp", p, "norm."), &t->mutable_normalizer());
 }
 
 void GetPredictor(const rl::CheckpointReader& in, int p, ProximityPredictor* pp) {
-  pp->mutable_net().SetParams(in.GetFiniteDoubles(P("pp", p, "params"), pp->net().num_params()));
-  GetNormalizer(in, P("pp", p, "norm"), &pp->mutable_normalizer());
+  pp->mutable_net().SetParams(
+      in.GetFiniteDoubles(ModelField("pp", p, "params"), pp->net().num_params()));
+  GetNormalizer(in, ModelField("pp", p, "norm"), &pp->mutable_normalizer());
 }
 
 }  // namespace
@@ -85,10 +81,10 @@ void GetPredictor(const rl::CheckpointReader& in, int p, ProximityPredictor* pp)
 void HrlTrainer::SaveCheckpoint(const std::string& path, bool with_buffers) const {
   // the parameters are the same on every rank, so every rank refuses a non-finite one together
   for (int p = 0; p < num_primitives(); ++p)
-    rl::RequireFiniteForCheckpoint(path, P("tp", p, "params"), transitions_[p].GetParams(),
+    rl::RequireFiniteForCheckpoint(path, ModelField("tp", p, "params"), transitions_[p].GetParams(),
                                    iteration_);
   for (size_t p = 0; p < predictors_.size(); ++p)
-    rl::RequireFiniteForCheckpoint(path, P("pp", static_cast<int>(p), "params"),
+    rl::RequireFiniteForCheckpoint(path, ModelField("pp", static_cast<int>(p), "params"),
                                    predictors_[p].net().params(), iteration_);
   const std::vector<Rng::State> worker_rngs = AllWorkerRngs();  // collective
   const bool per_rank = PerRankState();
@@ -135,20 +131,18 @@ void HrlTrainer::WriteMainCheckpoint(const std::string& path, bool with_buffers,
 
   for (int p = 0; p < num_primitives(); ++p) {
     const TransitionPolicy& t = transitions_[p];
-    out.PutStrings(P("tp", p, "input_groups"), t.input_groups());
-    out.PutDoubles(P("tp", p, "params"), t.GetParams());
-    for (size_t k = 0; k < t.normalizer().groups().size(); ++k)
-      PutNormalizer(P("tp", p, "norm.") + t.normalizer().groups()[k].name,
-                    t.normalizer().stats()[k], &out);
-    PutAdam(P("tp", p, "adam"), transition_adam_[p], &out);
+    out.PutStrings(ModelField("tp", p, "input_groups"), t.input_groups());
+    out.PutDoubles(ModelField("tp", p, "params"), t.GetParams());
+    rl::PutObsNormalizer(ModelField("tp", p, "norm."), t.normalizer(), &out);
+    PutAdam(ModelField("tp", p, "adam"), transition_adam_[p], &out);
   }
   for (size_t p = 0; p < predictors_.size(); ++p) {
     const int i = static_cast<int>(p);
-    out.PutDoubles(P("pp", i, "params"), predictors_[p].net().params());
-    PutNormalizer(P("pp", i, "norm"), predictors_[p].normalizer(), &out);
-    PutAdam(P("pp", i, "adam"), predictor_adam_[p], &out);
-    out.PutInt(P("pp", i, "initiation.rows"), initiation_rows_[p]);
-    out.PutInt(P("pp", i, "initiation.crc"), initiation_crc_[p]);
+    out.PutDoubles(ModelField("pp", i, "params"), predictors_[p].net().params());
+    PutNormalizer(ModelField("pp", i, "norm"), predictors_[p].normalizer(), &out);
+    PutAdam(ModelField("pp", i, "adam"), predictor_adam_[p], &out);
+    out.PutInt(ModelField("pp", i, "initiation.rows"), initiation_rows_[p]);
+    out.PutInt(ModelField("pp", i, "initiation.crc"), initiation_crc_[p]);
     if (!config_.buffers_in_checkpoint || !with_buffers || per_rank) continue;
     PutBufferFields(i, buffers_[p], &out);
   }
@@ -211,15 +205,16 @@ void HrlTrainer::LoadCheckpoint(const std::string& path) {
   std::vector<ProximityBuffers> buffers = buffers_;
   for (int p = 0; p < num_primitives(); ++p) {
     GetTransition(in, p, &transitions[p]);
-    GetAdam(in, P("tp", p, "adam"), &transition_adam[p]);
+    GetAdam(in, ModelField("tp", p, "adam"), &transition_adam[p]);
   }
   for (size_t p = 0; p < predictors.size(); ++p) {
     const int i = static_cast<int>(p);
     GetPredictor(in, i, &predictors[p]);
-    GetAdam(in, P("pp", i, "adam"), &predictor_adam[p]);
-    if (in.GetInt(P("pp", i, "initiation.rows")) != initiation_rows_[p] ||
-        static_cast<uint32_t>(in.GetInt(P("pp", i, "initiation.crc"))) != initiation_crc_[p])
-      in.Fail(P("pp", i, "initiation.rows"),
+    GetAdam(in, ModelField("pp", i, "adam"), &predictor_adam[p]);
+    if (in.GetInt(ModelField("pp", i, "initiation.rows")) != initiation_rows_[p] ||
+        static_cast<uint32_t>(in.GetInt(ModelField("pp", i, "initiation.crc"))) !=
+            initiation_crc_[p])
+      in.Fail(ModelField("pp", i, "initiation.rows"),
               "the run was trained with another initiation set for " + primitive_specs_[p].task);
     if (stored_ranks > 1 || !HasBufferFields(in, i)) continue;  // per rank, or saved without
     GetBufferFields(in, i, config_.buffer_capacity, &buffers[p]);
@@ -280,8 +275,8 @@ HrlModelSet LoadHrlModels(const std::string& path, const env::EnvSpec& complex_s
   Rng unused(0);
   if (UsesTransitions(method)) {
     for (int p = 0; p < K; ++p) {
-      set.transitions.emplace_back(complex_spec, in.GetStrings(P("tp", p, "input_groups")), p, K,
-                                   set.config.transition, &unused);
+      set.transitions.emplace_back(complex_spec, in.GetStrings(ModelField("tp", p, "input_groups")),
+                                   p, K, set.config.transition, &unused);
       GetTransition(in, p, &set.transitions.back());
     }
   }

@@ -20,6 +20,7 @@
 
 #include "common/error.h"
 #include "hrl/hrl_trainer.h"
+#include "hrl/model_fields.h"
 #include "rl/checkpoint.h"
 #include "rl/checkpoint_fields.h"
 
@@ -182,35 +183,25 @@ double HrlTrainer::TrainOnRanks(const std::vector<PrimitiveBatch>& batches,
   return comm_s;
 }
 
-namespace {
-
-std::string Key(const char* kind, int p, const char* field) {
-  return std::string(kind) + "." + std::to_string(p) + "." + field;
-}
-
-}  // namespace
-
 void HrlTrainer::PutUpdate(int task, const HrlIterationStats& stats,
                            rl::CheckpointWriter* out) const {
   const int K = num_primitives();
   if (task < K) {
     const PrimitiveIterationStats& ps = stats.primitives[task];
-    out->PutDoubles(Key("pp", task, "params"), predictors_[task].net().params());
-    rl::PutAdam(Key("pp", task, "adam"), predictor_adam_[task], out);
-    out->PutDoubles(Key("pp", task, "stats"),
+    out->PutDoubles(ModelField("pp", task, "params"), predictors_[task].net().params());
+    rl::PutAdam(ModelField("pp", task, "adam"), predictor_adam_[task], out);
+    out->PutDoubles(ModelField("pp", task, "stats"),
                     Eigen::Vector3d(ps.predictor_loss, ps.mean_p_success, ps.mean_p_failure));
     return;
   }
   for (int p = 0; p < K; ++p) {
     const TransitionPolicy& t = transitions_[p];
-    out->PutDoubles(Key("tp", p, "params"), t.GetParams());
-    for (size_t k = 0; k < t.normalizer().groups().size(); ++k)
-      rl::PutNormalizer(Key("tp", p, "norm.") + t.normalizer().groups()[k].name,
-                        t.normalizer().stats()[k], out);
-    rl::PutAdam(Key("tp", p, "adam"), transition_adam_[p], out);
+    out->PutDoubles(ModelField("tp", p, "params"), t.GetParams());
+    rl::PutObsNormalizer(ModelField("tp", p, "norm."), t.normalizer(), out);
+    rl::PutAdam(ModelField("tp", p, "adam"), transition_adam_[p], out);
     const TransitionUpdateStats& u = stats.primitives[p].update;
-    out->PutInts(Key("tp", p, "update.counts"), {u.rows, u.adam_steps});
-    out->PutDoubles(Key("tp", p, "update.losses"),
+    out->PutInts(ModelField("tp", p, "update.counts"), {u.rows, u.adam_steps});
+    out->PutDoubles(ModelField("tp", p, "update.losses"),
                     Eigen::Vector4d(u.policy_loss, u.value_loss, u.entropy, u.clipfrac));
   }
   rl::PutRngState("rng.update", update_rng_.GetState(), out);
@@ -220,9 +211,10 @@ void HrlTrainer::GetUpdate(const rl::CheckpointReader& in, int task, HrlIteratio
   const int K = num_primitives();
   if (task < K) {
     ProximityPredictor& pred = predictors_[task];
-    pred.mutable_net().SetParams(in.GetDoubles(Key("pp", task, "params"), pred.net().num_params()));
-    rl::GetAdam(in, Key("pp", task, "adam"), &predictor_adam_[task]);
-    const Eigen::VectorXd s = in.GetDoubles(Key("pp", task, "stats"), 3);
+    pred.mutable_net().SetParams(
+        in.GetDoubles(ModelField("pp", task, "params"), pred.net().num_params()));
+    rl::GetAdam(in, ModelField("pp", task, "adam"), &predictor_adam_[task]);
+    const Eigen::VectorXd s = in.GetDoubles(ModelField("pp", task, "stats"), 3);
     PrimitiveIterationStats& ps = stats->primitives[task];
     ps.predictor_loss = s[0];
     ps.mean_p_success = s[1];
@@ -231,14 +223,11 @@ void HrlTrainer::GetUpdate(const rl::CheckpointReader& in, int task, HrlIteratio
   }
   for (int p = 0; p < K; ++p) {
     TransitionPolicy& t = transitions_[p];
-    t.SetParams(in.GetDoubles(Key("tp", p, "params"), t.num_params()));
-    rl::ObsNormalizer& norm = t.mutable_normalizer();
-    for (size_t k = 0; k < norm.groups().size(); ++k)
-      rl::GetNormalizer(in, Key("tp", p, "norm.") + norm.groups()[k].name,
-                        &norm.mutable_stats()[k]);
-    rl::GetAdam(in, Key("tp", p, "adam"), &transition_adam_[p]);
-    const std::vector<int64_t> counts = in.GetInts(Key("tp", p, "update.counts"), 2);
-    const Eigen::VectorXd l = in.GetDoubles(Key("tp", p, "update.losses"), 4);
+    t.SetParams(in.GetDoubles(ModelField("tp", p, "params"), t.num_params()));
+    rl::GetObsNormalizer(in, ModelField("tp", p, "norm."), &t.mutable_normalizer());
+    rl::GetAdam(in, ModelField("tp", p, "adam"), &transition_adam_[p]);
+    const std::vector<int64_t> counts = in.GetInts(ModelField("tp", p, "update.counts"), 2);
+    const Eigen::VectorXd l = in.GetDoubles(ModelField("tp", p, "update.losses"), 4);
     TransitionUpdateStats& u = stats->primitives[p].update;
     u.rows = static_cast<int>(counts[0]);
     u.adam_steps = static_cast<int>(counts[1]);

@@ -71,6 +71,16 @@ void GetNormalizer(const CheckpointReader& in, const std::string& key, RunningMe
               in.GetDouble(key + ".count"));
 }
 
+void PutObsNormalizer(const std::string& prefix, const ObsNormalizer& norm, CheckpointWriter* out) {
+  for (size_t k = 0; k < norm.groups().size(); ++k)
+    PutNormalizer(prefix + norm.groups()[k].name, norm.stats()[k], out);
+}
+
+void GetObsNormalizer(const CheckpointReader& in, const std::string& prefix, ObsNormalizer* norm) {
+  for (size_t k = 0; k < norm->groups().size(); ++k)
+    GetNormalizer(in, prefix + norm->groups()[k].name, &norm->mutable_stats()[k]);
+}
+
 void PutAdam(const std::string& key, const Adam& a, CheckpointWriter* out) {
   out->PutDoubles(key + ".m", a.m());
   out->PutDoubles(key + ".v", a.v());

@@ -26,6 +26,9 @@ Rng::State GetRngState(const CheckpointReader& in, const std::string& name);
 // A running mean and variance as key.{sum,sumsq,count}; Get checks the sizes against s.
 void PutNormalizer(const std::string& key, const RunningMeanStd& s, CheckpointWriter* out);
 void GetNormalizer(const CheckpointReader& in, const std::string& key, RunningMeanStd* s);
+// Every group of an observation normaliser, as prefix + <group name>.{sum,sumsq,count}.
+void PutObsNormalizer(const std::string& prefix, const ObsNormalizer& norm, CheckpointWriter* out);
+void GetObsNormalizer(const CheckpointReader& in, const std::string& prefix, ObsNormalizer* norm);
 
 // Adam's moments and step count as key.{m,v,t}; Get checks the sizes against a.
 void PutAdam(const std::string& key, const Adam& a, CheckpointWriter* out);

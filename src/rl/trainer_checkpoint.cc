@@ -103,13 +103,7 @@ void Trainer::SaveCheckpoint(const std::string& path) const {
   out.PutStrings("policy.vf.activations", ActivationNames(ac_.vf()));
   out.PutDoubles("policy.vf.params", ac_.vf().params());
 
-  const ObsNormalizer& norm = ac_.normalizer();
-  for (size_t k = 0; k < norm.groups().size(); ++k) {
-    const std::string key = "normalizer." + norm.groups()[k].name;
-    out.PutDoubles(key + ".sum", norm.stats()[k].sum());
-    out.PutDoubles(key + ".sumsq", norm.stats()[k].sumsq());
-    out.PutDouble(key + ".count", norm.stats()[k].count());
-  }
+  PutObsNormalizer("normalizer.", ac_.normalizer(), &out);
 
   out.PutString("optimizer.kind", config_.algorithm == "ppo" ? "adam-all" : "adam-vf");
   out.PutDoubles("optimizer.m", adam_.m());
@@ -163,12 +157,7 @@ ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spe
   ac.mutable_pi().SetParams(in.GetFiniteDoubles("policy.pi.params", ac.pi().num_params()));
   ac.mutable_logstd() = in.GetFiniteDoubles("policy.logstd", ac.act_dim());
   ac.mutable_vf().SetParams(in.GetFiniteDoubles("policy.vf.params", ac.vf().num_params()));
-  for (size_t k = 0; k < ac.normalizer().groups().size(); ++k) {
-    const std::string key = "normalizer." + ac.normalizer().groups()[k].name;
-    RunningMeanStd& s = ac.mutable_normalizer().mutable_stats()[k];
-    s.SetState(in.GetDoubles(key + ".sum", s.dim()), in.GetDoubles(key + ".sumsq", s.dim()),
-               in.GetDouble(key + ".count"));
-  }
+  GetObsNormalizer(in, "normalizer.", &ac.mutable_normalizer());
   return ac;
 }
 
@@ -215,12 +204,8 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   const Eigen::VectorXd pi = in.GetFiniteDoubles("policy.pi.params", ac_.pi().num_params());
   const Eigen::VectorXd logstd = in.GetFiniteDoubles("policy.logstd", ac_.act_dim());
   const Eigen::VectorXd vf = in.GetFiniteDoubles("policy.vf.params", ac_.vf().num_params());
-  std::vector<RunningMeanStd> stats = ac_.normalizer().stats();
-  for (size_t k = 0; k < stats.size(); ++k) {
-    const std::string key = "normalizer." + ac_.normalizer().groups()[k].name;
-    stats[k].SetState(in.GetDoubles(key + ".sum", stats[k].dim()),
-                      in.GetDoubles(key + ".sumsq", stats[k].dim()), in.GetDouble(key + ".count"));
-  }
+  ObsNormalizer norm = ac_.normalizer();  // a copy: applied only once everything is read
+  GetObsNormalizer(in, "normalizer.", &norm);
   const Eigen::VectorXd m = in.GetDoubles("optimizer.m", adam_.num_params());
   const Eigen::VectorXd v = in.GetDoubles("optimizer.v", adam_.num_params());
   const int64_t t = in.GetInt("optimizer.t");
@@ -245,7 +230,7 @@ void Trainer::LoadCheckpoint(const std::string& path) {
   ac_.mutable_pi().SetParams(pi);
   ac_.mutable_logstd() = logstd;
   ac_.mutable_vf().SetParams(vf);
-  ac_.mutable_normalizer().mutable_stats() = stats;
+  ac_.mutable_normalizer().mutable_stats() = norm.stats();
   adam_.SetState(m, v, t);
   update_rng_.SetState(update_rng);
   iteration_ = static_cast<int>(iteration);
