@@ -110,7 +110,7 @@ for h in "${harnesses[@]}"; do
     nice -n 5 /usr/bin/python3 "$root/tests/fuzz/sweep_fuzz.py" $bound --sb "$sb" \
       --out "$build/artifacts/sweep" >"$log" 2>&1 || status=$?
     execs=$(grep -o '[0-9]* executions' "$log" | grep -o '^[0-9]*' || echo 0)
-    units=$(grep -o 'corpus [0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+    units=$(grep -o 'corpus [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
     artifacts=$(find "$build/artifacts/sweep" -type f 2>/dev/null | wc -l)
   else
     compile "$build/fuzz_$h" "$root/tests/fuzz/${h}_fuzz.cc" -fsanitize=fuzzer

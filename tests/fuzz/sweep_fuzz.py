@@ -188,6 +188,9 @@ def main():
                 refused += 1
 
         execs += 1
+        if execs & (execs - 1) == 0 or execs % 100000 == 0:  # libFuzzer's pulse: powers of two, then every 10^5
+            print(f"sweep_fuzz: #{execs} {time.monotonic() - start:.0f} s, corpus {len(corpus)}, "
+                  f"{crashes} crashes, {hangs} hangs", file=sys.stderr, flush=True)
         signal.setitimer(signal.ITIMER_VIRTUAL, args.timeout)
         try:
             new = cov.run(one) if cov else one()
