@@ -117,9 +117,8 @@ LIBRARY=(
   "v2-jaco-pick-rc40 jaco-pick trpo 3000000 - - stage:0.85 task.demo_start_prob=1,task.demo_start_min_steps=40,task.demo_start_max_steps=95 runs/v2-jaco-pick-rc50/latest.sbck"
   "v2-jaco-catch-still-rc0 jaco-catch trpo 3000000 - - stage:0.8 task.still_throw_prob=1,task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=40 runs/v2-jaco-catch-still-rc20/latest.sbck"
   "v2-jaco-catch-still2 jaco-catch trpo 8000000 - - stage:0.9 task.still_throw_prob=0.5 runs/v2-jaco-catch-still-rc0/latest.sbck"
-  # v2-jaco-catch-r2 (reskill from still2) is held back: --init-from still2's checkpoint gives a
-  # policy that does nothing (success 0, the box falls at step 54), though the checkpoint itself
-  # evaluates at 0.7; --init-from the installed skill works (docs/learning_results.md, session 9)
+  # no reskill row from still2: its policy catches 0.95 of the still throws and none of the
+  # reference's (the still stages trained on still throws only; docs/learning_results.md)
   "v2-jaco-pick-demo-half jaco-pick trpo 5000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-rc40/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - runs/v2-jaco-pick-demo-half/latest.sbck"
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
