@@ -35,6 +35,7 @@ constexpr uint64_t kValidationStream = 4000000;
 struct BcArgs {
   std::string task;
   std::string demo;
+  std::vector<std::string> teachers;  // --demo catch-experts: policy checkpoints
   int episodes = 200;
   uint64_t seed = 1;
   std::string out;
@@ -106,7 +107,8 @@ void RunBc(const BcArgs& args) {
   tasks::TaskOptions options = tasks::MakeTaskOptions("sparse", {}, false);
   options.overrides = config.task_overrides;
   std::unique_ptr<env::Env> env = tasks::MakeTask(config.task, options);
-  const rl::DemoController controller = MakeDemoController(args.demo, config.task, *env);
+  const rl::DemoController controller =
+      MakeDemoController(args.demo, config.task, *env, args.teachers);
   rl::BcConfig bc = args.bc;
   bc.seed = args.seed;
   bc.fit_value = !args.no_value;
@@ -274,7 +276,15 @@ void AddBcCommand(CLI::App& app) {
                          "Behaviour cloning from a scripted controller: a trainer checkpoint for "
                          "train-skill --init-from");
   cmd->add_option("--task", args->task, "Primitive task (see `skillbridge tasks`)")->required();
-  cmd->add_option("--demo", args->demo, "Demonstration controller (scripted-pick, stateless-pick, scripted-catch, scripted-toss, scripted-hit)")->required();
+  cmd->add_option(
+         "--demo", args->demo,
+         "Demonstration controller (scripted-pick, stateless-pick, scripted-catch, scripted-toss, "
+         "scripted-hit, catch-experts)")
+      ->required();
+  cmd->add_option("--teachers", args->teachers,
+                  "--demo catch-experts: two jaco-catch checkpoints, A,B; A's mean acts on the "
+                  "reference's throws, B's on still throws (src/cli/catch_teachers.h)")
+      ->delimiter(',');
   cmd->add_option("--episodes", args->episodes, "Demonstration episodes attempted")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed,

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/catch_teachers.h"
 #include "cli/stateless_pick.h"
 #include "common/error.h"
 #include "env/env.h"
@@ -25,11 +26,9 @@ struct DemoControllerInfo {
 };
 
 inline std::vector<DemoControllerInfo> DemoControllers() {
-  return {{"scripted-pick", {"jaco-pick"}},
-          {"stateless-pick", {"jaco-pick"}},
-          {"scripted-catch", {"jaco-catch"}},
-          {"scripted-toss", {"jaco-toss"}},
-          {"scripted-hit", {"jaco-hit"}}};
+  return {{"scripted-pick", {"jaco-pick"}},   {"stateless-pick", {"jaco-pick"}},
+          {"scripted-catch", {"jaco-catch"}}, {"scripted-toss", {"jaco-toss"}},
+          {"scripted-hit", {"jaco-hit"}},     {"catch-experts", {"jaco-catch"}}};
 }
 
 // A scripted controller built on its own kinematics of `model`, shared by the returned
@@ -48,10 +47,12 @@ rl::DemoController OnOwnKinematics(const std::string& name, const physics::Robot
   return {name, reset, [state](const Eigen::VectorXd& obs) { return state->controller.Act(obs); }};
 }
 
-// The controller `name` for an env of `task` (which must outlive it). InputError for an unknown
-// name or a task the controller does not drive.
+// The controller `name` for an env of `task` (which must outlive it); `teachers`: the policy
+// checkpoints of catch-experts, which only it takes. InputError for an unknown name, a task the
+// controller does not drive, or teachers given to a scripted controller.
 inline rl::DemoController MakeDemoController(const std::string& name, const std::string& task,
-                                             env::Env& env) {
+                                             env::Env& env,
+                                             const std::vector<std::string>& teachers = {}) {
   const DemoControllerInfo* info = nullptr;
   const std::vector<DemoControllerInfo> all = DemoControllers();
   std::string names;
@@ -71,6 +72,9 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
   if (!drives)
     throw InputError("--demo: value '" + name + "': no demonstration controller for task '" + task +
                      "' (" + name + " drives: " + tasks + ")");
+  if (name == "catch-experts") return CatchExperts(teachers, env);
+  if (!teachers.empty())
+    throw InputError("--teachers: --demo " + name + " is scripted and takes no checkpoints");
   const auto* sim = dynamic_cast<const tasks::SimulatedTask*>(&env);
   SB_CHECK(sim != nullptr, task << " is not a simulated task");
   const physics::RobotModel& model = sim->simulation().robot();
