@@ -121,6 +121,12 @@ LIBRARY=(
   # reference's (the still stages trained on still throws only; docs/learning_results.md)
   "v2-jaco-pick-demo-half jaco-pick trpo 5000000 - - stage task.demo_start_prob=0.5 runs/v2-jaco-pick-rc40/latest.sbck"
   "v2-jaco-pick jaco-pick trpo 20000000 - - skill - runs/v2-jaco-pick-demo-half/latest.sbck"
+  # jaco-catch for both kinds of throw: the installed skill (reference's throws) and still2 (still
+  # throws) distilled into one policy by DAgger (`bc --demo catch-experts`; the clone catches 0.86
+  # and 0.91 of them with the mean action, 0.66 and 0.75 sampled), then TRPO on mixed throws, then
+  # the reference's reset for the criterion (docs/learning_results.md, session 10)
+  "v2-jaco-catch-mixed jaco-catch trpo 10000000 - - stage:0.9 task.still_throw_prob=0.5 runs/v2-jaco-catch-distill/clone.sbck"
+  "v2-jaco-catch-r3 jaco-catch trpo 10000000 - - reskill - runs/v2-jaco-catch-mixed/latest.sbck"
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
