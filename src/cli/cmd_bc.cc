@@ -44,7 +44,12 @@ struct BcArgs {
   int workers = 2;
   std::vector<std::string> sets;  // trainer keys or task.<key>, as train-skill's --set
   double demo_noise = 0.0;
-  rl::BcConfig bc;
+  // `bc` gives its clones a skill-like normaliser count by default (behaviour_cloning.h, step 5)
+  rl::BcConfig bc = [] {
+    rl::BcConfig c;
+    c.normalizer_count = 1e7;
+    return c;
+  }();
   int dagger_rounds = 0;  // each: the clone acts, the controller labels, re-fit on everything
   int dagger_episodes = 50;
   double dagger_beta = 0.0;  // share of DAgger steps on which the controller acts
@@ -259,6 +264,7 @@ void RunBc(const BcArgs& args) {
                            bc.fit_value ? nlohmann::json(fit.initial_value_loss) : nullptr},
                           {"value_loss", bc.fit_value ? nlohmann::json(last.value_loss) : nullptr},
                           {"logstd", bc.logstd},
+                          {"normalizer_count", bc.normalizer_count},
                           {"checkpoint", args.out},
                           {"eval", eval},
                           {"wall_s", wall}}
@@ -319,6 +325,10 @@ void AddBcCommand(CLI::App& app) {
   cmd->add_option("--value-lr", args->bc.value_lr, "Adam step size of the value network")
       ->capture_default_str();
   cmd->add_option("--logstd", args->bc.logstd, "Policy log-std after cloning (every action)")
+      ->capture_default_str();
+  cmd->add_option("--normalizer-count", args->bc.normalizer_count,
+                  "Samples the clone's observation statistics count as, so that RL from it moves "
+                  "its inputs slowly (0: the demonstrations' own count)")
       ->capture_default_str();
   cmd->add_flag("--no-value", args->no_value,
                 "Leave the value network as initialised (no fit to the demos' returns)");

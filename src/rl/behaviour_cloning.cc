@@ -33,6 +33,8 @@ void Validate(const BcConfig& c) {
   if (!(c.lr > 0.0) || !std::isfinite(c.lr)) fail("lr", "must be positive");
   if (!(c.value_lr > 0.0) || !std::isfinite(c.value_lr)) fail("value_lr", "must be positive");
   if (!std::isfinite(c.logstd)) fail("logstd", "must be finite");
+  if (!(c.normalizer_count >= 0.0) || !std::isfinite(c.normalizer_count))
+    fail("normalizer_count", "must be 0 (the demonstrations' own count) or positive");
 }
 
 }  // namespace
@@ -106,7 +108,17 @@ BcResult BehaviourClone(const BcConfig& config, const Demonstrations& demos, Act
     if (on_epoch) on_epoch(e);
   }
   ac->mutable_logstd().setConstant(config.logstd);
+  if (config.normalizer_count > 0.0)
+    SetNormalizerCount(config.normalizer_count, &ac->mutable_normalizer());
   return result;
+}
+
+void SetNormalizerCount(double count, ObsNormalizer* normalizer) {
+  SB_CHECK(count > 0.0, "normalizer count " << count << " must be positive");
+  for (RunningMeanStd& s : normalizer->mutable_stats()) {
+    const double scale = count / s.count();
+    s.SetState(s.sum() * scale, s.sumsq() * scale, count);
+  }
 }
 
 }  // namespace sb::rl

@@ -281,5 +281,35 @@ TEST_CASE("behaviour cloning: the clone as a trainer checkpoint, taken by InitPo
   std::filesystem::remove_all(std::filesystem::path(path).parent_path());
 }
 
+TEST_CASE("behaviour cloning: the normaliser's count is set, its mean and std kept") {
+  const Demonstrations d = Collect(0.8, 20, 1);
+  BcConfig config = SmallBc();
+  config.epochs = 2;
+  ActorCritic own = FreshPolicy(), weighted = FreshPolicy();
+  BehaviourClone(config, d, &own);
+  config.normalizer_count = 1e6;
+  BehaviourClone(config, d, &weighted);
+  const auto& a = own.normalizer().stats();
+  const auto& b = weighted.normalizer().stats();
+  REQUIRE(a.size() == b.size());
+  for (size_t g = 0; g < a.size(); ++g) {
+    CHECK(a[g].count() == doctest::Approx(d.size() + 0.01));  // + the initial pseudo-count
+    CHECK(b[g].count() == 1e6);
+    CHECK((b[g].mean() - a[g].mean()).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((b[g].std() - a[g].std()).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  // the networks are the same fit: only the later updates' weight differs. One batch of M
+  // copies of x moves the mean to (N m + M x) / (N + M)
+  CHECK(weighted.pi().params() == own.pi().params());
+  ObsNormalizer after = weighted.normalizer();
+  const Eigen::MatrixXd batch = Eigen::MatrixXd::Constant(d.obs.rows(), 1000, 3.0);
+  after.Update(batch);
+  const Eigen::VectorXd expected = (1e6 * b[0].mean().array() + 1000 * 3.0) / (1e6 + 1000);
+  CHECK((after.stats()[0].mean() - expected).cwiseAbs().maxCoeff() < 1e-12);
+  config.normalizer_count = -1.0;
+  CHECK_THROWS_WITH_AS(BehaviourClone(config, d, &own),
+                       doctest::Contains("field 'normalizer_count'"), InputError);
+}
+
 }  // namespace
 }  // namespace sb::rl
