@@ -126,8 +126,11 @@ LIBRARY=(
   # and 0.91 of them with the mean action, 0.66 and 0.75 sampled), then TRPO on mixed throws, then
   # the reference's reset for the criterion (docs/learning_results.md, session 10)
   "v2-jaco-catch-mixed jaco-catch trpo 10000000 - - stage:0.9 task.still_throw_prob=0.5 runs/v2-jaco-catch-distill/clone.sbck"
-  "v2-jaco-catch-r3 jaco-catch trpo 10000000 - - reskill - runs/v2-jaco-catch-mixed/latest.sbck"
+  # no reskill row on the reference's reset: v2-jaco-catch-r3 (from mixed) forgot the still
+  # throws within 1.5 M steps (0.94 -> 0.16) while its 100-episode checks stayed at 0.82-0.87;
+  # mixed2 below goes on with mixed throws, and the skill is checked on the reference's reset
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
+  "v2-jaco-catch-mixed2 jaco-catch trpo 10000000 - - stage task.still_throw_prob=0.5 runs/v2-jaco-catch-mixed/latest.sbck"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
   "v2-jaco-toss-rc15 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=15,task.demo_start_max_steps=45 runs/v2-jaco-toss-rc30/latest.sbck"
