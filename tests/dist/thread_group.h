@@ -3,8 +3,10 @@
 // over ranks without MPI (tests/dist, tests/hrl).
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "rl/collective.h"
@@ -52,5 +54,17 @@ class ThreadRank final : public rl::Collective {
   ThreadGroup* group_;
   int rank_;
 };
+
+// Runs body(comm) on each of n thread ranks of one new group and waits for them all.
+inline void OnThreadRanks(int n, const std::function<void(ThreadRank&)>& body) {
+  ThreadGroup group(n);
+  std::vector<std::thread> ranks;
+  for (int r = 0; r < n; ++r)
+    ranks.emplace_back([&, r] {
+      ThreadRank comm(&group, r);
+      body(comm);
+    });
+  for (auto& t : ranks) t.join();
+}
 
 }  // namespace sb::testing

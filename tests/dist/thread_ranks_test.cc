@@ -2,7 +2,7 @@
 // rl::Collective, so the gather, the checkpoint gather and the rank-agreement helpers are tested
 // in every build (the mpirun runs themselves: mpi_train_test.py).
 #include <filesystem>
-#include <thread>
+#include <functional>
 
 #include <doctest/doctest.h>
 
@@ -13,28 +13,40 @@
 #include "rl/collective.h"
 #include "rl/trainer.h"
 #include "same_checkpoint.h"
+#include "support/small_run.h"
 #include "thread_group.h"
 
 namespace sb::rl {
 namespace {
 
+using sb::testing::OnThreadRanks;
 using sb::testing::ThreadGroup;
 using sb::testing::ThreadRank;
 
 TrainerConfig Config(const std::string& algorithm, int workers) {
-  TrainerConfig c;
+  // the tests run 3 iterations, then resume for the 4th
+  TrainerConfig c = sb::testing::SmallRun<TrainerConfig>(
+      {.seed = 11, .num_workers = workers, .steps_per_worker = 64, .max_iters = 4});
   c.algorithm = algorithm;
-  c.seed = 11;
-  c.num_workers = workers;
-  c.steps_per_worker = 64;
-  c.max_iters = 4;  // the tests run 3, then resume for the 4th
-  c.save_every = 0;
   c.update_threads = 1;
   return c;
 }
 
 EnvFactory PointMass() {
   return [](int) { return std::make_unique<testing::PointMassEnv>(testing::PointMassConfig{}); };
+}
+
+// Runs body on n thread ranks; each rank's AgreedInputError message ("" where none).
+std::vector<std::string> AgreedErrorsOnRanks(int n, const std::function<void(ThreadRank&)>& body) {
+  std::vector<std::string> seen(n);
+  OnThreadRanks(n, [&](ThreadRank& comm) {
+    try {
+      body(comm);
+    } catch (const AgreedInputError& e) {
+      seen[comm.rank()] = e.what();
+    }
+  });
+  return seen;
 }
 
 std::string Temp(const std::string& name) {
@@ -54,21 +66,16 @@ TEST_CASE("2 ranks x 2 workers train the 4-worker run bit for bit, checkpoint in
     single.Run({.max_iterations = 3});
     single.SaveCheckpoint(dir + "/single.sbck");
 
-    ThreadGroup group(2);
     std::vector<Eigen::VectorXd> pi(2), vf(2);
     std::vector<int64_t> steps(2);
-    std::vector<std::thread> ranks;
-    for (int r = 0; r < 2; ++r)
-      ranks.emplace_back([&, r] {
-        ThreadRank comm(&group, r);
-        Trainer t(Config(algorithm, 4), PointMass(), &comm);
-        t.Run({.max_iterations = 3});
-        t.SaveCheckpoint(dir + "/ranks.sbck");  // collective; rank 0 writes
-        pi[r] = t.policy().pi().params();
-        vf[r] = t.policy().vf().params();
-        steps[r] = t.env_steps();
-      });
-    for (auto& t : ranks) t.join();
+    OnThreadRanks(2, [&](ThreadRank& comm) {
+      Trainer t(Config(algorithm, 4), PointMass(), &comm);
+      t.Run({.max_iterations = 3});
+      t.SaveCheckpoint(dir + "/ranks.sbck");  // collective; rank 0 writes
+      pi[comm.rank()] = t.policy().pi().params();
+      vf[comm.rank()] = t.policy().vf().params();
+      steps[comm.rank()] = t.env_steps();
+    });
     for (int r = 0; r < 2; ++r) {
       CHECK(pi[r] == single.policy().pi().params());
       CHECK(vf[r] == single.policy().vf().params());
@@ -78,18 +85,13 @@ TEST_CASE("2 ranks x 2 workers train the 4-worker run bit for bit, checkpoint in
 
     // the 2-rank checkpoint resumes on 2 ranks as the single process continues
     single.Run({.max_iterations = 1});
-    ThreadGroup again(2);
     std::vector<Eigen::VectorXd> resumed(2);
-    ranks.clear();
-    for (int r = 0; r < 2; ++r)
-      ranks.emplace_back([&, r] {
-        ThreadRank comm(&again, r);
-        Trainer t(Config(algorithm, 4), PointMass(), &comm);
-        t.LoadCheckpoint(dir + "/ranks.sbck");
-        t.Run({.max_iterations = 1});
-        resumed[r] = t.policy().pi().params();
-      });
-    for (auto& t : ranks) t.join();
+    OnThreadRanks(2, [&](ThreadRank& comm) {
+      Trainer t(Config(algorithm, 4), PointMass(), &comm);
+      t.LoadCheckpoint(dir + "/ranks.sbck");
+      t.Run({.max_iterations = 1});
+      resumed[comm.rank()] = t.policy().pi().params();
+    });
     CHECK(resumed[0] == single.policy().pi().params());
     CHECK(resumed[1] == single.policy().pi().params());
   }
@@ -103,21 +105,12 @@ TEST_CASE("a worker count that the ranks do not divide is refused") {
 }
 
 TEST_CASE("RequireAllRanksOk: one rank's problem stops every rank, naming it") {
-  ThreadGroup group(2);
-  std::vector<std::string> seen(2);
-  std::vector<std::thread> ranks;
-  for (int r = 0; r < 2; ++r)
-    ranks.emplace_back([&, r] {
-      ThreadRank comm(&group, r);
-      try {
-        RequireAllRanksOk(comm, r == 1 ? "no token" : "");
-      } catch (const AgreedInputError& e) {
-        seen[r] = e.what();
-      }
-      CHECK(AnyRank(comm, r == 0) == true);
-      CHECK(AnyRank(comm, false) == false);
-    });
-  for (auto& t : ranks) t.join();
+  const std::vector<std::string> seen = AgreedErrorsOnRanks(
+      2, [](ThreadRank& comm) { RequireAllRanksOk(comm, comm.rank() == 1 ? "no token" : ""); });
+  OnThreadRanks(2, [](ThreadRank& comm) {
+    CHECK(AnyRank(comm, comm.rank() == 0) == true);
+    CHECK(AnyRank(comm, false) == false);
+  });
   CHECK(seen[0] == "rank 1: no token");
   CHECK(seen[1] == "rank 1: no token");
   SingleProcess one;
@@ -147,31 +140,16 @@ TEST_CASE("RequireRanksAgree: a rank on another binary, task version or command 
              "rank 0's is walker-patrol v3"},
         Case{"config", config, "rank 1: its configuration and flags (the flags)"}}) {
     CAPTURE(c.what);
-    ThreadGroup group(2);
-    std::vector<std::string> seen(2);
-    std::vector<std::thread> ranks;
-    for (int r = 0; r < 2; ++r)
-      ranks.emplace_back([&, r] {
-        ThreadRank comm(&group, r);
-        try {
-          dist::RequireRanksAgree(comm, r == 1 ? c.rank1 : same, "the flags");
-        } catch (const AgreedInputError& e) {
-          seen[r] = e.what();
-        }
-      });
-    for (auto& t : ranks) t.join();
+    const std::vector<std::string> seen = AgreedErrorsOnRanks(2, [&](ThreadRank& comm) {
+      dist::RequireRanksAgree(comm, comm.rank() == 1 ? c.rank1 : same, "the flags");
+    });
     CHECK(seen[0].find(c.needle) != std::string::npos);
     CHECK(seen[1] == seen[0]);  // every rank stops, with the same message
   }
   // the same identity on every rank passes
-  ThreadGroup group(2);
-  std::vector<std::thread> ranks;
-  for (int r = 0; r < 2; ++r)
-    ranks.emplace_back([&, r] {
-      ThreadRank comm(&group, r);
-      CHECK_NOTHROW(dist::RequireRanksAgree(comm, same, "the flags"));
-    });
-  for (auto& t : ranks) t.join();
+  OnThreadRanks(2, [&](ThreadRank& comm) {
+    CHECK_NOTHROW(dist::RequireRanksAgree(comm, same, "the flags"));
+  });
 }
 
 }  // namespace sb::rl

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "common/error.h"
+#include "support/input_error.h"
 
 namespace sb::env {
 namespace {
@@ -21,14 +22,7 @@ struct DemoConfig {
   }
 };
 
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using sb::testing::InputErrorOf;
 
 TEST_CASE("ParseConfigText reads key = value lines with comments and quotes") {
   const auto items =
@@ -43,15 +37,15 @@ TEST_CASE("ParseConfigText reads key = value lines with comments and quotes") {
 }
 
 TEST_CASE("ParseConfigText rejects malformed lines naming file and line") {
-  CHECK(MessageOf([] { ParseConfigText("speed = 1\nnonsense\n", "a.toml"); }).find("a.toml:2") ==
+  CHECK(InputErrorOf([] { ParseConfigText("speed = 1\nnonsense\n", "a.toml"); }).find("a.toml:2") ==
         0);
-  CHECK(MessageOf([] { ParseConfigText("[section]\n", "a.toml"); }).find("sections") !=
+  CHECK(InputErrorOf([] { ParseConfigText("[section]\n", "a.toml"); }).find("sections") !=
         std::string::npos);
-  CHECK(MessageOf([] { ParseConfigText("x = [1, 2]\n", "a.toml"); }).find("arrays") !=
+  CHECK(InputErrorOf([] { ParseConfigText("x = [1, 2]\n", "a.toml"); }).find("arrays") !=
         std::string::npos);
-  CHECK(MessageOf([] { ParseConfigText("x = \n", "a.toml"); }).find("missing value") !=
+  CHECK(InputErrorOf([] { ParseConfigText("x = \n", "a.toml"); }).find("missing value") !=
         std::string::npos);
-  CHECK(MessageOf([] { ParseConfigText("x y = 1\n", "a.toml"); }).find("invalid character") !=
+  CHECK(InputErrorOf([] { ParseConfigText("x y = 1\n", "a.toml"); }).find("invalid character") !=
         std::string::npos);
 }
 
@@ -76,7 +70,7 @@ TEST_CASE("ApplyOverrides sets typed fields") {
 TEST_CASE("ApplyOverrides: unknown key names the key and the closest, config unchanged") {
   DemoConfig c;
   const std::string msg =
-      MessageOf([&] { ApplyOverrides(ParseConfigText("speed = 9\nsped = 1\n", "o.toml"), &c); });
+      InputErrorOf([&] { ApplyOverrides(ParseConfigText("speed = 9\nsped = 1\n", "o.toml"), &c); });
   CHECK(msg.find("o.toml:2") == 0);
   CHECK(msg.find("unknown key 'sped'") != std::string::npos);
   CHECK(msg.find("closest: speed") != std::string::npos);
@@ -85,17 +79,17 @@ TEST_CASE("ApplyOverrides: unknown key names the key and the closest, config unc
 
 TEST_CASE("ApplyOverrides: wrong value types are errors with key and value") {
   DemoConfig c;
-  CHECK(MessageOf([&] {
+  CHECK(InputErrorOf([&] {
           ApplyOverrides(ParseConfigList("speed=fast", "--set"), &c);
         }).find("key 'speed': value 'fast': not a number") != std::string::npos);
-  CHECK(MessageOf([&] {
+  CHECK(InputErrorOf([&] {
           ApplyOverrides(ParseConfigList("steps=2.5", "--set"), &c);
         }).find("not an integer") != std::string::npos);
-  CHECK(MessageOf([&] {
+  CHECK(InputErrorOf([&] {
           ApplyOverrides(ParseConfigList("flag=yes", "--set"), &c);
         }).find("not a boolean") != std::string::npos);
-  CHECK(MessageOf([&] { ApplyOverrides(ParseConfigList("speed=inf", "--set"), &c); }) != "");
-  CHECK(MessageOf([&] { ApplyOverrides(ParseConfigList("speed=1.5x", "--set"), &c); }) != "");
+  CHECK(InputErrorOf([&] { ApplyOverrides(ParseConfigList("speed=inf", "--set"), &c); }) != "");
+  CHECK(InputErrorOf([&] { ApplyOverrides(ParseConfigList("speed=1.5x", "--set"), &c); }) != "");
 }
 
 TEST_CASE("DescribeConfig lists fields in Visit order with round-trip values") {

@@ -10,11 +10,11 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <thread>
 
 #include "../dist/same_checkpoint.h"
 #include "../dist/thread_group.h"
 #include "hrl/hrl_trainer.h"
+#include "support/small_run.h"
 #include "two_skill_env.h"
 
 namespace sb::hrl {
@@ -25,13 +25,9 @@ using sb::testing::ThreadGroup;
 using sb::testing::ThreadRank;
 
 HrlConfig Config(const std::string& method) {
-  HrlConfig c;
+  HrlConfig c = sb::testing::SmallRun<HrlConfig>(
+      {.seed = 9, .num_workers = 2, .steps_per_worker = 200, .max_iters = 10});
   c.method = method;
-  c.seed = 9;
-  c.num_workers = 2;
-  c.steps_per_worker = 200;
-  c.max_iters = 10;
-  c.save_every = 0;
   c.ppo.learning_rate = 1e-3;
   c.ppo.max_steps = 40;
   c.proximity.steps = 20;
@@ -58,15 +54,10 @@ std::string Temp(const std::string& name) {
 
 // Runs body(trainer, rank) on n thread ranks, each with its own HrlTrainer of config.
 void OnRanks(int n, const HrlConfig& config, const std::function<void(HrlTrainer&, int)>& body) {
-  ThreadGroup group(n);
-  std::vector<std::thread> ranks;
-  for (int r = 0; r < n; ++r)
-    ranks.emplace_back([&, r] {
-      ThreadRank comm(&group, r);
-      HrlTrainer t(config, Factory(), InitSets(), &comm);
-      body(t, r);
-    });
-  for (auto& t : ranks) t.join();
+  sb::testing::OnThreadRanks(n, [&](ThreadRank& comm) {
+    HrlTrainer t(config, Factory(), InitSets(), &comm);
+    body(t, comm.rank());
+  });
 }
 
 TEST_CASE("tp-task: 2 ranks x 1 worker train the 2-worker run bit for bit, checkpoint included") {

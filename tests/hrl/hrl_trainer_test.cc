@@ -11,6 +11,7 @@
 
 #include "hrl/hrl_evaluate.h"
 #include "hrl/hrl_trainer.h"
+#include "support/small_run.h"
 #include "two_skill_env.h"
 
 namespace sb::hrl {
@@ -22,13 +23,9 @@ using testing::PassInitiationSet;
 // Small iterations for a fast test; the method's settings otherwise, except a higher learning
 // rate for the transition policy and fewer predictor steps.
 HrlConfig SmallConfig(const std::string& method, int workers) {
-  HrlConfig c;
+  HrlConfig c = sb::testing::SmallRun<HrlConfig>(
+      {.seed = 5, .num_workers = workers, .steps_per_worker = 600, .max_iters = 100});
   c.method = method;
-  c.seed = 5;
-  c.num_workers = workers;
-  c.steps_per_worker = 600;
-  c.max_iters = 100;
-  c.save_every = 0;
   c.ppo.learning_rate = 1e-3;
   c.proximity.steps = 100;
   c.proximity.learning_rate = 1e-3;

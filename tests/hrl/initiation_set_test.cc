@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "env/observation.h"
 #include "rl/checkpoint.h"
+#include "support/input_error.h"
 
 namespace sb::hrl {
 namespace {
@@ -42,12 +43,7 @@ InitiationSet SampleSet() {
 }
 
 std::string ErrorOf(const std::string& bytes) {
-  try {
-    ParseInitiationSet("f.sbis", bytes);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return sb::testing::InputErrorOf([&] { ParseInitiationSet("f.sbis", bytes); });
 }
 
 // Rewrites the trailing CRC after an edit, so the structure checks behind it are reached.
@@ -166,13 +162,8 @@ TEST_CASE("initiation set: damaged or foreign files are refused with the field n
 
 TEST_CASE("initiation set: a set for another task, version or layout is refused") {
   const InitiationSet set = SampleSet();
-  const auto error_for = [&](const env::EnvSpec& spec) -> std::string {
-    try {
-      CheckInitiationSetMatches("f.sbis", set, spec);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
+  const auto error_for = [&](const env::EnvSpec& spec) {
+    return sb::testing::InputErrorOf([&] { CheckInitiationSetMatches("f.sbis", set, spec); });
   };
   CHECK(error_for(TestSpec()).empty());
   env::EnvSpec other = TestSpec();

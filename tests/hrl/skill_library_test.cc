@@ -9,6 +9,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "rl/trainer.h"
+#include "support/input_error.h"
 #include "tests/rl/point_mass_env.h"
 
 namespace sb::hrl {
@@ -60,14 +61,7 @@ void WriteSkill(const std::string& dir, const RunConfig& rc) {
   trainer.Run(options);
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using sb::testing::InputErrorOf;
 
 TEST_CASE("skill library: config.toml round-trips every field") {
   const RunConfig rc = SampleRunConfig();
@@ -116,17 +110,17 @@ TEST_CASE("skill library: differences name each differing key with both values")
 }
 
 TEST_CASE("skill library: bad config files are InputErrors naming line and key") {
-  CHECK(ErrorOf([] {
+  CHECK(InputErrorOf([] {
           ParseRunConfig("c.toml", "kind = \"skill\"\ntask = \"a\"\nbogus = 1\n");
         }).find("c.toml:3: field 'bogus': unknown setting") != std::string::npos);
-  CHECK(ErrorOf([] { ParseRunConfig("c.toml", "task = \"a\"\n"); }) ==
+  CHECK(InputErrorOf([] { ParseRunConfig("c.toml", "task = \"a\"\n"); }) ==
         "c.toml: key 'kind': missing");
-  CHECK(ErrorOf([] {
+  CHECK(InputErrorOf([] {
           ParseRunConfig("c.toml", "kind = \"hrl\"\ntask = \"a\"\n");
         }).find("key 'kind': value 'hrl': expected 'skill'") != std::string::npos);
-  CHECK(ErrorOf([] { ParseRunConfig("c.toml", "kind = \"skill\"\n"); }) ==
+  CHECK(InputErrorOf([] { ParseRunConfig("c.toml", "kind = \"skill\"\n"); }) ==
         "c.toml: key 'task': missing");
-  CHECK(ErrorOf([] {
+  CHECK(InputErrorOf([] {
           ParseRunConfig("c.toml", "kind = \"skill\"\ntask = \"a\"\nreward = x\n");
         }).find("c.toml:3: key 'reward': value 'x'") != std::string::npos);
 }
@@ -136,7 +130,7 @@ TEST_CASE("skill library: ReadRunKind reads only the kind, of any trainer") {
   WriteFileAtomic(dir.str() + "/config.toml",
                   "kind = \"hrl\"\ntask = \"walker-hurdle\"\nfoo = 1\n");
   CHECK(ReadRunKind(dir.str()) == "hrl");
-  CHECK(ErrorOf([&] { ReadRunKind(dir.str() + "/nope"); }).find("config.toml: missing") !=
+  CHECK(InputErrorOf([&] { ReadRunKind(dir.str() + "/nope"); }).find("config.toml: missing") !=
         std::string::npos);
 }
 
@@ -168,29 +162,30 @@ TEST_CASE("skill library: a trained skill loads by task name with its normaliser
 TEST_CASE("skill library: missing or mismatched skills are clear errors") {
   TempDir lib("errors");
   rl::testing::PointMassEnv env;
+  const auto load_error = [&](const env::EnvSpec& spec) {
+    return InputErrorOf([&] { LoadSkill(lib.str(), spec); });
+  };
+  // point-mass-reach's skill directory with only a config.toml, of a run on `task`
+  const auto write_config_only = [&](const std::string& task) {
+    const std::string dir = SkillDir(lib.str(), "point-mass-reach");
+    fs::create_directories(dir);
+    RunConfig rc;
+    rc.task = task;
+    WriteFileAtomic(dir + "/config.toml", FormatRunConfig(rc));
+  };
   SUBCASE("no skill: the message lists what the library holds") {
-    CHECK(ErrorOf([&] { LoadSkill(lib.str(), env.spec()); })
+    CHECK(load_error(env.spec())
               .find("no skill for task '" + std::string("point-mass-reach") + "' in '" + lib.str() +
                     "' (it holds: none)") != std::string::npos);
   }
   SUBCASE("config without a checkpoint") {
-    const std::string dir = SkillDir(lib.str(), "point-mass-reach");
-    fs::create_directories(dir);
-    RunConfig rc;
-    rc.task = "point-mass-reach";
-    WriteFileAtomic(dir + "/config.toml", FormatRunConfig(rc));
-    CHECK(ErrorOf([&] { LoadSkill(lib.str(), env.spec()); }).find("latest.sbck: missing") !=
-          std::string::npos);
+    write_config_only("point-mass-reach");
+    CHECK(load_error(env.spec()).find("latest.sbck: missing") != std::string::npos);
   }
   SUBCASE("a directory whose config is for another task") {
-    const std::string dir = SkillDir(lib.str(), "point-mass-reach");
-    fs::create_directories(dir);
-    RunConfig rc;
-    rc.task = "walker-jump";
-    WriteFileAtomic(dir + "/config.toml", FormatRunConfig(rc));
-    CHECK(ErrorOf([&] {
-            LoadSkill(lib.str(), env.spec());
-          }).find("key 'task': value 'walker-jump': expected") != std::string::npos);
+    write_config_only("walker-jump");
+    CHECK(load_error(env.spec()).find("key 'task': value 'walker-jump': expected") !=
+          std::string::npos);
   }
   SUBCASE("a checkpoint for another observation layout") {
     RunConfig rc;
@@ -199,11 +194,10 @@ TEST_CASE("skill library: missing or mismatched skills are clear errors") {
     WriteSkill(SkillDir(lib.str(), rc.task), rc);
     env::EnvSpec other = env.spec();
     other.version += 1;
-    CHECK(ErrorOf([&] { LoadSkill(lib.str(), other); }).find("field 'task_version'") !=
-          std::string::npos);
+    CHECK(load_error(other).find("field 'task_version'") != std::string::npos);
   }
   SUBCASE("no directory at all") {
-    CHECK(ErrorOf([&] {
+    CHECK(InputErrorOf([&] {
             LoadSkillFromDir(lib.str() + "/x", env.spec());
           }).find("skill directory does not exist") != std::string::npos);
   }

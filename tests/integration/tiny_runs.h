@@ -10,17 +10,14 @@
 #include "hrl/hrl_trainer.h"
 #include "hrl/skill_library.h"
 #include "rl/trainer.h"
+#include "support/small_run.h"
 #include "tasks/registry.h"
 
 namespace sb::testing {
 
 inline rl::TrainerConfig TinyTrainerConfig() {
-  rl::TrainerConfig c;
-  c.num_workers = 1;
-  c.steps_per_worker = 120;
-  c.max_iters = 4;
-  c.save_every = 2;
-  c.seed = 3;
+  rl::TrainerConfig c = SmallRun<rl::TrainerConfig>(
+      {.seed = 3, .num_workers = 1, .steps_per_worker = 120, .max_iters = 4, .save_every = 2});
   c.network.hidden_size = 8;
   return c;
 }
@@ -45,13 +42,9 @@ inline void WriteTinySkillsFor(const std::string& skills_dir, const std::string&
 }
 
 inline hrl::HrlConfig TinyHrlConfig(const std::string& method) {
-  hrl::HrlConfig c;
+  hrl::HrlConfig c = SmallRun<hrl::HrlConfig>(
+      {.seed = 4, .num_workers = 1, .steps_per_worker = 60, .max_iters = 3});
   c.method = method;
-  c.seed = 4;
-  c.num_workers = 1;
-  c.steps_per_worker = 60;
-  c.max_iters = 3;
-  c.save_every = 0;
   c.buffer_capacity = 2000;
   c.proximity.steps = 5;
   c.transition_at_start = true;  // the first meta-step is a transition: overlays see one at once

@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 
 #include "app/render_episode.h"
 #include "app/trained_run_driver.h"
 #include "common/error.h"
 #include "integration_fixtures.h"
+#include "support/input_error.h"
 #include "tiny_runs.h"
 
 namespace sb::app {
@@ -19,13 +21,21 @@ namespace {
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
 
 std::string ErrorOf(const RenderEpisodeConfig& c) {
-  try {
-    CheckRenderConfig(c);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return sb::testing::InputErrorOf([&] { CheckRenderConfig(c); });
 }
+
+// A test directory with skills for walker-hurdle's primitives (DIR/skills) and a tp-dense HRL
+// run over them (DIR/run).
+struct HurdleRun {
+  testing::TestDir dir;
+  std::string skills = dir.path + "/skills";
+  std::string run = dir.path + "/run";
+
+  explicit HurdleRun(const std::string& name) : dir(name) {
+    testing::WriteTinySkillsFor(skills, "walker-hurdle");
+    testing::WriteTinyHrlRun(run, "walker-hurdle", skills, "tp-dense");
+  }
+};
 
 // What an unrendered run of a driver gives, step by step.
 struct Plain {
@@ -81,11 +91,9 @@ TEST_CASE("a train-skill run renders its policy, to the bit of an unrendered run
 }
 
 TEST_CASE("an HRL run renders through its composite controller, transitions and P(s) shown") {
-  const testing::TestDir dir("render_hrl_run");
-  const std::string skills = dir.path + "/skills";
-  testing::WriteTinySkillsFor(skills, "walker-hurdle");
-  const std::string run = dir.path + "/run";
-  testing::WriteTinyHrlRun(run, "walker-hurdle", skills, "tp-dense");
+  const HurdleRun hurdle("render_hrl_run");
+  const testing::TestDir& dir = hurdle.dir;
+  const std::string& run = hurdle.run;
 
   // untrained termination heads stop at once about half the time, so sample them, from an
   // episode seed whose first transition takes env steps
@@ -161,38 +169,35 @@ TEST_CASE("tp-task has no predictor, so no proximity bar; no-tp runs the skills 
 }
 
 TEST_CASE("--method and --task must agree with the run; trained runs take no --policy") {
-  const testing::TestDir dir("render_run_inputs");
-  const std::string skills = dir.path + "/skills";
-  testing::WriteTinySkillsFor(skills, "walker-hurdle");
-  const std::string run = dir.path + "/run";
-  testing::WriteTinyHrlRun(run, "walker-hurdle", skills, "tp-dense");
+  const HurdleRun hurdle("render_run_inputs");
+  const testing::TestDir& dir = hurdle.dir;
+  const std::string &skills = hurdle.skills, &run = hurdle.run;
   RenderEpisodeConfig c = SmallVideo(dir.path + "/x.mp4");
   c.run = run;
   CHECK(ErrorOf(c).empty());
 
-  c.method = "tp-sparse";
-  std::string e = ErrorOf(c);
+  // the error of c with one field changed
+  const auto error_with = [&](const std::function<void(RenderEpisodeConfig&)>& change) {
+    RenderEpisodeConfig changed = c;
+    change(changed);
+    return ErrorOf(changed);
+  };
+  std::string e = error_with([](RenderEpisodeConfig& x) { x.method = "tp-sparse"; });
   CHECK(e.find("--method: value 'tp-sparse'") != std::string::npos);
   CHECK(e.find("'tp-dense'") != std::string::npos);
-  c.method = "ppo";
-  CHECK(ErrorOf(c).find("trained with method 'tp-dense'") != std::string::npos);
-  c.method = "";
-
-  c.task = "walker-patrol";
-  e = ErrorOf(c);
+  CHECK(error_with([](RenderEpisodeConfig& x) {
+          x.method = "ppo";
+        }).find("trained with method 'tp-dense'") != std::string::npos);
+  e = error_with([](RenderEpisodeConfig& x) { x.task = "walker-patrol"; });
   CHECK(e.find("--task: value 'walker-patrol'") != std::string::npos);
   CHECK(e.find("'walker-hurdle'") != std::string::npos);
-  c.task = "";
-
-  c.policy = "random";
-  CHECK(ErrorOf(c).find("--policy") != std::string::npos);
-  c.policy = "";
-  c.skills = skills;
-  CHECK(ErrorOf(c).find("--skills") != std::string::npos);
-  c.skills = "";
-  c.checkpoint = dir.path + "/none.sbck";
-  CHECK(ErrorOf(c).find("--checkpoint") != std::string::npos);
-  c.checkpoint = "";
+  CHECK(error_with([](RenderEpisodeConfig& x) { x.policy = "random"; }).find("--policy") !=
+        std::string::npos);
+  CHECK(error_with([&](RenderEpisodeConfig& x) { x.skills = skills; }).find("--skills") !=
+        std::string::npos);
+  CHECK(error_with([&](RenderEpisodeConfig& x) {
+          x.checkpoint = dir.path + "/none.sbck";
+        }).find("--checkpoint") != std::string::npos);
 
   // a skill run: its method is the trainer's algorithm
   const std::string skill = hrl::SkillDir(skills, "walker-forward");

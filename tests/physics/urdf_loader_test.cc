@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "support/input_error.h"
 #include "test_util.h"
 
 using sb::InputError;
@@ -16,16 +17,7 @@ using sb::physics::testing::RepoPath;
 
 namespace {
 
-// The message of the InputError `f` throws ("" if none).
-template <class F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using sb::testing::InputErrorOf;
 
 bool Near(double a, double b, double rel = 1e-3) {
   return std::abs(a - b) <= rel * std::max(std::abs(b), 1e-12);
@@ -137,42 +129,50 @@ TEST_CASE("walker2d and jaco load to the same model as before issue 17, bit for 
   CHECK(finger.armature == 0x1.47ae147ae147bp-7);
 }
 
+namespace {
+
+// The error loading, as `file`, a robot of one link 'a' (mass `mass`) on a joint 'j' of `type`
+// to the world; the joint stands on line 3.
+std::string OneLinkRobotError(const std::string& mass, const std::string& type,
+                              const std::string& file) {
+  const std::string xml =
+      R"(<robot name="r"><link name="world"/>
+        <link name="a"><inertial><mass value=")" +
+      mass +
+      R"("/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+        <joint name="j" type=")" +
+      type + R"("><parent link="world"/><child link="a"/></joint></robot>)";
+  return InputErrorOf([&] { LoadUrdfString(xml, file); });
+}
+
+}  // namespace
+
 TEST_CASE("urdf loader: bad input gives an error naming file and element") {
   SUBCASE("missing file") {
-    const std::string msg = ErrorOf([] { LoadUrdfFile("/nonexistent/robot.urdf"); });
+    const std::string msg = InputErrorOf([] { LoadUrdfFile("/nonexistent/robot.urdf"); });
     CHECK(msg.find("/nonexistent/robot.urdf") != std::string::npos);
   }
   SUBCASE("malformed XML") {
     const std::string msg =
-        ErrorOf([] { LoadUrdfString("<robot name='x'><link name='a'>", "bad.urdf"); });
+        InputErrorOf([] { LoadUrdfString("<robot name='x'><link name='a'>", "bad.urdf"); });
     CHECK(msg.find("bad.urdf") != std::string::npos);
     CHECK(msg.find("malformed XML") != std::string::npos);
   }
   SUBCASE("unknown joint type") {
-    const std::string msg = ErrorOf([] {
-      LoadUrdfString(R"(<robot name="r"><link name="world"/>
-        <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-        <joint name="j" type="screw"><parent link="world"/><child link="a"/></joint></robot>)",
-                     "screw.urdf");
-    });
+    const std::string msg = OneLinkRobotError("1", "screw", "screw.urdf");
     CHECK(msg.find("screw.urdf:3") != std::string::npos);
     CHECK(msg.find("joint 'j'") != std::string::npos);
     CHECK(msg.find("'screw'") != std::string::npos);
   }
   SUBCASE("a number that is not a number") {
-    const std::string msg = ErrorOf([] {
-      LoadUrdfString(R"(<robot name="r"><link name="world"/>
-        <link name="a"><inertial><mass value="abc"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-        <joint name="j" type="fixed"><parent link="world"/><child link="a"/></joint></robot>)",
-                     "nan.urdf");
-    });
+    const std::string msg = OneLinkRobotError("abc", "fixed", "nan.urdf");
     CHECK(msg.find("link 'a'") != std::string::npos);
     CHECK(msg.find("'abc'") != std::string::npos);
   }
   SUBCASE("a mesh that cannot be read") {
     const std::string path = "/tmp/skillbridge_test_bad_mesh.obj";
     std::ofstream(path) << "this is not a mesh\n";
-    const std::string msg = ErrorOf([&] {
+    const std::string msg = InputErrorOf([&] {
       LoadUrdfString(R"(<robot name="r"><link name="world"/>
         <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
           <collision><geometry><mesh filename=")" +
@@ -186,7 +186,7 @@ TEST_CASE("urdf loader: bad input gives an error naming file and element") {
     std::remove(path.c_str());
   }
   SUBCASE("a mesh file that does not exist") {
-    const std::string msg = ErrorOf([] {
+    const std::string msg = InputErrorOf([] {
       LoadUrdfString(R"(<robot name="r"><link name="world"/>
         <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
           <visual><geometry><mesh filename="missing.stl"/></geometry></visual></link>
@@ -197,7 +197,7 @@ TEST_CASE("urdf loader: bad input gives an error naming file and element") {
     CHECK(msg.find("missing.stl") != std::string::npos);
   }
   SUBCASE("capsule tag on a box") {
-    const std::string msg = ErrorOf([] {
+    const std::string msg = InputErrorOf([] {
       LoadUrdfString(
           R"(<robot name="r" xmlns:skillbridge="https://skillbridge.dev/urdf"><link name="world"/>
         <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
@@ -209,7 +209,7 @@ TEST_CASE("urdf loader: bad input gives an error naming file and element") {
     CHECK(msg.find("cylinder") != std::string::npos);
   }
   SUBCASE("joint naming an unknown link") {
-    const std::string msg = ErrorOf([] {
+    const std::string msg = InputErrorOf([] {
       LoadUrdfString(R"(<robot name="r"><link name="world"/>
         <joint name="j" type="fixed"><parent link="world"/><child link="ghost"/></joint></robot>)",
                      "ghost.urdf");

@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "physics/urdf_loader.h"
+#include "support/input_error.h"
 #include "test_util.h"
 
 using sb::InputError;
@@ -41,14 +42,16 @@ std::string Hinge(const std::string& name, const std::string& parent, const std:
          "\"/><child link=\"" + child + "\"/>" + inside + "</joint>";
 }
 
+// World, link 'a' and, on line 4, a revolute joint 'j' between them holding `inside`.
+std::string RevoluteRobot(const std::string& inside) {
+  return Robot("<link name=\"world\"/>\n" + Link("a") +
+               "\n<joint name=\"j\" type=\"revolute\"><parent link=\"world\"/><child link=\"a\"/>" +
+               inside + "</joint>");
+}
+
 std::string ErrorOf(const std::string& xml, const std::string& base_dir = ".",
                     const UrdfOptions& options = {}) {
-  try {
-    LoadUrdfString(xml, "bad.urdf", base_dir, options);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return sb::testing::InputErrorOf([&] { LoadUrdfString(xml, "bad.urdf", base_dir, options); });
 }
 
 bool Has(const std::string& text, const std::string& part) {
@@ -173,24 +176,17 @@ TEST_CASE("urdf refusals: joints") {
                "bad.urdf:4: joint 'j'", "axis.xyz", "0 0 0");
   }
   SUBCASE("lower limit above upper") {
-    const std::string xml =
-        Robot("<link name=\"world\"/>\n" + Link("a") +
-              "\n<joint name=\"j\" type=\"revolute\"><parent link=\"world\"/><child link=\"a\"/>"
-              "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/></joint>");
-    CheckError(ErrorOf(xml), "bad.urdf:4: joint 'j'", "limit.lower", "1");
+    CheckError(
+        ErrorOf(RevoluteRobot("<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>")),
+        "bad.urdf:4: joint 'j'", "limit.lower", "1");
   }
   SUBCASE("negative effort") {
-    const std::string xml =
-        Robot("<link name=\"world\"/>\n" + Link("a") +
-              "\n<joint name=\"j\" type=\"revolute\"><parent link=\"world\"/><child link=\"a\"/>"
-              "<limit lower=\"-1\" upper=\"1\" effort=\"-5\" velocity=\"1\"/></joint>");
-    CheckError(ErrorOf(xml), "bad.urdf:4: joint 'j'", "limit.effort", "-5");
+    CheckError(
+        ErrorOf(RevoluteRobot("<limit lower=\"-1\" upper=\"1\" effort=\"-5\" velocity=\"1\"/>")),
+        "bad.urdf:4: joint 'j'", "limit.effort", "-5");
   }
   SUBCASE("a revolute joint without <limit>") {
-    const std::string msg =
-        ErrorOf(Robot("<link name=\"world\"/>\n" + Link("a") +
-                      "\n<joint name=\"j\" type=\"revolute\"><parent link=\"world\"/>"
-                      "<child link=\"a\"/></joint>"));
+    const std::string msg = ErrorOf(RevoluteRobot(""));
     CHECK(Has(msg, "bad.urdf:4: joint 'j'"));
     CHECK(Has(msg, "missing <limit>"));
   }

@@ -6,11 +6,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 
 #include "common/error.h"
 #include "render/video_writer.h"
 #include "scene_fixtures.h"
+#include "support/input_error.h"
 
 namespace sb::render {
 namespace {
@@ -78,26 +80,23 @@ TEST_CASE("bad video inputs fail clearly before any work") {
   const TestDir test_dir("mp4_bad");
   const std::string& dir = test_dir.path;
   VideoOptions o = Options(dir + "/x.mp4");
+  // o with one field spoiled is refused, the message naming the problem
+  const auto refused = [&](const std::function<void(VideoOptions&)>& spoil, const char* needle) {
+    VideoOptions bad = o;
+    spoil(bad);
+    CHECK_THROWS_WITH_AS(FfmpegEncoder{bad}, doctest::Contains(needle), InputError);
+  };
   SUBCASE("odd size for yuv420p") {
-    o.width = 161;
-    CHECK_THROWS_WITH_AS(FfmpegEncoder{o}, doctest::Contains("must be even"), InputError);
-    o.width = 160;
-    o.height = 0;
-    CHECK_THROWS_WITH_AS(FfmpegEncoder{o}, doctest::Contains("'height'"), InputError);
+    refused([](VideoOptions& v) { v.width = 161; }, "must be even");
+    refused([](VideoOptions& v) { v.height = 0; }, "'height'");
   }
   SUBCASE("fps, crf, preset") {
-    o.fps = 0;
-    CHECK_THROWS_WITH_AS(FfmpegEncoder{o}, doctest::Contains("'fps'"), InputError);
-    o.fps = 30;
-    o.crf = 60;
-    CHECK_THROWS_WITH_AS(FfmpegEncoder{o}, doctest::Contains("'crf'"), InputError);
-    o.crf = 20;
-    o.preset = "quick";
-    CHECK_THROWS_WITH_AS(FfmpegEncoder{o}, doctest::Contains("'preset'"), InputError);
+    refused([](VideoOptions& v) { v.fps = 0; }, "'fps'");
+    refused([](VideoOptions& v) { v.crf = 60; }, "'crf'");
+    refused([](VideoOptions& v) { v.preset = "quick"; }, "'preset'");
   }
   SUBCASE("unwritable path") {
-    o.path = dir + "/no_such_dir/x.mp4";
-    CHECK_THROWS_WITH_AS(FfmpegEncoder{o}, doctest::Contains("no_such_dir"), InputError);
+    refused([&](VideoOptions& v) { v.path = dir + "/no_such_dir/x.mp4"; }, "no_such_dir");
   }
   SUBCASE("missing ffmpeg: an injected program name") {
     o.ffmpeg = "ffmpeg-not-installed-here";
@@ -109,12 +108,7 @@ TEST_CASE("bad video inputs fail clearly before any work") {
   SUBCASE("missing ffmpeg: a PATH without it") {
     const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
     ::setenv("PATH", dir.c_str(), 1);
-    std::string message;
-    try {
-      FfmpegEncoder encoder(o);
-    } catch (const InputError& e) {
-      message = e.what();
-    }
+    const std::string message = sb::testing::InputErrorOf([&] { FfmpegEncoder encoder(o); });
     ::setenv("PATH", saved.c_str(), 1);
     CHECK(message == "ffmpeg not found on PATH: install the Debian package ffmpeg");
   }

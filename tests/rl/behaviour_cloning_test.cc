@@ -14,6 +14,7 @@
 #include "point_mass_env.h"
 #include "rl/evaluate.h"
 #include "rl/trainer.h"
+#include "support/small_run.h"
 
 namespace sb::rl {
 namespace {
@@ -234,12 +235,9 @@ TEST_CASE("behaviour cloning: refuses no demonstrations and bad settings") {
 }
 
 TEST_CASE("behaviour cloning: the clone as a trainer checkpoint, taken by InitPolicyFrom") {
-  TrainerConfig config;
+  TrainerConfig config =
+      sb::testing::SmallRun<TrainerConfig>({.seed = 7, .num_workers = 2, .steps_per_worker = 100});
   config.algorithm = "trpo";
-  config.num_workers = 2;
-  config.steps_per_worker = 100;
-  config.seed = 7;
-  config.save_every = 0;
   const EnvFactory factory = [](int) { return std::make_unique<PointMassEnv>(); };
   Trainer bc_trainer(config, factory);
   ActorCritic ac = bc_trainer.policy();

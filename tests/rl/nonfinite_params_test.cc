@@ -13,6 +13,7 @@
 #include "point_mass_env.h"
 #include "rl/checkpoint.h"
 #include "rl/trainer.h"
+#include "support/small_run.h"
 
 namespace sb::rl {
 namespace {
@@ -26,13 +27,9 @@ std::string ScratchDir() {
 }
 
 Trainer SmallTrainer() {
-  TrainerConfig c;
+  TrainerConfig c = sb::testing::SmallRun<TrainerConfig>(
+      {.seed = 3, .num_workers = 1, .steps_per_worker = 60, .max_iters = 10});
   c.algorithm = "trpo";
-  c.seed = 3;
-  c.num_workers = 1;
-  c.steps_per_worker = 60;
-  c.max_iters = 10;
-  c.save_every = 0;
   return Trainer(c, [](int) { return std::make_unique<testing::PointMassEnv>(); });
 }
 

@@ -43,6 +43,16 @@ TrainingBatch Batch(const ActorCritic& ac, int workers, int rows, Rng* rng) {
   return MakeTrainingBatch(ac, obs, actions, adv, ret, rows, nullptr);
 }
 
+// A policy of `seed` and a batch of W segments of `rows` rows drawn with Rng(seed + 1), which
+// the test goes on drawing from.
+struct PolicyAndBatch {
+  ActorCritic ac;
+  Rng rng;
+  TrainingBatch b;
+  PolicyAndBatch(uint64_t seed, int workers, int rows)
+      : ac(Policy(seed)), rng(seed + 1), b(Batch(ac, workers, rows, &rng)) {}
+};
+
 void Perturb(ActorCritic* ac, Rng* rng) {
   Eigen::VectorXd theta = ac->GetPolicyParams();
   for (int i = 0; i < theta.size(); ++i) theta[i] += 0.05 * rng->Uniform(-1.0, 1.0);
@@ -104,9 +114,7 @@ TEST_CASE("worker pool: jobs handed over while helpers spin, after they block, a
 TEST_CASE("trpo: the fused surrogate + KL pass equals TrpoSurrogate and MeanKl (W = 1 and 3)") {
   for (int workers : {1, 3}) {
     CAPTURE(workers);
-    ActorCritic ac = Policy(5);
-    Rng rng(6);
-    const TrainingBatch b = Batch(ac, workers, 40, &rng);
+    auto [ac, rng, b] = PolicyAndBatch(5, workers, 40);
     Perturb(&ac, &rng);
     Eigen::VectorXd g_sep, g_fused;
     const double surrogate = TrpoSurrogate(ac, b, 0.01, &g_sep);
@@ -125,9 +133,7 @@ TEST_CASE("trpo: the fused surrogate + KL pass equals TrpoSurrogate and MeanKl (
 }
 
 TEST_CASE("trpo: chunked passes and a whole update give the same bits with and without a pool") {
-  ActorCritic ac = Policy(7);
-  Rng rng(8);
-  const TrainingBatch b = Batch(ac, 2, 300, &rng);
+  auto [ac, rng, b] = PolicyAndBatch(7, 2, 300);
   WorkerPool pool(2);
 
   ActorCritic moved = ac;
@@ -178,9 +184,7 @@ TEST_CASE("ppo: an update gives the same bits with and without a pool; diagnosti
   // W = 1 too: its policy and value tasks run on the two threads
   for (const int workers : {1, 2, 3}) {
     CAPTURE(workers);
-    ActorCritic ac = Policy(11);
-    Rng rng(12);
-    const TrainingBatch b = Batch(ac, workers, 200, &rng);
+    auto [ac, rng, b] = PolicyAndBatch(11, workers, 200);
     WorkerPool pool(2);
     PpoConfig config;
     config.epochs = 3;
@@ -209,9 +213,7 @@ TEST_CASE("ppo: an update gives the same bits with and without a pool; diagnosti
 }
 
 TEST_CASE("ppo: the policy and value parts make up the whole loss and gradient, bit for bit") {
-  ActorCritic ac = Policy(16);
-  Rng rng(17);
-  TrainingBatch b = Batch(ac, 1, 40, &rng);
+  auto [ac, rng, b] = PolicyAndBatch(16, 1, 40);
   Perturb(&ac, &rng);
   PpoWorkspace whole_ws, part_ws;
   Eigen::VectorXd whole;
@@ -268,9 +270,7 @@ TEST_CASE("training batch: the chunked MakeTrainingBatch equals the whole-batch 
 }
 
 TEST_CASE("value loss, PPO loss and the fused TRPO pass allocate nothing once sized") {
-  ActorCritic ac = Policy(16);
-  Rng rng(17);
-  const TrainingBatch b = Batch(ac, 1, 64, &rng);
+  auto [ac, rng, b] = PolicyAndBatch(16, 1, 64);
   Mlp::Workspace vws;
   PpoWorkspace pws;
   TrpoWorkspace tws;
