@@ -31,37 +31,35 @@ using rl::PutNormalizer;
 
 namespace {
 
+// primitives.names and primitives.obs_dims, as written and as expected
+struct PrimitiveColumns {
+  std::vector<std::string> names;
+  std::vector<int64_t> obs_dims;
+};
+
+PrimitiveColumns Columns(const std::vector<env::EnvSpec>& prims) {
+  PrimitiveColumns c;
+  for (const auto& s : prims) {
+    c.names.push_back(s.task);
+    c.obs_dims.push_back(s.obs_dim);
+  }
+  return c;
+}
+
 void ExpectSpec(const rl::CheckpointReader& in, const env::EnvSpec& spec,
                 const std::vector<env::EnvSpec>& prims) {
   in.ExpectString("kind", "hrl-trainer");
   rl::ExpectEnvLayout(in, spec);
-  std::vector<std::string> pnames;
-  std::vector<int64_t> pdims;
-  for (const auto& s : prims) {
-    pnames.push_back(s.task);
-    pdims.push_back(s.obs_dim);
-  }
-  in.ExpectStrings("primitives.names", pnames);
-  in.ExpectInts("primitives.obs_dims", pdims);
+  const PrimitiveColumns c = Columns(prims);
+  in.ExpectStrings("primitives.names", c.names);
+  in.ExpectInts("primitives.obs_dims", c.obs_dims);
 }
 
 HrlConfig ConfigFrom(const rl::CheckpointReader& in) {
-  const std::vector<std::string> keys = in.GetStrings("config.names");
-  const std::vector<std::string> values = in.GetStrings("config.values");
-  if (keys.size() != values.size()) in.Fail("config.values", "names and values differ in count");
   HrlConfig config;
-  for (size_t k = 0; k < keys.size(); ++k)
-    SetHrlConfigField(in.source() + ": config", keys[k], values[k], &config);
+  for (const auto& [name, value] : rl::GetTextPairs(in, "config"))
+    SetHrlConfigField(in.source() + ": config", name, value, &config);
   return config;
-}
-
-std::vector<std::pair<std::string, std::string>> MetaFrom(const rl::CheckpointReader& in) {
-  std::vector<std::pair<std::string, std::string>> out;
-  const std::vector<std::string> keys = in.GetStrings("meta.names");
-  const std::vector<std::string> values = in.GetStrings("meta.values");
-  if (keys.size() != values.size()) in.Fail("meta.values", "names and values differ in count");
-  for (size_t k = 0; k < keys.size(); ++k) out.emplace_back(keys[k], values[k]);
-  return out;
 }
 
 void GetTransition(const rl::CheckpointReader& in, int p, TransitionPolicy* t) {
@@ -105,29 +103,11 @@ void HrlTrainer::WriteMainCheckpoint(const std::string& path, bool with_buffers,
   rl::CheckpointWriter out;
   out.PutString("kind", "hrl-trainer");
   rl::PutEnvLayout(spec_, &out);
-  std::vector<std::string> pnames;
-  std::vector<int64_t> pdims;
-  for (const auto& s : primitive_specs_) {
-    pnames.push_back(s.task);
-    pdims.push_back(s.obs_dim);
-  }
-  out.PutStrings("primitives.names", pnames);
-  out.PutInts("primitives.obs_dims", pdims);
-  std::vector<std::string> keys, values;
-  for (const auto& [k, v] : HrlConfigToStrings(config_)) {
-    keys.push_back(k);
-    values.push_back(v);
-  }
-  out.PutStrings("config.names", keys);
-  out.PutStrings("config.values", values);
-  keys.clear();
-  values.clear();
-  for (const auto& [k, v] : metadata_) {
-    keys.push_back(k);
-    values.push_back(v);
-  }
-  out.PutStrings("meta.names", keys);
-  out.PutStrings("meta.values", values);
+  const PrimitiveColumns c = Columns(primitive_specs_);
+  out.PutStrings("primitives.names", c.names);
+  out.PutInts("primitives.obs_dims", c.obs_dims);
+  rl::PutTextPairs("config", HrlConfigToStrings(config_), &out);
+  rl::PutTextPairs("meta", metadata_, &out);
 
   for (int p = 0; p < num_primitives(); ++p) {
     const TransitionPolicy& t = transitions_[p];
@@ -238,7 +218,7 @@ void HrlTrainer::LoadCheckpoint(const std::string& path) {
     worker_rngs.push_back(rl::GetRngState(in, "worker." + std::to_string(w->index) + ".rng"));
   const int64_t env_steps = in.GetInt("counters.env_steps");
   const double wall_s = in.GetDouble("counters.wall_s");
-  std::vector<std::pair<std::string, std::string>> meta = MetaFrom(in);
+  std::vector<std::pair<std::string, std::string>> meta = rl::GetTextPairs(in, "meta");
 
   // commit (the controllers hold pointers to the models, so assign element-wise)
   for (size_t p = 0; p < transitions.size(); ++p) transitions_[p] = std::move(transitions[p]);
@@ -269,7 +249,7 @@ HrlModelSet LoadHrlModels(const std::string& path, const env::EnvSpec& complex_s
   ExpectSpec(in, complex_spec, primitive_specs);
   HrlModelSet set;
   set.config = ConfigFrom(in);
-  set.metadata = MetaFrom(in);
+  set.metadata = rl::GetTextPairs(in, "meta");
   const HrlMethod method = set.config.Method();
   const int K = static_cast<int>(primitive_specs.size());
   Rng unused(0);

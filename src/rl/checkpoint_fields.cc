@@ -24,6 +24,27 @@ GroupColumns Columns(const env::EnvSpec& spec) {
 
 }  // namespace
 
+void PutTextPairs(const std::string& key, const TextPairs& pairs, CheckpointWriter* out) {
+  std::vector<std::string> names, values;
+  for (const auto& [name, value] : pairs) {
+    names.push_back(name);
+    values.push_back(value);
+  }
+  out->PutStrings(key + ".names", names);
+  out->PutStrings(key + ".values", values);
+}
+
+TextPairs GetTextPairs(const CheckpointReader& in, const std::string& key) {
+  const std::vector<std::string> names = in.GetStrings(key + ".names");
+  const std::vector<std::string> values = in.GetStrings(key + ".values");
+  if (names.size() != values.size())
+    in.Fail(key + ".values", std::to_string(values.size()) + " values for " +
+                                 std::to_string(names.size()) + " names");
+  TextPairs pairs;
+  for (size_t k = 0; k < names.size(); ++k) pairs.emplace_back(names[k], values[k]);
+  return pairs;
+}
+
 void PutEnvLayout(const env::EnvSpec& spec, CheckpointWriter* out) {
   out->PutString("task", spec.task);
   out->PutInt("task_version", spec.version);

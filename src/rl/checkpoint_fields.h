@@ -2,6 +2,8 @@
 // Fields that several checkpoint kinds share (the trainer's and the HRL trainer's), written and
 // checked in one place so that the two kinds name and lay them out alike.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/rng.h"
 #include "env/env.h"
@@ -18,6 +20,12 @@ void PutEnvLayout(const env::EnvSpec& spec, CheckpointWriter* out);
 // the layout must still match).
 void ExpectEnvLayout(const CheckpointReader& in, const env::EnvSpec& spec,
                      bool any_version = false);
+
+// Name/value texts (a config's fields as text, provenance) as key.names and key.values, in
+// order; Get refuses lists of different lengths.
+using TextPairs = std::vector<std::pair<std::string, std::string>>;
+void PutTextPairs(const std::string& key, const TextPairs& pairs, CheckpointWriter* out);
+TextPairs GetTextPairs(const CheckpointReader& in, const std::string& key);
 
 // An Rng's whole state as 6 u64: xoshiro s0..s3, the spare normal's bits, has_spare.
 void PutRngState(const std::string& name, const Rng::State& state, CheckpointWriter* out);

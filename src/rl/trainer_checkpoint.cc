@@ -86,13 +86,7 @@ void Trainer::SaveCheckpoint(const std::string& path) const {
   PutEnvLayout(spec_, &out);
   out.PutString("robot", spec_.robot);
 
-  std::vector<std::string> keys, values;
-  for (const auto& [k, v] : ConfigToStrings(config_)) {
-    keys.push_back(k);
-    values.push_back(v);
-  }
-  out.PutStrings("config.names", keys);
-  out.PutStrings("config.values", values);
+  PutTextPairs("config", ConfigToStrings(config_), &out);
 
   out.PutStrings("policy.input_groups", ac_.input_groups());
   out.PutInts("policy.pi.layer_sizes", ToI64(ac_.pi().layer_sizes()));
@@ -122,14 +116,9 @@ void Trainer::SaveCheckpoint(const std::string& path) const {
 TrainerConfig Trainer::ReadCheckpointConfig(const std::string& path) {
   const CheckpointReader in = CheckpointReader::Open(path);
   in.ExpectString("kind", "rl-trainer");
-  const std::vector<std::string> keys = in.GetStrings("config.names");
-  const std::vector<std::string> values = in.GetStrings("config.values");
-  if (keys.size() != values.size())
-    in.Fail("config.values", std::to_string(values.size()) + " values for " +
-                                 std::to_string(keys.size()) + " names");
   TrainerConfig config;
-  for (size_t k = 0; k < keys.size(); ++k)
-    SetConfigField(path + ": config", keys[k], values[k], &config);
+  for (const auto& [name, value] : GetTextPairs(in, "config"))
+    SetConfigField(path + ": config", name, value, &config);
   return config;
 }
 
