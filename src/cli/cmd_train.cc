@@ -215,14 +215,21 @@ void RequireRunSpansRanks(rl::Collective& comm, const TrainArgs& args, const Hrl
   });
 }
 
-void RunHrlTrain(const TrainArgs& args, rl::Collective& comm) {
-  const int ranks = comm.size();
-  const bool lead = comm.rank() == 0;  // writes files and prints
-  const bool quiet = args.quiet || !lead;
-  const std::string latest = args.run_dir + "/" + hrl::kLatestCheckpointFile;
+std::string LatestCheckpoint(const TrainArgs& args) {
+  return args.run_dir + "/" + hrl::kLatestCheckpointFile;
+}
+
+// What every rank agrees on before any work: the task, the run's configuration and whether the
+// run directory holds a checkpoint.
+struct HrlRunStart {
   env::EnvSpec spec;
   HrlRunConfig config;
   bool has_checkpoint = false;
+};
+
+HrlRunStart ResolveHrlRun(const TrainArgs& args, rl::Collective& comm) {
+  const int ranks = comm.size();
+  HrlRunStart run;
   Agreed(comm, [&] {
     // why refused: no-tp trains nothing, so there is nothing to spread over ranks
     if (ranks > 1 && !hrl::UsesTransitions(hrl::ParseHrlMethod(args.method, "--method")))
@@ -233,72 +240,111 @@ void RunHrlTrain(const TrainArgs& args, rl::Collective& comm) {
     if (!entry.complex)
       throw InputError("--task: value '" + args.task + "': a primitive; `train` takes a " +
                        "complex task (train primitives with `train-skill`)");
-    spec = entry.spec(tasks::TaskOptions{});
-    has_checkpoint = fs::exists(latest);
-    config = ResolveRunConfig(args, spec, has_checkpoint, ranks);
+    run.spec = entry.spec(tasks::TaskOptions{});
+    run.has_checkpoint = fs::exists(LatestCheckpoint(args));
+    run.config = ResolveRunConfig(args, run.spec, run.has_checkpoint, ranks);
   });
-  if (ranks > 1) RequireRunSpansRanks(comm, args, config, spec, has_checkpoint);
+  if (ranks > 1) RequireRunSpansRanks(comm, args, run.config, run.spec, run.has_checkpoint);
+  return run;
+}
 
-  // ffmpeg and DIR/videos are checked before the primitives load or anything is written
-  app::TrainingVideoRecorder video({.every = lead ? args.video.every : 0,
-                                    .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
-                                    .seed = config.hrl.seed,
-                                    .max_steps = args.video.max_steps},
-                                   quiet ? nullptr : &std::cerr);
-  // the primitives (and their initiation sets) once; each worker gets its own env and wrappers
+// Loads the primitives (and their initiation sets) once into `skills`, which the trainer's
+// workers share (each gets its own env and wrappers): skills and run outlive the trainer.
+std::unique_ptr<hrl::HrlTrainer> MakeHrlTrainer(const HrlRunStart& run, LoadedSkills* skills,
+                                                rl::Collective& comm) {
+  const HrlRunConfig& config = run.config;
   const bool predictors = hrl::UsesPredictors(config.hrl.Method());
-  LoadedSkills skills;
-  Agreed(comm, [&] { skills = LoadSkillsFor(spec, config.skills_dir, predictors); });
-  std::unique_ptr<hrl::HrlTrainer> trainer_ptr;
+  Agreed(comm, [&] { *skills = LoadSkillsFor(run.spec, config.skills_dir, predictors); });
+  std::unique_ptr<hrl::HrlTrainer> trainer;
   Agreed(comm, [&] {
-    trainer_ptr = std::make_unique<hrl::HrlTrainer>(
-        config.hrl, [&](int) { return MakeHrlWorkerParts(config.task, skills); },
-        predictors ? skills.initiation_sets : std::vector<Eigen::MatrixXd>{}, &comm);
+    trainer = std::make_unique<hrl::HrlTrainer>(
+        config.hrl, [&config, skills](int) { return MakeHrlWorkerParts(config.task, *skills); },
+        predictors ? skills->initiation_sets : std::vector<Eigen::MatrixXd>{}, &comm);
   });
-  hrl::HrlTrainer& trainer = *trainer_ptr;
-  trainer.set_metadata({{"skills", ToStoredPath(config.skills_dir)}});  // no machine paths
+  trainer->set_metadata({{"skills", ToStoredPath(config.skills_dir)}});  // no machine paths
+  return trainer;
+}
+
+// Rank 0 writes config.toml and clears what a killed run left; --resume continues from the
+// checkpoint, a new run starts its progress log afresh.
+void PrepareRunDir(const TrainArgs& args, const HrlRunStart& run, bool quiet,
+                   hrl::HrlTrainer* trainer, rl::Collective& comm) {
+  const bool lead = comm.rank() == 0;
+  const std::string progress = args.run_dir + "/progress.csv";
   if (lead) {
     fs::create_directories(args.run_dir);
-    WriteFileAtomic(args.run_dir + "/" + hrl::kRunConfigFile, FormatHrlRunConfig(config));
+    WriteFileAtomic(args.run_dir + "/" + hrl::kRunConfigFile, FormatHrlRunConfig(run.config));
   }
   if (args.resume && lead)
     for (const std::string& dir : {args.run_dir, args.run_dir + "/ranks"})
       if (const int stale = RemoveStaleTempFiles(dir); stale > 0 && !quiet)
         std::cerr << "removed " << stale << " temporary file(s) that a killed run left in " << dir
                   << "\n";
-  if (args.resume && has_checkpoint) {
-    Agreed(comm, [&] { trainer.LoadCheckpoint(latest); });
-    if (lead) rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
-  } else if (lead && fs::exists(args.run_dir + "/progress.csv")) {
-    fs::remove(args.run_dir + "/progress.csv");  // killed before its first checkpoint
+  if (args.resume && run.has_checkpoint) {
+    Agreed(comm, [&] { trainer->LoadCheckpoint(LatestCheckpoint(args)); });
+    if (lead) rl::TrimProgressCsv(progress, trainer->iteration());
+  } else if (lead && fs::exists(progress)) {
+    fs::remove(progress);  // killed before its first checkpoint
   }
-  if (!quiet) PrintStart(config, spec, skills, trainer, args.run_dir, ranks);
+}
+
+struct HrlRunResult {
+  int ran = 0;  // iterations in this call
+  hrl::HrlIterationStats last;
+  double comm_s = 0.0;
+};
+
+// Trains until the budget, --max-iterations or `stop`; a progress line per iteration unless quiet,
+// and the video of the iterations it falls on.
+HrlRunResult TrainIterations(const TrainArgs& args, const HrlRunConfig& config,
+                             const LoadedSkills& skills, bool quiet, hrl::HrlTrainer* trainer,
+                             app::TrainingVideoRecorder* video, const std::atomic<bool>* stop) {
+  const bool many_ranks = trainer->ranks() > 1;
+  HrlRunResult r;
+  r.ran = trainer->Run({.out_dir = args.run_dir,
+                        .on_iteration =
+                            [&](const hrl::HrlIterationStats& s) {
+                              r.last = s;
+                              r.comm_s += s.comm_s;
+                              video->OnIteration(s.iteration, [&] {
+                                return app::SnapshotHrlModels(*trainer, config.task, skills);
+                              });
+                              if (quiet) return;
+                              std::cerr << hrl::HrlSummaryLine(s);
+                              if (many_ranks) std::cerr << "\n    comm " << s.comm_s << " s";
+                              std::cerr << "\n" << std::flush;
+                            },
+                        .stop = stop,
+                        .max_iterations = args.max_iterations});
+  return r;
+}
+
+void RunHrlTrain(const TrainArgs& args, rl::Collective& comm) {
+  const bool lead = comm.rank() == 0;  // writes files and prints
+  const bool quiet = args.quiet || !lead;
+  const HrlRunStart run = ResolveHrlRun(args, comm);
+  const HrlRunConfig& config = run.config;
+  // ffmpeg and DIR/videos are checked before the primitives load or anything is written
+  app::TrainingVideoRecorder video({.every = lead ? args.video.every : 0,
+                                    .dir = (fs::path(args.run_dir) / app::kVideoDir).string(),
+                                    .seed = config.hrl.seed,
+                                    .max_steps = args.video.max_steps},
+                                   quiet ? nullptr : &std::cerr);
+  LoadedSkills skills;
+  const std::unique_ptr<hrl::HrlTrainer> trainer = MakeHrlTrainer(run, &skills, comm);
+  PrepareRunDir(args, run, quiet, trainer.get(), comm);
+  if (!quiet) PrintStart(config, run.spec, skills, *trainer, args.run_dir, comm.size());
 
   std::atomic<bool> stop{false};
   ScopedStopSignals signals(&stop);
-  hrl::HrlIterationStats last;
-  double comm_s = 0.0;
-  const int ran = trainer.Run({.out_dir = args.run_dir,
-                               .on_iteration =
-                                   [&](const hrl::HrlIterationStats& s) {
-                                     last = s;
-                                     comm_s += s.comm_s;
-                                     video.OnIteration(s.iteration, [&] {
-                                       return app::SnapshotHrlModels(trainer, config.task, skills);
-                                     });
-                                     if (quiet) return;
-                                     std::cerr << hrl::HrlSummaryLine(s);
-                                     if (ranks > 1) std::cerr << "\n    comm " << s.comm_s << " s";
-                                     std::cerr << "\n" << std::flush;
-                                   },
-                               .stop = &stop,
-                               .max_iterations = args.max_iterations});
+  const HrlRunResult r = TrainIterations(args, config, skills, quiet, trainer.get(), &video, &stop);
   FinishVideos(&video, stop.load(), quiet);
   if (!quiet)
     std::cerr << "train: " << (stop.load() ? "stopped by signal" : "done") << " after "
-              << trainer.iteration() << " iterations, " << trainer.env_steps()
-              << " env steps; checkpoint " << latest << "\n";
-  if (args.json && lead) PrintJsonSummary(spec, config, trainer, ran, last, stop.load(), comm_s);
+              << trainer->iteration() << " iterations, " << trainer->env_steps()
+              << " env steps; checkpoint " << LatestCheckpoint(args) << "\n";
+  if (args.json && lead)
+    PrintJsonSummary(run.spec, config, *trainer, r.ran, r.last, stop.load(), r.comm_s);
 }
 
 void RunTrain(const TrainArgs& args) {
