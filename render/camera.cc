@@ -52,25 +52,28 @@ Camera ResolveCamera(const OrbitCamera& orbit, const std::vector<physics::Visual
   return ToCamera(tracked);
 }
 
-OrbitCamera WalkerCamera() {
+namespace {
+
+// The default orbit camera moved to look at `lookat` from `distance` (m) at these angles (deg).
+OrbitCamera Orbit(double distance, double azimuth_deg, double elevation_deg, const Vec3& lookat) {
   OrbitCamera camera;
-  camera.distance = 8.0;
-  camera.azimuth_deg = 60.0;
-  camera.elevation_deg = -10.0;
-  camera.lookat = Vec3(0.0, 0.0, 1.0);
+  camera.distance = distance;
+  camera.azimuth_deg = azimuth_deg;
+  camera.elevation_deg = elevation_deg;
+  camera.lookat = lookat;
+  return camera;
+}
+
+}  // namespace
+
+OrbitCamera WalkerCamera() {
+  OrbitCamera camera = Orbit(8.0, 60.0, -10.0, Vec3(0.0, 0.0, 1.0));
   camera.track_body = "torso";
   camera.track_x = true;
   return camera;
 }
 
-OrbitCamera JacoCamera() {
-  OrbitCamera camera;
-  camera.distance = 2.1;
-  camera.azimuth_deg = 200.0;
-  camera.elevation_deg = -20.0;
-  camera.lookat = Vec3(0.5, 0.0, 0.5);
-  return camera;
-}
+OrbitCamera JacoCamera() { return Orbit(2.1, 200.0, -20.0, Vec3(0.5, 0.0, 0.5)); }
 
 void CheckCamera(const Camera& camera) {
   auto fail = [](const std::string& field, const std::string& problem) {

@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "common/enum_names.h"
 #include "physics/simulation.h"
 #include "physics/urdf_loader.h"
 
@@ -43,23 +44,10 @@ void Expect(bool ok, const std::string& what) {
   }
 }
 
-const char* ShapeName(sp::ShapeType t) {
-  switch (t) {
-    case sp::ShapeType::kBox:
-      return "box";
-    case sp::ShapeType::kSphere:
-      return "sphere";
-    case sp::ShapeType::kCylinder:
-      return "cylinder";
-    case sp::ShapeType::kCapsule:
-      return "capsule";
-    case sp::ShapeType::kMesh:
-      return "mesh";
-    case sp::ShapeType::kPlane:
-      return "plane";
-  }
-  return "?";
-}
+constexpr sb::EnumName<sp::ShapeType> kShapeNames[] = {
+    {sp::ShapeType::kBox, "box"},           {sp::ShapeType::kSphere, "sphere"},
+    {sp::ShapeType::kCylinder, "cylinder"}, {sp::ShapeType::kCapsule, "capsule"},
+    {sp::ShapeType::kMesh, "mesh"},         {sp::ShapeType::kPlane, "plane"}};
 
 sp::Vec3 HandPoint(const sp::Simulation& sim, const sp::RobotModel& m) {
   sp::Vec3 p = sp::Vec3::Zero();
@@ -76,7 +64,8 @@ void PrintModel(const sp::RobotModel& m) {
   std::printf("| link | mass (kg) | collision shapes | friction |\n|---|---|---|---|\n");
   for (const sp::LinkSpec& l : m.links) {
     std::string shapes;
-    for (const sp::Shape& s : l.collisions) shapes += std::string(ShapeName(s.type)) + " ";
+    for (const sp::Shape& s : l.collisions)
+      shapes += std::string(sb::NameOf(kShapeNames, s.type)) + " ";
     std::printf("| %s | %.9g | %s| %g |\n", l.name.c_str(), l.mass,
                 shapes.empty() ? "- " : shapes.c_str(), l.surface.friction);
   }

@@ -38,14 +38,12 @@ std::string PngPath(const std::string& out, int episode, int step) {
 }
 
 render::VideoOptions MakeVideoOptions(const RenderEpisodeConfig& c) {
-  render::VideoOptions v;
-  v.path = c.out;
-  v.width = c.width;
-  v.height = c.height;
-  v.fps = c.fps;
-  v.crf = c.crf;
-  v.ffmpeg = c.ffmpeg;
-  return v;
+  return {.path = c.out,
+          .width = c.width,
+          .height = c.height,
+          .fps = c.fps,
+          .crf = c.crf,
+          .ffmpeg = c.ffmpeg};
 }
 
 const char* EndName(const env::StepResult& r) {
