@@ -6,6 +6,7 @@ import numpy as np
 from . import _core
 from ._closing import Closing
 from ._config import check_seed, config_items
+from ._forward import core_call, core_value
 from ._core import InputError
 from ._gym import gymnasium
 from ._spaces import Dict, make_box
@@ -21,17 +22,9 @@ class Physics:
     def __init__(self, core):
         self._core = core
 
-    @property
-    def qpos(self):
-        return self._core.qpos()
-
-    @property
-    def qvel(self):
-        return self._core.qvel()
-
-    @property
-    def time(self):
-        return self._core.time()
+    qpos = core_call("qpos")
+    qvel = core_call("qvel")
+    time = core_call("time")
 
     def set_state(self, qpos, qvel):
         """Puts the robot in this joint state mid-episode (Gymnasium's set_state)."""
@@ -44,10 +37,8 @@ class Physics:
         """The active contacts after the last substep, as dicts naming both bodies."""
         return self._core.contacts()
 
-    @property
-    def robot(self):
-        """The robot model: links with masses, moving joints in qpos order, actuators."""
-        return self._core.robot()
+    robot = core_call("robot",
+                      "The robot model: links with masses, moving joints in qpos order, actuators.")
 
     @property
     def link_names(self):
@@ -133,9 +124,7 @@ class SkillbridgeEnv(Closing, _EnvBase):
             raise InputError("render: make the env with render_mode='rgb_array'")
         return self._core.render(*self._render_args)
 
-    @property
-    def elapsed_steps(self):
-        return self._core.elapsed_steps
+    elapsed_steps = core_value("elapsed_steps")
 
     # --- complex tasks: the rule-based meta-policy and the primitives' completion tests ---
     @property

@@ -30,6 +30,20 @@ class Policy:
         eval's stream) or from this policy's own generator (seeded by load_policy's seed)."""
         return self._core.act(obs, bool(deterministic), rng)
 
+    def play(self, env, seed, deterministic=True, rng=None):
+        """One episode of env from reset(seed=seed), this policy acting (act's deterministic and
+        rng); returns (episode return, steps, the last step's info). env stays at the episode's
+        end, for a look at its physics."""
+        obs, _ = env.reset(seed=seed)
+        ret, steps = 0.0, 0
+        while True:
+            obs, reward, terminated, truncated, info = env.step(
+                self.act(obs, deterministic=deterministic, rng=rng))
+            ret += reward
+            steps += 1
+            if terminated or truncated:
+                return ret, steps, info
+
     def value(self, obs):
         return self._core.value(obs)
 

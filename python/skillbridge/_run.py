@@ -5,6 +5,7 @@ import os
 
 from . import _core
 from ._config import check_seed
+from ._forward import core_call, core_value
 from ._spec import spec_from_core
 
 
@@ -30,17 +31,9 @@ class TrainedRun:
     def step(self):
         return self._core.step()
 
-    @property
-    def controller(self):
-        return self._core.controller
-
-    @property
-    def elapsed_steps(self):
-        return self._core.elapsed_steps
-
-    @property
-    def qpos(self):
-        return self._core.qpos()
+    controller = core_value("controller")
+    elapsed_steps = core_value("elapsed_steps")
+    qpos = core_call("qpos")
 
     def render(self, width=640, height=480, camera="auto"):
         return self._core.render(width, height, camera)

@@ -97,15 +97,13 @@ void BindRun(pyb::module_& m) {
       .def(pyb::init([](const std::string& run, const std::string& method, const std::string& task,
                         const std::string& skills, const std::string& checkpoint, bool sampled,
                         bool randomize) {
-             app::TrainedRunArgs args;
-             args.run = run;
-             args.method = method;
-             args.task = task;
-             args.skills = skills;
-             args.checkpoint = checkpoint;
-             args.sampled = sampled;
-             args.no_noise = !randomize;
-             return std::make_unique<PyRun>(args);
+             return std::make_unique<PyRun>(app::TrainedRunArgs{.run = run,
+                                                                .method = method,
+                                                                .task = task,
+                                                                .skills = skills,
+                                                                .checkpoint = checkpoint,
+                                                                .sampled = sampled,
+                                                                .no_noise = !randomize});
            }),
            pyb::arg("run"), pyb::arg("method") = "", pyb::arg("task") = "", pyb::arg("skills") = "",
            pyb::arg("checkpoint") = "", pyb::arg("sampled") = false, pyb::arg("randomize") = true)

@@ -17,14 +17,7 @@ def python_eval(policy, episodes, deterministic, seed):
     rng = skillbridge.Rng(skillbridge.mix_seed(seed, 0))
     returns = []
     for _ in range(episodes):
-        obs, _ = env.reset(seed=rng.next_u64())
-        ret = 0.0
-        while True:
-            action = policy.act(obs, deterministic=deterministic, rng=rng)
-            obs, reward, terminated, truncated, _ = env.step(action)
-            ret += reward
-            if terminated or truncated:
-                break
+        ret, _, _ = policy.play(env, rng.next_u64(), deterministic=deterministic, rng=rng)
         returns.append(ret)
     mean = 0.0
     for r in returns:

@@ -26,11 +26,7 @@ def main():
                                                     "demo_start_max_steps": k})
         successes = 0
         for episode in range(args.episodes):
-            obs, _ = env.reset(seed=args.seed + episode)
-            while True:
-                obs, _, terminated, truncated, info = env.step(policy.act(obs, deterministic=False))
-                if terminated or truncated:
-                    break
+            _, _, info = policy.play(env, args.seed + episode, deterministic=False)
             successes += bool(info["success"])
         print(f"start after {k:3d} scripted steps: {successes} of {args.episodes} succeed", flush=True)
 

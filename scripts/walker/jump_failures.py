@@ -21,11 +21,7 @@ def main():
     config = {} if args.curb_height is None else {"curb_height": args.curb_height}
     env = skillbridge.make("walker-jump", config=config)
     for episode in range(args.episodes):
-        obs, _ = env.reset(seed=args.seed + episode)
-        while True:
-            obs, _, terminated, truncated, info = env.step(policy.act(obs, deterministic=False))
-            if terminated or truncated:
-                break
+        _, _, info = policy.play(env, args.seed + episode, deterministic=False)
         curb = [c for c in env.physics.contacts() if "curb" in c["body_a"] + c["body_b"]]
         if info["success"]:
             print(f"{episode}: success")
