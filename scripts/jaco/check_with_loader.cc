@@ -14,11 +14,11 @@
 // `sweep` as the second argument runs the 9 placements x grips of docs/tasks_jaco.md instead.
 //
 // Not part of the CMake build. Build the two libraries first, then (from the repository root):
-//   cmake -S . -B /work/build-jaco -DCMAKE_BUILD_TYPE=Release
-//   cmake --build /work/build-jaco --target sb_physics -j2
+//   cmake -S . -B build-jaco -DCMAKE_BUILD_TYPE=Release
+//   cmake --build build-jaco --target sb_physics -j2
 //   g++ -std=c++20 -O2 -Isrc -I/usr/include/eigen3 $(pkg-config --cflags bullet-float64) \
-//     scripts/jaco/check_with_loader.cc /work/build-jaco/libsb_physics.a \
-//     /work/build-jaco/libsb_common.a $(pkg-config --libs bullet-float64 urdfdom tinyxml) \
+//     scripts/jaco/check_with_loader.cc build-jaco/libsb_physics.a \
+//     build-jaco/libsb_common.a $(pkg-config --libs bullet-float64 urdfdom tinyxml) \
 //     -lassimp -o /tmp/check_loader
 //   /tmp/check_loader robots/jaco/jaco.urdf [DROP CTRL_FINGER_1 CTRL_FINGERS_2_3 | sweep]
 #include <algorithm>
