@@ -14,11 +14,11 @@
 // `sweep` as the second argument runs the 9 placements x grips of docs/tasks_jaco.md instead.
 //
 // Not part of the CMake build. Build the two libraries first, then (from the repository root):
-//   cmake -S . -B /work/build-jaco -DCMAKE_BUILD_TYPE=Release
-//   cmake --build /work/build-jaco --target sb_physics -j2
+//   cmake -S . -B build-jaco -DCMAKE_BUILD_TYPE=Release
+//   cmake --build build-jaco --target sb_physics -j2
 //   g++ -std=c++20 -O2 -Isrc -I/usr/include/eigen3 $(pkg-config --cflags bullet-float64) \
-//     scripts/jaco/check_with_loader.cc /work/build-jaco/libsb_physics.a \
-//     /work/build-jaco/libsb_common.a $(pkg-config --libs bullet-float64 urdfdom tinyxml) \
+//     scripts/jaco/check_with_loader.cc build-jaco/libsb_physics.a \
+//     build-jaco/libsb_common.a $(pkg-config --libs bullet-float64 urdfdom tinyxml) \
 //     -lassimp -o /tmp/check_loader
 //   /tmp/check_loader robots/jaco/jaco.urdf [DROP CTRL_FINGER_1 CTRL_FINGERS_2_3 | sweep]
 #include <algorithm>
@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "common/enum_names.h"
 #include "physics/simulation.h"
 #include "physics/urdf_loader.h"
 
@@ -43,23 +44,10 @@ void Expect(bool ok, const std::string& what) {
   }
 }
 
-const char* ShapeName(sp::ShapeType t) {
-  switch (t) {
-    case sp::ShapeType::kBox:
-      return "box";
-    case sp::ShapeType::kSphere:
-      return "sphere";
-    case sp::ShapeType::kCylinder:
-      return "cylinder";
-    case sp::ShapeType::kCapsule:
-      return "capsule";
-    case sp::ShapeType::kMesh:
-      return "mesh";
-    case sp::ShapeType::kPlane:
-      return "plane";
-  }
-  return "?";
-}
+constexpr sb::EnumName<sp::ShapeType> kShapeNames[] = {
+    {sp::ShapeType::kBox, "box"},           {sp::ShapeType::kSphere, "sphere"},
+    {sp::ShapeType::kCylinder, "cylinder"}, {sp::ShapeType::kCapsule, "capsule"},
+    {sp::ShapeType::kMesh, "mesh"},         {sp::ShapeType::kPlane, "plane"}};
 
 sp::Vec3 HandPoint(const sp::Simulation& sim, const sp::RobotModel& m) {
   sp::Vec3 p = sp::Vec3::Zero();
@@ -76,7 +64,8 @@ void PrintModel(const sp::RobotModel& m) {
   std::printf("| link | mass (kg) | collision shapes | friction |\n|---|---|---|---|\n");
   for (const sp::LinkSpec& l : m.links) {
     std::string shapes;
-    for (const sp::Shape& s : l.collisions) shapes += std::string(ShapeName(s.type)) + " ";
+    for (const sp::Shape& s : l.collisions)
+      shapes += std::string(sb::NameOf(kShapeNames, s.type)) + " ";
     std::printf("| %s | %.9g | %s| %g |\n", l.name.c_str(), l.mass,
                 shapes.empty() ? "- " : shapes.c_str(), l.surface.friction);
   }
