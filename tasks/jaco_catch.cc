@@ -53,6 +53,17 @@ JacoCatchConfig ResolveCatch(const TaskOptions& options) {
   return c;
 }
 
+env::EnvSpec JacoCatchSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-catch", kVersion,
+                      ConfigFrom<JacoCatchConfig>(options).max_episode_steps, true);
+}
+
+env::EnvSpec JacoKeepCatchSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-repetitive-catch", kVersion,
+                      ConfigFrom<JacoKeepCatchConfig>(options).max_episode_steps, true,
+                      {"jaco-catch"});
+}
+
 class JacoCatch final : public JacoDemoTask<JacoCatchConfig> {
  public:
   explicit JacoCatch(const TaskOptions& options)
@@ -94,25 +105,17 @@ class JacoCatch final : public JacoDemoTask<JacoCatchConfig> {
   int hold_ = 0;
 };
 
-class JacoKeepCatch final : public ConfiguredTask<JacoTask<env::ComplexEnv>, JacoKeepCatchConfig> {
+class JacoKeepCatch final : public JacoRepetitiveTask<JacoKeepCatchConfig> {
  public:
   explicit JacoKeepCatch(const TaskOptions& options)
-      : ConfiguredTask(ConfigFrom<JacoKeepCatchConfig>(options), JacoKeepCatchSpec(options),
-                       JacoScene(JacoXml::kPick), true, options.randomize),
-        dense_(options.dense_reward),
-        catch_done_(HoldCompletion::kCatch, config_.hold_duration) {
+      : JacoRepetitiveTask(ConfigFrom<JacoKeepCatchConfig>(options), JacoKeepCatchSpec(options),
+                           JacoScene(JacoXml::kPick), options, HoldCompletion::kCatch) {
     Reset(0);
   }
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
     return {"ctrl", "catch", "hold"};
   }
-  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override { return 0; }  // 'catch'
-  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
-    SB_CHECK(p == 0, "jaco-repetitive-catch: primitive index " << p << " outside [0, 1)");
-    return catch_done_.Update(obs, init);
-  }
-  int success_count() const { return success_count_; }
 
  private:
   void NewBox() {
@@ -177,28 +180,13 @@ class JacoKeepCatch final : public ConfiguredTask<JacoTask<env::ComplexEnv>, Jac
       NewBox();
     }
   }
-  bool dense_;
-  HoldCompletion catch_done_;
   Eigen::VectorXd box_q_, box_v_;  // the waiting box's stored pose (7) and velocity (6)
-  int t_ = 0, ep_t_ = 0, hold_ = 0, success_count_ = 0;
+  int t_ = 0, ep_t_ = 0, hold_ = 0;
 };
 
 }  // namespace
 
-env::EnvSpec JacoCatchSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-catch", kVersion,
-                      ConfigFrom<JacoCatchConfig>(options).max_episode_steps, true);
-}
-std::unique_ptr<env::Env> MakeJacoCatch(const TaskOptions& options) {
-  return std::make_unique<JacoCatch>(options);
-}
-env::EnvSpec JacoKeepCatchSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-repetitive-catch", kVersion,
-                      ConfigFrom<JacoKeepCatchConfig>(options).max_episode_steps, true,
-                      {"jaco-catch"});
-}
-std::unique_ptr<env::ComplexEnv> MakeJacoKeepCatch(const TaskOptions& options) {
-  return std::make_unique<JacoKeepCatch>(options);
-}
+constinit const PrimitiveFactory kJacoCatchTask = FactoryOf<JacoCatch>(JacoCatchSpec);
+constinit const ComplexFactory kJacoKeepCatchTask = FactoryOf<JacoKeepCatch>(JacoKeepCatchSpec);
 
 }  // namespace sb::tasks

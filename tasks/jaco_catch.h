@@ -1,11 +1,8 @@
 #pragma once
 // JacoCatch-v1 (tasks.md 7.2) and JacoKeepCatch-v1 (7.6, "jaco-repetitive-catch"): catch the
 // cube thrown from (0, 2, 1.5) by a 110 N push toward the arm, and hold it.
-#include <memory>
-
-#include "env/env.h"
 #include "tasks/jaco_config.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 
 namespace sb::tasks {
 
@@ -57,9 +54,7 @@ struct JacoKeepCatchConfig : JacoConfigBase, JacoCatchRewards {
   }
 };
 
-env::EnvSpec JacoCatchSpec(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeJacoCatch(const TaskOptions& options);
-env::EnvSpec JacoKeepCatchSpec(const TaskOptions& options);
-std::unique_ptr<env::ComplexEnv> MakeJacoKeepCatch(const TaskOptions& options);
+extern const PrimitiveFactory kJacoCatchTask;
+extern const ComplexFactory kJacoKeepCatchTask;
 
 }  // namespace sb::tasks

@@ -48,6 +48,17 @@ PickRewardConfig PickRewardsOf(const JacoPickRewards& c) {
   return r;
 }
 
+env::EnvSpec JacoPickSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-pick", kVersion, ResolvePick(options).max_episode_steps, true);
+}
+
+env::EnvSpec JacoKeepPickSpec(const TaskOptions& options) {
+  return MakeJacoSpec(
+      "jaco-repetitive-pick", kVersion,
+      Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick").max_episode_steps, true,
+      {"jaco-pick"});
+}
+
 class JacoPick final : public JacoDemoTask<JacoPickConfig> {
  public:
   explicit JacoPick(const TaskOptions& options)
@@ -92,14 +103,12 @@ class JacoPick final : public JacoDemoTask<JacoPickConfig> {
   PickTracker tracker_;
 };
 
-class JacoKeepPick final : public ConfiguredTask<JacoTask<env::ComplexEnv>, JacoKeepPickConfig> {
+class JacoKeepPick final : public JacoRepetitiveTask<JacoKeepPickConfig> {
  public:
   explicit JacoKeepPick(const TaskOptions& options)
-      : ConfiguredTask(Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick"),
-                       JacoKeepPickSpec(options), JacoScene(JacoXml::kPick), /*with_rot=*/true,
-                       options.randomize),
-        dense_(options.dense_reward),
-        pick_done_(HoldCompletion::kPick, config_.hold_duration) {
+      : JacoRepetitiveTask(Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick"),
+                           JacoKeepPickSpec(options), JacoScene(JacoXml::kPick), options,
+                           HoldCompletion::kPick) {
     rewards_ = PickRewardsOf(config_);
     rewards_.box_time_limit = config_.box_time_limit;
     Reset(0);
@@ -109,12 +118,6 @@ class JacoKeepPick final : public ConfiguredTask<JacoTask<env::ComplexEnv>, Jaco
     if (!dense_) return {"subgoal"};
     return {"ctrl", "pick", "hold", "guide", "success_bonus"};
   }
-  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override { return 0; }  // 'pick'
-  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
-    SB_CHECK(p == 0, "jaco-repetitive-pick: primitive index " << p << " outside [0, 1)");
-    return pick_done_.Update(obs, init);
-  }
-  int success_count() const { return success_count_; }
 
  private:
   void NewBox() {
@@ -149,29 +152,13 @@ class JacoKeepPick final : public ConfiguredTask<JacoTask<env::ComplexEnv>, Jaco
     }
   }
 
-  bool dense_;
   PickRewardConfig rewards_;
   PickTracker tracker_;
-  HoldCompletion pick_done_;
-  int success_count_ = 0;
 };
 
 }  // namespace
 
-env::EnvSpec JacoPickSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-pick", kVersion, ResolvePick(options).max_episode_steps, true);
-}
-std::unique_ptr<env::Env> MakeJacoPick(const TaskOptions& options) {
-  return std::make_unique<JacoPick>(options);
-}
-env::EnvSpec JacoKeepPickSpec(const TaskOptions& options) {
-  return MakeJacoSpec(
-      "jaco-repetitive-pick", kVersion,
-      Resolve<JacoKeepPickConfig>(options, "jaco-repetitive-pick").max_episode_steps, true,
-      {"jaco-pick"});
-}
-std::unique_ptr<env::ComplexEnv> MakeJacoKeepPick(const TaskOptions& options) {
-  return std::make_unique<JacoKeepPick>(options);
-}
+constinit const PrimitiveFactory kJacoPickTask = FactoryOf<JacoPick>(JacoPickSpec);
+constinit const ComplexFactory kJacoKeepPickTask = FactoryOf<JacoKeepPick>(JacoKeepPickSpec);
 
 }  // namespace sb::tasks

@@ -1,11 +1,8 @@
 #pragma once
 // JacoPick-v1 (tasks.md 7.1) and JacoKeepPick-v1 (7.5, "jaco-repetitive-pick"): pick the cube
 // off the table and hold it; the complex task picks five cubes that reappear after each pick.
-#include <memory>
-
-#include "env/env.h"
 #include "tasks/jaco_config.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 
 namespace sb::tasks {
 
@@ -49,9 +46,7 @@ struct JacoKeepPickConfig : JacoConfigBase, JacoPickRewards {
   }
 };
 
-env::EnvSpec JacoPickSpec(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeJacoPick(const TaskOptions& options);
-env::EnvSpec JacoKeepPickSpec(const TaskOptions& options);
-std::unique_ptr<env::ComplexEnv> MakeJacoKeepPick(const TaskOptions& options);
+extern const PrimitiveFactory kJacoPickTask;
+extern const ComplexFactory kJacoKeepPickTask;
 
 }  // namespace sb::tasks

@@ -1,7 +1,11 @@
 #pragma once
 // What the scripted Jaco controllers (pick, catch, toss, hit) share: the kinematics they plan on,
 // their config, the IK seed, the hand's point and rotation at Reset, the check of the
-// observation they read, and the step and gravity of their free-flight plans.
+// observation they read, the step and gravity of their free-flight plans and a flight's fall
+// through a height, straight-line moves and the phase clock.
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "common/error.h"
@@ -12,6 +16,20 @@ namespace sb::tasks {
 
 constexpr double kScriptedDt = 0.008;  // s per env step: frame_skip 4 x 2 ms
 constexpr double kScriptedGravity = 9.81;
+constexpr double kScriptedHalfG = -0.5 * kScriptedGravity;  // z(t) = z0 + vz t + kScriptedHalfG t^2
+
+// When a free flight from height z with vertical speed vz goes through height h: the later root
+// of z + vz t - g t^2 / 2 = h (the body may still be rising), or 0 for one already below h.
+inline double FallThroughTime(double z, double vz, double h) {
+  const double a = kScriptedHalfG, b = vz, c = z - h;
+  const double disc = b * b - 4 * a * c;
+  return disc > 0 ? std::max(0.0, (-b - std::sqrt(disc)) / (2 * a)) : 0.0;
+}
+
+// The point a fraction s of the way from a to b, s clamped to [0, 1] (a straight-line move).
+inline physics::Vec3 Lerp(const physics::Vec3& a, const physics::Vec3& b, double s) {
+  return physics::Vec3(a + std::clamp(s, 0.0, 1.0) * (b - a));
+}
 
 // Config: the controller's tuning. kObsDim: the observation it reads (49 with the object's
 // rotation, 39 without; tasks.md 6).
@@ -38,6 +56,25 @@ class ScriptedJacoController {
   Eigen::VectorXd q_ik_;                          // last IK solution (9 x 1), the next one's seed
   physics::Vec3 hand0_ = physics::Vec3::Zero();   // hand point at StartAt (pick, catch, toss)
   physics::Quat R0_ = physics::Quat::Identity();  // hand rotation at Reset
+};
+
+// Where a controller that runs through phases (pick, toss, hit) is: its phase, and the env steps
+// counted since it entered it.
+template <class Phase>
+class PhaseClock {
+ public:
+  explicit PhaseClock(Phase first) : phase_(first) {}
+  Phase phase() const { return phase_; }
+  int steps() const { return steps_; }
+  void Tick() { ++steps_; }
+  void Enter(Phase next) {
+    phase_ = next;
+    steps_ = 0;
+  }
+
+ private:
+  Phase phase_;
+  int steps_ = 0;
 };
 
 }  // namespace sb::tasks

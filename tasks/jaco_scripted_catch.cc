@@ -21,14 +21,11 @@ void ScriptedCatch::Reset(const Eigen::VectorXd& obs) {
   StartAt(obs);
   steps_ = 0;
   closing_ = false;
-  // free flight: z(t) = z0 + vz t - g t^2 / 2 falls through the intercept height at the later
-  // root (the box may still be rising); a box already below it is met where it is
+  // the box is met where its free flight falls through the intercept height
   const Vec3 box = obs.segment<3>(9), v = obs.segment<3>(25);
-  const double a = -0.5 * kScriptedGravity, b = v.z(), c = box.z() - config_.intercept_height;
-  const double disc = b * b - 4 * a * c;
-  const double t = disc > 0 ? std::max(0.0, (-b - std::sqrt(disc)) / (2 * a)) : 0.0;
+  const double t = FallThroughTime(box.z(), v.z(), config_.intercept_height);
   intercept_step_ = t / kScriptedDt;
-  const Vec3 meet = box + v * t + Vec3(0, 0, a * t * t);
+  const Vec3 meet = box + v * t + Vec3(0, 0, kScriptedHalfG * t * t);
   // the hand's +z (palm to wrist) along the box's velocity there: the fingers point back up the
   // flight path, and the hand's closing axis x stays horizontal
   const Vec3 z = (v + Vec3(0, 0, -kScriptedGravity * t)).normalized();

@@ -52,15 +52,13 @@ ScriptedHit::ScriptedHit(const JacoKinematics& kinematics, const ScriptedHitConf
 void ScriptedHit::Reset(const Eigen::VectorXd& obs) {
   CheckObservation(obs);
   q_ik_ = q0_ = obs.head(9);
-  phase_ = kCatch;
-  steps_ = phase_steps_ = 0;
+  clock_.Enter(kCatch);
+  steps_ = 0;
   closed_ = false;
-  // free fall to the catch height (the later root; a ball already below is met where it is)
+  // the ball is met where its free fall goes through the catch height
   const Vec3 ball = obs.segment<3>(9), v = obs.segment<3>(21);
-  const double a = -0.5 * kScriptedGravity, b = v.z(), c = ball.z() - config_.catch_height;
-  const double disc = b * b - 4 * a * c;
-  const double t = disc > 0 ? std::max(0.0, (-b - std::sqrt(disc)) / (2 * a)) : 0.0;
-  catch_ = ball + v * t + Vec3(0, 0, a * t * t - config_.palm_offset);
+  const double t = FallThroughTime(ball.z(), v.z(), config_.catch_height);
+  catch_ = ball + v * t + Vec3(0, 0, kScriptedHalfG * t * t - config_.palm_offset);
   R_catch_ = PalmFacing(Vec3::UnitZ());
   // why: the palm must face the launch direction, which the arm reaches on another IK branch
   // than a palm-up catch found from the start pose; so the throw's branch is chosen first (for
@@ -119,37 +117,34 @@ Eigen::VectorXd ScriptedHit::Act(const Eigen::VectorXd& obs) {
   const Eigen::VectorXd q = obs.head(9), qd = obs.segment(12, 9);
   const Vec3 ball = obs.segment<3>(9), ball_v = obs.segment<3>(21), hand = obs.segment<3>(36);
   ++steps_;
-  ++phase_steps_;
-  auto next = [this](Phase p) {
-    phase_ = p;
-    phase_steps_ = 0;
-  };
+  clock_.Tick();
   if (!closed_ && (ball - hand).norm() < config_.close_distance) closed_ = true;
-  if (phase_ == kCatch && closed_) next(kHold);
-  if (phase_ == kHold && phase_steps_ > config_.hold_steps) {
+  if (clock_.phase() == kCatch && closed_) clock_.Enter(kHold);
+  if (clock_.phase() == kHold && clock_.steps() > config_.hold_steps) {
     // replan from where the ball is held, on the branch planned at Reset
     PlanThrow(ball - hand, q_start_);
     q_held_ = q;
-    next(kWindup);
+    clock_.Enter(kWindup);
   }
-  if (phase_ == kWindup && phase_steps_ > config_.windup_steps + config_.settle_steps) next(kThrow);
-  if (phase_ == kThrow && WillReach(ball, ball_v)) next(kRelease);
+  if (clock_.phase() == kWindup && clock_.steps() > config_.windup_steps + config_.settle_steps)
+    clock_.Enter(kThrow);
+  if (clock_.phase() == kThrow && WillReach(ball, ball_v)) clock_.Enter(kRelease);
 
   Eigen::VectorXd a(9), q_des, qd_des = Eigen::VectorXd::Zero(9);
   double finger = closed_ ? config_.grip : std::nan("");
-  switch (phase_) {
+  switch (clock_.phase()) {
     case kCatch:
     case kHold:
       q_des = JointPath(q0_, q_catch_, steps_ / double(config_.travel_steps));
       break;
     case kWindup: {
-      q_des = JointPath(q_held_, q_start_, phase_steps_ / double(config_.windup_steps));
+      q_des = JointPath(q_held_, q_start_, clock_.steps() / double(config_.windup_steps));
       q_ik_ = q_start_;
       break;
     }
     case kThrow:
     case kRelease:
-      throw_.Advance(kScriptedDt, phase_ == kRelease);
+      throw_.Advance(kScriptedDt, clock_.phase() == kRelease);
       ThrowJointTargets(*kin_, throw_, kScriptedDt, &q_ik_, &q_des, &qd_des);
       finger = -1.0;  // open: the palm pushes the ball, and it leaves between the fingers
       break;

@@ -49,12 +49,12 @@ class ScriptedHit : ScriptedJacoController<ScriptedHitConfig, 39> {
   void Reset(const Eigen::VectorXd& obs);
   // The action for this observation (39-d); advances the clock by one env step.
   Eigen::VectorXd Act(const Eigen::VectorXd& obs);
-  Phase phase() const { return phase_; }
+  Phase phase() const { return clock_.phase(); }
   double launch_speed() const { return launch_speed_; }
 
  private:
-  Phase phase_ = kCatch;
-  int steps_ = 0, phase_steps_ = 0;
+  PhaseClock<Phase> clock_{kCatch};
+  int steps_ = 0;
   bool closed_ = false;
   double launch_speed_ = 0.0;
   physics::Vec3 catch_ = physics::Vec3::Zero();  // hand point at the catch

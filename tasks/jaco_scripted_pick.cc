@@ -22,8 +22,7 @@ void ScriptedPick::Reset(const Eigen::VectorXd& obs) {
   const Vec3 x = q.normalized() * Vec3::UnitX();
   yaw_ = std::atan2(x.y(), x.x());
   yaw_ = std::remainder(yaw_, M_PI / 2);
-  phase_ = kTravel;
-  phase_steps_ = 0;
+  clock_.Enter(kTravel);
   StartAt(obs);
 }
 
@@ -39,50 +38,35 @@ Eigen::VectorXd ScriptedPick::Act(const Eigen::VectorXd& obs) {
   const Vec3 pre = grasp + R * Vec3(0, 0, config_.approach_dist);
   const Vec3 high(pre.x(), pre.y(), std::max(pre.z(), config_.safe_height));
   const Vec3 lifted = grasp + Vec3(0, 0, config_.lift_height - cube0_.z());
-  auto lerp = [](const Vec3& a, const Vec3& b, double s) {
-    return Vec3(a + std::clamp(s, 0.0, 1.0) * (b - a));
-  };
 
-  ++phase_steps_;
+  clock_.Tick();
   Vec3 target = pre;
   Quat rot = R;
   double finger = std::nan("");  // NaN: hold the pre-shape
   const int n = config_.travel_steps;
-  switch (phase_) {
+  switch (clock_.phase()) {
     case kTravel: {
       // at a safe height to above the pre-grasp while turning the hand, then down to it
-      const double s = phase_steps_ / double(n);
+      const double s = clock_.steps() / double(n);
       const Vec3 start(hand0_.x(), hand0_.y(), std::max(hand0_.z(), config_.safe_height));
-      target = s < 1.0 ? lerp(start, high, s) : lerp(high, pre, s - 1.0);
+      target = s < 1.0 ? Lerp(start, high, s) : Lerp(high, pre, s - 1.0);
       rot = R0_.slerp(std::min(s, 1.0), R);
-      if (phase_steps_ >= 2 * n + 10) {
-        phase_ = kInsert;
-        phase_steps_ = 0;
-      }
+      if (clock_.steps() >= 2 * n + 10) clock_.Enter(kInsert);
       break;
     }
     case kInsert:
-      target = lerp(pre, grasp, phase_steps_ / double(config_.insert_steps));
-      if (phase_steps_ >= config_.insert_steps + 5) {
-        phase_ = kClose;
-        phase_steps_ = 0;
-      }
+      target = Lerp(pre, grasp, clock_.steps() / double(config_.insert_steps));
+      if (clock_.steps() >= config_.insert_steps + 5) clock_.Enter(kClose);
       break;
     case kClose:
       target = grasp;
       finger = config_.grip;
-      if (phase_steps_ >= config_.close_steps) {
-        phase_ = kLift;
-        phase_steps_ = 0;
-      }
+      if (clock_.steps() >= config_.close_steps) clock_.Enter(kLift);
       break;
     case kLift:
-      target = lerp(grasp, lifted, phase_steps_ / double(config_.lift_steps));
+      target = Lerp(grasp, lifted, clock_.steps() / double(config_.lift_steps));
       finger = config_.grip;
-      if (phase_steps_ >= config_.lift_steps) {
-        phase_ = kHold;
-        phase_steps_ = 0;
-      }
+      if (clock_.steps() >= config_.lift_steps) clock_.Enter(kHold);
       break;
     case kHold:
       target = lifted;

@@ -45,11 +45,10 @@ class ScriptedPick : ScriptedJacoController<ScriptedPickConfig, 49> {
   void Reset(const Eigen::VectorXd& obs);
   // The action for this observation (49-d); advances the phase clock by one env step.
   Eigen::VectorXd Act(const Eigen::VectorXd& obs);
-  Phase phase() const { return phase_; }
+  Phase phase() const { return clock_.phase(); }
 
  private:
-  Phase phase_ = kTravel;
-  int phase_steps_ = 0;
+  PhaseClock<Phase> clock_{kTravel};
   Eigen::Vector3d cube0_ = Eigen::Vector3d::Zero();
   double yaw_ = 0.0;
 };

@@ -68,8 +68,8 @@ void ScriptedToss::Reset(const Eigen::VectorXd& obs) {
   StartAt(obs);
   ball0_ = obs.segment<3>(9);
   yaw_ = std::atan2(ball0_.y(), ball0_.x());  // the fingers point away from the base
-  phase_ = kReach;
-  phase_steps_ = release_steps_ = 0;
+  clock_.Enter(kReach);
+  release_steps_ = 0;
 }
 
 Eigen::VectorXd ScriptedToss::Act(const Eigen::VectorXd& obs) {
@@ -81,18 +81,11 @@ Eigen::VectorXd ScriptedToss::Act(const Eigen::VectorXd& obs) {
   const Vec3 grasp = ball0_ + R_side * Vec3(c.grasp_dx, c.grasp_dy, c.grasp_dz);
   const Vec3 pre = grasp + R_side * Vec3(0, 0, c.approach_dist);
   const Vec3 lifted(grasp.x(), grasp.y(), c.throw_start);
-  auto lerp = [](const Vec3& a, const Vec3& b, double s) {
-    return Vec3(a + std::clamp(s, 0.0, 1.0) * (b - a));
-  };
-  auto next = [this](Phase p) {
-    phase_ = p;
-    phase_steps_ = 0;
-  };
-  ++phase_steps_;
-  if (phase_ == kReach && phase_steps_ > c.reach_steps) next(kInsert);
-  if (phase_ == kInsert && phase_steps_ > c.insert_steps) next(kClose);
-  if (phase_ == kClose && phase_steps_ > c.close_steps) next(kLift);
-  if (phase_ == kLift && phase_steps_ > c.lift_steps) {
+  clock_.Tick();
+  if (clock_.phase() == kReach && clock_.steps() > c.reach_steps) clock_.Enter(kInsert);
+  if (clock_.phase() == kInsert && clock_.steps() > c.insert_steps) clock_.Enter(kClose);
+  if (clock_.phase() == kClose && clock_.steps() > c.close_steps) clock_.Enter(kLift);
+  if (clock_.phase() == kLift && clock_.steps() > c.lift_steps) {
     // straight up at the speed that reaches the apex, tilted to come down over the target
     // the hand cruises at the launch speed for the apex from the release height (which
     // depends on the speed: iterated), so that the release is not a matter of one step
@@ -107,24 +100,24 @@ Eigen::VectorXd ScriptedToss::Act(const Eigen::VectorXd& obs) {
         c.flight_time;
     throw_ = ThrowMotion(lifted, Vec3(lateral.x(), lateral.y(), v), R_up, c.accel,
                          Vec3(lateral.x(), lateral.y(), v).norm(), c.brake);
-    next(kThrow);
+    clock_.Enter(kThrow);
   }
-  if (phase_ == kThrow && ball_v.z() > 1.0 &&
+  if (clock_.phase() == kThrow && ball_v.z() > 1.0 &&
       (ball.z() + ball_v.z() * ball_v.z() / (2 * kScriptedGravity) >= c.apex - c.release_margin ||
        ball.z() >= c.release_height))
-    next(kRelease);
+    clock_.Enter(kRelease);
 
   Eigen::VectorXd a(9), q_des, qd_des = Eigen::VectorXd::Zero(9);
   double finger = c.grip;
-  switch (phase_) {
+  switch (clock_.phase()) {
     case kReach:
-      kin_->SolveHandPose(lerp(hand0_, pre, phase_steps_ / double(c.reach_steps)),
-                          R0_.slerp(std::min(1.0, phase_steps_ / double(c.reach_steps)), R_side),
+      kin_->SolveHandPose(Lerp(hand0_, pre, clock_.steps() / double(c.reach_steps)),
+                          R0_.slerp(std::min(1.0, clock_.steps() / double(c.reach_steps)), R_side),
                           q_ik_, &q_des, 30);
       finger = std::nan("");
       break;
     case kInsert:
-      kin_->SolveHandPose(lerp(pre, grasp, phase_steps_ / double(c.insert_steps)), R_side, q_ik_,
+      kin_->SolveHandPose(Lerp(pre, grasp, clock_.steps() / double(c.insert_steps)), R_side, q_ik_,
                           &q_des, 30);
       finger = std::nan("");
       break;
@@ -132,21 +125,21 @@ Eigen::VectorXd ScriptedToss::Act(const Eigen::VectorXd& obs) {
       kin_->SolveHandPose(grasp, R_side, q_ik_, &q_des, 30);
       break;
     case kLift: {
-      const double s = std::min(1.0, phase_steps_ / double(c.lift_steps));
-      kin_->SolveHandPose(lerp(grasp, lifted, s), R_side.slerp(s, R_up), q_ik_, &q_des, 30);
+      const double s = std::min(1.0, clock_.steps() / double(c.lift_steps));
+      kin_->SolveHandPose(Lerp(grasp, lifted, s), R_side.slerp(s, R_up), q_ik_, &q_des, 30);
       break;
     }
     case kThrow:
     case kRelease: {
-      throw_.Advance(kScriptedDt, phase_ == kRelease);
-      if (phase_ == kRelease) ++release_steps_;
+      throw_.Advance(kScriptedDt, clock_.phase() == kRelease);
+      if (clock_.phase() == kRelease) ++release_steps_;
       ThrowJointTargets(*kin_, throw_, kScriptedDt, &q_ik_, &q_des, &qd_des);
-      if (phase_ == kRelease) {  // out of the ball's way: back toward the base
+      if (clock_.phase() == kRelease) {  // out of the ball's way: back toward the base
         const Vec3 away = -Vec3(std::cos(yaw_), std::sin(yaw_), 0) * c.escape *
                           std::min(1.0, release_steps_ / 5.0);
         kin_->SolveHandPose(throw_.target() + away, throw_.rotation(), q_des, &q_des, 30);
       }
-      finger = phase_ == kRelease ? -1.0 : c.grip;  // held until the release
+      finger = clock_.phase() == kRelease ? -1.0 : c.grip;  // held until the release
       break;
     }
   }

@@ -97,11 +97,11 @@ class ScriptedToss : ScriptedJacoController<ScriptedTossConfig, 39> {
   void Reset(const Eigen::VectorXd& obs);
   // The action for this observation (39-d); advances the clock by one env step.
   Eigen::VectorXd Act(const Eigen::VectorXd& obs);
-  Phase phase() const { return phase_; }
+  Phase phase() const { return clock_.phase(); }
 
  private:
-  Phase phase_ = kReach;
-  int phase_steps_ = 0, release_steps_ = 0;
+  PhaseClock<Phase> clock_{kReach};
+  int release_steps_ = 0;
   physics::Vec3 ball0_ = physics::Vec3::Zero();
   double yaw_ = 0.0;
   ThrowMotion throw_;

@@ -36,6 +36,11 @@ JacoServeConfig ResolveConfig(const TaskOptions& options) {
   return c;
 }
 
+env::EnvSpec JacoServeSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-serve", kVersion, ResolveConfig(options).max_episode_steps, false,
+                      {"jaco-toss", "jaco-hit"});
+}
+
 class JacoServe final : public ConfiguredTask<JacoTask<env::ComplexEnv>, JacoServeConfig> {
  public:
   explicit JacoServe(const TaskOptions& options)
@@ -166,12 +171,6 @@ class JacoServe final : public ConfiguredTask<JacoTask<env::ComplexEnv>, JacoSer
 
 }  // namespace
 
-env::EnvSpec JacoServeSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-serve", kVersion, ResolveConfig(options).max_episode_steps, false,
-                      {"jaco-toss", "jaco-hit"});
-}
-std::unique_ptr<env::ComplexEnv> MakeJacoServe(const TaskOptions& options) {
-  return std::make_unique<JacoServe>(options);
-}
+constinit const ComplexFactory kJacoServeTask = FactoryOf<JacoServe>(JacoServeSpec);
 
 }  // namespace sb::tasks

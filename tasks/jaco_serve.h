@@ -2,11 +2,8 @@
 // JacoServe-v1 (tasks.md 7.7, "jaco-serve"): toss the ball from the table to an apex of 2 m,
 // then hit it as it falls back through 1 m toward the target on the wall; a complex task over
 // jaco-toss and jaco-hit.
-#include <memory>
-
-#include "env/env.h"
 #include "tasks/jaco_config.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 
 namespace sb::tasks {
 
@@ -37,7 +34,6 @@ enum ServePrimitive { kServeToss = 0, kServeHit = 1 };
 // The meta-policy rule (tasks.md 7.7): hit once the ball has been released, else toss.
 inline int ServeNextPrimitive(bool released) { return released ? kServeHit : kServeToss; }
 
-env::EnvSpec JacoServeSpec(const TaskOptions& options);
-std::unique_ptr<env::ComplexEnv> MakeJacoServe(const TaskOptions& options);
+extern const ComplexFactory kJacoServeTask;
 
 }  // namespace sb::tasks

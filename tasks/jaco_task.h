@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "tasks/demo_start.h"
+#include "tasks/jaco_completion.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_world.h"
 #include "tasks/sim_task.h"
@@ -100,6 +101,32 @@ class JacoDemoTask : public ConfiguredTask<JacoTask<env::Env>, Config> {
   }
 
   JacoKinematics kinematics_;  // the scripted controller's
+};
+
+// A Jaco complex task that repeats one primitive (jaco-repetitive-pick and -catch, tasks.md 7.5,
+// 7.6): the meta-policy that always picks it, its hold completion test, the successes so far and
+// the sparse-or-dense choice. The observation has the object's rotation.
+template <class Config>
+class JacoRepetitiveTask : public ConfiguredTask<JacoTask<env::ComplexEnv>, Config> {
+ public:
+  int NextPrimitive(const Eigen::VectorXd& obs, int prev) override { return 0; }
+  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
+    SB_CHECK(p == 0, this->spec_.task << ": primitive index " << p << " outside [0, 1)");
+    return done_.Update(obs, init);
+  }
+  int success_count() const { return success_count_; }
+
+ protected:
+  JacoRepetitiveTask(Config config, env::EnvSpec spec, const JacoSceneSpec& scene,
+                     const TaskOptions& options, HoldCompletion::Kind kind)
+      : ConfiguredTask<JacoTask<env::ComplexEnv>, Config>(std::move(config), std::move(spec), scene,
+                                                          /*with_rot=*/true, options.randomize),
+        dense_(options.dense_reward),
+        done_(kind, this->config_.hold_duration) {}
+
+  bool dense_;
+  HoldCompletion done_;
+  int success_count_ = 0;
 };
 
 // The spec of a Jaco task (tasks.md 6, algorithms.md 0.1): with_rot joint 31, acc 15, hand 3

@@ -32,6 +32,16 @@ Config Resolve(const TaskOptions& options, const std::string& task) {
   return c;
 }
 
+env::EnvSpec JacoTossSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-toss", kVersion, ConfigFrom<JacoTossConfig>(options).max_episode_steps,
+                      false);
+}
+
+env::EnvSpec JacoHitSpec(const TaskOptions& options) {
+  return MakeJacoSpec("jaco-hit", kVersion, ConfigFrom<JacoHitConfig>(options).max_episode_steps,
+                      false);
+}
+
 class JacoToss final : public JacoDemoTask<JacoTossConfig> {
  public:
   explicit JacoToss(const TaskOptions& options)
@@ -203,19 +213,7 @@ class JacoHit final : public JacoDemoTask<JacoHitConfig> {
 
 }  // namespace
 
-env::EnvSpec JacoTossSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-toss", kVersion, ConfigFrom<JacoTossConfig>(options).max_episode_steps,
-                      false);
-}
-std::unique_ptr<env::Env> MakeJacoToss(const TaskOptions& options) {
-  return std::make_unique<JacoToss>(options);
-}
-env::EnvSpec JacoHitSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-hit", kVersion, ConfigFrom<JacoHitConfig>(options).max_episode_steps,
-                      false);
-}
-std::unique_ptr<env::Env> MakeJacoHit(const TaskOptions& options) {
-  return std::make_unique<JacoHit>(options);
-}
+constinit const PrimitiveFactory kJacoTossTask = FactoryOf<JacoToss>(JacoTossSpec);
+constinit const PrimitiveFactory kJacoHitTask = FactoryOf<JacoHit>(JacoHitSpec);
 
 }  // namespace sb::tasks

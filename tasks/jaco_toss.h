@@ -2,11 +2,8 @@
 // JacoToss-v1 (tasks.md 7.3) and JacoHit-v1 (7.4): toss the ball from the table to an apex of
 // 2 m so that it falls back over its start; hit a ball dropped from overhead at 1 m height
 // toward the target on the wall.
-#include <memory>
-
-#include "env/env.h"
 #include "tasks/jaco_config.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 
 namespace sb::tasks {
 
@@ -52,9 +49,7 @@ struct JacoHitConfig : JacoConfigBase, DemoStartConfig, JacoHitRewards {
   }
 };
 
-env::EnvSpec JacoTossSpec(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeJacoToss(const TaskOptions& options);
-env::EnvSpec JacoHitSpec(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeJacoHit(const TaskOptions& options);
+extern const PrimitiveFactory kJacoTossTask;
+extern const PrimitiveFactory kJacoHitTask;
 
 }  // namespace sb::tasks

@@ -1,5 +1,8 @@
 #include "tasks/registry.h"
 
+#include <initializer_list>
+#include <type_traits>
+
 #include "common/error.h"
 #include "env/closest_names.h"
 #include "tasks/jaco_catch.h"
@@ -18,92 +21,38 @@ namespace sb::tasks {
 
 namespace {
 
-template <std::unique_ptr<env::ComplexEnv> (*Make)(const TaskOptions&)>
-std::unique_ptr<env::Env> AsEnv(const TaskOptions& options) {
-  return Make(options);
+// The rows of `factories`' tasks, tagged "primitive" or "complex" and `family`; each row's name,
+// version and robot are its spec's.
+template <class Env>
+void AddRows(const char* family, std::initializer_list<const TaskFactory<Env>*> factories,
+             std::vector<TaskEntry>* table) {
+  constexpr bool kComplex = std::is_same_v<Env, env::ComplexEnv>;
+  for (const TaskFactory<Env>* f : factories) {
+    const env::EnvSpec spec = f->spec({});
+    table->push_back({spec.task,
+                      spec.version,
+                      spec.robot,
+                      {kComplex ? "complex" : "primitive", family},
+                      f->spec,
+                      f->make_env,
+                      kComplex});
+  }
 }
 
 }  // namespace
 
 const std::vector<TaskEntry>& TaskTable() {
-  // name, version, robot, tags, spec, factory, complex
-  static const std::vector<TaskEntry> kTable = {
-      {"walker-forward",
-       3,
-       "walker2d",
-       {"primitive", "walker"},
-       WalkerForwardSpec,
-       MakeWalkerForward,
-       false},
-      {"walker-backward",
-       3,
-       "walker2d",
-       {"primitive", "walker"},
-       WalkerBackwardSpec,
-       MakeWalkerBackward,
-       false},
-      {"walker-balance",
-       3,
-       "walker2d",
-       {"primitive", "walker"},
-       WalkerBalanceSpec,
-       MakeWalkerBalance,
-       false},
-      {"walker-jump",
-       3,
-       "walker2d",
-       {"primitive", "walker"},
-       WalkerJumpSpec,
-       MakeWalkerJump,
-       false},
-      {"walker-crawl",
-       3,
-       "walker2d",
-       {"primitive", "walker"},
-       WalkerCrawlSpec,
-       MakeWalkerCrawl,
-       false},
-      {"walker-patrol",
-       3,
-       "walker2d",
-       {"complex", "walker"},
-       WalkerPatrolSpec,
-       AsEnv<MakeWalkerPatrol>,
-       true},
-      {"walker-hurdle",
-       3,
-       "walker2d",
-       {"complex", "walker"},
-       WalkerHurdleSpec,
-       AsEnv<MakeWalkerHurdle>,
-       true},
-      {"walker-obstacle-course",
-       3,
-       "walker2d",
-       {"complex", "walker"},
-       WalkerObstacleCourseSpec,
-       AsEnv<MakeWalkerObstacleCourse>,
-       true},
-      {"jaco-pick", 2, "jaco", {"primitive", "jaco"}, JacoPickSpec, MakeJacoPick, false},
-      {"jaco-catch", 2, "jaco", {"primitive", "jaco"}, JacoCatchSpec, MakeJacoCatch, false},
-      {"jaco-toss", 2, "jaco", {"primitive", "jaco"}, JacoTossSpec, MakeJacoToss, false},
-      {"jaco-hit", 2, "jaco", {"primitive", "jaco"}, JacoHitSpec, MakeJacoHit, false},
-      {"jaco-repetitive-pick",
-       2,
-       "jaco",
-       {"complex", "jaco"},
-       JacoKeepPickSpec,
-       AsEnv<MakeJacoKeepPick>,
-       true},
-      {"jaco-repetitive-catch",
-       2,
-       "jaco",
-       {"complex", "jaco"},
-       JacoKeepCatchSpec,
-       AsEnv<MakeJacoKeepCatch>,
-       true},
-      {"jaco-serve", 2, "jaco", {"complex", "jaco"}, JacoServeSpec, AsEnv<MakeJacoServe>, true},
-  };
+  static const std::vector<TaskEntry> kTable = [] {
+    std::vector<TaskEntry> t;
+    AddRows("walker",
+            {&kWalkerForwardTask, &kWalkerBackwardTask, &kWalkerBalanceTask, &kWalkerJumpTask,
+             &kWalkerCrawlTask},
+            &t);
+    AddRows("walker", {&kWalkerPatrolTask, &kWalkerHurdleTask, &kWalkerObstacleCourseTask}, &t);
+    AddRows("jaco", {&kJacoPickTask, &kJacoCatchTask, &kJacoTossTask, &kJacoHitTask}, &t);
+    AddRows("jaco", {&kJacoKeepPickTask, &kJacoKeepCatchTask, &kJacoServeTask}, &t);
+    return t;
+  }();
   return kTable;
 }
 

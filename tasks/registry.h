@@ -13,7 +13,7 @@ struct TaskEntry {
   std::string name;                          // "walker-hurdle"
   int version = 1;                           // equals the spec's version
   std::string robot;                         // "walker2d"
-  std::vector<std::string> tags;             // "primitive" | "complex", plus the paper section
+  std::vector<std::string> tags;             // "primitive" | "complex", then "walker" | "jaco"
   env::EnvSpec (*spec)(const TaskOptions&);  // spec-first: no physics built
   std::unique_ptr<env::Env> (*make)(const TaskOptions&);
   bool complex = false;  // make() returns an env::ComplexEnv

@@ -3,13 +3,6 @@
 
 namespace sb::tasks {
 
-env::EnvSpec WalkerBackwardSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-backward", internal::kLocomotionVersion,
-                        ConfigFrom<WalkerForwardConfig>(options).max_episode_steps);
-}
-
-std::unique_ptr<env::Env> MakeWalkerBackward(const TaskOptions& options) {
-  return std::make_unique<internal::WalkerLocomotion>("walker-backward", -1.0, options);
-}
+constinit const PrimitiveFactory kWalkerBackwardTask = internal::LocomotionFactory<-1>();
 
 }  // namespace sb::tasks

@@ -17,6 +17,10 @@ namespace {
 
 constexpr int kVersion = 3;
 
+env::EnvSpec WalkerBalanceSpec(const TaskOptions& options) {
+  return WalkerSpecOf<WalkerBalanceConfig>("walker-balance", kVersion, options);
+}
+
 class WalkerBalance final : public ConfiguredTask<WalkerTask<env::Env>, WalkerBalanceConfig> {
  public:
   explicit WalkerBalance(const TaskOptions& options)
@@ -30,12 +34,7 @@ class WalkerBalance final : public ConfiguredTask<WalkerTask<env::Env>, WalkerBa
   }
 
  private:
-  bool DoReset() override {
-    AddCommonNoise(config_.init_randomness);
-    world_.Place(world_.target_forward(), 0.0, 0.0);
-    world_.Place(world_.target_backward(), 0.0, 0.0);
-    return PreSteps(config_.random_steps);
-  }
+  bool DoReset() override { return ResetPrimitive(config_, 0.0, 0.0); }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
     const WalkerFrames before = world_.Frames();
@@ -68,12 +67,6 @@ class WalkerBalance final : public ConfiguredTask<WalkerTask<env::Env>, WalkerBa
 
 }  // namespace
 
-env::EnvSpec WalkerBalanceSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-balance", kVersion,
-                        ConfigFrom<WalkerBalanceConfig>(options).max_episode_steps);
-}
-std::unique_ptr<env::Env> MakeWalkerBalance(const TaskOptions& options) {
-  return std::make_unique<WalkerBalance>(options);
-}
+constinit const PrimitiveFactory kWalkerBalanceTask = FactoryOf<WalkerBalance>(WalkerBalanceSpec);
 
 }  // namespace sb::tasks

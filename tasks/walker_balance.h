@@ -1,9 +1,6 @@
 #pragma once
 // Walker2dBalance-v1 (tasks.md 4.3): stand still and upright under strong random pushes.
-#include <memory>
-
-#include "env/env.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 #include "tasks/walker_config.h"
 
 namespace sb::tasks {
@@ -28,7 +25,6 @@ struct WalkerBalanceConfig : WalkerPrimitiveConfig {
   }
 };
 
-env::EnvSpec WalkerBalanceSpec(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeWalkerBalance(const TaskOptions& options);
+extern const PrimitiveFactory kWalkerBalanceTask;
 
 }  // namespace sb::tasks

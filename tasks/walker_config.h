@@ -19,6 +19,12 @@ struct WalkerConfigBase {
   double min_height = 0.8;        // m, terminated below
   int max_episode_steps = 1000;
 
+  // The complex tasks' default: no random pushes (p = 0).
+  void NoPushes() {
+    apply_force = 0.0;
+    prob_apply_force = 0.0;
+  }
+
   // x_vel_reward, alive_reward, angle_reward, foot_reward (every list starts with them).
   template <class V>
   void VisitRunning(V& v, const char* x_vel_what = "weight of vclip(v), per m/s") {
@@ -97,9 +103,30 @@ struct WalkerObstacleLineConfig : WalkerConfigBase, WalkerCurbFields {
   int max_success = 5;              // passes that end the episode
 
   WalkerObstacleLineConfig() {
-    apply_force = 0.0;  // never applied (p = 0)
-    prob_apply_force = 0.0;
+    NoPushes();
     max_episode_steps = 5000;
+  }
+
+  // The head of both lists: the running terms, the leap's terms (`pass_what`, `height_what`), the
+  // collision penalty (`collision_what`), ctrl and the speed clips.
+  template <class V>
+  void VisitLineRewards(V& v, const char* pass_what, const char* collision_what,
+                        const char* height_what = "weight of -|1.1 - delta_h|, per m") {
+    VisitRunning(v);
+    VisitLeapRewards(v, pass_what, height_what);
+    v("collision_penalty", collision_penalty, collision_what);
+    VisitCtrl(v);
+    VisitSpeedClips(v);
+  }
+  // The tail of both lists: the collision rule (`collide_what`), the passes that end the episode
+  // (`max_success_what`), the pushes and the reset fields.
+  template <class V>
+  void VisitLineEnd(V& v, const char* collide_what, const char* max_success_what,
+                    const char* min_height_what = "m, terminated when the torso is below") {
+    v("done_when_collide", done_when_collide, collide_what);
+    v("max_success", max_success, max_success_what);
+    VisitPushes(v);
+    VisitReset(v, min_height_what);
   }
 };
 

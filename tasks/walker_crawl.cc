@@ -21,6 +21,10 @@ WalkerSceneSpec Scene() {
   return s;
 }
 
+env::EnvSpec WalkerCrawlSpec(const TaskOptions& options) {
+  return WalkerSpecOf<WalkerCrawlConfig>("walker-crawl", kVersion, options);
+}
+
 class WalkerCrawl final : public ConfiguredTask<WalkerTask<env::Env>, WalkerCrawlConfig> {
  public:
   explicit WalkerCrawl(const TaskOptions& options)
@@ -69,12 +73,6 @@ class WalkerCrawl final : public ConfiguredTask<WalkerTask<env::Env>, WalkerCraw
 
 }  // namespace
 
-env::EnvSpec WalkerCrawlSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-crawl", kVersion,
-                        ConfigFrom<WalkerCrawlConfig>(options).max_episode_steps);
-}
-std::unique_ptr<env::Env> MakeWalkerCrawl(const TaskOptions& options) {
-  return std::make_unique<WalkerCrawl>(options);
-}
+constinit const PrimitiveFactory kWalkerCrawlTask = FactoryOf<WalkerCrawl>(WalkerCrawlSpec);
 
 }  // namespace sb::tasks

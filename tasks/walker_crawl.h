@@ -1,9 +1,6 @@
 #pragma once
 // Walker2dCrawl-v1 (tasks.md 4.5): move forward under a 12 m ceiling whose underside is at 0.9 m.
-#include <memory>
-
-#include "env/env.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 #include "tasks/walker_config.h"
 
 namespace sb::tasks {
@@ -33,7 +30,6 @@ struct WalkerCrawlConfig : WalkerPrimitiveConfig {
   }
 };
 
-env::EnvSpec WalkerCrawlSpec(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeWalkerCrawl(const TaskOptions& options);
+extern const PrimitiveFactory kWalkerCrawlTask;
 
 }  // namespace sb::tasks

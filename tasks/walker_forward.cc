@@ -3,13 +3,6 @@
 
 namespace sb::tasks {
 
-env::EnvSpec WalkerForwardSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-forward", internal::kLocomotionVersion,
-                        ConfigFrom<WalkerForwardConfig>(options).max_episode_steps);
-}
-
-std::unique_ptr<env::Env> MakeWalkerForward(const TaskOptions& options) {
-  return std::make_unique<internal::WalkerLocomotion>("walker-forward", +1.0, options);
-}
+constinit const PrimitiveFactory kWalkerForwardTask = internal::LocomotionFactory<+1>();
 
 }  // namespace sb::tasks

@@ -1,9 +1,6 @@
 #pragma once
 // Walker2dForward-v1 and Walker2dBackward-v1 (tasks.md 4.1, 4.2): run at 3 m/s, upright.
-#include <memory>
-
-#include "env/env.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 #include "tasks/walker_config.h"
 
 namespace sb::tasks {
@@ -25,9 +22,7 @@ struct WalkerForwardConfig : WalkerPrimitiveConfig {
 };
 using WalkerBackwardConfig = WalkerForwardConfig;
 
-env::EnvSpec WalkerForwardSpec(const TaskOptions& options);
-env::EnvSpec WalkerBackwardSpec(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeWalkerForward(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeWalkerBackward(const TaskOptions& options);
+extern const PrimitiveFactory kWalkerForwardTask;
+extern const PrimitiveFactory kWalkerBackwardTask;
 
 }  // namespace sb::tasks

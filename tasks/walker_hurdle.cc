@@ -9,7 +9,6 @@
 
 #include "env/config.h"
 #include "tasks/task_config.h"
-#include "tasks/walker_completion.h"
 #include "tasks/walker_obstacle_line.h"
 #include "tasks/walker_obstacles.h"
 #include "tasks/walker_task.h"
@@ -40,6 +39,8 @@ env::EnvSpec SpecOf(const WalkerHurdleConfig& c) {
                         {"walker-forward", "walker-jump"});
 }
 
+env::EnvSpec WalkerHurdleSpec(const TaskOptions& options) { return SpecOf(ResolveConfig(options)); }
+
 class WalkerHurdle final : public ObstacleLineTask<WalkerHurdleConfig> {
  public:
   explicit WalkerHurdle(const TaskOptions& options)
@@ -50,15 +51,6 @@ class WalkerHurdle final : public ObstacleLineTask<WalkerHurdleConfig> {
   int NextPrimitive(const Eigen::VectorXd& /*obs*/, int /*prev*/) override {
     AdvanceStageToWalker();
     return HurdleNextPrimitive(track_.stage(), &meta_stage_);
-  }
-  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
-    switch (p) {
-      case kHurdleForward:
-        return ForwardDone(obs);
-      case kHurdleJump:
-        return jump_done_.Update(obs, init);
-    }
-    SB_CHECK(false, "walker-hurdle: primitive index " << p << " outside [0, 2)");
   }
 
  private:
@@ -99,15 +91,10 @@ class WalkerHurdle final : public ObstacleLineTask<WalkerHurdleConfig> {
     const double height = -config_.height_reward * std::abs(kTargetDeltaH - s.m.delta_h);
     Finish(a, s, height, pass, collision, jump, terminated, out);
   }
-
-  ObstacleCompletion jump_done_;
 };
 
 }  // namespace
 
-env::EnvSpec WalkerHurdleSpec(const TaskOptions& options) { return SpecOf(ResolveConfig(options)); }
-std::unique_ptr<env::ComplexEnv> MakeWalkerHurdle(const TaskOptions& options) {
-  return std::make_unique<WalkerHurdle>(options);
-}
+constinit const ComplexFactory kWalkerHurdleTask = FactoryOf<WalkerHurdle>(WalkerHurdleSpec);
 
 }  // namespace sb::tasks

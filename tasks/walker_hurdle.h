@@ -1,10 +1,7 @@
 #pragma once
 // Walker2dHurdle-v1 (tasks.md 4.7): five 0.4 m curbs about 10 m apart; a complex task over
 // walker-forward and walker-jump.
-#include <memory>
-
-#include "env/env.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 #include "tasks/walker_config.h"
 
 namespace sb::tasks {
@@ -19,11 +16,7 @@ struct WalkerHurdleConfig : WalkerObstacleLineConfig {
 
   template <class V>
   void Visit(V& v) {
-    VisitRunning(v);
-    VisitLeapRewards(v, "per curb passed; k/3 of it per foot crossing");
-    v("collision_penalty", collision_penalty, "on a curb contact");
-    VisitCtrl(v);
-    VisitSpeedClips(v);
+    VisitLineRewards(v, "per curb passed; k/3 of it per foot crossing", "on a curb contact");
     v("first_curb_x", first_curb_x, "m, nominal centre of curb 1");
     v("curb_spacing", curb_spacing, "m between nominal curb centres");
     v("curb_randomness", curb_randomness, "m, U(+-) on each curb centre");
@@ -31,10 +24,7 @@ struct WalkerHurdleConfig : WalkerObstacleLineConfig {
     v("curb_detect_dist", curb_detect_dist, "m, detection range of the curb observation");
     v("success_dist_after_curb", success_dist_after_curb, "m past the back face to pass");
     v("min_interval_speed", min_interval_speed, "m/s, mean speed between passes (0 disables)");
-    v("done_when_collide", done_when_collide, "a curb contact terminates");
-    v("max_success", max_success, "curbs that end the episode");
-    VisitPushes(v);
-    VisitReset(v);
+    VisitLineEnd(v, "a curb contact terminates", "curbs that end the episode");
   }
 };
 
@@ -44,7 +34,6 @@ enum HurdlePrimitive { kHurdleForward = 0, kHurdleJump = 1 };
 // call of an episode, with *last_stage = -1, counts as a change), otherwise jump.
 int HurdleNextPrimitive(int stage, int* last_stage);
 
-env::EnvSpec WalkerHurdleSpec(const TaskOptions& options);
-std::unique_ptr<env::ComplexEnv> MakeWalkerHurdle(const TaskOptions& options);
+extern const ComplexFactory kWalkerHurdleTask;
 
 }  // namespace sb::tasks

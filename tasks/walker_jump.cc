@@ -26,6 +26,10 @@ WalkerSceneSpec Scene(const WalkerJumpConfig& c) {
   return s;
 }
 
+env::EnvSpec WalkerJumpSpec(const TaskOptions& options) {
+  return WalkerSpecOf<WalkerJumpConfig>("walker-jump", kVersion, options, {{"curb", 2}});
+}
+
 class WalkerJump final : public ConfiguredTask<WalkerTask<env::Env>, WalkerJumpConfig> {
  public:
   explicit WalkerJump(const TaskOptions& options)
@@ -108,12 +112,6 @@ class WalkerJump final : public ConfiguredTask<WalkerTask<env::Env>, WalkerJumpC
 
 }  // namespace
 
-env::EnvSpec WalkerJumpSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-jump", kVersion,
-                        ConfigFrom<WalkerJumpConfig>(options).max_episode_steps, {{"curb", 2}});
-}
-std::unique_ptr<env::Env> MakeWalkerJump(const TaskOptions& options) {
-  return std::make_unique<WalkerJump>(options);
-}
+constinit const PrimitiveFactory kWalkerJumpTask = FactoryOf<WalkerJump>(WalkerJumpSpec);
 
 }  // namespace sb::tasks

@@ -1,9 +1,6 @@
 #pragma once
 // Walker2dJump-v1 (tasks.md 4.4): run and jump over one 0.4 m curb placed 5.5-8.5 m ahead.
-#include <memory>
-
-#include "env/env.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 #include "tasks/walker_config.h"
 
 namespace sb::tasks {
@@ -34,7 +31,6 @@ struct WalkerJumpConfig : WalkerPrimitiveConfig, WalkerCurbFields {
   }
 };
 
-env::EnvSpec WalkerJumpSpec(const TaskOptions& options);
-std::unique_ptr<env::Env> MakeWalkerJump(const TaskOptions& options);
+extern const PrimitiveFactory kWalkerJumpTask;
 
 }  // namespace sb::tasks

@@ -3,6 +3,7 @@
 // Reward = x_vel * vclip(+-v) + angle * cos(pitch) - height * |1.1 - delta_h| - ctrl * |a|^2
 //          + alive - foot * ankle speed.
 // Terminated when the torso falls below min_height; success = surviving the whole episode.
+#include <memory>
 #include <string>
 
 #include "env/config.h"
@@ -16,13 +17,15 @@ inline constexpr int kLocomotionVersion = 3;
 
 class WalkerLocomotion final : public ConfiguredTask<WalkerTask<env::Env>, WalkerForwardConfig> {
  public:
-  WalkerLocomotion(const std::string& name, double direction, const TaskOptions& options)
-      : ConfiguredTask(ConfigFrom<WalkerForwardConfig>(options),
-                       MakeWalkerSpec(name, kLocomotionVersion,
-                                      ConfigFrom<WalkerForwardConfig>(options).max_episode_steps),
+  WalkerLocomotion(int direction, const TaskOptions& options)
+      : ConfiguredTask(ConfigFrom<WalkerForwardConfig>(options), Spec(direction, options),
                        WalkerSceneSpec{}, options.randomize),
         direction_(direction) {
     Reset(0);
+  }
+  static env::EnvSpec Spec(int direction, const TaskOptions& options) {
+    return WalkerSpecOf<WalkerForwardConfig>(direction > 0 ? "walker-forward" : "walker-backward",
+                                             kLocomotionVersion, options);
   }
 
   std::vector<std::string> RewardTermNames() const override {
@@ -30,12 +33,7 @@ class WalkerLocomotion final : public ConfiguredTask<WalkerTask<env::Env>, Walke
   }
 
  private:
-  bool DoReset() override {
-    AddCommonNoise(config_.init_randomness);
-    world_.Place(world_.target_forward(), 10.0, 0.0);
-    world_.Place(world_.target_backward(), -10.0, 0.0);
-    return PreSteps(config_.random_steps);
-  }
+  bool DoReset() override { return ResetPrimitive(config_, 10.0, -10.0); }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
     WalkerStep s;
@@ -56,5 +54,15 @@ class WalkerLocomotion final : public ConfiguredTask<WalkerTask<env::Env>, Walke
 
   double direction_;  // +1 forward, -1 backward
 };
+
+// walker-forward's factory (kDirection +1) or walker-backward's (-1).
+template <int kDirection>
+constexpr PrimitiveFactory LocomotionFactory() {
+  auto make = [](const TaskOptions& options) -> std::unique_ptr<env::Env> {
+    return std::make_unique<WalkerLocomotion>(kDirection, options);
+  };
+  return {[](const TaskOptions& options) { return WalkerLocomotion::Spec(kDirection, options); },
+          make, make};
+}
 
 }  // namespace sb::tasks::internal

@@ -10,7 +10,6 @@
 
 #include "env/config.h"
 #include "tasks/task_config.h"
-#include "tasks/walker_completion.h"
 #include "tasks/walker_obstacle_line.h"
 #include "tasks/walker_task.h"
 
@@ -56,6 +55,10 @@ WalkerSceneSpec Scene(const WalkerObstacleCourseConfig& c) {
   return s;
 }
 
+env::EnvSpec WalkerObstacleCourseSpec(const TaskOptions& options) {
+  return SpecOf(ResolveConfig(options));
+}
+
 class WalkerObstacleCourse final : public ObstacleLineTask<WalkerObstacleCourseConfig> {
  public:
   explicit WalkerObstacleCourse(const TaskOptions& options)
@@ -66,17 +69,6 @@ class WalkerObstacleCourse final : public ObstacleLineTask<WalkerObstacleCourseC
   int NextPrimitive(const Eigen::VectorXd& /*obs*/, int /*prev*/) override {
     AdvanceStageToWalker();
     return ObstacleCourseNextPrimitive(track_.stage(), track_.current().kind, &meta_stage_);
-  }
-  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
-    switch (p) {
-      case kCourseForward:
-        return ForwardDone(obs);
-      case kCourseJump:
-        return jump_done_.Update(obs, init);
-      case kCourseCrawl:
-        return crawl_done_.Update(obs, init);
-    }
-    SB_CHECK(false, "walker-obstacle-course: primitive index " << p << " outside [0, 3)");
   }
 
  private:
@@ -146,17 +138,11 @@ class WalkerObstacleCourse final : public ObstacleLineTask<WalkerObstacleCourseC
     if (s.m.height < fall_height) terminated = true;
     Finish(a, s, height, pass, collision, jump, terminated, out);
   }
-
-  ObstacleCompletion jump_done_, crawl_done_;
 };
 
 }  // namespace
 
-env::EnvSpec WalkerObstacleCourseSpec(const TaskOptions& options) {
-  return SpecOf(ResolveConfig(options));
-}
-std::unique_ptr<env::ComplexEnv> MakeWalkerObstacleCourse(const TaskOptions& options) {
-  return std::make_unique<WalkerObstacleCourse>(options);
-}
+constinit const ComplexFactory kWalkerObstacleCourseTask =
+    FactoryOf<WalkerObstacleCourse>(WalkerObstacleCourseSpec);
 
 }  // namespace sb::tasks

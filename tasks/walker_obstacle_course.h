@@ -1,10 +1,7 @@
 #pragma once
 // Walker2dObstacleCourse-v1 (tasks.md 4.8): three curbs and two ceilings in random order, about
 // 11 m apart; a complex task over walker-forward, walker-jump and walker-crawl.
-#include <memory>
-
-#include "env/env.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 #include "tasks/walker_config.h"
 #include "tasks/walker_obstacles.h"
 
@@ -24,12 +21,9 @@ struct WalkerObstacleCourseConfig : WalkerObstacleLineConfig {
 
   template <class V>
   void Visit(V& v) {
-    VisitRunning(v);
-    VisitLeapRewards(v, "per obstacle passed; k/3 of it per curb foot crossing",
+    VisitLineRewards(v, "per obstacle passed; k/3 of it per curb foot crossing",
+                     "on a curb or ceiling contact",
                      "weight of -|1.1 - delta_h| near ceilings, per m");
-    v("collision_penalty", collision_penalty, "on a curb or ceiling contact");
-    VisitCtrl(v);
-    VisitSpeedClips(v);
     v("first_slot_x", first_slot_x, "m, nominal centre of slot 1");
     v("slot_spacing", slot_spacing, "m between nominal slot centres");
     v("obs_randomness", obs_randomness, "m, U(+-) on each slot centre");
@@ -41,10 +35,8 @@ struct WalkerObstacleCourseConfig : WalkerObstacleLineConfig {
     v("ceiling_pass_margin", ceiling_pass_margin, "m past a ceiling's far end to pass");
     v("min_interval_speed", min_interval_speed, "m/s, mean speed between passes (0 disables)");
     v("min_height_near_ceiling", min_height_near_ceiling, "m, fall height near ceilings");
-    v("done_when_collide", done_when_collide, "an obstacle contact terminates");
-    v("max_success", max_success, "obstacles that end the episode");
-    VisitPushes(v);
-    VisitReset(v, "m, terminated when the torso is below (away from ceilings)");
+    VisitLineEnd(v, "an obstacle contact terminates", "obstacles that end the episode",
+                 "m, terminated when the torso is below (away from ceilings)");
   }
 };
 
@@ -58,7 +50,6 @@ int ObstacleCourseNextPrimitive(int stage, ObstacleKind current, int* last_stage
 // 4 become ceilings (tasks.md 4.8).
 std::array<ObstacleKind, 5> ObstacleKindsFromPermutation(const std::array<int, 5>& permutation);
 
-env::EnvSpec WalkerObstacleCourseSpec(const TaskOptions& options);
-std::unique_ptr<env::ComplexEnv> MakeWalkerObstacleCourse(const TaskOptions& options);
+extern const ComplexFactory kWalkerObstacleCourseTask;
 
 }  // namespace sb::tasks

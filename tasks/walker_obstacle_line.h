@@ -1,8 +1,9 @@
 #pragma once
 // What Walker2dHurdle and Walker2dObstacleCourse share around their obstacle line (tasks.md 4.7,
 // 4.8): the track, the pass log and the meta-policy's last stage; the stage catching up with the
-// walker before a meta decision; the obstacle observation; the step up to the task's own terms;
-// and the reward, the reference's nine dense terms or the sparse subgoal per pass.
+// walker before a meta decision; the primitives' completion tests; the obstacle observation; the
+// step up to the task's own terms; and the reward, the reference's nine dense terms or the sparse
+// subgoal per pass.
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "common/error.h"
 #include "env/config.h"
 #include "tasks/task_config.h"
+#include "tasks/walker_completion.h"
 #include "tasks/walker_obstacles.h"
 #include "tasks/walker_task.h"
 
@@ -43,6 +45,15 @@ class ObstacleLineTask : public ConfiguredTask<WalkerTask<env::ComplexEnv>, Conf
   std::vector<std::string> RewardTermNames() const override {
     if (!dense_) return {"subgoal"};
     return ObstacleDenseTermNames();
+  }
+  // The completion tests of the spec's primitives, in its order: walker-forward, walker-jump and
+  // (the obstacle course's) walker-crawl.
+  bool PrimitiveDone(int p, const Eigen::VectorXd& obs, bool init) override {
+    const int n = static_cast<int>(this->spec_.primitives.size());
+    SB_CHECK(p >= 0 && p < n,
+             this->spec_.task << ": primitive index " << p << " outside [0, " << n << ")");
+    if (p == kLineForward) return ForwardDone(obs);
+    return (p == kLineJump ? jump_done_ : crawl_done_).Update(obs, init);
   }
 
  protected:
@@ -115,6 +126,10 @@ class ObstacleLineTask : public ConfiguredTask<WalkerTask<env::ComplexEnv>, Conf
   ObstacleTrack track_;
   PassLog passes_;
   int meta_stage_ = -1;
+
+ private:
+  enum { kLineForward = 0, kLineJump = 1 };  // then walker-crawl
+  ObstacleCompletion jump_done_, crawl_done_;
 };
 
 }  // namespace sb::tasks

@@ -26,6 +26,11 @@ namespace {
 
 constexpr int kVersion = 3;
 
+env::EnvSpec WalkerPatrolSpec(const TaskOptions& options) {
+  return WalkerSpecOf<WalkerPatrolConfig>("walker-patrol", kVersion, options, {{"distance", 1}},
+                                          {"walker-forward", "walker-backward", "walker-balance"});
+}
+
 class WalkerPatrol final : public ConfiguredTask<WalkerTask<env::ComplexEnv>, WalkerPatrolConfig> {
  public:
   explicit WalkerPatrol(const TaskOptions& options)
@@ -68,8 +73,7 @@ class WalkerPatrol final : public ConfiguredTask<WalkerTask<env::ComplexEnv>, Wa
     Eigen::VectorXd qpos = world_.sim().qpos();
     qpos[0] = -direction_ * config_.track_length;
     world_.SetState(qpos, world_.sim().qvel());
-    world_.Place(world_.target_forward(), config_.track_length, 0.0);
-    world_.Place(world_.target_backward(), -config_.track_length, 0.0);
+    PlaceTargets(config_.track_length, -config_.track_length);
     balance_period_ = false;
     leg_timer_ = config_.one_way_time_limit;
     return true;
@@ -128,13 +132,6 @@ class WalkerPatrol final : public ConfiguredTask<WalkerTask<env::ComplexEnv>, Wa
 
 }  // namespace
 
-env::EnvSpec WalkerPatrolSpec(const TaskOptions& options) {
-  return MakeWalkerSpec("walker-patrol", kVersion,
-                        ConfigFrom<WalkerPatrolConfig>(options).max_episode_steps,
-                        {{"distance", 1}}, {"walker-forward", "walker-backward", "walker-balance"});
-}
-std::unique_ptr<env::ComplexEnv> MakeWalkerPatrol(const TaskOptions& options) {
-  return std::make_unique<WalkerPatrol>(options);
-}
+constinit const ComplexFactory kWalkerPatrolTask = FactoryOf<WalkerPatrol>(WalkerPatrolSpec);
 
 }  // namespace sb::tasks

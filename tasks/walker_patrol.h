@@ -1,10 +1,7 @@
 #pragma once
 // Walker2dPatrol-v1 (tasks.md 4.6): run back and forth between goal lines at +-2 m, balancing
 // after each turn; a complex task over walker-forward, walker-backward, walker-balance.
-#include <memory>
-
-#include "env/env.h"
-#include "tasks/task.h"
+#include "tasks/task_factory.h"
 #include "tasks/walker_config.h"
 
 namespace sb::tasks {
@@ -24,8 +21,7 @@ struct WalkerPatrolConfig : WalkerConfigBase {
   double balance_min_height = 0.8;   // m
 
   WalkerPatrolConfig() {
-    apply_force = 0.0;  // never applied (p = 0)
-    prob_apply_force = 0.0;
+    NoPushes();
     max_episode_steps = 10000;
   }
 
@@ -57,7 +53,6 @@ enum PatrolPrimitive { kPatrolForward = 0, kPatrolBackward = 1, kPatrolBalance =
 // otherwise forward for direction +1 and backward for -1.
 int PatrolNextPrimitive(double direction, bool with_balance, bool* balance_period);
 
-env::EnvSpec WalkerPatrolSpec(const TaskOptions& options);
-std::unique_ptr<env::ComplexEnv> MakeWalkerPatrol(const TaskOptions& options);
+extern const ComplexFactory kWalkerPatrolTask;
 
 }  // namespace sb::tasks

@@ -3,6 +3,7 @@
 // Walker's observation (the base 26 numbers, then the task's own), its reset noise, pre-steps and
 // random pushes (tasks.md 3.3, 1.7).
 #include "tasks/sim_task.h"
+#include "tasks/task_config.h"
 #include "tasks/walker_common.h"
 #include "tasks/walker_config.h"
 
@@ -30,6 +31,18 @@ class WalkerTask : public SimTask<Interface, WalkerWorld> {
   // The common reset of tasks.md 3.3 (noise, then task placement by the caller, then pre-steps).
   void AddCommonNoise(double init_randomness) {
     if (this->randomize_) this->world_.AddResetNoise(&this->rng_, init_randomness);
+  }
+  // The goal markers (drawn only) at x = forward_x and backward_x on the floor.
+  void PlaceTargets(double forward_x, double backward_x) {
+    this->world_.Place(this->world_.target_forward(), forward_x, 0.0);
+    this->world_.Place(this->world_.target_backward(), backward_x, 0.0);
+  }
+  // The reset of a primitive without obstacles (tasks.md 3.3): the noise, the goal markers, then
+  // the random-action pre-steps. False if they diverged.
+  bool ResetPrimitive(const WalkerPrimitiveConfig& c, double forward_x, double backward_x) {
+    AddCommonNoise(c.init_randomness);
+    PlaceTargets(forward_x, backward_x);
+    return this->PreSteps(c.random_steps);
   }
   // Random disturbance of tasks.md 1.7 (never when !randomize).
   void MaybeDisturb(double probability, double magnitude) {
@@ -77,5 +90,13 @@ namespace sb::tasks {
 env::EnvSpec MakeWalkerSpec(const std::string& task, int version, int max_episode_steps,
                             const std::vector<std::pair<std::string, int>>& extra = {},
                             const std::vector<std::string>& primitives = {});
+// The same with the episode limit of the task's Config under the options' overrides.
+template <class Config>
+env::EnvSpec WalkerSpecOf(const std::string& task, int version, const TaskOptions& options,
+                          const std::vector<std::pair<std::string, int>>& extra = {},
+                          const std::vector<std::string>& primitives = {}) {
+  return MakeWalkerSpec(task, version, ConfigFrom<Config>(options).max_episode_steps, extra,
+                        primitives);
+}
 
 }  // namespace sb::tasks

@@ -46,6 +46,18 @@ const Eigen::VectorXd kZero = Eigen::VectorXd::Zero(kJacoNu);
 // link, and it is "in hand" (< 0.10 m) and "hit" (< 0.12 m).
 Vector3d InHand() { return Hand0() + Vector3d(0.0, 0.07, 0.0); }
 
+// A task from `factory` (overrides `set`, `dense`, no noise) reset, then the ball placed at p
+// with velocity v.
+template <class Env>
+std::unique_ptr<Env> ResetWithBall(const TaskFactory<Env>& factory, const std::string& set,
+                                   bool dense, const Vector3d& p,
+                                   const Vector3d& v = Vector3d::Zero()) {
+  auto e = factory.make(Options(set, dense, false));
+  e->Reset(0);
+  Place(*e, p, v);
+  return e;
+}
+
 // From a reset: the ball released upward at up_speed, then at rest at 2 m (its apex), then the
 // apex step, after which it is falling.
 void TossToFalling(env::Env& e, double up_speed) {
@@ -58,7 +70,7 @@ void TossToFalling(env::Env& e, double up_speed) {
 }
 
 TEST_CASE("jaco-toss: guide, pick, position stability and the drop failure") {
-  auto e = MakeJacoToss(Options("", false, false));
+  auto e = kJacoTossTask.make(Options("", false, false));
   const Eigen::VectorXd ob0 = e->Reset(0);
   const Vector3d top = ob0.segment<3>(9) + Vector3d(0, 0, kBallRadius);
   CHECK((ob0.segment<3>(9) - Vector3d(0.4, 0.3, 0.04)).norm() < 1e-12);
@@ -95,7 +107,7 @@ TEST_CASE("jaco-toss: guide, pick, position stability and the drop failure") {
 }
 
 TEST_CASE("jaco-toss: release, apex and the landing window") {
-  auto e = MakeJacoToss(Options("", false, false));
+  auto e = kJacoTossTask.make(Options("", false, false));
   const Vector3d top = e->Reset(0).segment<3>(9) + Vector3d(0, 0, kBallRadius);
   // released: above 0.7 m and out of the hand, rising at 5 m/s
   Place(*e, {0.4, 0.3, 0.8}, {0, 0, 5.0});
@@ -128,9 +140,7 @@ TEST_CASE("jaco-toss: release, apex and the landing window") {
 
 TEST_CASE("jaco-toss: a low apex, a landing off the window, a carried ball are failures") {
   SUBCASE("apex 0.8 m short of 2 m") {
-    auto e = MakeJacoToss(Options("", false, false));
-    e->Reset(0);
-    Place(*e, {0.4, 0.3, 0.8}, {0, 0, 2.0});
+    auto e = ResetWithBall(kJacoTossTask, "", false, {0.4, 0.3, 0.8}, {0, 0, 2.0});
     e->Step(kZero);              // released
     Place(*e, {0.4, 0.3, 1.2});  // at rest: the maximum, then the apex step
     e->Step(kZero);
@@ -141,7 +151,7 @@ TEST_CASE("jaco-toss: a low apex, a landing off the window, a carried ball are f
     CHECK_FALSE(r.info.success);
   }
   SUBCASE("falls back 0.15 m off in x") {
-    auto e = MakeJacoToss(Options("", false, false));
+    auto e = kJacoTossTask.make(Options("", false, false));
     TossToFalling(*e, 2.0);
     Place(*e, {0.55, 0.3, 0.6}, {0, 0, -5.0});
     const env::StepResult r = e->Step(kZero);
@@ -151,9 +161,7 @@ TEST_CASE("jaco-toss: a low apex, a landing off the window, a carried ball are f
   }
   SUBCASE("carried above the release height in the hand") {
     // release height lowered under the hand point so the ball can be in hand above it
-    auto e = MakeJacoToss(Options("release_height=0.2", false, false));
-    e->Reset(0);
-    Place(*e, InHand());
+    auto e = ResetWithBall(kJacoTossTask, "release_height=0.2", false, InHand());
     const env::StepResult r = e->Step(kZero);
     REQUIRE(Dist(r) < 0.10);
     REQUIRE(BallOf(r).z() > 0.2);
@@ -165,9 +173,7 @@ TEST_CASE("jaco-toss: a low apex, a landing off the window, a carried ball are f
 
 TEST_CASE("jaco-hit: a touch at the wrong height fails; a good one, then the target, succeeds") {
   SUBCASE("wrong height") {
-    auto e = MakeJacoHit(Options("", false, false));
-    e->Reset(0);
-    Place(*e, InHand());
+    auto e = ResetWithBall(kJacoHitTask, "", false, InHand());
     const env::StepResult r = e->Step(kZero);
     REQUIRE(Dist(r) < 0.12);
     CHECK(Term(r, "hit") == doctest::Approx(100.0 * (1.0 - std::abs(BallOf(r).z() - 1.0))));
@@ -175,9 +181,7 @@ TEST_CASE("jaco-hit: a touch at the wrong height fails; a good one, then the tar
     CHECK_FALSE(r.info.success);
   }
   SUBCASE("good touch (hit height at the hand), x speed penalty, target") {
-    auto e = MakeJacoHit(Options("hit_height=0.3", false, false));
-    e->Reset(0);
-    Place(*e, InHand(), {0, 2.0, 0});
+    auto e = ResetWithBall(kJacoHitTask, "hit_height=0.3", false, InHand(), {0, 2.0, 0});
     env::StepResult r = e->Step(kZero);
     REQUIRE(Dist(r) < 0.12);
     const double z = BallOf(r).z();
@@ -204,9 +208,7 @@ TEST_CASE("jaco-hit: a touch at the wrong height fails; a good one, then the tar
     CHECK(r.terminated);
   }
   SUBCASE("good touch, then landing: partial credit from the closest approach") {
-    auto e = MakeJacoHit(Options("hit_height=0.3", false, false));
-    e->Reset(0);
-    Place(*e, InHand());
+    auto e = ResetWithBall(kJacoHitTask, "hit_height=0.3", false, InHand());
     e->Step(kZero);
     Place(*e, {0.4, 1.0, 1.2});  // 1 m from the target
     env::StepResult r = e->Step(kZero);
@@ -252,7 +254,7 @@ ServeStages RunServeStages(env::ComplexEnv& e) {
 }
 
 TEST_CASE("jaco-serve: dense terms along a constructed toss-then-hit episode") {
-  auto e = MakeJacoServe(Options("hit_height=0.3", true, false));
+  auto e = kJacoServeTask.make(Options("hit_height=0.3", true, false));
   const ServeStages s = RunServeStages(*e);
   REQUIRE(s.steps.size() == 9);
   for (size_t i = 0; i < s.steps.size(); ++i) {
@@ -283,7 +285,7 @@ TEST_CASE("jaco-serve: dense terms along a constructed toss-then-hit episode") {
 }
 
 TEST_CASE("jaco-serve: meta-policy toss until the release, then hit; completion tests") {
-  auto e = MakeJacoServe(Options("hit_height=0.3", false, false));
+  auto e = kJacoServeTask.make(Options("hit_height=0.3", false, false));
   const ServeStages s = RunServeStages(*e);
   // 'toss' until the ball is released (stage 1), 'hit' from then on
   CHECK(s.next == std::vector<int>{kServeToss, kServeHit, kServeHit, kServeHit, kServeHit,
@@ -311,7 +313,7 @@ TEST_CASE("jaco-serve: meta-policy toss until the release, then hit; completion 
 
 TEST_CASE("jaco-serve: failures (drop, carried, low apex, touch at the wrong height)") {
   SUBCASE("touch at the wrong height") {
-    auto e = MakeJacoServe(Options("", true, false));
+    auto e = kJacoServeTask.make(Options("", true, false));
     TossToFalling(*e, 5.0);
     Place(*e, InHand());
     const env::StepResult r = e->Step(kZero);
@@ -320,25 +322,19 @@ TEST_CASE("jaco-serve: failures (drop, carried, low apex, touch at the wrong hei
     CHECK_FALSE(r.info.success);
   }
   SUBCASE("a touch before the apex is not a hit") {
-    auto e = MakeJacoServe(Options("hit_height=0.3", true, false));
-    e->Reset(0);
-    Place(*e, InHand());
+    auto e = ResetWithBall(kJacoServeTask, "hit_height=0.3", true, InHand());
     const env::StepResult r = e->Step(kZero);
     CHECK(Term(r, "hit") == 0.0);
     CHECK_FALSE(r.terminated);
   }
   SUBCASE("picked then dropped") {
-    auto e = MakeJacoServe(Options("", true, false));
-    e->Reset(0);
-    Place(*e, InHand());
+    auto e = ResetWithBall(kJacoServeTask, "", true, InHand());
     e->Step(kZero);
     Place(*e, {0.8, -0.2, kBallRadius});
     CHECK(e->Step(kZero).terminated);
   }
   SUBCASE("low apex") {
-    auto e = MakeJacoServe(Options("", true, false));
-    e->Reset(0);
-    Place(*e, {0.4, 0.3, 0.8}, {0, 0, 2.0});
+    auto e = ResetWithBall(kJacoServeTask, "", true, {0.4, 0.3, 0.8}, {0, 0, 2.0});
     e->Step(kZero);
     Place(*e, {0.4, 0.3, 1.0});
     e->Step(kZero);  // the maximum
@@ -350,7 +346,7 @@ TEST_CASE("jaco-serve: failures (drop, carried, low apex, touch at the wrong hei
 }
 
 TEST_CASE("jaco-serve: reset ranges, episode limit, config errors") {
-  auto e = MakeJacoServe({});
+  auto e = kJacoServeTask.make({});
   CHECK(e->spec().max_episode_steps == 300);
   CHECK(e->spec().obs_dim == 39);
   Vector3d lo = Vector3d::Constant(1e9), hi = Vector3d::Constant(-1e9);
@@ -372,8 +368,8 @@ TEST_CASE("jaco-serve: reset ranges, episode limit, config errors") {
   CHECK(hi.y() - lo.y() > 0.04);
   CHECK(joint_max <= 0.005);
   CHECK(joint_max > 0.002);
-  CHECK_THROWS_AS(MakeJacoServe(Options("release_height=3")), InputError);
-  CHECK_THROWS_AS(MakeJacoServe(Options("hit_heigt=1")), InputError);
+  CHECK_THROWS_AS(kJacoServeTask.make(Options("release_height=3")), InputError);
+  CHECK_THROWS_AS(kJacoServeTask.make(Options("hit_heigt=1")), InputError);
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "tasks/jaco_catch.h"
-#include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_catch.h"
 #include "tests/tasks/task_test_util.h"
 
@@ -13,42 +12,33 @@ namespace sb::tasks {
 namespace {
 
 using testing::Options;
-using testing::Sim;
 
 TEST_CASE("scripted catch: catches and holds the thrown box out of the reset distribution") {
   // 78 of 100 with the training's randomisation (bc --demo scripted-catch); the reference's
   // success is 50 held steps, in the hand (< 0.06 m) and off the ground
-  auto env = MakeJacoCatch(Options());
-  const JacoKinematics kin(Sim(*env).simulation().robot());
+  testing::ScriptedEpisodes<ScriptedCatch> scripted("jaco-catch");
   int caught = 0;
   const int episodes = 20;
   for (int seed = 1; seed <= episodes; ++seed) {
-    ScriptedCatch catcher(kin);
-    Eigen::VectorXd obs = env->Reset(seed);
-    catcher.Reset(obs);
-    // the plan meets the box where it falls through 0.35 m, about 44 env steps after the throw
-    CHECK(catcher.intercept_step() == doctest::Approx(44).epsilon(0.1));
-    for (int t = 0; t < env->spec().max_episode_steps; ++t) {
-      const env::StepResult r = env->Step(catcher.Act(obs));
-      obs = r.obs;
-      if (r.terminated || r.truncated) {
-        caught += r.info.success;
-        if (r.info.success) CHECK(t + 1 >= 50);  // success needs 50 held steps
-        break;
-      }
-    }
+    int steps = 0;
+    const env::StepResult last = scripted.Run(
+        seed,
+        [](const ScriptedCatch& catcher, const Eigen::VectorXd&) {
+          // the plan meets the box where it falls through 0.35 m, about 44 env steps after the
+          // throw
+          CHECK(catcher.intercept_step() == doctest::Approx(44).epsilon(0.1));
+        },
+        [&](const env::StepResult&) { ++steps; });
+    caught += last.info.success;
+    if (last.info.success) CHECK(steps >= 50);  // success needs 50 held steps
   }
   CHECK(caught >= episodes / 2);
 }
 
-TEST_CASE("jaco-catch demo starts: zero demonstration steps leave the reference's reset as it is") {
-  testing::CheckZeroDemoStepsKeepReset("jaco-catch");
-}
-
 TEST_CASE("jaco-catch demo starts: late starts begin with the box in the hand, the count afresh") {
-  auto demo =
-      MakeJacoCatch(Options("demo_start_prob=1,demo_start_min_steps=60,demo_start_max_steps=60"));
-  auto reference = MakeJacoCatch(Options());
+  auto demo = kJacoCatchTask.make(
+      Options("demo_start_prob=1,demo_start_min_steps=60,demo_start_max_steps=60"));
+  auto reference = kJacoCatchTask.make(Options());
   int in_hand = 0;
   for (int seed = 1; seed <= 10; ++seed) {
     const Eigen::VectorXd start = demo->Reset(seed);
@@ -68,10 +58,6 @@ TEST_CASE("jaco-catch demo starts: late starts begin with the box in the hand, t
     if (success) CHECK(steps >= 50);
   }
   CHECK(in_hand >= 5);
-}
-
-TEST_CASE("jaco-catch demo starts: values outside their range are refused by name") {
-  testing::CheckDemoStartKeysRefused("jaco-catch");
 }
 
 }  // namespace

@@ -21,9 +21,9 @@ double BoxHeightAfter(env::Env& env, uint64_t seed, int steps) {
 
 TEST_CASE(
     "jaco-catch still throws fly as jaco-repetitive-catch's first throw, above the reference's") {
-  auto reference = MakeJacoCatch(Options());
-  auto still = MakeJacoCatch(Options("still_throw_prob=1"));
-  auto keep_catch = MakeJacoKeepCatch(Options());
+  auto reference = kJacoCatchTask.make(Options());
+  auto still = kJacoCatchTask.make(Options("still_throw_prob=1"));
+  auto keep_catch = kJacoKeepCatchTask.make(Options());
   for (uint64_t seed : {1u, 2u, 3u}) {
     const double z_reference = BoxHeightAfter(*reference, seed, 30);
     const double z_still = BoxHeightAfter(*still, seed, 30);
@@ -37,12 +37,12 @@ TEST_CASE(
 }
 
 TEST_CASE("jaco-catch still_throw_prob: off by default, refused outside [0, 1]") {
-  auto reference = MakeJacoCatch(Options());
-  auto off = MakeJacoCatch(Options("still_throw_prob=0"));
+  auto reference = kJacoCatchTask.make(Options());
+  auto off = kJacoCatchTask.make(Options("still_throw_prob=0"));
   for (uint64_t seed : {4u, 5u})
     CHECK((reference->Reset(seed).array() == off->Reset(seed).array()).all());
-  CHECK_THROWS_AS(MakeJacoCatch(Options("still_throw_prob=1.5")), InputError);
-  CHECK_THROWS_AS(MakeJacoCatch(Options("still_throw_prob=-0.1")), InputError);
+  CHECK_THROWS_AS(kJacoCatchTask.make(Options("still_throw_prob=1.5")), InputError);
+  CHECK_THROWS_AS(kJacoCatchTask.make(Options("still_throw_prob=-0.1")), InputError);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// jaco-pick's curriculum over the reset distribution (demo_start_prob): starts part-way along
-// the scripted pick, drawn after the reference's reset so that the reference stream is unchanged.
+// The Jaco primitives' curriculum over the reset distribution (demo_start_*): what its keys do
+// alike in every primitive, then jaco-pick's starts part-way along the scripted pick, drawn after
+// the reference's reset so that the reference stream is unchanged.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -20,13 +21,26 @@ Start Observed(const Eigen::VectorXd& obs) {
   return {(obs.segment<3>(9) - obs.segment<3>(46)).norm(), obs[11]};
 }
 
-TEST_CASE("jaco-pick demo starts: zero demonstration steps leave the reference's reset as it is") {
-  testing::CheckZeroDemoStepsKeepReset("jaco-pick");
+// The primitives with a demonstration-start curriculum (tasks/jaco_config.h DemoStartConfig).
+constexpr const char* kDemoTasks[] = {"jaco-pick", "jaco-catch", "jaco-toss", "jaco-hit"};
+
+TEST_CASE("jaco demo starts: off by default, and zero steps leave the reference's reset") {
+  for (const char* task : kDemoTasks) {
+    CAPTURE(task);
+    testing::CheckDemoStartsOffKeepReference(task);
+  }
+}
+
+TEST_CASE("jaco demo starts: values outside their range are refused by name") {
+  for (const char* task : kDemoTasks) {
+    CAPTURE(task);
+    testing::CheckDemoStartKeysRefused(task);
+  }
 }
 
 TEST_CASE("jaco-pick demo starts: the scripted pick carries the start towards the grasp") {
-  auto reference = MakeJacoPick(Options());
-  auto demo = MakeJacoPick(Options("demo_start_prob=1,demo_start_max_steps=200"));
+  auto reference = kJacoPickTask.make(Options());
+  auto demo = kJacoPickTask.make(Options("demo_start_prob=1,demo_start_max_steps=200"));
   double reference_distance = 0.0, demo_distance = 0.0;
   int held = 0;  // starts with the box in the hand and off the ground (tasks.md 7.1's test)
   const int seeds = 40;
@@ -44,7 +58,7 @@ TEST_CASE("jaco-pick demo starts: the scripted pick carries the start towards th
 }
 
 TEST_CASE("jaco-pick demo starts: a start in the hand is a fresh episode, not a windfall") {
-  auto demo = MakeJacoPick(Options("demo_start_prob=1,demo_start_max_steps=200"));
+  auto demo = kJacoPickTask.make(Options("demo_start_prob=1,demo_start_max_steps=200"));
   for (int seed = 1; seed <= 40; ++seed) {
     const Start s = Observed(demo->Reset(seed));
     if (!(s.distance < 0.06 && s.box_z > 0.05)) continue;
@@ -58,17 +72,13 @@ TEST_CASE("jaco-pick demo starts: a start in the hand is a fresh episode, not a 
   FAIL("no start with the box in the hand in 40 seeds");
 }
 
-TEST_CASE("jaco-pick demo starts: values outside their range are refused by name") {
-  testing::CheckDemoStartKeysRefused("jaco-pick");
-}
-
 TEST_CASE("jaco-pick demo starts: a raised minimum starts every episode later along the pick") {
   // with min = max every start is the same number of scripted steps in; later is nearer the box
   double near = 0.0, far = 0.0;
-  auto late =
-      MakeJacoPick(Options("demo_start_prob=1,demo_start_min_steps=120,demo_start_max_steps=120"));
-  auto early =
-      MakeJacoPick(Options("demo_start_prob=1,demo_start_min_steps=20,demo_start_max_steps=20"));
+  auto late = kJacoPickTask.make(
+      Options("demo_start_prob=1,demo_start_min_steps=120,demo_start_max_steps=120"));
+  auto early = kJacoPickTask.make(
+      Options("demo_start_prob=1,demo_start_min_steps=20,demo_start_max_steps=20"));
   for (int seed = 1; seed <= 10; ++seed) {
     near += Observed(late->Reset(seed)).distance / 10;
     far += Observed(early->Reset(seed)).distance / 10;

@@ -71,7 +71,7 @@ PickRun RunScriptedPick(env::Env& e, uint64_t seed) {
 }
 
 TEST_CASE("jaco-pick: the scripted controller picks and holds the cube in >= 9 of 10 seeds") {
-  auto e = MakeJacoPick(Options());
+  auto e = kJacoPickTask.make(Options());
   int successes = 0;
   for (uint64_t seed = 0; seed < 10; ++seed) {
     CAPTURE(seed);

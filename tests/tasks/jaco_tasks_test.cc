@@ -20,12 +20,12 @@ namespace {
 using testing::Options;
 
 std::unique_ptr<env::Env> Make(const std::string& name, const TaskOptions& o = {}) {
-  if (name == "jaco-pick") return MakeJacoPick(o);
-  if (name == "jaco-catch") return MakeJacoCatch(o);
-  if (name == "jaco-toss") return MakeJacoToss(o);
-  if (name == "jaco-hit") return MakeJacoHit(o);
-  if (name == "jaco-repetitive-pick") return MakeJacoKeepPick(o);
-  return MakeJacoKeepCatch(o);
+  if (name == "jaco-pick") return kJacoPickTask.make(o);
+  if (name == "jaco-catch") return kJacoCatchTask.make(o);
+  if (name == "jaco-toss") return kJacoTossTask.make(o);
+  if (name == "jaco-hit") return kJacoHitTask.make(o);
+  if (name == "jaco-repetitive-pick") return kJacoKeepPickTask.make(o);
+  return kJacoKeepCatchTask.make(o);
 }
 const char* kNames[] = {"jaco-pick", "jaco-catch",           "jaco-toss",
                         "jaco-hit",  "jaco-repetitive-pick", "jaco-repetitive-catch"};
@@ -94,7 +94,7 @@ TEST_CASE("jaco tasks: spec layout, reset, determinism, bad actions") {
 TEST_CASE("jaco-pick: the box resets in [0.5, 0.6] x [0.2, 0.3] on the table") {
   // the reset box placement happens before the 10 random steps; check the observation right
   // after a reset without them
-  auto quiet = MakeJacoPick(Options("random_steps=0"));
+  auto quiet = kJacoPickTask.make(Options("random_steps=0"));
   for (uint64_t seed = 0; seed < 5; ++seed) {
     const Eigen::VectorXd ob = quiet->Reset(seed);
     CHECK(ob[9] >= 0.5);
@@ -108,7 +108,7 @@ TEST_CASE("jaco-pick: the box resets in [0.5, 0.6] x [0.2, 0.3] on the table") {
 
 TEST_CASE("jaco-catch: the thrown cube flies the 110 N push's ballistic arc") {
   // no noise, no random steps, aim offsets (0.45, 0.35): the cube starts at rest at (0, 2, 1.5)
-  auto e = MakeJacoCatch(Options("", false, false));
+  auto e = kJacoCatchTask.make(Options("", false, false));
   Eigen::VectorXd ob = e->Reset(0);
   const Eigen::Vector3d p0(0.0, 2.0, 1.5), g(0, 0, -9.81);
   const Eigen::Vector3d d =
@@ -153,17 +153,17 @@ TEST_CASE("jaco completion rules on constructed observations") {
   ball.segment<3>(9) = Eigen::Vector3d(0.4, 1.95, 1.2);
   CHECK(HitDone(ball, {0.4, 2.0, 1.2}));
   CHECK_FALSE(HitDone(ball, {0.4, 2.2, 1.2}));
-  auto keep = MakeJacoKeepPick({});
+  auto keep = kJacoKeepPickTask.make({});
   CHECK(keep->NextPrimitive(keep->Reset(0), -1) == 0);
   CHECK(keep->spec().primitives == std::vector<std::string>{"jaco-pick"});
 }
 
 TEST_CASE(
     "jaco-repetitive-pick: sparse by default, the reference's dense terms behind the switch") {
-  auto sparse = MakeJacoKeepPick({});
+  auto sparse = kJacoKeepPickTask.make({});
   sparse->Reset(0);
   CHECK(sparse->Step(Eigen::VectorXd::Zero(9)).info.reward_terms.size() == 1);
-  auto dense = MakeJacoKeepPick(Options("", true));
+  auto dense = kJacoKeepPickTask.make(Options("", true));
   dense->Reset(0);
   const env::StepResult r = dense->Step(Eigen::VectorXd::Zero(9));
   CHECK(r.info.reward_terms.size() == 5);
@@ -304,7 +304,8 @@ TEST_CASE("jaco reset ranges: arm noise, object placement and velocity noise of 
   SUBCASE("jaco-pick and jaco-repetitive-pick: cube on [0.5, 0.6] x [0.2, 0.3]") {
     for (const bool keep : {false, true}) {
       CAPTURE(keep);
-      auto e = keep ? MakeTask("jaco-repetitive-pick") : MakeJacoPick(Options("random_steps=0"));
+      auto e =
+          keep ? MakeTask("jaco-repetitive-pick") : kJacoPickTask.make(Options("random_steps=0"));
       const double r = keep ? 0.005 : 0.01;
       Range arm, box, vel;
       for (int s = 0; s < kSeeds; ++s) {
@@ -330,7 +331,7 @@ TEST_CASE("jaco reset ranges: arm noise, object placement and velocity noise of 
   }
   SUBCASE("jaco-catch: the throw's aim offsets dx in [0.4, 0.5], dy in [0.3, 0.4]") {
     // no reset noise, so the push alone sets the cube's velocity; the aim is still random
-    auto e = MakeJacoCatch(Options("random_steps=0,init_randomness=0"));
+    auto e = kJacoCatchTask.make(Options("random_steps=0,init_randomness=0"));
     const Eigen::Vector3d p0(0.0, 2.0, 1.5), base(0.0, 0.000451919, 0.32707);
     Range aim;
     for (int s = 0; s < kSeeds; ++s) {
@@ -368,7 +369,7 @@ TEST_CASE("jaco reset ranges: arm noise, object placement and velocity noise of 
     CHECK(vel.hi.maxCoeff() > 0.0025);
   }
   SUBCASE("jaco-toss: ball at (0.4 +- 0.04, 0.3 +- 0.04, 0.04), velocity noise twice 0.005") {
-    auto e = MakeJacoToss({});
+    auto e = kJacoTossTask.make({});
     Range arm, ball, bv;
     for (int s = 0; s < kSeeds; ++s) {
       const Eigen::VectorXd ob = e->Reset(s);
@@ -389,7 +390,7 @@ TEST_CASE("jaco reset ranges: arm noise, object placement and velocity noise of 
     CHECK(bv.hi.maxCoeff() > 0.005);  // the two draws add up beyond one bound
   }
   SUBCASE("jaco-hit: ball at (0.4, 0.3, 2.0) + U(+-0.1)^3, velocity + U(+-0.1)^3") {
-    auto e = MakeJacoHit(Options("random_steps=0"));
+    auto e = kJacoHitTask.make(Options("random_steps=0"));
     Range ball, bv;
     for (int s = 0; s < kSeeds; ++s) {
       const Eigen::VectorXd ob = e->Reset(s);
@@ -404,7 +405,7 @@ TEST_CASE("jaco reset ranges: arm noise, object placement and velocity noise of 
     CHECK(bv.hi.maxCoeff() <= 0.105);
     CHECK((bv.hi - bv.lo).minCoeff() > 0.1);
     // with its 10 random steps the ball has fallen 0.08 s before the first observation
-    auto full = MakeJacoHit({});
+    auto full = kJacoHitTask.make({});
     const Eigen::VectorXd ob = full->Reset(0);
     CHECK(ob[11] < 1.99);
     CHECK(ob[23] < -0.6);  // about g 0.08 s downward

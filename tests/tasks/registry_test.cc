@@ -82,6 +82,9 @@ TEST_CASE("registry: every task's spec matches the reference and what the env re
     const env::EnvSpec spec = entry.spec({});
     CHECK(spec.task == entry.name);
     CHECK(spec.version == entry.version);
+    // the versions of docs/tasks.md and docs/tasks_jaco.md: a change is deliberate (checkpoints
+    // are refused by version), here too
+    CHECK(spec.version == (IsWalker(entry) ? 3 : 2));
     CHECK(spec.robot == entry.robot);
     CHECK(spec.obs_dim == x.obs_dim);
     CHECK(spec.act_dim == x.act_dim);

@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "common/rng.h"
 #include "env/env.h"
+#include "tasks/jaco_kinematics.h"
 #include "tasks/registry.h"
 #include "tasks/task.h"
 
@@ -108,42 +109,58 @@ inline double HandObjectDistance(const Eigen::VectorXd& obs) {
   return (obs.segment<3>(9) - obs.tail<3>()).norm();
 }
 
-// One episode of the scripted controller `demo` (Reset(obs), Act(obs)) from `obs`, `e`'s reset
-// observation, to its end or the task's limit; `on_step(r)` sees every step. The last step.
-template <class Demo, class OnStep>
-env::StepResult RunScripted(env::Env& e, Demo& demo, Eigen::VectorXd obs, OnStep&& on_step) {
-  demo.Reset(obs);
-  env::StepResult r;
-  for (int t = 0; t < e.spec().max_episode_steps; ++t) {
-    r = e.Step(demo.Act(obs));
-    obs = r.obs;
-    on_step(r);
-    if (r.terminated || r.truncated) break;
-  }
-  return r;
-}
+// Seeded episodes of `task` (default options), each under a fresh scripted Jaco controller Demo
+// (Reset(obs), Act(obs)) planned on the kinematics of the task's robot.
+template <class Demo>
+class ScriptedEpisodes {
+ public:
+  explicit ScriptedEpisodes(const std::string& task)
+      : env_(MakeTask(task, Options())), kin_(Sim(*env_).simulation().robot()) {}
 
-// A reset of the reference's distribution and one that starts `steps` demonstration steps along,
-// for the same seed.
-struct DemoStartPair {
-  Eigen::VectorXd reference, start;
+  // The episode of `seed` to its end or the task's limit: `on_start(demo, obs)` sees the
+  // controller after its Reset on the reset observation, `on_step(r)` every step. The last step.
+  template <class OnStart, class OnStep>
+  env::StepResult Run(uint64_t seed, OnStart&& on_start, OnStep&& on_step) {
+    Demo demo(kin_);
+    Eigen::VectorXd obs = env_->Reset(seed);
+    demo.Reset(obs);
+    on_start(std::as_const(demo), std::as_const(obs));
+    env::StepResult r;
+    for (int t = 0; t < env_->spec().max_episode_steps; ++t) {
+      r = env_->Step(demo.Act(obs));
+      obs = r.obs;
+      on_step(r);
+      if (r.terminated || r.truncated) break;
+    }
+    return r;
+  }
+
+ private:
+  std::unique_ptr<env::Env> env_;
+  JacoKinematics kin_;
 };
-// The pairs of seeds 1..seeds for `task`, each start checked to be reproducible by seed (a second
-// task, reset with the same seed, observes the same).
-inline std::vector<DemoStartPair> LateDemoStarts(const std::string& task, int steps, int seeds) {
+
+// Of seeds 1..seeds, the resets of `task` that start `steps` demonstration steps along and
+// satisfy `near(start)`. Each start is checked to be reproducible by seed (a second task, reset
+// with the same seed, observes the same), and the reference's reset of that seed to have the
+// object farther than `reference_distance` from the hand.
+template <class Near>
+int CountLateDemoStarts(const std::string& task, int steps, int seeds, double reference_distance,
+                        Near&& near) {
   const std::string n = std::to_string(steps);
   const std::string late =
       "demo_start_prob=1,demo_start_min_steps=" + n + ",demo_start_max_steps=" + n;
   const auto a = MakeTask(task, Options(late)), b = MakeTask(task, Options(late));
   const auto reference = MakeTask(task, Options());
-  std::vector<DemoStartPair> out;
+  int count = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     CAPTURE(seed);
-    DemoStartPair p{reference->Reset(seed), a->Reset(seed)};
-    CHECK((p.start.array() == b->Reset(seed).array()).all());
-    out.push_back(std::move(p));
+    const Eigen::VectorXd start = a->Reset(seed);
+    CHECK((start.array() == b->Reset(seed).array()).all());
+    CHECK(HandObjectDistance(reference->Reset(seed)) > reference_distance);
+    count += near(start);
   }
-  return out;
+  return count;
 }
 
 // The demonstration-start keys out of their range are refused by name, with InputError.

@@ -20,7 +20,7 @@ using testing::Term;
 constexpr double kSpeedTol = 1e-3;
 
 TEST_CASE("walker-forward: 3 m/s upright gives the velocity term's peak") {
-  auto e = MakeWalkerForward(Options("", false, false));
+  auto e = kWalkerForwardTask.make(Options("", false, false));
   e->Reset(0);
   SetUpright(*e, 0.0, 1.25, 3.0);
   const env::StepResult r = e->Step(Eigen::VectorXd::Zero(6));
@@ -39,14 +39,14 @@ TEST_CASE("walker-forward: 3 m/s upright gives the velocity term's peak") {
 }
 
 TEST_CASE("walker-forward: the control term uses the raw, unclamped action") {
-  auto e = MakeWalkerForward(Options("", false, false));
+  auto e = kWalkerForwardTask.make(Options("", false, false));
   e->Reset(0);
   const env::StepResult r = e->Step(Eigen::VectorXd::Constant(6, 2.0));
   CHECK(Term(r, "ctrl") == doctest::Approx(-1e-3 * 24.0));
 }
 
 TEST_CASE("walker-backward: -3 m/s gives the peak; +3 m/s is penalised") {
-  auto e = MakeWalkerBackward(Options("", false, false));
+  auto e = kWalkerBackwardTask.make(Options("", false, false));
   e->Reset(0);
   SetUpright(*e, 0.0, 1.25, -3.0);
   CHECK(Term(e->Step(Eigen::VectorXd::Zero(6)), "x_vel") ==
@@ -57,7 +57,7 @@ TEST_CASE("walker-backward: -3 m/s gives the peak; +3 m/s is penalised") {
 }
 
 TEST_CASE("walker primitives: falling below 0.8 m terminates") {
-  for (auto make : {MakeWalkerForward, MakeWalkerBackward, MakeWalkerBalance}) {
+  for (auto make : {kWalkerForwardTask.make, kWalkerBackwardTask.make, kWalkerBalanceTask.make}) {
     auto e = make(Options("", false, false));
     CAPTURE(e->spec().task);
     e->Reset(0);
@@ -72,7 +72,7 @@ TEST_CASE("walker primitives: falling below 0.8 m terminates") {
 }
 
 TEST_CASE("walker-balance: standing still scores 0 velocity penalty, moving is penalised") {
-  auto e = MakeWalkerBalance(Options("", false, false));
+  auto e = kWalkerBalanceTask.make(Options("", false, false));
   e->Reset(0);
   SetUpright(*e, 0.0, 1.25, 0.0);
   const env::StepResult still = e->Step(Eigen::VectorXd::Zero(6));
@@ -84,7 +84,7 @@ TEST_CASE("walker-balance: standing still scores 0 velocity penalty, moving is p
 }
 
 TEST_CASE("walker-forward: reset noise stays within U(+-0.01) of qpos0 before the pre-steps") {
-  auto e = MakeWalkerForward(Options("random_steps=0"));
+  auto e = kWalkerForwardTask.make(Options("random_steps=0"));
   for (uint64_t seed = 0; seed < 20; ++seed) {
     e->Reset(seed);
     const auto& sim = testing::Sim(*e).simulation();
@@ -97,8 +97,8 @@ TEST_CASE("walker-forward: reset noise stays within U(+-0.01) of qpos0 before th
 }
 
 TEST_CASE("walker-forward: the pre-steps move the walker before the first observation") {
-  auto with = MakeWalkerForward(Options());
-  auto without = MakeWalkerForward(Options("random_steps=0"));
+  auto with = kWalkerForwardTask.make(Options());
+  auto without = kWalkerForwardTask.make(Options("random_steps=0"));
   const Eigen::VectorXd a = with->Reset(8), b = without->Reset(8);
   // 5 random steps (40 ms) of falling and flailing change the velocities well beyond the noise
   CHECK((a.segment(8, 9) - b.segment(8, 9)).cwiseAbs().maxCoeff() > 0.05);

@@ -49,7 +49,7 @@ TEST_CASE("ObstacleKindsFromPermutation: positions 3 and 4 become ceilings") {
 }
 
 TEST_CASE("walker-patrol env: sequence forward, balance, backward across a turn") {
-  auto e = MakeWalkerPatrol(testing::Options("", false, false));  // starts forward at x = -2
+  auto e = kWalkerPatrolTask.make(testing::Options("", false, false));  // starts forward at x = -2
   Eigen::VectorXd obs = e->Reset(0);
   CHECK(obs[26] == doctest::Approx(4.0));  // distance = 2 - (-2)
   CHECK(e->NextPrimitive(obs, -1) == kPatrolForward);
@@ -65,7 +65,7 @@ TEST_CASE("walker-patrol env: sequence forward, balance, backward across a turn"
 }
 
 TEST_CASE("walker-hurdle env: forward at the start, jump once the stage is unchanged") {
-  auto e = MakeWalkerHurdle(testing::Options("", false, false));
+  auto e = kWalkerHurdleTask.make(testing::Options("", false, false));
   const Eigen::VectorXd obs = e->Reset(0);
   CHECK(e->NextPrimitive(obs, -1) == kHurdleForward);
   CHECK(e->NextPrimitive(obs, kHurdleForward) == kHurdleJump);

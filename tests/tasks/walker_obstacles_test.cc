@@ -32,7 +32,7 @@ double BodyZ(env::Env& e, const std::string& name) {
 }
 
 TEST_CASE("walker-jump: curb1 centre in [5.5, 8.5], the others behind the start") {
-  auto e = MakeWalkerJump(Options());
+  auto e = kWalkerJumpTask.make(Options());
   double lo = 1e9, hi = -1e9;
   for (uint64_t seed = 0; seed < 40; ++seed) {
     const Eigen::VectorXd obs = e->Reset(seed);
@@ -53,7 +53,7 @@ TEST_CASE("walker-jump: curb1 centre in [5.5, 8.5], the others behind the start"
 }
 
 TEST_CASE("walker-jump: observation, pass bonus, success and curb collision") {
-  auto e = MakeWalkerJump(Options("", false, false));  // curb at 7.0
+  auto e = kWalkerJumpTask.make(Options("", false, false));  // curb at 7.0
   e->Reset(0);
   // 5.1 m from the front face: nothing ahead; 4.9 m: relative
   SetUpright(*e, 1.8, 1.25);
@@ -88,7 +88,7 @@ TEST_CASE("walker-jump: observation, pass bonus, success and curb collision") {
 }
 
 TEST_CASE("walker-jump: foot crossings of the faces pay 200 k / 3") {
-  auto e = MakeWalkerJump(Options("", false, false));
+  auto e = kWalkerJumpTask.make(Options("", false, false));
   e->Reset(0);
   // legs swung back: x_agent and foot_x are the rearmost foot, about x - 1.05 + 0.1 ... just
   // put the feet below the front face and move forward fast, above the curb (torso at 1.25 m)
@@ -101,7 +101,7 @@ TEST_CASE("walker-jump: foot crossings of the faces pay 200 k / 3") {
 }
 
 TEST_CASE("walker-crawl: the ceiling spans x in [2, 14] with its underside at 0.9 m") {
-  auto e = MakeWalkerCrawl(Options());
+  auto e = kWalkerCrawlTask.make(Options());
   e->Reset(1);
   CHECK(BodyX(*e, "ceiling_long") == 8.0);
   CHECK(BodyZ(*e, "ceiling_long") == 1.0);
@@ -109,7 +109,7 @@ TEST_CASE("walker-crawl: the ceiling spans x in [2, 14] with its underside at 0.
 }
 
 TEST_CASE("walker-crawl: touching the ceiling ends the episode; 0.3 m is the fall height") {
-  auto e = MakeWalkerCrawl(Options("", false, false));
+  auto e = kWalkerCrawlTask.make(Options("", false, false));
   e->Reset(0);
   SetUpright(*e, 5.0, 1.25);  // torso capsule through the ceiling
   env::StepResult r = e->Step(Eigen::VectorXd::Zero(6));
@@ -123,7 +123,7 @@ TEST_CASE("walker-crawl: touching the ceiling ends the episode; 0.3 m is the fal
 }
 
 TEST_CASE("walker-hurdle: five curbs at 8, 18, ..., 48 +- 0.5") {
-  auto e = MakeWalkerHurdle(Options());
+  auto e = kWalkerHurdleTask.make(Options());
   for (uint64_t seed = 0; seed < 20; ++seed) {
     e->Reset(seed);
     for (int i = 0; i < 5; ++i) {
@@ -136,7 +136,7 @@ TEST_CASE("walker-hurdle: five curbs at 8, 18, ..., 48 +- 0.5") {
 
 TEST_CASE("walker-hurdle: a pass is a success (+1 sparse, +200 dense); 4 m detection") {
   for (bool dense : {false, true}) {
-    auto e = MakeWalkerHurdle(Options("", dense, false));
+    auto e = kWalkerHurdleTask.make(Options("", dense, false));
     Eigen::VectorXd obs = e->Reset(0);
     CHECK(obs[26] == 5.1);  // curb 1 front at 7.9, more than 4 m away
     SetUpright(*e, 3.9, 1.25);
@@ -158,7 +158,7 @@ TEST_CASE("walker-hurdle: a pass is a success (+1 sparse, +200 dense); 4 m detec
 }
 
 TEST_CASE("walker-hurdle: a slow pass ends the episode (the fixed mean-speed check)") {
-  auto e = MakeWalkerHurdle(Options("min_interval_speed=1e9", false, false));
+  auto e = kWalkerHurdleTask.make(Options("min_interval_speed=1e9", false, false));
   e->Reset(0);
   SetUpright(*e, 9.59, 1.25, 3.0);
   const env::StepResult r = e->Step(Eigen::VectorXd::Zero(6));
@@ -167,7 +167,7 @@ TEST_CASE("walker-hurdle: a slow pass ends the episode (the fixed mean-speed che
 }
 
 TEST_CASE("walker-obstacle-course: 3 curbs and 2 ceilings at 8, 19, ..., 52 +- 0.5") {
-  auto e = MakeWalkerObstacleCourse(Options());
+  auto e = kWalkerObstacleCourseTask.make(Options());
   bool first_is_ceiling = false, first_is_curb = false;
   for (uint64_t seed = 0; seed < 30; ++seed) {
     e->Reset(seed);
@@ -197,7 +197,7 @@ TEST_CASE("walker-obstacle-course: 3 curbs and 2 ceilings at 8, 19, ..., 52 +- 0
 
 TEST_CASE("walker-obstacle-course: ceiling observation, crawl under it, fall height near it") {
   // without randomisation: curb, curb, curb, ceiling (41), ceiling (52)
-  auto e = MakeWalkerObstacleCourse(Options("", true, false));
+  auto e = kWalkerObstacleCourseTask.make(Options("", true, false));
   e->Reset(0);
   CHECK(BodyX(*e, "ceiling1") == 41.0);
   // fall height 0.8 away from ceilings, 0.3 near them
@@ -223,7 +223,7 @@ TEST_CASE("walker-obstacle-course: ceiling observation, crawl under it, fall hei
 
 TEST_CASE("walker-obstacle-course: the ceiling's 'nothing ahead' value is (5.1, 6.0)") {
   // with curbs at the first three slots passed, the current obstacle is the ceiling at 41
-  auto e = MakeWalkerObstacleCourse(Options("", false, false));
+  auto e = kWalkerObstacleCourseTask.make(Options("", false, false));
   e->Reset(0);
   for (double x : {9.59, 20.59, 31.59}) {
     SetUpright(*e, x, 1.25, 3.0);
