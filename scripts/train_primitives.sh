@@ -131,6 +131,9 @@ LIBRARY=(
   # mixed2 below goes on with mixed throws, and the skill is checked on the reference's reset
   "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
   "v2-jaco-catch-mixed2 jaco-catch trpo 10000000 - - stage task.still_throw_prob=0.5 runs/v2-jaco-catch-mixed/latest.sbck"
+  # mixed2 reached 0.94 of 100 mixed throws at 2.5 M, but 0.86 of the reference's (0.97 of
+  # still ones): mixed3 weights the reference's throws more
+  "v2-jaco-catch-mixed3 jaco-catch trpo 10000000 - - stage task.still_throw_prob=0.3 runs/v2-jaco-catch-mixed2/latest.sbck"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
   "v2-jaco-toss-rc15 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=15,task.demo_start_max_steps=45 runs/v2-jaco-toss-rc30/latest.sbck"
