@@ -129,7 +129,8 @@ LIBRARY=(
   # no reskill row on the reference's reset: v2-jaco-catch-r3 (from mixed) forgot the still
   # throws within 1.5 M steps (0.94 -> 0.16) while its 100-episode checks stayed at 0.82-0.87;
   # mixed2 below goes on with mixed throws, and the skill is checked on the reference's reset
-  "v3-walker-jump walker-jump trpo 30000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
+  # 30 M: checks 0.13-0.47 to 29 M, 0.57 at 30 M, still rising; extended to 60 M
+  "v3-walker-jump walker-jump trpo 60000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
   "v2-jaco-catch-mixed2 jaco-catch trpo 10000000 - - stage task.still_throw_prob=0.5 runs/v2-jaco-catch-mixed/latest.sbck"
   # mixed2 reached 0.94 of 100 mixed throws at 2.5 M, but 0.86 of the reference's (0.97 of
   # still ones): mixed3 weights the reference's throws more
