@@ -51,9 +51,11 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # it reaches the criterion (and is skipped while a skill of the current task version is there);
 # "reskill" does the same over an installed skill, to replace it with one trained further (it is
 # skipped once the installed skill's reached.json names its run; give it no settings, so that
-# its criterion and installed config are the reference's); "stage" is a step of a curriculum (it only records REACHED, and the
+# its criterion and installed config are the reference's, or add "@ref"); "stage" is a step of a curriculum (it only records REACHED, and the
 # next row starts from it); "stage:X" also ends, as DONE, once a 30-episode check's sampled
-# success reaches X. settings: a train-skill --set list ("-" = none), e.g.
+# success reaches X. A role with "@ref" (e.g. reskill@ref) trains on its settings but checks on
+# the task's reference settings (eval --reference-task) and installs the skill without its
+# task.* lines. settings: a train-skill --set list ("-" = none), e.g.
 # seed=2,num_workers=4 or task.curb_height=0.05; init-from: a checkpoint, relative to the
 # repository, whose policy starts the run ("-" = none): the skill of the previous task version
 # (trained under the previous physics), or the previous stage.
@@ -133,8 +135,9 @@ LIBRARY=(
   "v3-walker-jump walker-jump trpo 60000000 - - skill num_workers=4 runs/v3-walker-jump-near/latest.sbck"
   "v2-jaco-catch-mixed2 jaco-catch trpo 10000000 - - stage task.still_throw_prob=0.5 runs/v2-jaco-catch-mixed/latest.sbck"
   # mixed2 reached 0.94 of 100 mixed throws at 2.5 M, but 0.86 of the reference's (0.97 of
-  # still ones): mixed3 weights the reference's throws more
-  "v2-jaco-catch-mixed3 jaco-catch trpo 10000000 - - stage task.still_throw_prob=0.3 runs/v2-jaco-catch-mixed2/latest.sbck"
+  # still ones): "both" weights the reference's throws more, checks on them (@ref) and replaces
+  # the installed skill when they reach the criterion
+  "v2-jaco-catch-both jaco-catch trpo 10000000 - - reskill@ref task.still_throw_prob=0.3 runs/v2-jaco-catch-mixed2/latest.sbck"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
   "v2-jaco-toss-rc15 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=15,task.demo_start_max_steps=45 runs/v2-jaco-toss-rc30/latest.sbck"
@@ -249,7 +252,7 @@ run_command() {
 # initiation sets.
 install_skill() {
   local name=$1 task=$2 algo=$3 steps=$4 settings=$5 init=$6 record=$7 full=$8 full_det=$9
-  local note=${10:-}
+  local note=${10:-} reference=${11:-}
   local dir=$RUNS_DIR/$name skill
   skill=$root/robots/$(robot_of "$task")/skills/$task
   local seed=1
@@ -257,6 +260,12 @@ install_skill() {
   mkdir -p "$skill"
   rm -f "$skill/reached.json" "$skill/not_reached.json"
   cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
+  if [[ -n $reference ]]; then
+    # checked on the reference's settings: the skill runs under them (its task.* lines go; the
+    # command in reached.json keeps the training's --set)
+    grep -v '^task\.' "$dir/config.toml" >"$skill/config.toml"
+    note+=" (trained on those settings; checked and installed on the task's reference settings: eval --reference-task)"
+  fi
   SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/$record" "$dir" "$task" \
     "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" \
     "$(run_command "$name" "$task" "$algo" "$steps" "$settings" "$init")$note" "$full" "$full_det"
@@ -267,8 +276,13 @@ install_skill() {
 train_one() {
   local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6 role=$7 settings=${8:--} init=${9:--}
   local dir=$RUNS_DIR/$name
-  local set_args=()
+  local set_args=() check_args=()
   [[ $settings != - ]] && set_args=(--set "$settings")
+  # "@ref": trained on its settings, checked (and installed) on the task's reference settings
+  if [[ $role == *@ref ]]; then
+    check_args=(--reference-task)
+    role=${role%@ref}
+  fi
   [[ -f $dir/REACHED ]] && return 0
   if [[ $role == skill ]] && skill_current "$task"; then
     log "$name: robots/$(robot_of "$task")/skills/$task is current; skipped"
@@ -310,11 +324,15 @@ train_one() {
     read -r iters env_steps stopped <<<"$ran"
     [[ $stopped == True ]] && return 1
     local eval_json det_json
-    eval_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --json)
+    eval_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --json "${check_args[@]}")
     # the mean action as well (not the criterion, which samples as the skill will in HRL):
     # learning-speed comparisons report both
-    det_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --deterministic --json)
-    echo "{\"env_steps\": $env_steps, \"eval\": $eval_json, \"eval_deterministic\": $det_json}" >>"$dir/evals.jsonl"
+    det_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --deterministic --json "${check_args[@]}")
+    local own=""
+    if [[ ${#check_args[@]} -gt 0 ]]; then
+      own=", \"eval_training_settings\": $(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$EVAL_EPISODES" --seed 7 --json)"
+    fi
+    echo "{\"env_steps\": $env_steps, \"eval\": $eval_json, \"eval_deterministic\": $det_json$own}" >>"$dir/evals.jsonl"
     log "$name: $env_steps env steps: $eval_json"
     # a curriculum stage "stage:X" hands over to the next row once its 30-episode check reaches X
     if [[ $role =~ ^stage:([0-9.]+)$ ]] &&
@@ -327,8 +345,8 @@ train_one() {
     if [[ $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
       # the check passed: 100 fresh episodes decide
       local full_json full_det
-      full_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --json)
-      full_det=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json)
+      full_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${check_args[@]}")
+      full_det=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${check_args[@]}")
       echo "{\"env_steps\": $env_steps, \"eval100\": $full_json, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
       log "$name: 100 episodes at $env_steps env steps: $full_json"
       if [[ $(criterion "$lo" "$hi" <<<"$full_json") == ok ]]; then
@@ -341,7 +359,7 @@ train_one() {
         fi
         log "$name: criterion reached at $env_steps env steps; installing it"
         install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
-          "$full_json" "$full_det"
+          "$full_json" "$full_det" "" "${check_args[*]}"
         return 0
       fi
     fi

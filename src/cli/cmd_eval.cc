@@ -3,8 +3,13 @@
 // mean forward speed. A run of another kind (its config.toml `kind`) is handed to that trainer's
 // evaluator at the marked dispatch point.
 //
+// --reference-task drops the run's own task.* settings (a curriculum's reset, say) and --set
+// task.KEY=VALUE adds settings after them, so one policy can be measured on other resets without
+// copying its run directory (docs/learning_results.md: the catch by kind of throw).
+//
 // Episodes follow rl::Evaluate's protocol: reset seeds and action noise come from
 // Rng(MixSeed(seed, 0)); actions are sampled unless --deterministic (algorithms.md 6.1).
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -16,6 +21,7 @@
 #include "cli/eval_hrl.h"
 #include "common/error.h"
 #include "common/rng.h"
+#include "env/config_parse.h"
 #include "hrl/skill_library.h"
 #include "rl/trainer.h"
 #include "tasks/registry.h"
@@ -31,7 +37,33 @@ struct EvalArgs {
   bool deterministic = false;
   uint64_t seed = 1;
   bool json = false;
+  bool reference_task = false;    // drop the run's task.* settings
+  std::vector<std::string> sets;  // task.KEY=VALUE lists, applied after the run's settings
 };
+
+// The task settings the episodes run under: the run's (unless reference_task), then --set's.
+std::vector<env::ConfigOverride> EvalTaskOverrides(const EvalArgs& args,
+                                                   const hrl::RunConfig& config) {
+  std::vector<env::ConfigOverride> out;
+  if (!args.reference_task) out = config.task_overrides;
+  for (const auto& s : args.sets)
+    for (env::ConfigOverride item : env::ParseConfigList(s, "--set")) {
+      if (item.key.rfind("task.", 0) != 0)
+        throw InputError(env::OverrideLocation(item) + ": key '" + item.key +
+                         "': eval changes only the task's settings (task.KEY=VALUE); the "
+                         "policy's training settings are fixed by its checkpoint");
+      item.key = item.key.substr(5);
+      // one entry per key, so the settings line reads as what the episodes ran under
+      auto same = std::find_if(out.begin(), out.end(), [&](const env::ConfigOverride& o) {
+        return o.key == item.key;
+      });
+      if (same != out.end())
+        *same = item;
+      else
+        out.push_back(item);
+    }
+  return out;
+}
 
 struct MeanStd {
   double mean = 0.0, std = 0.0;
@@ -48,7 +80,8 @@ MeanStd MeanStdOf(const std::vector<double>& x) {
 }
 
 void EvaluateSkillRun(const EvalArgs& args) {
-  const hrl::RunConfig config = hrl::ReadRunConfig(args.run_dir);
+  hrl::RunConfig config = hrl::ReadRunConfig(args.run_dir);
+  config.task_overrides = EvalTaskOverrides(args, config);
   auto env = tasks::MakeTask(config.task, app::SkillRunOptions(config));
   const env::EnvSpec& spec = env->spec();
   const std::string checkpoint =
@@ -93,6 +126,7 @@ void EvaluateSkillRun(const EvalArgs& args) {
                      {"episodes", args.episodes},
                      {"deterministic", args.deterministic},
                      {"seed", args.seed},
+                     {"task_settings", hrl::OverridesText(config.task_overrides)},
                      {"success_rate", rate},
                      {"mean_successes", succ.mean},
                      {"std_successes", succ.std},
@@ -111,6 +145,10 @@ void EvaluateSkillRun(const EvalArgs& args) {
   std::cout << "eval: task " << spec.task << " v" << spec.version << ", " << checkpoint << ", "
             << args.episodes << " episodes, " << (args.deterministic ? "mean" : "sampled")
             << " actions, seed " << args.seed << "\n"
+            << "  task settings     "
+            << (config.task_overrides.empty() ? "the reference's"
+                                              : hrl::OverridesText(config.task_overrides))
+            << "\n"
             << std::fixed << std::setprecision(3) << "  success rate      " << rate << "  ("
             << successful << "/" << args.episodes << " episodes with a success; mean count "
             << succ.mean << " +- " << succ.std << ")\n"
@@ -127,9 +165,14 @@ void RunEval(const EvalArgs& args) {
   const std::string kind = hrl::ReadRunKind(args.run_dir);
   if (kind == hrl::kSkillKind) return EvaluateSkillRun(args);
   // dispatch point: one line per other run kind (config.toml `kind`)
-  if (kind == kHrlKind)
+  if (kind == kHrlKind) {
+    if (args.reference_task || !args.sets.empty())
+      throw InputError(args.run_dir + "/" + hrl::kRunConfigFile +
+                       ": key 'kind': value 'hrl': --set and --reference-task apply to skill "
+                       "runs only (an hrl run's task has no curriculum settings)");
     return EvaluateHrlRun(
         {args.run_dir, args.checkpoint, args.episodes, args.seed, args.json, args.deterministic});
+  }
   throw InputError(args.run_dir + "/" + hrl::kRunConfigFile + ": key 'kind': value '" + kind +
                    "': no evaluator for this kind of run (known: skill, hrl)");
 }
@@ -147,6 +190,10 @@ void AddEvalCommand(CLI::App& app) {
   cmd->add_flag("--deterministic", args->deterministic, "Act with the Gaussian mean");
   cmd->add_option("--seed", args->seed, "Evaluation seed")->capture_default_str();
   cmd->add_flag("--json", args->json, "One JSON object on stdout");
+  cmd->add_flag("--reference-task", args->reference_task,
+                "Drop the run's task.* settings: episodes on the task's reference settings");
+  cmd->add_option("--set", args->sets,
+                  "task.KEY=VALUE[,...] after the run's settings (repeatable)");
   cmd->callback([args] { RunEval(*args); });
 }
 

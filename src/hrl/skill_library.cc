@@ -30,13 +30,13 @@ bool IsTextField(const std::string& key) {
   return text;
 }
 
+}  // namespace
+
 std::string OverridesText(const std::vector<env::ConfigOverride>& overrides) {
   std::string out;
   for (const auto& o : overrides) out += (out.empty() ? "" : ",") + o.key + "=" + o.value;
   return out;
 }
-
-}  // namespace
 
 std::string FormatRunConfig(const RunConfig& config) {
   std::ostringstream out;

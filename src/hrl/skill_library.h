@@ -42,6 +42,8 @@ struct RunConfig {
   std::string init_from;
 };
 
+// Task overrides as "key=value,key=value" (empty for none), in order.
+std::string OverridesText(const std::vector<env::ConfigOverride>& overrides);
 // The config.toml text (every field, trainer fields in Visit order, a comment header).
 std::string FormatRunConfig(const RunConfig& config);
 // Parses config.toml text from `source`. Unknown trainer keys, a missing task, or a missing or
