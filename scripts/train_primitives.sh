@@ -138,9 +138,9 @@ LIBRARY=(
   # still ones): "both" weights the reference's throws more, checks on them (@ref) and replaces
   # the installed skill when they reach the criterion
   "v2-jaco-catch-both jaco-catch trpo 10000000 - - reskill@ref task.still_throw_prob=0.3 runs/v2-jaco-catch-mixed2/latest.sbck"
-  # jump at 60 M: checks 0.30-0.70 from 31 M on (a plateau near 0.55); half of the failures are a
-  # curb contact 0.3-0.8 m before the front face (scripts/walker/jump_failures.py). A batch twice
-  # as large (W = 8) for a less noisy step, from there:
+  # jump at 60 M: checks 0.30-0.70 from 31 M on (a plateau near 0.55); of 100 sampled episodes
+  # 61 succeed and 37 end on a curb contact, 26 of them on the front face
+  # (scripts/walker/jump_failures.py). A batch twice as large (W = 8) for a less noisy step:
   "v3-walker-jump-w8 walker-jump trpo 30000000 - - skill num_workers=8 runs/v3-walker-jump/latest.sbck"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
