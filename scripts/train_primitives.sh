@@ -138,6 +138,12 @@ LIBRARY=(
   # still ones): "both" weights the reference's throws more, checks on them (@ref) and replaces
   # the installed skill when they reach the criterion
   "v2-jaco-catch-both jaco-catch trpo 10000000 - - reskill@ref task.still_throw_prob=0.3 runs/v2-jaco-catch-mixed2/latest.sbck"
+  # the skill catches 5 of 5 boxes of jaco-repetitive-catch when its arm is back at its start
+  # pose at each throw, but only 0.20 of still throws whose box first hangs up to 49 steps, as
+  # that task's next boxes do (scripts/jaco/catch_handover_probe.py; task.still_wait_max): learn
+  # the wait on half the throws, then check and install on the reference's
+  "v2-jaco-catch-wait jaco-catch trpo 10000000 - - stage:0.9 task.still_throw_prob=0.5,task.still_wait_max=49 runs/v2-jaco-catch-both/latest.sbck"
+  "v2-jaco-catch-wait-ref jaco-catch trpo 5000000 - - reskill@ref task.still_throw_prob=0.5,task.still_wait_max=49 runs/v2-jaco-catch-wait/latest.sbck"
   # jump at 60 M: checks 0.30-0.70 from 31 M on (a plateau near 0.55); of 100 sampled episodes
   # 61 succeed and 37 end on a curb contact, 26 of them on the front face
   # (scripts/walker/jump_failures.py). A batch twice as large (W = 8) for a less noisy step:

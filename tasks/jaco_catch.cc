@@ -25,6 +25,22 @@ constexpr double kOnGroundHeight = 0.05;  // m, box centre at or below: on the g
 
 const Eigen::Vector3d kThrowStart(0.0, 2.0, 1.5);
 
+// A box that hangs still at its stored pose until its throw (jaco-repetitive-catch's next boxes,
+// jaco-catch's still_wait_max): restored before every step's simulation.
+struct HangingBox {
+  Eigen::VectorXd q, v;  // the box's pose (7) and velocity (6)
+  void Store(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel) {
+    q = qpos.tail(7);
+    v = qvel.tail(6);
+  }
+  void Restore(JacoWorld& w) const {
+    Eigen::VectorXd wq = w.qpos(), wv = w.qvel();
+    wq.tail(7) = q;
+    wv.tail(6) = v;
+    w.SetState(wq, wv);
+  }
+};
+
 // in_hand / in_air / on_ground and the catch terms of one step
 struct CatchStep {
   bool held = false, on_ground = false;
@@ -50,6 +66,13 @@ JacoCatchConfig ResolveCatch(const TaskOptions& options) {
   if (!(c.still_throw_prob >= 0.0 && c.still_throw_prob <= 1.0))
     throw InputError("jaco-catch: still_throw_prob " + std::to_string(c.still_throw_prob) +
                      " must be in [0, 1]");
+  if (c.still_wait_max < 0)
+    throw InputError("jaco-catch: still_wait_max " + std::to_string(c.still_wait_max) +
+                     " must be >= 0");
+  if (c.still_wait_max > 0 && c.demo_start_prob > 0.0)
+    throw InputError("jaco-catch: still_wait_max " + std::to_string(c.still_wait_max) +
+                     " with demo_start_prob " + std::to_string(c.demo_start_prob) +
+                     ": the scripted catch starts at the throw; use one of them");
   return c;
 }
 
@@ -80,18 +103,39 @@ class JacoCatch final : public JacoDemoTask<JacoCatchConfig> {
     q.segment<3>(9) = kThrowStart;  // the quaternion keeps its noise
     world_.SetState(q, v);
     hold_ = 0;
+    hang_steps_ = 0;
     // drawn only when on, so the reference's reset keeps its stream
     const bool still = config_.still_throw_prob > 0.0 && randomize_ &&
                        Uniform(0.0, 1.0) < config_.still_throw_prob;
     if (!still && !PreSteps(config_.random_steps)) return false;
-    const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
-    if (!world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy)) return false;
+    // drawn only when on, as above; h hanging steps, then the throw on step h + 1
+    const int hanging = still && config_.still_wait_max > 0
+                            ? static_cast<int>(rng_.UniformInt(config_.still_wait_max + 1))
+                            : 0;
+    if (hanging > 0) {
+      hang_steps_ = hanging + 1;
+      hanging_.Store(world_.qpos(), world_.qvel());
+      return true;
+    }
+    if (!ThrowBox()) return false;
     // a box the scripted catch drops is left on the ground: that episode ends at its first step
     return MaybeStartAlongDemo<ScriptedCatch>(
                [this] { return !(world_.ObjectPos().z() > kOnGroundHeight); },
                [] { return false; }) != DemoStart::kDiverged;
   }
+  bool ThrowBox() {
+    const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
+    return world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy);
+  }
   void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
+    // a hanging box: restored before each of its steps, thrown after the last (as KeepCatch)
+    if (hang_steps_ > 0) {
+      hanging_.Restore(world_);
+      if (--hang_steps_ == 0 && !ThrowBox()) {
+        out->diverged = true;
+        return;
+      }
+    }
     if (!RunSimulation(a, out)) return;
     const CatchStep s =
         EvalCatch(world_, {0.5, 0.2, 0.2}, config_.catch_reward, config_.hold_reward);
@@ -103,6 +147,8 @@ class JacoCatch final : public JacoDemoTask<JacoCatchConfig> {
                   {"hold", s.hold_term}};
   }
   int hold_ = 0;
+  int hang_steps_ = 0;  // env steps the box still hangs, the throw's included
+  HangingBox hanging_;
 };
 
 class JacoKeepCatch final : public JacoRepetitiveTask<JacoKeepCatchConfig> {
@@ -126,16 +172,9 @@ class JacoKeepCatch final : public JacoRepetitiveTask<JacoKeepCatchConfig> {
     for (int i = 12; i < 16; ++i) q[i] += Uniform(-r, r);
     for (int i = 9; i < 15; ++i) v[i] = randomize_ ? Uniform(-r, r) : 0.0;
     world_.SetState(q, v);
-    box_q_ = q.tail(7);
-    box_v_ = v.tail(6);
+    box_.Store(q, v);
     t_ = 0;
     hold_ = 0;
-  }
-  void RestoreBox() {
-    Eigen::VectorXd q = world_.qpos(), v = world_.qvel();
-    q.tail(7) = box_q_;
-    v.tail(6) = box_v_;
-    world_.SetState(q, v);
   }
   bool DoReset() override {
     AddInitNoise(config_.init_randomness);
@@ -148,14 +187,14 @@ class JacoKeepCatch final : public JacoRepetitiveTask<JacoKeepCatchConfig> {
     ++t_;
     ++ep_t_;
     if (ep_t_ == 1 || (ep_t_ != t_ && t_ == config_.wait)) {
-      RestoreBox();
+      box_.Restore(world_);
       const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
       if (!world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy)) {
         out->diverged = true;
         return;
       }
     } else if (ep_t_ != t_ && t_ < config_.wait) {
-      RestoreBox();  // the next box hangs still
+      box_.Restore(world_);  // the next box hangs still
     }
     if (!RunSimulation(a, out)) return;
     const CatchStep s =
@@ -180,7 +219,7 @@ class JacoKeepCatch final : public JacoRepetitiveTask<JacoKeepCatchConfig> {
       NewBox();
     }
   }
-  Eigen::VectorXd box_q_, box_v_;  // the waiting box's stored pose (7) and velocity (6)
+  HangingBox box_;  // the waiting box
   int t_ = 0, ep_t_ = 0, hold_ = 0;
 };
 

@@ -12,6 +12,10 @@ struct JacoCatchConfig : JacoConfigBase, DemoStartConfig, JacoCatchRewards {
   // without the random pre-steps, as jaco-repetitive-catch throws every box (tasks.md 7.6). Such
   // a box has not fallen for 0.08 s before the throw, so it flies about 0.2 m higher.
   double still_throw_prob = 0.0;
+  // Not the reference's (0 = off): a still throw first hangs the box at (0, 2, 1.5) for
+  // U{0..still_wait_max} env steps while the policy acts, as jaco-repetitive-catch's later boxes
+  // hang for 49 steps before their throw (tasks.md 7.6).
+  int still_wait_max = 0;
 
   // The demonstration is the scripted catch (tasks/jaco_scripted_catch.h), after the throw. The
   // box is met about 44 steps after the throw, so starts from ~45 steps on begin with the box in
@@ -33,6 +37,9 @@ struct JacoCatchConfig : JacoConfigBase, DemoStartConfig, JacoCatchRewards {
     v("still_throw_prob", still_throw_prob,
       "curriculum: share of resets thrown from rest without the pre-steps, as "
       "jaco-repetitive-catch throws (0: the reference's)");
+    v("still_wait_max", still_wait_max,
+      "curriculum: a still throw's box first hangs U{0..N} steps, as jaco-repetitive-catch's "
+      "next boxes hang 49 (0: thrown at once)");
   }
 };
 

@@ -54,9 +54,8 @@ std::vector<env::ConfigOverride> EvalTaskOverrides(const EvalArgs& args,
                          "policy's training settings are fixed by its checkpoint");
       item.key = item.key.substr(5);
       // one entry per key, so the settings line reads as what the episodes ran under
-      auto same = std::find_if(out.begin(), out.end(), [&](const env::ConfigOverride& o) {
-        return o.key == item.key;
-      });
+      auto same = std::find_if(out.begin(), out.end(),
+                               [&](const env::ConfigOverride& o) { return o.key == item.key; });
       if (same != out.end())
         *same = item;
       else
@@ -121,20 +120,14 @@ void EvaluateSkillRun(const EvalArgs& args) {
                 speed = MeanStdOf(speeds);
   const double rate = static_cast<double>(successful) / args.episodes;
   if (args.json) {
-    nlohmann::json j{{"task", spec.task},
-                     {"checkpoint", checkpoint},
-                     {"episodes", args.episodes},
-                     {"deterministic", args.deterministic},
-                     {"seed", args.seed},
-                     {"task_settings", hrl::OverridesText(config.task_overrides)},
-                     {"success_rate", rate},
-                     {"mean_successes", succ.mean},
-                     {"std_successes", succ.std},
-                     {"mean_return", ret.mean},
-                     {"std_return", ret.std},
-                     {"mean_length", len.mean},
-                     {"std_length", len.std},
-                     {"physics_diverged_steps", diverged}};
+    nlohmann::json j{
+        {"task", spec.task},         {"checkpoint", checkpoint},
+        {"episodes", args.episodes}, {"deterministic", args.deterministic},
+        {"seed", args.seed},         {"task_settings", hrl::OverridesText(config.task_overrides)},
+        {"success_rate", rate},      {"mean_successes", succ.mean},
+        {"std_successes", succ.std}, {"mean_return", ret.mean},
+        {"std_return", ret.std},     {"mean_length", len.mean},
+        {"std_length", len.std},     {"physics_diverged_steps", diverged}};
     if (has_x) {
       j["mean_forward_speed"] = speed.mean;
       j["std_forward_speed"] = speed.std;
