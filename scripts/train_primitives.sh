@@ -279,7 +279,7 @@ install_skill() {
   SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/$record" "$dir" "$task" \
     "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" \
     "$(run_command "$name" "$task" "$algo" "$steps" "$settings" "$init")$note" "$full" "$full_det"
-  collect_sets "$name" "$task" "$dir" "$skill"
+  collect_sets "$name" "$task" "$dir" "$skill" "$reference"
 }
 
 # train_one name task algo steps lo hi role settings init_from
@@ -385,7 +385,7 @@ train_one() {
 # as keep the file under ~900 kB at the default portion and full-length episodes) and the
 # reference's 1000 episodes in the run directory (not committed).
 collect_sets() {
-  local name=$1 task=$2 dir=$3 skill=$4
+  local name=$1 task=$2 dir=$3 skill=$4 reference=${5:-}
   local small
   small=$(python3 -c '
 import sys
@@ -396,7 +396,12 @@ size = {"walker-forward": (0.2, 26, 1000), "walker-backward": (0.2, 26, 1000),
         "jaco-catch": (0.25, 49, 200), "jaco-toss": (0.1, 39, 200), "jaco-hit": (0.6, 39, 200)}
 portion, obs_dim, length = size.get(sys.argv[1], (1.0, 49, 1000))
 print(max(1, int(900000 / (portion * length * obs_dim * 4))))' "$task")
-  nice -n "$NICENESS" "$SB" collect --run "$skill" --episodes "$small" --seed 11 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
+  # a skill checked on the reference's settings but trained on others (@ref): its initiation set
+  # is drawn from the training's settings, as the paper samples initiation sets while training
+  # the primitive (appendix B.2), so it holds the states the skill learned to start from
+  local from=$skill
+  [[ -n $reference ]] && from=$dir
+  nice -n "$NICENESS" "$SB" collect --run "$from" --out "$skill/initiation_set.sbis" --episodes "$small" --seed 11 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
     log "$name: small initiation set: $(tail -n 1 "$dir/collect.jsonl")"
   nice -n "$NICENESS" "$SB" collect --run "$dir" --episodes 1000 --seed 1 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
     log "$name: 1000-episode initiation set: $(tail -n 1 "$dir/collect.jsonl")"
