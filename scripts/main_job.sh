@@ -3,14 +3,17 @@
 #
 #   bash scripts/main_job.sh
 #
-# From the shipped skills (robots/walker2d/skills: forward, backward, balance) it trains
-# transition policies with proximity rewards (tp-dense) for walker-patrol, evaluates them against
-# the same skills chained without transition policies (no-tp), renders a video of a trained
-# episode (transitions tinted, with the proximity bar), plots the learning curve, and prints a
-# summary. About 10 minutes on a 2-core machine after the build (docs/results.md, "The main job").
+# From the shipped catch skill (robots/jaco/skills/jaco-catch) it trains transition policies with
+# proximity rewards (tp-dense) for jaco-repetitive-catch (five boxes thrown one after the other:
+# between catches the transition has to bring the arm back while the next box hangs), evaluates
+# them against the skill chained without transition policies (no-tp), renders a video of a
+# trained episode (transitions tinted, with the proximity bar), plots the learning curve, and
+# prints a summary. Under 10 minutes on a 2-core machine after the build (docs/results.md, "The
+# main job"). MAIN_TASK=walker-patrol runs the Walker2d task instead (where this budget shows no
+# gain yet).
 #
 # Idempotent: a second run resumes or reuses what is there. Environment: MAIN_TASK
-# (walker-patrol), MAIN_STEPS (transition-policy training budget, env steps; 2500000), MAIN_RUN
+# (jaco-repetitive-catch), MAIN_STEPS (transition-policy training budget, env steps; 2000000), MAIN_RUN
 # (output directory; runs/main_job). The worker count is fixed at 2, so the numbers repeat bit
 # for bit on any machine (a run's bits depend on its seed and worker count).
 set -euo pipefail
@@ -18,8 +21,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh"
 bash "$root/scripts/build.sh" "$root/build"
 bin="$root/build/skillbridge"
-task=${MAIN_TASK:-walker-patrol}
-steps=${MAIN_STEPS:-2500000}
+task=${MAIN_TASK:-jaco-repetitive-catch}
+steps=${MAIN_STEPS:-2000000}
 out=${MAIN_RUN:-runs/main_job}
 cd "$root"  # skills and run directories are named relative to the repository
 mkdir -p "$out"
@@ -40,9 +43,12 @@ evaluate() {
   mv "$1/eval.json.tmp" "$1/eval.json"
 }
 
-# The paper's Table 2 (locomotion) for the task, trained for up to 3001 iterations of 40 000 steps.
+# The paper's Tables 1 and 2 for the task, trained for up to 3001 iterations of 40 000 steps.
 paper_line() {
   case $task in
+    jaco-repetitive-catch) echo "(the paper, Table 1: tp-dense 4.97 ± 0.33, without TP 1.00 ± 0.00)" ;;
+    jaco-repetitive-pick) echo "(the paper, Table 1: tp-dense 4.84 ± 0.63, without TP 0.99 ± 0.08)" ;;
+    jaco-serve) echo "(the paper, Table 1: tp-dense 0.92 ± 0.27, without TP 0.11 ± 0.32)" ;;
     walker-patrol) echo "(the paper, Table 2: tp-dense 3.33 ± 1.38, without TP 1.02 ± 0.14)" ;;
     walker-hurdle) echo "(the paper, Table 2: tp-dense 3.14 ± 1.69, without TP 0.49 ± 0.75)" ;;
     walker-obstacle-course) echo "(the paper, Table 2: tp-dense 1.90 ± 1.45, without TP 0.72 ± 0.72)" ;;
@@ -52,7 +58,9 @@ paper_line() {
 
 field() { /usr/bin/python3 -c 'import json,sys; print(format(json.load(open(sys.argv[1]))[sys.argv[2]], sys.argv[3]))' "$@"; }
 
-echo "== $task: the primitives ($(ls robots/walker2d/skills | tr '\n' ' ')) =="
+robot=walker2d
+[[ $task == jaco-* ]] && robot=jaco
+echo "== $task: the primitives in robots/$robot/skills ($(ls "robots/$robot/skills" | tr '\n' ' ')) =="
 echo "== 1/5 training transition policies (tp-dense) for $steps env steps, 2 workers =="
 resume=()
 [[ -f $out/tp-dense/latest.sbck ]] && resume=(--resume)
