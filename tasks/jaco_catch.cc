@@ -41,6 +41,14 @@ struct HangingBox {
   }
 };
 
+// The Catch throw (tasks.md 7.2) aimed at base_point + (0.4 + U(0, 0.1), 0.3 + U(0, 0.1), 1): the
+// middle of those ranges, and no random action, when rng is null. False on divergence.
+bool ThrowFromStart(JacoWorld& w, Rng* rng) {
+  const double dx = 0.4 + (rng != nullptr ? rng->Uniform(0.0, 0.1) : 0.05);
+  const double dy = 0.3 + (rng != nullptr ? rng->Uniform(0.0, 0.1) : 0.05);
+  return w.Throw(rng, dx, dy);
+}
+
 // in_hand / in_air / on_ground and the catch terms of one step
 struct CatchStep {
   bool held = false, on_ground = false;
@@ -117,21 +125,17 @@ class JacoCatch final : public JacoDemoTask<JacoCatchConfig> {
       hanging_.Store(world_.qpos(), world_.qvel());
       return true;
     }
-    if (!ThrowBox()) return false;
+    if (!ThrowFromStart(world_, randomize_ ? &rng_ : nullptr)) return false;
     // a box the scripted catch drops is left on the ground: that episode ends at its first step
     return MaybeStartAlongDemo<ScriptedCatch>(
                [this] { return !(world_.ObjectPos().z() > kOnGroundHeight); },
                [] { return false; }) != DemoStart::kDiverged;
   }
-  bool ThrowBox() {
-    const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
-    return world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy);
-  }
   void DoStep(const Eigen::VectorXd& a, JacoStepOutcome* out) override {
     // a hanging box: restored before each of its steps, thrown after the last (as KeepCatch)
     if (hang_steps_ > 0) {
       hanging_.Restore(world_);
-      if (--hang_steps_ == 0 && !ThrowBox()) {
+      if (--hang_steps_ == 0 && !ThrowFromStart(world_, randomize_ ? &rng_ : nullptr)) {
         out->diverged = true;
         return;
       }
@@ -188,8 +192,7 @@ class JacoKeepCatch final : public JacoRepetitiveTask<JacoKeepCatchConfig> {
     ++ep_t_;
     if (ep_t_ == 1 || (ep_t_ != t_ && t_ == config_.wait)) {
       box_.Restore(world_);
-      const double dx = 0.4 + Uniform(0.0, 0.1), dy = 0.3 + Uniform(0.0, 0.1);
-      if (!world_.Throw(randomize_ ? &rng_ : nullptr, dx, dy)) {
+      if (!ThrowFromStart(world_, randomize_ ? &rng_ : nullptr)) {
         out->diverged = true;
         return;
       }

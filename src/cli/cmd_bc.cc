@@ -69,10 +69,8 @@ hrl::RunConfig ResolveConfig(const BcArgs& args) {
   config.trainer.seed = args.seed;
   for (const auto& s : args.sets)
     for (const auto& item : env::ParseConfigList(s, "--set")) {
-      if (item.key.rfind("task.", 0) == 0) {
-        env::ConfigOverride o = item;
-        o.key = item.key.substr(5);
-        config.task_overrides.push_back(o);
+      if (auto task_item = hrl::TaskOverrideOf(item)) {
+        config.task_overrides.push_back(*task_item);
       } else if (item.key == "task" || item.key == "kind" || item.key == "reward") {
         throw InputError(env::OverrideLocation(item) + ": key '" + item.key +
                          "': set it with --task, not with --set");

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -47,12 +48,13 @@ std::vector<env::ConfigOverride> EvalTaskOverrides(const EvalArgs& args,
   std::vector<env::ConfigOverride> out;
   if (!args.reference_task) out = config.task_overrides;
   for (const auto& s : args.sets)
-    for (env::ConfigOverride item : env::ParseConfigList(s, "--set")) {
-      if (item.key.rfind("task.", 0) != 0)
-        throw InputError(env::OverrideLocation(item) + ": key '" + item.key +
+    for (const env::ConfigOverride& given : env::ParseConfigList(s, "--set")) {
+      const std::optional<env::ConfigOverride> task_item = hrl::TaskOverrideOf(given);
+      if (!task_item)
+        throw InputError(env::OverrideLocation(given) + ": key '" + given.key +
                          "': eval changes only the task's settings (task.KEY=VALUE); the "
                          "policy's training settings are fixed by its checkpoint");
-      item.key = item.key.substr(5);
+      const env::ConfigOverride& item = *task_item;
       // one entry per key, so the settings line reads as what the episodes ran under
       auto same = std::find_if(out.begin(), out.end(),
                                [&](const env::ConfigOverride& o) { return o.key == item.key; });

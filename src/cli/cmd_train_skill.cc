@@ -41,10 +41,8 @@ namespace fs = std::filesystem;
 
 // Applies one "key = value" item: trainer fields, or task.<key> task overrides.
 void ApplyItem(const env::ConfigOverride& item, hrl::RunConfig* config) {
-  if (item.key.rfind("task.", 0) == 0) {
-    env::ConfigOverride o = item;
-    o.key = item.key.substr(5);
-    config->task_overrides.push_back(o);
+  if (auto task_item = hrl::TaskOverrideOf(item)) {
+    config->task_overrides.push_back(*task_item);
   } else if (item.key == "task" || item.key == "kind" || item.key == "reward") {
     throw InputError(env::OverrideLocation(item) + ": key '" + item.key +
                      "': set it with --task/--reward, not in the config");

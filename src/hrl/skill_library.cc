@@ -32,6 +32,13 @@ bool IsTextField(const std::string& key) {
 
 }  // namespace
 
+std::optional<env::ConfigOverride> TaskOverrideOf(const env::ConfigOverride& item) {
+  if (item.key.rfind(kTaskPrefix, 0) != 0) return std::nullopt;
+  env::ConfigOverride o = item;
+  o.key = item.key.substr(sizeof(kTaskPrefix) - 1);
+  return o;
+}
+
 std::string OverridesText(const std::vector<env::ConfigOverride>& overrides) {
   std::string out;
   for (const auto& o : overrides) out += (out.empty() ? "" : ",") + o.key + "=" + o.value;
@@ -68,10 +75,8 @@ RunConfig ParseRunConfig(const std::string& source, const std::string& text) {
       config.reward = item.value;
     } else if (item.key == "init_from") {
       config.init_from = item.value;
-    } else if (item.key.rfind(kTaskPrefix, 0) == 0) {
-      env::ConfigOverride o = item;
-      o.key = item.key.substr(sizeof(kTaskPrefix) - 1);
-      config.task_overrides.push_back(o);
+    } else if (auto task_item = TaskOverrideOf(item)) {
+      config.task_overrides.push_back(*task_item);
     } else {
       rl::SetConfigField(where, item.key, item.value, &config.trainer);
     }

@@ -16,6 +16,7 @@
 //   reward = "sparse"       sparse | dense (complex tasks only; primitives are always dense)
 //   task.<key> = <value>    task config overrides (TaskOptions::overrides), in order
 //   <trainer key> = <value> every TrainerConfig field (trainer_config.h Visit), all listed
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct RunConfig {
   std::string init_from;
 };
 
+// A "task.KEY = value" item as the task override "KEY = value" (source and line kept); nullopt
+// for any other key.
+std::optional<env::ConfigOverride> TaskOverrideOf(const env::ConfigOverride& item);
 // Task overrides as "key=value,key=value" (empty for none), in order.
 std::string OverridesText(const std::vector<env::ConfigOverride>& overrides);
 // The config.toml text (every field, trainer fields in Visit order, a comment header).
