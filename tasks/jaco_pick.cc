@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include "env/config.h"
+#include "tasks/jaco_action_priors.h"
 #include "tasks/jaco_completion.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_pick_logic.h"
@@ -49,7 +50,10 @@ PickRewardConfig PickRewardsOf(const JacoPickRewards& c) {
 }
 
 env::EnvSpec JacoPickSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-pick", kVersion, ResolvePick(options).max_episode_steps, true);
+  env::EnvSpec spec =
+      MakeJacoSpec("jaco-pick", kVersion, ResolvePick(options).max_episode_steps, true);
+  spec.action_priors = JacoPickActionPriors();
+  return spec;
 }
 
 env::EnvSpec JacoKeepPickSpec(const TaskOptions& options) {

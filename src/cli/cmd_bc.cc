@@ -168,6 +168,10 @@ void RunBc(const BcArgs& args) {
     log(line);
   };
   rl::ActorCritic ac = trainer.policy();
+  // why: the clone fits the network's mean to the demonstrator's whole action
+  if (ac.has_base())
+    throw InputError("network.base_controller: value '" + ac.base_controller() +
+                     "': bc clones a policy without a base controller");
   rl::BcResult fit = rl::BehaviourClone(bc, demos, &ac, on_epoch);
   const auto log_held_out = [&]() {
     char line[160];

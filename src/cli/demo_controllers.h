@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "cli/catch_teachers.h"
-#include "cli/stateless_pick.h"
 #include "common/error.h"
 #include "env/env.h"
 #include "rl/demonstrations.h"
@@ -16,6 +15,7 @@
 #include "tasks/jaco_scripted_hit.h"
 #include "tasks/jaco_scripted_pick.h"
 #include "tasks/jaco_scripted_toss.h"
+#include "tasks/jaco_stateless_pick.h"
 #include "tasks/task.h"
 
 namespace sb::cli {
@@ -79,7 +79,7 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
   SB_CHECK(sim != nullptr, task << " is not a simulated task");
   const physics::RobotModel& model = sim->simulation().robot();
   // a function of the observation: reset has nothing to do
-  if (name == "stateless-pick") return OnOwnKinematics<StatelessPick, false>(name, model);
+  if (name == "stateless-pick") return OnOwnKinematics<tasks::StatelessPick, false>(name, model);
   // a plan made at reset from the first observation (the throw's flight)
   if (name == "scripted-catch") return OnOwnKinematics<tasks::ScriptedCatch, true>(name, model);
   if (name == "scripted-toss") return OnOwnKinematics<tasks::ScriptedToss, true>(name, model);

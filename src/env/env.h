@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include "env/action_prior.h"
+
 namespace sb::env {
 
 // A named slice of the flat observation vector, e.g. {"joint", 0, 17}.
@@ -30,6 +32,8 @@ struct EnvSpec {
   double dt = 0.008;             // s per environment step
   // For complex tasks: the primitive skills the meta-policy chooses among (task names).
   std::vector<std::string> primitives;
+  // Base controllers a residual policy may name (env/action_prior.h); most tasks have none.
+  std::vector<NamedActionPrior> action_priors;
 
   const ObsGroup* FindGroup(const std::string& name) const {
     for (const auto& g : obs_groups)

@@ -43,6 +43,20 @@ ActorCritic::ActorCritic(const env::EnvSpec& spec, const std::vector<std::string
   vf_.InitNormc(Sigmas(config.hidden_layers, config.vf_hidden_normc, config.vf_out_normc),
                 init_rng);
   logstd_ = Eigen::VectorXd::Constant(spec.act_dim, config.init_logstd);
+  if (!config.base_controller.empty()) {
+    std::string offered;
+    for (const env::NamedActionPrior& p : spec.action_priors) {
+      if (p.name == config.base_controller) {
+        base_name_ = p.name;
+        base_ = p.make();
+      }
+      offered += (offered.empty() ? "" : ", ") + p.name;
+    }
+    if (base_ == nullptr)
+      throw InputError("network: field 'base_controller': value '" + config.base_controller +
+                       "': task '" + spec.task + "' offers " +
+                       (offered.empty() ? std::string("none") : offered));
+  }
 }
 
 Eigen::VectorXd ActorCritic::GetPolicyParams() const {
@@ -81,10 +95,21 @@ double ActorCritic::Act(const Eigen::Ref<const Eigen::VectorXd>& obs, bool deter
   if (ws->input.size() != input_dim()) ws->input.resize(input_dim());
   normalizer_.Normalize(obs, ws->input);
   const Eigen::MatrixXd& mean = pi_.Forward(ws->input, &ws->pi);
-  if (deterministic)
-    action = mean.col(0);
-  else
-    GaussianSample(mean.col(0), logstd_, rng, action);
+  if (base_ == nullptr) {
+    if (deterministic)
+      action = mean.col(0);
+    else
+      GaussianSample(mean.col(0), logstd_, rng, action);
+  } else {
+    ws->base.resize(act_dim());
+    ws->policy_action.resize(act_dim());
+    base_->Act(obs, ws->base);
+    if (deterministic)
+      ws->policy_action = mean.col(0);
+    else
+      GaussianSample(mean.col(0), logstd_, rng, ws->policy_action);
+    action = ws->base + ws->policy_action;
+  }
   return vf_.Forward(ws->input, &ws->vf)(0, 0);
 }
 

@@ -7,6 +7,12 @@
 //
 // Parameter layout: "policy parameters" = [pi MLP params; logstd] (TRPO's vector);
 // "all parameters" = [policy parameters; vf MLP params] (PPO's single Adam).
+//
+// A residual policy (network.base_controller names one of the task's EnvSpec::action_priors)
+// acts base(obs) + the Gaussian's sample (or mean): the learning sees only its own part, which
+// Act leaves in ActWorkspace::policy_action for the rollout to store; everything else that loads
+// the policy gets the full action from Act.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +34,8 @@ struct NetworkConfig {
   double pi_out_normc = 0.01;
   double vf_hidden_normc = 1.0;
   double vf_out_normc = 1.0;
+  // "" = none; else a base controller of the task (env/action_prior.h) the policy adds to
+  std::string base_controller;
 
   template <class V>
   void Visit(V& v) {
@@ -39,6 +47,7 @@ struct NetworkConfig {
     v("pi_out_normc", pi_out_normc);
     v("vf_hidden_normc", vf_hidden_normc);
     v("vf_out_normc", vf_out_normc);
+    v("base_controller", base_controller);
   }
 };
 
@@ -48,11 +57,14 @@ class ActorCritic {
   struct ActWorkspace {
     Eigen::VectorXd input;
     Mlp::Workspace pi, vf;
+    Eigen::VectorXd base;           // a residual policy's base action at the last Act
+    Eigen::VectorXd policy_action;  // and the Gaussian's own part of it
   };
 
   ActorCritic() = default;
   // groups: input observation groups in feeding order (see DefaultInputGroups). Draws the
-  // initial weights from init_rng: policy first, then value.
+  // initial weights from init_rng: policy first, then value. InputError if
+  // config.base_controller is not one of spec.action_priors.
   ActorCritic(const env::EnvSpec& spec, const std::vector<std::string>& groups,
               const NetworkConfig& config, Rng* init_rng);
 
@@ -60,6 +72,9 @@ class ActorCritic {
   int input_dim() const { return normalizer_.input_dim(); }
   int act_dim() const { return static_cast<int>(logstd_.size()); }
   const std::vector<std::string>& input_groups() const { return input_groups_; }
+  // "" unless a residual policy
+  const std::string& base_controller() const { return base_name_; }
+  bool has_base() const { return base_ != nullptr; }
 
   const ObsNormalizer& normalizer() const { return normalizer_; }
   ObsNormalizer& mutable_normalizer() { return normalizer_; }
@@ -80,7 +95,8 @@ class ActorCritic {
   std::vector<ParamSegment> Tensors() const;
 
   // One flat observation: writes the action (mean if deterministic, else a Gaussian sample
-  // from rng) and returns V(obs). Allocates nothing once ws has seen a call.
+  // from rng; plus the base action for a residual policy) and returns V(obs). Allocates nothing
+  // once ws has seen a call.
   double Act(const Eigen::Ref<const Eigen::VectorXd>& obs, bool deterministic, Rng* rng,
              ActWorkspace* ws, Eigen::Ref<Eigen::VectorXd> action) const;
   double Value(const Eigen::Ref<const Eigen::VectorXd>& obs, ActWorkspace* ws) const;
@@ -91,6 +107,8 @@ class ActorCritic {
   Mlp pi_;                  // input -> action mean
   Eigen::VectorXd logstd_;  // (act_dim)
   Mlp vf_;                  // input -> V
+  std::string base_name_;
+  std::shared_ptr<const env::ActionPrior> base_;  // shared by copies: it is const and stateless
 };
 
 }  // namespace sb::rl

@@ -37,7 +37,8 @@ void RolloutWorker::Collect(const ActorCritic& policy, int steps, Segment* out) 
   for (int t = 0; t < steps; ++t) {
     out->obs.col(t) = obs_;
     g.values[t] = policy.Act(obs_, /*deterministic=*/false, &rng_, &ws_, action_);
-    out->actions.col(t) = action_;
+    // the learning's action is the Gaussian's own (a residual policy's base is not learned)
+    out->actions.col(t) = policy.has_base() ? ws_.policy_action : action_;
     env::StepResult r = env_->Step(action_);
     episode_actions_.insert(episode_actions_.end(), action_.data(),
                             action_.data() + action_.size());

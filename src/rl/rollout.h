@@ -35,7 +35,7 @@ struct EpisodeRecord {
 // One worker's steps, in order.
 struct Segment {
   Eigen::MatrixXd obs;      // (obs_dim x T) the observation each action was taken in
-  Eigen::MatrixXd actions;  // (act_dim x T) as sampled (unclipped)
+  Eigen::MatrixXd actions;  // (act_dim x T) as sampled (unclipped; a residual policy's own part)
   GaeInput gae;             // rewards, V(obs), terminated/truncated, bootstrap values, last V
   std::vector<EpisodeRecord> episodes;  // episodes that ended inside this segment
   int physics_diverged = 0;             // steps with info.physics_diverged

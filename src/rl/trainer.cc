@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <thread>
@@ -220,6 +221,10 @@ int Trainer::Run(const RunOptions& options) {
     if (config_.save_every > 0 && iteration_ % config_.save_every == 0) save();
   }
   if (ran > 0 && !(config_.save_every > 0 && iteration_ % config_.save_every == 0)) save();
+  // a fresh run asked for no iterations still leaves its initial policy to evaluate
+  if (ran == 0 && !options.out_dir.empty() &&
+      AnyRank(comm(), writer && !std::filesystem::exists(options.out_dir + "/latest.sbck")))
+    save();
   return ran;
 }
 

@@ -161,6 +161,9 @@ void Trainer::InitPolicyFrom(const std::string& path) {
   };
   if (loaded.input_groups() != ac_.input_groups())
     fail("policy.input_groups", "not this run's input groups");
+  if (loaded.base_controller() != ac_.base_controller())
+    fail("config network.base_controller",
+         "'" + loaded.base_controller() + "', not this run's '" + ac_.base_controller() + "'");
   if (loaded.pi().layer_sizes() != ac_.pi().layer_sizes())
     fail("policy.pi.layer_sizes", "not this run's policy network");
   if (loaded.vf().layer_sizes() != ac_.vf().layer_sizes())

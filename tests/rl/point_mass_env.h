@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "common/rng.h"
 #include "env/env.h"
@@ -26,6 +27,7 @@ struct PointMassConfig {
   double ctrl_weight = 0.01;
   double success_bonus = 1.0;
   bool include_acc = true;  // add the "acc" group (excluded from the policy by default)
+  std::vector<env::NamedActionPrior> action_priors;  // base controllers it offers
 };
 
 class PointMassEnv final : public env::Env {
@@ -39,6 +41,7 @@ class PointMassEnv final : public env::Env {
     spec_.act_dim = 2;
     spec_.max_episode_steps = config.max_episode_steps;
     spec_.dt = 0.05;
+    spec_.action_priors = config.action_priors;
   }
 
   const env::EnvSpec& spec() const override { return spec_; }

@@ -5,8 +5,9 @@
 // instead of a point interpolated in time from the pose at reset. Why: behaviour cloning can only
 // reproduce what the observation determines; ScriptedPick's time-indexed plan is not learnable
 // from the 49-d observation (docs/learning_results.md, "Behaviour cloning from the scripted
-// pick"). Header-only, as cli/demo_controllers.h, so the tests can use it; a candidate for
-// tasks/ once the Jaco physics settles.
+// pick"). Also the base controller of a residual policy (network.base_controller =
+// "stateless-pick", tasks/jaco_action_priors.h), so Act is const and keeps no state: worker
+// threads share one instance.
 //
 // Phases (first that applies): lift (fingers closed and the hand at the grasp point, or the cube
 // off the ground); close (hand within at_grasp of the grasp point); insert (hand on the line from
@@ -20,7 +21,7 @@
 #include "common/error.h"
 #include "tasks/jaco_kinematics.h"
 
-namespace sb::cli {
+namespace sb::tasks {
 
 struct StatelessPickConfig {
   double grip = 0.5;        // finger control while closed (of [-1, 1])
@@ -47,13 +48,12 @@ class StatelessPick {
  public:
   enum Phase { kTravel, kInsert, kClose, kLift };
 
-  explicit StatelessPick(const tasks::JacoKinematics& kinematics,
-                         const StatelessPickConfig& config = {})
+  explicit StatelessPick(const JacoKinematics& kinematics, const StatelessPickConfig& config = {})
       : kin_(&kinematics), c_(config) {}
 
-  // The action for this 49-d observation; keeps no state between calls (phase() is only a
-  // report of the last call).
-  Eigen::VectorXd Act(const Eigen::VectorXd& obs) {
+  // The action for this 49-d observation; keeps no state between calls. phase: where the
+  // decision fell, if wanted.
+  Eigen::VectorXd Act(const Eigen::VectorXd& obs, Phase* phase = nullptr) const {
     using physics::Quat;
     using physics::Vec3;
     // ScriptedPick's gains and gears (tasks/jaco_scripted_pick.cc; kept equal on purpose)
@@ -83,20 +83,21 @@ class StatelessPick {
     const double lateral = (hand - pre - along * axis).norm();
     Vec3 target;
     Quat rot = R;
+    Phase at = kTravel;
     double finger = std::nan("");  // NaN: hold the pre-shape
     if (closed && ((hand - grasp).norm() < 3 * c_.at_grasp || cube.z() > c_.lifted_z)) {
-      phase_ = kLift;
+      at = kLift;
       target = carrot(grasp, grasp + Vec3(0, 0, c_.lift_height - cube.z()), c_.carrot_lift);
       finger = c_.grip;
     } else if ((hand - grasp).norm() < c_.at_grasp) {
-      phase_ = kClose;
+      at = kClose;
       target = grasp;
       finger = c_.grip;
     } else if (lateral < c_.corridor && along > -0.02 && rot_err < c_.rot_ok) {
-      phase_ = kInsert;
+      at = kInsert;
       target = carrot(pre + std::max(along, 0.0) * axis, grasp, c_.carrot_insert);
     } else {
-      phase_ = kTravel;
+      at = kTravel;
       const double dxy = Eigen::Vector2d(hand.x() - pre.x(), hand.y() - pre.y()).norm();
       const double rise = std::min(std::max(c_.safe_height - pre.z(), 0.0),
                                    c_.funnel * dxy + c_.funnel_rot * rot_err);
@@ -115,14 +116,13 @@ class StatelessPick {
     for (int i = 6; i < 9; ++i)
       a[i] = std::isnan(finger) ? std::clamp(1.0 * (c_.preshape - q[i]) - 0.04 * qd[i], -1.0, 1.0)
                                 : finger;
+    if (phase != nullptr) *phase = at;
     return a;
   }
-  Phase phase() const { return phase_; }
 
  private:
-  const tasks::JacoKinematics* kin_;
+  const JacoKinematics* kin_;
   StatelessPickConfig c_;
-  Phase phase_ = kTravel;
 };
 
-}  // namespace sb::cli
+}  // namespace sb::tasks
