@@ -148,6 +148,12 @@ LIBRARY=(
   # 61 succeed and 37 end on a curb contact, 26 of them on the front face
   # (scripts/walker/jump_failures.py). A batch twice as large (W = 8) for a less noisy step:
   "v3-walker-jump-w8 walker-jump trpo 30000000 - - skill num_workers=8 runs/v3-walker-jump/latest.sbck"
+  # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
+  # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
+  # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks
+  # (0.18 at sigma = e^-3, 0.74 at e^-3.5, 0.95 at e^-4.5), so the run starts at e^-3.5 and TRPO
+  # must make the sampled policy robust (docs/learning_results.md, session 12)
+  "v2-jaco-pick-residual jaco-pick trpo 5000000 - - skill network.base_controller=stateless-pick,network.init_logstd=-3.5 -"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
   "v2-jaco-toss-rc15 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=15,task.demo_start_max_steps=45 runs/v2-jaco-toss-rc30/latest.sbck"
