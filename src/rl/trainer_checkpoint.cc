@@ -138,7 +138,13 @@ ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spe
   ExpectSpec(in, spec, any_task_version);
   const TrainerConfig stored = ReadCheckpointConfig(path);
   Rng unused(0);
-  ActorCritic ac(spec, in.GetStrings("policy.input_groups"), stored.network, &unused);
+  ActorCritic ac = [&] {
+    try {
+      return ActorCritic(spec, in.GetStrings("policy.input_groups"), stored.network, &unused);
+    } catch (const InputError& e) {  // e.g. a base controller the task no longer offers
+      throw InputError(path + ": config " + e.what());
+    }
+  }();
   in.ExpectInts("policy.pi.layer_sizes", ToI64(ac.pi().layer_sizes()));
   in.ExpectStrings("policy.pi.activations", ActivationNames(ac.pi()));
   in.ExpectInts("policy.vf.layer_sizes", ToI64(ac.vf().layer_sizes()));

@@ -124,8 +124,9 @@ TEST_CASE("residual policy: checkpoints carry the base; a warm start must match 
   t.policy().Act(obs, true, nullptr, &ws_b, b);
   CHECK(a == b);
   // a task that does not offer it refuses the checkpoint by name
-  CHECK_THROWS_WITH_AS(Trainer::LoadPolicy(path, PointMassEnv().spec()),
-                       doctest::Contains("base_controller"), InputError);
+  CHECK_THROWS_WITH_AS(
+      Trainer::LoadPolicy(path, PointMassEnv().spec()),
+      doctest::Contains((path + ": config network: field 'base_controller'").c_str()), InputError);
   // a plain run cannot warm-start from a residual one (nor the reverse)
   TrainerConfig plain = c;
   plain.network = NetworkConfig{};
