@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <sstream>
+#include <type_traits>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -22,8 +23,12 @@ std::string FormatHrlRunConfig(const HrlRunConfig& config) {
       << "task = \"" << config.task << "\"\n"
       << "skills = \"" << ToStoredPath(config.skills_dir) << "\"\n";
   for (const auto& [key, value] : hrl::HrlConfigToStrings(config.hrl)) {
-    const bool text = key == "method" || key == "transition_exclude_groups" ||
-                      key == "transition.network.activation";
+    bool text = false;  // text fields are quoted, whatever they hold (even nothing)
+    hrl::HrlConfig probe;
+    auto visitor = [&](const std::string& name, auto& field) {
+      if (name == key) text = std::is_same_v<std::decay_t<decltype(field)>, std::string>;
+    };
+    probe.Visit(visitor);
     out << key << " = " << (text ? "\"" + value + "\"" : value) << "\n";
   }
   return out.str();

@@ -10,6 +10,9 @@ void HrlConfig::Validate() const {
   Method();
   rl::RequireRunFields(*this);
   rl::RequireAtLeast("max_env_steps", max_env_steps, 0);
+  if (!transition.network.base_controller.empty())
+    rl::FailConfigField("transition.network.base_controller", transition.network.base_controller,
+                        "transition policies take no base controller (primitives only)");
   rl::RequireAtLeast("buffer_capacity", buffer_capacity, 1);
   rl::RequireAtLeast("max_decisions", max_decisions, 1);
   rl::RequireAtLeast("ppo.max_steps", ppo.max_steps, 0);
