@@ -154,6 +154,9 @@ LIBRARY=(
   # (0.18 at sigma = e^-3, 0.74 at e^-3.5, 0.95 at e^-4.5), so the run starts at e^-3.5 and TRPO
   # must make the sampled policy robust (docs/learning_results.md, session 12)
   "v2-jaco-pick-residual jaco-pick trpo 5000000 - - skill network.base_controller=stateless-pick,network.init_logstd=-3.5 -"
+  # it passed at 2 M (0.92 of the 100 episodes of seed 100), but 500 episodes of seed 200 give
+  # 0.854 and its training success stood at 0.81-0.89: more steps, checked and installed again
+  "v2-jaco-pick-residual2 jaco-pick trpo 5000000 - - reskill network.base_controller=stateless-pick,network.init_logstd=-3.5 runs/v2-jaco-pick-residual/latest.sbck"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
   "v2-jaco-toss-rc15 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=15,task.demo_start_max_steps=45 runs/v2-jaco-toss-rc30/latest.sbck"
