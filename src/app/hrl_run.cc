@@ -25,8 +25,9 @@ std::string FormatHrlRunConfig(const HrlRunConfig& config) {
   for (const auto& [key, value] : hrl::HrlConfigToStrings(config.hrl)) {
     bool text = false;  // text fields are quoted, whatever they hold (even nothing)
     hrl::HrlConfig probe;
+    const std::string& wanted = key;  // why: C++17 lambdas cannot capture structured bindings
     auto visitor = [&](const std::string& name, auto& field) {
-      if (name == key) text = std::is_same_v<std::decay_t<decltype(field)>, std::string>;
+      if (name == wanted) text = std::is_same_v<std::decay_t<decltype(field)>, std::string>;
     };
     probe.Visit(visitor);
     out << key << " = " << (text ? "\"" + value + "\"" : value) << "\n";
