@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <sstream>
-#include <type_traits>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -10,6 +9,7 @@
 #include "env/config_parse.h"
 #include "hrl/initiation_set.h"
 #include "hrl/skill_library.h"
+#include "rl/config_text.h"
 #include "tasks/registry.h"
 
 namespace sb::app {
@@ -23,13 +23,7 @@ std::string FormatHrlRunConfig(const HrlRunConfig& config) {
       << "task = \"" << config.task << "\"\n"
       << "skills = \"" << ToStoredPath(config.skills_dir) << "\"\n";
   for (const auto& [key, value] : hrl::HrlConfigToStrings(config.hrl)) {
-    bool text = false;  // text fields are quoted, whatever they hold (even nothing)
-    hrl::HrlConfig probe;
-    const std::string& wanted = key;  // why: C++17 lambdas cannot capture structured bindings
-    auto visitor = [&](const std::string& name, auto& field) {
-      if (name == wanted) text = std::is_same_v<std::decay_t<decltype(field)>, std::string>;
-    };
-    probe.Visit(visitor);
+    const bool text = rl::IsTextField<hrl::HrlConfig>(key);
     out << key << " = " << (text ? "\"" + value + "\"" : value) << "\n";
   }
   return out.str();

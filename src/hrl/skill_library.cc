@@ -7,6 +7,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/paths.h"
+#include "rl/config_text.h"
 #include "rl/trainer.h"
 
 namespace sb::hrl {
@@ -18,17 +19,6 @@ namespace fs = std::filesystem;
 constexpr char kTaskPrefix[] = "task.";
 
 std::string Quote(const std::string& s) { return "\"" + s + "\""; }
-
-// Trainer fields that hold text (quoted in the file).
-bool IsTextField(const std::string& key) {
-  bool text = false;
-  rl::TrainerConfig probe;
-  auto visitor = [&](const std::string& name, auto& field) {
-    if (name == key) text = std::is_same_v<std::decay_t<decltype(field)>, std::string>;
-  };
-  probe.Visit(visitor);
-  return text;
-}
 
 }  // namespace
 
@@ -55,7 +45,7 @@ std::string FormatRunConfig(const RunConfig& config) {
     out << kTaskPrefix << o.key << " = " << Quote(o.value) << "\n";
   if (!config.init_from.empty()) out << "init_from = " << Quote(config.init_from) << "\n";
   for (const auto& [key, value] : rl::ConfigToStrings(config.trainer))
-    out << key << " = " << (IsTextField(key) ? Quote(value) : value) << "\n";
+    out << key << " = " << (rl::IsTextField<rl::TrainerConfig>(key) ? Quote(value) : value) << "\n";
   return out.str();
 }
 

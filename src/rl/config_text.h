@@ -56,6 +56,18 @@ std::vector<std::pair<std::string, std::string>> ConfigFieldsToText(const Config
   return out;
 }
 
+// Whether field `name` of Config holds text (config files quote it, even when empty).
+template <class Config>
+bool IsTextField(const std::string& name) {
+  bool text = false;
+  Config probe;
+  auto visitor = [&](const std::string& field_name, auto& field) {
+    if (field_name == name) text = std::is_same_v<std::decay_t<decltype(field)>, std::string>;
+  };
+  probe.Visit(visitor);
+  return text;
+}
+
 // Sets field `name` of `config` from text; InputError "<source>: field '<name>': ..." for an
 // unknown name or a text that is not a value of the field's type.
 template <class Config>
