@@ -157,6 +157,11 @@ LIBRARY=(
   # it passed at 2 M (0.92 of the 100 episodes of seed 100), but 500 episodes of seed 200 give
   # 0.854 and its training success stood at 0.81-0.89: more steps, checked and installed again
   "v2-jaco-pick-residual2 jaco-pick trpo 5000000 - - reskill network.base_controller=stateless-pick,network.init_logstd=-3.5 runs/v2-jaco-pick-residual/latest.sbck"
+  # jaco-toss as a residual policy on the observation-only toss (tasks/jaco_stateless_toss.h:
+  # 34 of 100 bc episodes as a controller; as the base of an untrained residual, 100 episodes of
+  # seed 100: 0.16 with the mean action, 0.13 / 0.23 / 0.15 sampled at sigma = e^-3.5 / e^-4 /
+  # e^-4.5: the apex window of +-0.1 m makes it fragile), so TRPO must make it robust first
+  "v2-jaco-toss-residual jaco-toss trpo 8000000 - - skill network.base_controller=stateless-toss,network.init_logstd=-4 -"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
   "v2-jaco-toss-rc15 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=15,task.demo_start_max_steps=45 runs/v2-jaco-toss-rc30/latest.sbck"

@@ -1,6 +1,7 @@
 #pragma once
 // The base controllers that Jaco tasks offer residual policies (env/action_prior.h), by name:
-//   stateless-pick (jaco-pick): tasks::StatelessPick, the observation-only scripted pick.
+//   stateless-pick (jaco-pick): tasks::StatelessPick, the observation-only scripted pick;
+//   stateless-toss (jaco-toss): tasks::StatelessToss, the observation-only scripted toss.
 #include <vector>
 
 #include "env/action_prior.h"
@@ -8,5 +9,6 @@
 namespace sb::tasks {
 
 std::vector<env::NamedActionPrior> JacoPickActionPriors();
+std::vector<env::NamedActionPrior> JacoTossActionPriors();
 
 }  // namespace sb::tasks

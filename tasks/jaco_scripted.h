@@ -31,6 +31,16 @@ inline physics::Vec3 Lerp(const physics::Vec3& a, const physics::Vec3& b, double
   return physics::Vec3(a + std::clamp(s, 0.0, 1.0) * (b - a));
 }
 
+// The scripted pick's hand rotation: yaw about the vertical, the fingers pitched from down (0)
+// through horizontal (pi/2) to up (pi), closing across the object (toss, stateless toss).
+inline physics::Quat HandAt(double yaw, double pitch) {
+  using physics::Quat;
+  using physics::Vec3;
+  return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) *
+         Quat(Eigen::AngleAxisd(-pitch, Vec3::UnitY())) *
+         Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
+}
+
 // Config: the controller's tuning. kObsDim: the observation it reads (49 with the object's
 // rotation, 39 without; tasks.md 6).
 template <class Config, int kObsDim>

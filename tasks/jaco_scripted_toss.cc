@@ -48,18 +48,6 @@ bool ThrowStartJoints(const JacoKinematics& kin, const ThrowMotion& m, double re
   return best < 1e9;
 }
 
-namespace {
-
-// The scripted pick's hand rotation: yaw about the vertical, the fingers pitched from down (0)
-// through horizontal (pi/2) to up (pi), closing across the ball.
-Quat HandAt(double yaw, double pitch) {
-  return Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) *
-         Quat(Eigen::AngleAxisd(-pitch, Vec3::UnitY())) *
-         Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
-}
-
-}  // namespace
-
 ScriptedToss::ScriptedToss(const JacoKinematics& kinematics, const ScriptedTossConfig& config)
     : ScriptedJacoController("ScriptedToss", kinematics, config) {}
 

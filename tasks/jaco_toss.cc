@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "env/config.h"
+#include "tasks/jaco_action_priors.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_hit.h"
 #include "tasks/jaco_scripted_toss.h"
@@ -33,8 +34,10 @@ Config Resolve(const TaskOptions& options, const std::string& task) {
 }
 
 env::EnvSpec JacoTossSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-toss", kVersion, ConfigFrom<JacoTossConfig>(options).max_episode_steps,
-                      false);
+  env::EnvSpec spec = MakeJacoSpec("jaco-toss", kVersion,
+                                   ConfigFrom<JacoTossConfig>(options).max_episode_steps, false);
+  spec.action_priors = JacoTossActionPriors();
+  return spec;
 }
 
 env::EnvSpec JacoHitSpec(const TaskOptions& options) {
