@@ -162,6 +162,9 @@ LIBRARY=(
   # seed 100: 0.16 with the mean action, 0.13 / 0.23 / 0.15 sampled at sigma = e^-3.5 / e^-4 /
   # e^-4.5: the apex window of +-0.1 m makes it fragile), so TRPO must make it robust first
   "v2-jaco-toss-residual jaco-toss trpo 8000000 - - skill network.base_controller=stateless-toss,network.init_logstd=-4 -"
+  # it climbed to checks of 0.80-0.83 by 6.5-8 M steps (training success 0.72-0.80), still
+  # rising at the budget's end: 8 M more from its checkpoint
+  "v2-jaco-toss-residual2 jaco-toss trpo 8000000 - - skill network.base_controller=stateless-toss,network.init_logstd=-4 runs/v2-jaco-toss-residual/latest.sbck"
   "v2-jaco-toss-rc50 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=50,task.demo_start_max_steps=70 -"
   "v2-jaco-toss-rc30 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=30,task.demo_start_max_steps=60 runs/v2-jaco-toss-rc50/latest.sbck"
   "v2-jaco-toss-rc15 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=15,task.demo_start_max_steps=45 runs/v2-jaco-toss-rc30/latest.sbck"
