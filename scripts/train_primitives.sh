@@ -171,6 +171,11 @@ LIBRARY=(
   "v2-jaco-toss-rc0 jaco-toss trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=30 runs/v2-jaco-toss-rc15/latest.sbck"
   "v2-jaco-toss-half jaco-toss trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-toss-rc0/latest.sbck"
   "v2-jaco-toss jaco-toss trpo 20000000 - - skill - runs/v2-jaco-toss-half/latest.sbck"
+  # jaco-hit as a residual policy on the observation-only hit (tasks/jaco_stateless_hit.h: 29
+  # of 100 bc episodes as a controller; as the base of an untrained residual, 100 episodes of
+  # seed 100: 0.36 with the mean action, 0.28 / 0.33 / 0.37 sampled at sigma = e^-3 / e^-3.5 /
+  # e^-4)
+  "v2-jaco-hit-residual jaco-hit trpo 12000000 - - skill network.base_controller=stateless-hit,network.init_logstd=-3.5 -"
   "v2-jaco-hit-rc40 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=40,task.demo_start_max_steps=60 -"
   "v2-jaco-hit-rc25 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=25,task.demo_start_max_steps=50 runs/v2-jaco-hit-rc40/latest.sbck"
   "v2-jaco-hit-rc10 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=10,task.demo_start_max_steps=35 runs/v2-jaco-hit-rc25/latest.sbck"

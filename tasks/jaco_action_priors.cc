@@ -4,6 +4,7 @@
 
 #include "physics/urdf_loader.h"
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_stateless_hit.h"
 #include "tasks/jaco_stateless_pick.h"
 #include "tasks/jaco_stateless_toss.h"
 #include "tasks/jaco_world.h"
@@ -46,6 +47,10 @@ std::vector<env::NamedActionPrior> JacoPickActionPriors() {
 
 std::vector<env::NamedActionPrior> JacoTossActionPriors() {
   return {Prior<StatelessToss>("stateless-toss")};
+}
+
+std::vector<env::NamedActionPrior> JacoHitActionPriors() {
+  return {Prior<StatelessHit>("stateless-hit")};
 }
 
 }  // namespace sb::tasks

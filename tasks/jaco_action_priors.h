@@ -1,7 +1,8 @@
 #pragma once
 // The base controllers that Jaco tasks offer residual policies (env/action_prior.h), by name:
 //   stateless-pick (jaco-pick): tasks::StatelessPick, the observation-only scripted pick;
-//   stateless-toss (jaco-toss): tasks::StatelessToss, the observation-only scripted toss.
+//   stateless-toss (jaco-toss): tasks::StatelessToss, the observation-only scripted toss;
+//   stateless-hit (jaco-hit): tasks::StatelessHit, the observation-only scripted hit.
 #include <vector>
 
 #include "env/action_prior.h"
@@ -10,5 +11,6 @@ namespace sb::tasks {
 
 std::vector<env::NamedActionPrior> JacoPickActionPriors();
 std::vector<env::NamedActionPrior> JacoTossActionPriors();
+std::vector<env::NamedActionPrior> JacoHitActionPriors();
 
 }  // namespace sb::tasks

@@ -17,24 +17,6 @@ namespace {
 
 constexpr double kPalmToBall = 0.07;  // m, hand point to the centre of a ball held palm up
 
-// The hand rotation whose palm faces `normal` (the hand's +z, palm to wrist, is -normal), with
-// its closing axis x horizontal, then turned by `roll` about the normal.
-Quat PalmFacing(const Vec3& normal, double roll = 0.0) {
-  const Vec3 z = -normal.normalized();
-  Vec3 x = Vec3::UnitZ().cross(z);
-  x = x.norm() > 1e-6 ? x.normalized() : Vec3::UnitX();
-  Eigen::Matrix3d axes;
-  axes << x, z.cross(x), z;
-  return Quat(axes) * Quat(Eigen::AngleAxisd(roll, Vec3::UnitZ()));
-}
-
-// Launch speed from p at `elevation` toward `aim` (gravity only); NaN if it cannot get there.
-double LaunchSpeed(const Vec3& p, const Vec3& aim, double elevation) {
-  const double h = (aim - p).head<2>().norm(), dz = aim.z() - p.z();
-  const double c = std::cos(elevation), den = 2 * c * c * (h * std::tan(elevation) - dz);
-  return den > 0 ? std::sqrt(kScriptedGravity * h * h / den) : std::nan("");
-}
-
 // The arm joints a share s of the way from a to b (each the short way round), eased in and out
 // so that a held ball stays in the palm.
 Eigen::VectorXd JointPath(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) {
@@ -45,6 +27,21 @@ Eigen::VectorXd JointPath(const Eigen::VectorXd& a, const Eigen::VectorXd& b, do
 }
 
 }  // namespace
+
+Quat PalmFacing(const Vec3& normal, double roll) {
+  const Vec3 z = -normal.normalized();
+  Vec3 x = Vec3::UnitZ().cross(z);
+  x = x.norm() > 1e-6 ? x.normalized() : Vec3::UnitX();
+  Eigen::Matrix3d axes;
+  axes << x, z.cross(x), z;
+  return Quat(axes) * Quat(Eigen::AngleAxisd(roll, Vec3::UnitZ()));
+}
+
+double LaunchSpeed(const Vec3& p, const Vec3& aim, double elevation) {
+  const double h = (aim - p).head<2>().norm(), dz = aim.z() - p.z();
+  const double c = std::cos(elevation), den = 2 * c * c * (h * std::tan(elevation) - dz);
+  return den > 0 ? std::sqrt(kScriptedGravity * h * h / den) : std::nan("");
+}
 
 ScriptedHit::ScriptedHit(const JacoKinematics& kinematics, const ScriptedHitConfig& config)
     : ScriptedJacoController("ScriptedHit", kinematics, config) {}
@@ -68,11 +65,15 @@ void ScriptedHit::Reset(const Eigen::VectorXd& obs) {
   kin_->SolveHandPose(catch_, R_catch_, q_start_, &q_catch_, 200);
 }
 
-bool ScriptedHit::WillReach(const Vec3& ball, const Vec3& v) const {
-  const Vec3 aim(config_.aim_x, config_.aim_y, config_.aim_z);
+bool WillReachAim(const Vec3& ball, const Vec3& v, const Vec3& aim, double margin) {
   if (v.y() < 1.0) return false;
   const double t = (aim.y() - ball.y()) / v.y();
-  return ball.z() + v.z() * t - 0.5 * kScriptedGravity * t * t >= aim.z() - config_.release_margin;
+  return ball.z() + v.z() * t - 0.5 * kScriptedGravity * t * t >= aim.z() - margin;
+}
+
+bool ScriptedHit::WillReach(const Vec3& ball, const Vec3& v) const {
+  return WillReachAim(ball, v, Vec3(config_.aim_x, config_.aim_y, config_.aim_z),
+                      config_.release_margin);
 }
 
 void ScriptedHit::PlanThrow(const Vec3& offset, const Eigen::VectorXd& seed) {

@@ -17,6 +17,16 @@
 
 namespace sb::tasks {
 
+// The hand rotation whose palm faces `normal` (the hand's +z, palm to wrist, is -normal), with
+// its closing axis x horizontal, then turned by `roll` about the normal.
+physics::Quat PalmFacing(const physics::Vec3& normal, double roll = 0.0);
+// Launch speed from p at `elevation` toward `aim` (gravity only); NaN if it cannot get there.
+double LaunchSpeed(const physics::Vec3& p, const physics::Vec3& aim, double elevation);
+// Whether a ball's free flight from (ball, v) reaches the plane y = aim.y no lower than
+// `margin` below the aim (and moves toward it at 1 m/s or more).
+bool WillReachAim(const physics::Vec3& ball, const physics::Vec3& v, const physics::Vec3& aim,
+                  double margin);
+
 struct ScriptedHitConfig {
   double catch_height = 1.0;     // m, ball centre where it meets the palm
   double palm_offset = 0.08;     // m, hand point below the ball centre at the meeting
@@ -51,6 +61,9 @@ class ScriptedHit : ScriptedJacoController<ScriptedHitConfig, 39> {
   Eigen::VectorXd Act(const Eigen::VectorXd& obs);
   Phase phase() const { return clock_.phase(); }
   double launch_speed() const { return launch_speed_; }
+  // The throw planned at Reset (or at the hold), and the joints at its start.
+  const ThrowMotion& throw_motion() const { return throw_; }
+  const Eigen::VectorXd& start_joints() const { return q_start_; }
 
  private:
   PhaseClock<Phase> clock_{kCatch};

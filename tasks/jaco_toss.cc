@@ -41,8 +41,10 @@ env::EnvSpec JacoTossSpec(const TaskOptions& options) {
 }
 
 env::EnvSpec JacoHitSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-hit", kVersion, ConfigFrom<JacoHitConfig>(options).max_episode_steps,
-                      false);
+  env::EnvSpec spec = MakeJacoSpec("jaco-hit", kVersion,
+                                   ConfigFrom<JacoHitConfig>(options).max_episode_steps, false);
+  spec.action_priors = JacoHitActionPriors();
+  return spec;
 }
 
 class JacoToss final : public JacoDemoTask<JacoTossConfig> {

@@ -1,6 +1,6 @@
-// The Jaco tasks' base controllers (tasks/jaco_action_priors.h), jaco-pick's "stateless-pick" and
-// jaco-toss's "stateless-toss": a residual policy whose network adds nothing plays the
-// controller's episodes, action for action.
+// The Jaco tasks' base controllers (tasks/jaco_action_priors.h), jaco-pick's "stateless-pick",
+// jaco-toss's "stateless-toss" and jaco-hit's "stateless-hit": a residual policy whose network
+// adds nothing plays the controller's episodes, action for action.
 #include <string>
 
 #include <doctest/doctest.h>
@@ -8,6 +8,7 @@
 #include "physics/urdf_loader.h"
 #include "rl/actor_critic.h"
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_stateless_hit.h"
 #include "tasks/jaco_stateless_pick.h"
 #include "tasks/jaco_stateless_toss.h"
 #include "tasks/jaco_world.h"
@@ -56,6 +57,13 @@ TEST_CASE("residual toss: with a silent network the policy is the stateless toss
   const tasks::JacoKinematics kin(model);
   // the toss lasts past its throw (about 70 steps) unless it fails before
   CHECK(SilentResidualEpisode("jaco-toss", "stateless-toss", 3, tasks::StatelessToss(kin)) > 20);
+}
+
+TEST_CASE("residual hit: with a silent network the policy is the stateless hit") {
+  const physics::RobotModel model = physics::LoadUrdfFile(tasks::JacoUrdfPath());
+  const tasks::JacoKinematics kin(model);
+  // the catch alone takes about 45 steps
+  CHECK(SilentResidualEpisode("jaco-hit", "stateless-hit", 3, tasks::StatelessHit(kin)) > 40);
 }
 
 }  // namespace
