@@ -46,4 +46,17 @@ inline double FingerHoldControl(double target, double q, double qd) {
   return std::clamp(1.0 * (target - q) - 0.04 * qd, -1.0, 1.0);
 }
 
+// The nine controls of a joint-PD controller: the arm's ArmPdRateControls toward (q_des,
+// qd_des), and each finger at `finger`, or held open at 0 rad when it is NaN.
+inline Eigen::VectorXd JacoPdControls(const JacoKinematics& kin, const Eigen::VectorXd& q,
+                                      const Eigen::VectorXd& qd, const Eigen::VectorXd& q_des,
+                                      const Eigen::VectorXd& qd_des, double gain_scale,
+                                      double finger) {
+  Eigen::VectorXd a(9);
+  ArmPdRateControls(kin, q, qd, q_des, qd_des, gain_scale, &a);
+  for (int i = 6; i < 9; ++i)
+    a[i] = std::isnan(finger) ? FingerHoldControl(0.0, q[i], qd[i]) : finger;
+  return a;
+}
+
 }  // namespace sb::tasks

@@ -41,6 +41,51 @@ inline physics::Quat HandAt(double yaw, double pitch) {
          Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
 }
 
+// The distance (rad, Euclidean over the six arm joints, each the short way round) of a from b.
+inline double ArmDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  double d2 = 0.0;
+  for (int i = 0; i < 6; ++i) d2 += std::pow(std::remainder(a[i] - b[i], 2 * M_PI), 2);
+  return std::sqrt(d2);
+}
+
+// q (9 x 1) moved toward `goal` over the six arm joints (each the short way round) by at most
+// `step` rad in norm: a joint-space target ahead of the arm.
+inline Eigen::VectorXd JointCarrot(const Eigen::VectorXd& q, const Eigen::VectorXd& goal,
+                                   double step) {
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(q.size());
+  for (int i = 0; i < 6; ++i) d[i] = std::remainder(goal[i] - q[i], 2 * M_PI);
+  const double n = d.norm();
+  if (n > step) d *= step / n;
+  return q + d;
+}
+
+// The hand point's velocity (m/s) at joints q and rates qd, by a finite difference.
+inline physics::Vec3 HandVelocity(const JacoKinematics& kin, const Eigen::VectorXd& q,
+                                  const Eigen::VectorXd& qd) {
+  Eigen::VectorXd q_ahead = q;
+  for (int i = 0; i < 6; ++i) q_ahead[i] += qd[i] * 1e-3;
+  return physics::Vec3((kin.HandPoint(q_ahead) - kin.HandPoint(q)) / 1e-3);
+}
+
+// v slowed by `brake` m/s^2 over one env step (to rest, not beyond).
+inline physics::Vec3 Braked(const physics::Vec3& v, double brake) {
+  const double speed = v.norm();
+  return speed > 1e-6 ? physics::Vec3(v * std::max(0.0, 1.0 - brake * kScriptedDt / speed))
+                      : physics::Vec3::Zero();
+}
+
+// Joint targets (9 x 1) for the hand point at p_now and their rates toward p_next one env step
+// later, rotation R, the IK seeded with q: a moving target for ArmPdRateControls.
+inline void MovingJointTargets(const JacoKinematics& kin, const physics::Vec3& p_now,
+                               const physics::Vec3& p_next, const physics::Quat& R,
+                               const Eigen::VectorXd& q, Eigen::VectorXd* q_des,
+                               Eigen::VectorXd* qd_des) {
+  Eigen::VectorXd q_next;
+  kin.SolveHandPose(p_now, R, q, q_des, 30);
+  kin.SolveHandPose(p_next, R, *q_des, &q_next, 30);
+  *qd_des = (q_next - *q_des) / kScriptedDt;
+}
+
 // Config: the controller's tuning. kObsDim: the observation it reads (49 with the object's
 // rotation, 39 without; tasks.md 6).
 template <class Config, int kObsDim>

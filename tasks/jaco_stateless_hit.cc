@@ -13,26 +13,6 @@ namespace sb::tasks {
 using physics::Quat;
 using physics::Vec3;
 
-namespace {
-
-// q moved toward `goal` over the six arm joints (each the short way round) by at most `step`
-// rad in norm.
-Eigen::VectorXd JointCarrot(const Eigen::VectorXd& q, const Eigen::VectorXd& goal, double step) {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(q.size());
-  for (int i = 0; i < 6; ++i) d[i] = std::remainder(goal[i] - q[i], 2 * M_PI);
-  const double n = d.norm();
-  if (n > step) d *= step / n;
-  return q + d;
-}
-
-double ArmDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  double d2 = 0.0;
-  for (int i = 0; i < 6; ++i) d2 += std::pow(std::remainder(a[i] - b[i], 2 * M_PI), 2);
-  return std::sqrt(d2);
-}
-
-}  // namespace
-
 StatelessHit::StatelessHit(const JacoKinematics& kinematics, const StatelessHitConfig& config)
     : kin_(&kinematics), c_(config) {
   // ScriptedHit's plan for a nominal episode: the arm at qpos0, the ball falling over the
@@ -72,17 +52,9 @@ Eigen::VectorXd StatelessHit::Act(const Eigen::VectorXd& obs, Phase* phase) cons
   double finger = std::nan("");  // NaN: hold the fingers open
   if (ball_v.y() > 1.0 && (to_ball > 0.12 || WillReachAim(ball, ball_v, aim, c_.release_margin))) {
     at = kFlight;  // brake along the hand's own motion, fingers open
-    Eigen::VectorXd q_ahead = q;
-    for (int i = 0; i < 6; ++i) q_ahead[i] += qd[i] * 1e-3;
-    const Vec3 v_hand = (kin_->HandPoint(q_ahead) - hand) / 1e-3;
-    const double v = v_hand.norm();
-    const Vec3 v_cmd =
-        v > 1e-6 ? Vec3(v_hand * std::max(0.0, 1.0 - c_.brake * kScriptedDt / v)) : Vec3::Zero();
-    const Quat R = kin_->HandRotation(q);
-    Eigen::VectorXd q_next;
-    kin_->SolveHandPose(hand + v_cmd * kScriptedDt, R, q, &q_des, 30);
-    kin_->SolveHandPose(hand + 2 * v_cmd * kScriptedDt, R, q_des, &q_next, 30);
-    qd_des = (q_next - q_des) / kScriptedDt;
+    const Vec3 v_cmd = Braked(HandVelocity(*kin_, q, qd), c_.brake);
+    MovingJointTargets(*kin_, hand + v_cmd * kScriptedDt, hand + 2 * v_cmd * kScriptedDt,
+                       kin_->HandRotation(q), q, &q_des, &qd_des);
     finger = -1.0;
   } else if (on_palm && (ArmDistance(q, start_q_) < c_.start_tol || along > c_.moving_speed)) {
     at = kThrow;
@@ -101,10 +73,8 @@ Eigen::VectorXd StatelessHit::Act(const Eigen::VectorXd& obs, Phase* phase) cons
     const Vec3 v_cmd = dir * speed - c_.line_gain * across +
                        Vec3::UnitX() * (c_.side_gain * (vx_aim - ball_v.x()));
     const Vec3 target = start + dir * (s_now + c_.throw_lead) + v_cmd * kScriptedDt;
-    Eigen::VectorXd q_next;
-    kin_->SolveHandPose(target, throw_.rotation(), q, &q_des, 30);
-    kin_->SolveHandPose(target + v_cmd * kScriptedDt, throw_.rotation(), q_des, &q_next, 30);
-    qd_des = (q_next - q_des) / kScriptedDt;
+    MovingJointTargets(*kin_, target, target + v_cmd * kScriptedDt, throw_.rotation(), q, &q_des,
+                       &qd_des);
     finger = c_.throw_grip;
   } else if (on_palm && closed) {
     at = kWindup;
@@ -123,12 +93,8 @@ Eigen::VectorXd StatelessHit::Act(const Eigen::VectorXd& obs, Phase* phase) cons
     kin_->SolveHandPose(meet, PalmFacing(Vec3::UnitZ()), catch_q_, &q_catch, 50);
     q_des = JointCarrot(q, q_catch, c_.catch_joint_step);
   }
-  Eigen::VectorXd a(9);
-  ArmPdRateControls(*kin_, q, qd, q_des, qd_des, c_.gain_scale, &a);
-  for (int i = 6; i < 9; ++i)
-    a[i] = std::isnan(finger) ? FingerHoldControl(0.0, q[i], qd[i]) : finger;
   if (phase != nullptr) *phase = at;
-  return a;
+  return JacoPdControls(*kin_, q, qd, q_des, qd_des, c_.gain_scale, finger);
 }
 
 }  // namespace sb::tasks

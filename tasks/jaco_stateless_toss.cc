@@ -30,13 +30,6 @@ Quat TurnToward(const Quat& R, const Quat& goal, double step) {
 // release (seed 1), the IK seed of the throw's start.
 constexpr double kThrowSeed[6] = {0.171, -0.312, 0.386, 0.180, 0.365, -0.958};
 
-// The distance (rad, Euclidean over the six arm joints) between two joint vectors.
-double ArmDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  double d2 = 0.0;
-  for (int i = 0; i < 6; ++i) d2 += std::pow(std::remainder(a[i] - b[i], 2 * M_PI), 2);
-  return std::sqrt(d2);
-}
-
 }  // namespace
 
 StatelessToss::StatelessToss(const JacoKinematics& kinematics, const StatelessTossConfig& config)
@@ -87,21 +80,13 @@ Eigen::VectorXd StatelessToss::Act(const Eigen::VectorXd& obs, Phase* phase) con
     at = kFlight;  // let go, brake, and back out of the ball's way
     // why: a hand stopped at once drags the ball in the opening fingers (measured: apexes
     // 0.4 m short); braking at c_.brake lets the fingers open while the ball leaves
-    Eigen::VectorXd q_ahead = q;
-    for (int i = 0; i < 6; ++i) q_ahead[i] += qd[i] * 1e-3;
-    const Vec3 v_hand = (kin_->HandPoint(q_ahead) - hand) / 1e-3;
-    const double v = v_hand.norm();
-    const Vec3 v_cmd =
-        v > 1e-6 ? Vec3(v_hand * std::max(0.0, 1.0 - c_.brake * kScriptedDt / v)) : Vec3::Zero();
+    const Vec3 v_cmd = Braked(HandVelocity(*kin_, q, qd), c_.brake);
     // sideways out of the ball's way (away from it), where it flies on up
     Vec3 away(hand.x() - ball.x(), hand.y() - ball.y(), 0);
     away = away.norm() > 1e-6 ? Vec3(away.normalized()) : Vec3(-std::cos(yaw), -std::sin(yaw), 0);
     target = hand + v_cmd * kScriptedDt + away * c_.escape;
     rot = Rh;
-    Eigen::VectorXd q_next;
-    kin_->SolveHandPose(target, rot, q, &q_joint, 30);
-    kin_->SolveHandPose(target + v_cmd * kScriptedDt, rot, q_joint, &q_next, 30);
-    qd_des = (q_next - q_joint) / kScriptedDt;
+    MovingJointTargets(*kin_, target, target + v_cmd * kScriptedDt, rot, q, &q_joint, &qd_des);
     finger = -1.0;
   } else if (held && (ArmDistance(q, throw_q_) < c_.throw_joint_tol ||
                       (ball_v.z() > 1.0 && hand.z() >= c_.throw_start - c_.throw_start_tol))) {
@@ -135,11 +120,8 @@ Eigen::VectorXd StatelessToss::Act(const Eigen::VectorXd& obs, Phase* phase) con
     const double lead_left = coast ? 0.0 : std::max(0.0, 1.0 - along / cruise);
     target = hand + dir * (speed * kScriptedDt + c_.throw_lead * lead_left);
     rot = throw_R_;
-    Eigen::VectorXd q_at, q_next;
-    kin_->SolveHandPose(target, rot, q, &q_at, 30);
-    kin_->SolveHandPose(target + dir * speed * kScriptedDt, rot, q_at, &q_next, 30);
-    qd_des = (q_next - q_at) / kScriptedDt;
-    q_joint = q_at;
+    MovingJointTargets(*kin_, target, target + dir * speed * kScriptedDt, rot, q, &q_joint,
+                       &qd_des);
     finger = c_.throw_grip;
   } else if (held) {
     at = kLift;
@@ -147,11 +129,7 @@ Eigen::VectorXd StatelessToss::Act(const Eigen::VectorXd& obs, Phase* phase) con
     // cannot turn the fingers up from the side grasp: from the grasp's joints the damped
     // least squares makes no progress on that rotation (measured: the error grows linearly
     // along any path), so the move goes through joint space, as ScriptedHit's wind-up does
-    Eigen::VectorXd step = Eigen::VectorXd::Zero(9);
-    for (int i = 0; i < 6; ++i) step[i] = std::remainder(throw_q_[i] - q[i], 2 * M_PI);
-    const double norm = step.norm();
-    if (norm > c_.lift_joint_step) step *= c_.lift_joint_step / norm;
-    q_joint = q + step;
+    q_joint = JointCarrot(q, throw_q_, c_.lift_joint_step);
     finger = c_.grip;
   } else if ((hand - grasp).norm() < c_.at_grasp || (closed && to_ball < c_.held_dist + 0.02)) {
     at = kClose;
@@ -181,12 +159,8 @@ Eigen::VectorXd StatelessToss::Act(const Eigen::VectorXd& obs, Phase* phase) con
   // IK seeded with the current joints, so the answer depends on the observation only
   Eigen::VectorXd q_des = q_joint;
   if (q_des.size() == 0) kin_->SolveHandPose(target, rot, q, &q_des, 30);
-  Eigen::VectorXd a(9);
-  ArmPdRateControls(*kin_, q, qd, q_des, qd_des, c_.gain_scale, &a);
-  for (int i = 6; i < 9; ++i)
-    a[i] = std::isnan(finger) ? FingerHoldControl(0.0, q[i], qd[i]) : finger;
   if (phase != nullptr) *phase = at;
-  return a;
+  return JacoPdControls(*kin_, q, qd, q_des, qd_des, c_.gain_scale, finger);
 }
 
 }  // namespace sb::tasks
