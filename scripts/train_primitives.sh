@@ -176,6 +176,8 @@ LIBRARY=(
   # seed 100: 0.36 with the mean action, 0.28 / 0.33 / 0.37 sampled at sigma = e^-3 / e^-3.5 /
   # e^-4)
   "v2-jaco-hit-residual jaco-hit trpo 12000000 - - skill network.base_controller=stateless-hit,network.init_logstd=-3.5 -"
+  # 100-episode checks 0.75 and 0.80 at 9.5 and 10.5 M (training success 0.86): 8 M more
+  "v2-jaco-hit-residual2 jaco-hit trpo 8000000 - - skill network.base_controller=stateless-hit,network.init_logstd=-3.5 runs/v2-jaco-hit-residual/latest.sbck"
   "v2-jaco-hit-rc40 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=40,task.demo_start_max_steps=60 -"
   "v2-jaco-hit-rc25 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=25,task.demo_start_max_steps=50 runs/v2-jaco-hit-rc40/latest.sbck"
   "v2-jaco-hit-rc10 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=10,task.demo_start_max_steps=35 runs/v2-jaco-hit-rc25/latest.sbck"
