@@ -41,6 +41,12 @@ inline physics::Quat HandAt(double yaw, double pitch) {
          Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
 }
 
+// The point at most d from `from` on the way to `to` (a "carrot" target ahead of the hand).
+inline physics::Vec3 Carrot(const physics::Vec3& from, const physics::Vec3& to, double d) {
+  const physics::Vec3 v = to - from;
+  return physics::Vec3(v.norm() <= d ? to : physics::Vec3(from + v.normalized() * d));
+}
+
 // The distance (rad, Euclidean over the six arm joints, each the short way round) of a from b.
 inline double ArmDistance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   double d2 = 0.0;

@@ -58,8 +58,6 @@ class StatelessHit {
   // the decision fell, if wanted.
   Eigen::VectorXd Act(const Eigen::VectorXd& obs, Phase* phase = nullptr) const;
 
-  const StatelessHitConfig& config() const { return c_; }
-
  private:
   const JacoKinematics* kin_;
   StatelessHitConfig c_;

@@ -20,6 +20,7 @@
 
 #include "common/error.h"
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_scripted.h"
 
 namespace sb::tasks {
 
@@ -74,10 +75,6 @@ class StatelessPick {
     const Quat Rh = kin_->HandRotation(q);
     const double rot_err = Rh.angularDistance(R);
     const bool closed = (q[6] + q[7] + q[8]) / 3 > c_.closed_angle;
-    const auto carrot = [](const Vec3& from, const Vec3& to, double d) {
-      const Vec3 v = to - from;
-      return Vec3(v.norm() <= d ? to : Vec3(from + v.normalized() * d));
-    };
     const Vec3 axis = (grasp - pre).normalized();
     const double along = (hand - pre).dot(axis);
     const double lateral = (hand - pre - along * axis).norm();
@@ -87,7 +84,7 @@ class StatelessPick {
     double finger = std::nan("");  // NaN: hold the pre-shape
     if (closed && ((hand - grasp).norm() < 3 * c_.at_grasp || cube.z() > c_.lifted_z)) {
       at = kLift;
-      target = carrot(grasp, grasp + Vec3(0, 0, c_.lift_height - cube.z()), c_.carrot_lift);
+      target = Carrot(grasp, grasp + Vec3(0, 0, c_.lift_height - cube.z()), c_.carrot_lift);
       finger = c_.grip;
     } else if ((hand - grasp).norm() < c_.at_grasp) {
       at = kClose;
@@ -95,13 +92,13 @@ class StatelessPick {
       finger = c_.grip;
     } else if (lateral < c_.corridor && along > -0.02 && rot_err < c_.rot_ok) {
       at = kInsert;
-      target = carrot(pre + std::max(along, 0.0) * axis, grasp, c_.carrot_insert);
+      target = Carrot(pre + std::max(along, 0.0) * axis, grasp, c_.carrot_insert);
     } else {
       at = kTravel;
       const double dxy = Eigen::Vector2d(hand.x() - pre.x(), hand.y() - pre.y()).norm();
       const double rise = std::min(std::max(c_.safe_height - pre.z(), 0.0),
                                    c_.funnel * dxy + c_.funnel_rot * rot_err);
-      target = carrot(hand, Vec3(pre.x(), pre.y(), pre.z() + rise), c_.carrot_travel);
+      target = Carrot(hand, Vec3(pre.x(), pre.y(), pre.z() + rise), c_.carrot_travel);
       rot = Rh.slerp(rot_err > 1e-9 ? std::min(1.0, c_.rot_step / rot_err) : 1.0, R);
     }
     // IK seeded with the current joints, so the answer depends on the observation only

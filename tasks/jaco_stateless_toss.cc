@@ -14,12 +14,6 @@ using physics::Vec3;
 
 namespace {
 
-// The point at most d from `from` on the way to `to`.
-Vec3 Carrot(const Vec3& from, const Vec3& to, double d) {
-  const Vec3 v = to - from;
-  return v.norm() <= d ? to : Vec3(from + v.normalized() * d);
-}
-
 // A rotation at most `step` rad from R on the way to `goal`.
 Quat TurnToward(const Quat& R, const Quat& goal, double step) {
   const double err = R.angularDistance(goal);
@@ -53,7 +47,6 @@ Eigen::VectorXd StatelessToss::Act(const Eigen::VectorXd& obs, Phase* phase) con
   const double to_ball = (hand - ball).norm();
   const bool closed = (q[6] + q[7] + q[8]) / 3 > c_.closed_angle;
   const bool held = closed && to_ball < c_.held_dist;
-  // the apex of the ball's free flight from here
   // the apex of the ball's free flight from here, and from the next step's state (the
   // observation's acceleration): the release is the step whose apex is the nearer to the aim
   const auto apex_of = [](double z, double vz) {
@@ -91,7 +84,7 @@ Eigen::VectorXd StatelessToss::Act(const Eigen::VectorXd& obs, Phase* phase) con
   } else if (held && (ArmDistance(q, throw_q_) < c_.throw_joint_tol ||
                       (ball_v.z() > 1.0 && hand.z() >= c_.throw_start - c_.throw_start_tol))) {
     at = kThrow;
-    // up at the speed for the apex, tilted to come down over the target (with the arm's lean)
+    // up at the speed for the apex, tilted to come down over the target
     const double up = std::sqrt(2 * kScriptedGravity * std::max(0.1, c_.apex - ball.z()));
     // the lateral speed that lands the ball on the target from here, with feedback on the
     // ball's own (the arm's line leans: the hand's lateral motion is not the commanded one)
@@ -145,15 +138,13 @@ Eigen::VectorXd StatelessToss::Act(const Eigen::VectorXd& obs, Phase* phase) con
       target = Carrot(pre + std::max(along, 0.0) * axis, grasp, c_.carrot_insert);
     } else {
       at = kTravel;
-      const Vec3& way = pre;
-      target = Carrot(hand, way, c_.carrot_travel);
+      target = Carrot(hand, pre, c_.carrot_travel);
       // why: the rotation turns in proportion to the way still to go, as ScriptedToss's
       // straight reach does; turning first lands the IK on a branch that cannot reach the grasp
-      const double to_go = (way - hand).norm();
+      const double to_go = (pre - hand).norm();
       rot = TurnToward(
           Rh, R_side,
-          std::max(c_.rot_step * rot_err * std::min(1.0, c_.carrot_travel / std::max(to_go, 1e-9)),
-                   0.0));
+          c_.rot_step * rot_err * std::min(1.0, c_.carrot_travel / std::max(to_go, 1e-9)));
     }
   }
   // IK seeded with the current joints, so the answer depends on the observation only

@@ -79,8 +79,6 @@ class StatelessToss {
   // the decision fell, if wanted.
   Eigen::VectorXd Act(const Eigen::VectorXd& obs, Phase* phase = nullptr) const;
 
-  const StatelessTossConfig& config() const { return c_; }
-
  private:
   const JacoKinematics* kin_;
   StatelessTossConfig c_;
