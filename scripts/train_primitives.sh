@@ -148,6 +148,13 @@ LIBRARY=(
   # 61 succeed and 37 end on a curb contact, 26 of them on the front face
   # (scripts/walker/jump_failures.py). A batch twice as large (W = 8) for a less noisy step:
   "v3-walker-jump-w8 walker-jump trpo 30000000 - - skill num_workers=8 runs/v3-walker-jump/latest.sbck"
+  # w8 ended at 0.72 sampled (0.60 mean action) with its step size decayed to zero: a plateau of
+  # the reference's 2 x 32 network? The skill distilled into 2 x 64 hidden units by DAgger (the
+  # clone: 0.68 sampled, 0.69 mean action on 100 episodes of seed 100), then TRPO on it:
+  #   skillbridge bc --task walker-jump --demo policy --teachers robots/walker2d/skills/walker-jump/latest.sbck \
+  #     --episodes 200 --dagger-rounds 3 --dagger-episodes 100 --epochs 30 --logstd -1.46 \
+  #     --set network.hidden_size=64 --out runs/v3-walker-jump-distill64/clone.sbck --eval-episodes 100 --eval-seed 100
+  "v3-walker-jump-wide walker-jump trpo 30000000 - - skill num_workers=4,network.hidden_size=64 runs/v3-walker-jump-distill64/clone.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks

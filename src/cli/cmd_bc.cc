@@ -35,7 +35,7 @@ constexpr uint64_t kValidationStream = 4000000;
 struct BcArgs {
   std::string task;
   std::string demo;
-  std::vector<std::string> teachers;  // --demo catch-experts: policy checkpoints
+  std::vector<std::string> teachers;  // --demo catch-experts and policy: checkpoints
   int episodes = 200;
   uint64_t seed = 1;
   std::string out;
@@ -287,11 +287,13 @@ void AddBcCommand(CLI::App& app) {
   cmd->add_option(
          "--demo", args->demo,
          "Demonstration controller (scripted-pick, stateless-pick, scripted-catch, scripted-toss, "
-         "scripted-hit, catch-experts)")
+         "scripted-hit, stateless-toss, stateless-hit, catch-experts, policy)")
       ->required();
   cmd->add_option("--teachers", args->teachers,
-                  "--demo catch-experts: two jaco-catch checkpoints, A,B; A's mean acts on the "
-                  "reference's throws, B's on still throws (src/cli/catch_teachers.h)")
+                  "--demo policy: one checkpoint of the task, whose mean acts (distillation into "
+                  "another network, src/cli/policy_teacher.h); --demo catch-experts: two "
+                  "jaco-catch checkpoints, A,B; A's mean acts on the reference's throws, B's on "
+                  "still throws (src/cli/catch_teachers.h)")
       ->delimiter(',');
   cmd->add_option("--episodes", args->episodes, "Demonstration episodes attempted")
       ->capture_default_str();

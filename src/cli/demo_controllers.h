@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/catch_teachers.h"
+#include "cli/policy_teacher.h"
 #include "common/error.h"
 #include "env/env.h"
 #include "rl/demonstrations.h"
@@ -24,14 +25,19 @@ namespace sb::cli {
 
 struct DemoControllerInfo {
   std::string name;
-  std::vector<std::string> tasks;  // the tasks it is written for
+  std::vector<std::string> tasks;  // the tasks it is written for; empty: every primitive
 };
 
 inline std::vector<DemoControllerInfo> DemoControllers() {
-  return {{"scripted-pick", {"jaco-pick"}},   {"stateless-pick", {"jaco-pick"}},
-          {"scripted-catch", {"jaco-catch"}}, {"scripted-toss", {"jaco-toss"}},
-          {"stateless-toss", {"jaco-toss"}},  {"stateless-hit", {"jaco-hit"}},
-          {"scripted-hit", {"jaco-hit"}},     {"catch-experts", {"jaco-catch"}}};
+  return {{"scripted-pick", {"jaco-pick"}},
+          {"stateless-pick", {"jaco-pick"}},
+          {"scripted-catch", {"jaco-catch"}},
+          {"scripted-toss", {"jaco-toss"}},
+          {"stateless-toss", {"jaco-toss"}},
+          {"stateless-hit", {"jaco-hit"}},
+          {"scripted-hit", {"jaco-hit"}},
+          {"catch-experts", {"jaco-catch"}},
+          {"policy", {}}};
 }
 
 // A scripted controller built on its own kinematics of `model`, shared by the returned
@@ -51,8 +57,8 @@ rl::DemoController OnOwnKinematics(const std::string& name, const physics::Robot
 }
 
 // The controller `name` for an env of `task` (which must outlive it); `teachers`: the policy
-// checkpoints of catch-experts, which only it takes. InputError for an unknown name, a task the
-// controller does not drive, or teachers given to a scripted controller.
+// checkpoints of catch-experts and policy, which only they take. InputError for an unknown name, a
+// task the controller does not drive, or teachers given to a scripted controller.
 inline rl::DemoController MakeDemoController(const std::string& name, const std::string& task,
                                              env::Env& env,
                                              const std::vector<std::string>& teachers = {}) {
@@ -66,7 +72,7 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
   if (info == nullptr)
     throw InputError("--demo: value '" + name +
                      "': no such demonstration controller (known: " + names + ")");
-  bool drives = false;
+  bool drives = info->tasks.empty();
   std::string tasks;
   for (const auto& t : info->tasks) {
     drives |= t == task;
@@ -76,6 +82,7 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
     throw InputError("--demo: value '" + name + "': no demonstration controller for task '" + task +
                      "' (" + name + " drives: " + tasks + ")");
   if (name == "catch-experts") return CatchExperts(teachers, env);
+  if (name == "policy") return PolicyTeacher(teachers, env);
   if (!teachers.empty())
     throw InputError("--teachers: --demo " + name + " is scripted and takes no checkpoints");
   const auto* sim = dynamic_cast<const tasks::SimulatedTask*>(&env);
