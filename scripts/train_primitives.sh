@@ -155,6 +155,13 @@ LIBRARY=(
   #     --episodes 200 --dagger-rounds 3 --dagger-episodes 100 --epochs 30 --logstd -1.46 \
   #     --set network.hidden_size=64 --out runs/v3-walker-jump-distill64/clone.sbck --eval-episodes 100 --eval-seed 100
   "v3-walker-jump-wide walker-jump trpo 30000000 - - skill num_workers=4,network.hidden_size=64 runs/v3-walker-jump-distill64/clone.sbck"
+  # wide: 0.67 sampled, 0.755 mean action on 200 episodes of seed 100 at 30 M (no better than
+  # 2 x 32 sampled). Where it fails is periodic in the curb's position: by 30 sampled episodes per
+  # position (eval --set task.curb_x=X,task.curb_randomness=0) 0.8-0.87 at 5.8-5.9 and 7.2-7.4 m,
+  # but 0.37-0.5 at 6.3-6.7 and 0.2-0.43 at 7.9-8.4 m, a stride apart: the approach does not
+  # adjust its stride to the curb. Half the resets in those bands (task.curb_focus_*), checked and
+  # installed on the reference's reset:
+  "v3-walker-jump-focus walker-jump trpo 30000000 - - skill@ref num_workers=4,network.hidden_size=64,task.curb_focus_prob=0.5,task.curb_focus_x1=5.6,task.curb_focus_x2=6.55,task.curb_focus_x3=8.15 runs/v3-walker-jump-wide/latest.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks

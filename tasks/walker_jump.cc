@@ -7,6 +7,8 @@
 // farther than 5 m or already passed (the stage is recomputed from x every call).
 #include "tasks/walker_jump.h"
 
+#include <algorithm>
+
 #include "env/config.h"
 #include "tasks/task_config.h"
 #include "tasks/walker_obstacles.h"
@@ -49,10 +51,27 @@ class WalkerJump final : public ConfiguredTask<WalkerTask<env::Env>, WalkerJumpC
     return x_agent > curb_x_ + kCurbHalfThickness + config_.success_dist_after_curb ? 1 : 0;
   }
 
+  // The reference's U(curb_x +- curb_randomness); with the curriculum's focus bands, a share
+  // curb_focus_prob of resets in one of them (no extra draws when it is off: same episodes).
+  double CurbX() {
+    const double bands[] = {config_.curb_focus_x1, config_.curb_focus_x2, config_.curb_focus_x3};
+    int num_bands = 0;
+    for (const double b : bands) num_bands += b != 0.0;
+    if (config_.curb_focus_prob > 0.0 && num_bands > 0 &&
+        Uniform(0.0, 1.0) < config_.curb_focus_prob) {
+      int pick = std::min(static_cast<int>(Uniform(0.0, num_bands)), num_bands - 1);
+      for (const double b : bands) {
+        if (b == 0.0) continue;
+        if (pick-- == 0) return b + Uniform(-config_.curb_focus_width, config_.curb_focus_width);
+      }
+    }
+    return config_.curb_x + Uniform(-config_.curb_randomness, config_.curb_randomness);
+  }
+
   bool DoReset() override {
     passed_ = false;
     collided_ = false;
-    curb_x_ = config_.curb_x + Uniform(-config_.curb_randomness, config_.curb_randomness);
+    curb_x_ = CurbX();
     world_.Place(world_.curb(0), curb_x_, config_.curb_height);
     AddCommonNoise(config_.init_randomness);
     return PreSteps(config_.random_steps);

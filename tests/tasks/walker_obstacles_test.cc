@@ -52,6 +52,29 @@ TEST_CASE("walker-jump: curb1 centre in [5.5, 8.5], the others behind the start"
   CHECK(hi - lo > 1.5);  // the draws spread over the range
 }
 
+TEST_CASE(
+    "walker-jump: the curriculum's focus bands hold the curb; off, the draws are the reference's") {
+  auto focus = kWalkerJumpTask.make(
+      Options("curb_focus_prob=1,curb_focus_x1=6.0,curb_focus_x3=8.0,curb_focus_width=0.1"));
+  int near[2] = {0, 0};
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    focus->Reset(seed);
+    const double x = BodyX(*focus, "curb1");
+    CAPTURE(x);
+    CHECK((std::abs(x - 6.0) <= 0.1 || std::abs(x - 8.0) <= 0.1));
+    ++near[x < 7.0 ? 0 : 1];
+  }
+  CHECK(near[0] > 5);  // both bands are drawn
+  CHECK(near[1] > 5);
+  // bands given but a share of 0: no extra draws, the same episodes as the reference's
+  auto reference = kWalkerJumpTask.make(Options());
+  auto off = kWalkerJumpTask.make(Options("curb_focus_prob=0,curb_focus_x1=6.0"));
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    CHECK(reference->Reset(seed) == off->Reset(seed));
+    CHECK(BodyX(*reference, "curb1") == BodyX(*off, "curb1"));
+  }
+}
+
 TEST_CASE("walker-jump: observation, pass bonus, success and curb collision") {
   auto e = kWalkerJumpTask.make(Options("", false, false));  // curb at 7.0
   e->Reset(0);
