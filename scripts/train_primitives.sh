@@ -162,6 +162,11 @@ LIBRARY=(
   # adjust its stride to the curb. Half the resets in those bands (task.curb_focus_*), checked and
   # installed on the reference's reset:
   "v3-walker-jump-focus walker-jump trpo 30000000 - - skill@ref num_workers=4,network.hidden_size=64,task.curb_focus_prob=0.5,task.curb_focus_x1=5.6,task.curb_focus_x2=6.55,task.curb_focus_x3=8.15 runs/v3-walker-jump-wide/latest.sbck"
+  # focus at 30 M: 0.68 sampled, 0.73 mean action (300 episodes of seed 500, reference reset);
+  # the bands rose to 0.43-0.7, the easy positions fell to 0.7-0.83 (scripts/walker/jump_by_curb.py).
+  # The approach's stride must change 1-2 s (125-250 steps) before the curb, where gamma = 0.99
+  # discounts the crash by 0.29-0.08: a longer horizon (0.995) for the credit of the approach
+  "v3-walker-jump-horizon walker-jump trpo 20000000 - - skill@ref num_workers=4,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=5.6,task.curb_focus_x2=6.55,task.curb_focus_x3=8.15 runs/v3-walker-jump-focus/latest.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks
