@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""A walker-jump policy's success rate against the curb's position (docs/learning_results.md,
+"""Walker-jump policies' success rate against the curb's position (docs/learning_results.md,
 session 14): for each curb centre X, `skillbridge eval` with task.curb_x=X,
-task.curb_randomness=0 and the training's pushes and noise. Prints a table; --png draws it.
+task.curb_randomness=0 and the training's pushes and noise. Prints a table per run; --png
+draws them, one line per run.
 
-    scripts/walker/jump_by_curb.py RUN_DIR [--from 5.5 --to 8.5 --step 0.1] [--episodes 30]
+    scripts/walker/jump_by_curb.py RUN_DIR [RUN_DIR ...] [--from 5.5 --to 8.5 --step 0.1] [--episodes 30]
         [--seed 300] [--deterministic] [--png FILE] [--json FILE]
 """
 import argparse
@@ -38,7 +39,7 @@ def write_atomically(path, write):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("run", help="run or skill directory of walker-jump")
+    ap.add_argument("runs", nargs="+", help="run or skill directories of walker-jump")
     ap.add_argument("--from", dest="lo", type=float, default=5.5, help="first curb centre, m")
     ap.add_argument("--to", dest="hi", type=float, default=8.5, help="last curb centre, m")
     ap.add_argument("--step", type=float, default=0.1, help="m between positions")
@@ -52,35 +53,42 @@ def main():
     args = ap.parse_args()
     if args.step <= 0 or args.hi < args.lo or args.episodes < 1:
         sys.exit("jump_by_curb.py: need --step > 0, --to >= --from and --episodes >= 1")
-    if not os.path.isdir(args.run):
-        sys.exit(f"jump_by_curb.py: {args.run}: no such run directory")
+    for run in args.runs:
+        if not os.path.isdir(run):
+            sys.exit(f"jump_by_curb.py: {run}: no such run directory")
     count = int(round((args.hi - args.lo) / args.step)) + 1
     xs = [args.lo + i * args.step for i in range(count)]
-    rows = []
-    for x in xs:
-        rate = success_at(args.sb, args.run, x, args.episodes, args.seed, args.deterministic)
-        rows.append({"curb_x": round(x, 3), "success_rate": rate})
-        print(f"{x:6.2f} m  {rate:5.2f}", flush=True)
-    mean = sum(r["success_rate"] for r in rows) / len(rows)
-    print(f"mean over positions {mean:.3f}")
-    result = {"run": args.run, "episodes_per_position": args.episodes, "seed": args.seed,
-              "deterministic": args.deterministic, "positions": rows, "mean": mean}
+    results = []
+    for run in args.runs:
+        print(run)
+        rows = []
+        for x in xs:
+            rate = success_at(args.sb, run, x, args.episodes, args.seed, args.deterministic)
+            rows.append({"curb_x": round(x, 3), "success_rate": rate})
+            print(f"{x:6.2f} m  {rate:5.2f}", flush=True)
+        mean = sum(r["success_rate"] for r in rows) / len(rows)
+        print(f"mean over positions {mean:.3f}")
+        results.append({"run": run, "positions": rows, "mean": mean})
+    summary = {"episodes_per_position": args.episodes, "seed": args.seed,
+               "deterministic": args.deterministic, "runs": results}
     if args.json_out:
-        write_atomically(args.json_out, lambda p: open(p, "w").write(json.dumps(result, indent=1)))
+        write_atomically(args.json_out, lambda p: open(p, "w").write(json.dumps(summary, indent=1)))
     if args.png:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(7, 3.2))
-        ax.plot([r["curb_x"] for r in rows], [r["success_rate"] for r in rows], marker="o")
+        fig, ax = plt.subplots(figsize=(7, 3.4))
+        for r in results:
+            ax.plot([p["curb_x"] for p in r["positions"]], [p["success_rate"] for p in r["positions"]],
+                    marker="o", markersize=3, label=f'{r["run"]} (mean {r["mean"]:.2f})')
         ax.axhline(0.9, color="grey", linestyle="--", linewidth=1, label="criterion 0.9")
         ax.set_xlabel("curb centre (m)")
         ax.set_ylabel("success rate")
         ax.set_ylim(0, 1.02)
         mode = "mean action" if args.deterministic else "sampled"
-        ax.set_title(f"walker-jump: {args.run} ({args.episodes} {mode} episodes per position)",
-                     fontsize=9)
-        ax.legend(loc="lower left", fontsize=8)
+        ax.set_title(f"walker-jump: success by curb position ({args.episodes} {mode} episodes each, "
+                     f"pushes on)", fontsize=9)
+        ax.legend(loc="lower left", fontsize=7)
         fig.tight_layout()
         write_atomically(args.png, lambda p: fig.savefig(p, format="png", dpi=110))
 
