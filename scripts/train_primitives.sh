@@ -531,10 +531,13 @@ case ${1:-start} in
     dir=$RUNS_DIR/$name
     [[ -f $dir/latest.sbck ]] || { echo "$dir has no checkpoint" >&2; exit 2; }
     alive "$dir/pid" && { echo "$name is training; stop it first" >&2; exit 2; }
-    full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json)
-    full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json)
+    # "@ref": evaluated and installed on the task's reference settings, as train_one does
+    ref_args=()
+    [[ $role == *@ref ]] && ref_args=(--reference-task)
+    full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${ref_args[@]}")
+    full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${ref_args[@]}")
     install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" not_reached.json \
-      "$full" "$full_det" ", stopped before its criterion"
+      "$full" "$full_det" ", stopped before its criterion" "${ref_args[*]}"
     echo "installed $dir in robots/$(robot_of "$task")/skills/$task with not_reached.json"
     ;;
   stop)

@@ -47,19 +47,23 @@ def main():
     ap.add_argument("--seed", type=int, default=300, help="eval --seed")
     ap.add_argument("--deterministic", action="store_true", help="the mean action")
     ap.add_argument("--png", help="write a plot of the table")
+    ap.add_argument("--labels", help="comma-separated legend labels, one per run (default: the paths)")
     ap.add_argument("--json", dest="json_out", help="write the table as JSON")
     ap.add_argument("--sb", default=os.environ.get("SB", "build/skillbridge"),
                     help="the skillbridge binary (default $SB or build/skillbridge)")
     args = ap.parse_args()
     if args.step <= 0 or args.hi < args.lo or args.episodes < 1:
         sys.exit("jump_by_curb.py: need --step > 0, --to >= --from and --episodes >= 1")
+    labels = args.labels.split(",") if args.labels else list(args.runs)
+    if len(labels) != len(args.runs):
+        sys.exit(f"jump_by_curb.py: --labels: {len(labels)} labels for {len(args.runs)} runs")
     for run in args.runs:
         if not os.path.isdir(run):
             sys.exit(f"jump_by_curb.py: {run}: no such run directory")
     count = int(round((args.hi - args.lo) / args.step)) + 1
     xs = [args.lo + i * args.step for i in range(count)]
     results = []
-    for run in args.runs:
+    for run, label in zip(args.runs, labels):
         print(run)
         rows = []
         for x in xs:
@@ -68,7 +72,7 @@ def main():
             print(f"{x:6.2f} m  {rate:5.2f}", flush=True)
         mean = sum(r["success_rate"] for r in rows) / len(rows)
         print(f"mean over positions {mean:.3f}")
-        results.append({"run": run, "positions": rows, "mean": mean})
+        results.append({"run": run, "label": label, "positions": rows, "mean": mean})
     summary = {"episodes_per_position": args.episodes, "seed": args.seed,
                "deterministic": args.deterministic, "runs": results}
     if args.json_out:
@@ -80,7 +84,7 @@ def main():
         fig, ax = plt.subplots(figsize=(7, 3.4))
         for r in results:
             ax.plot([p["curb_x"] for p in r["positions"]], [p["success_rate"] for p in r["positions"]],
-                    marker="o", markersize=3, label=f'{r["run"]} (mean {r["mean"]:.2f})')
+                    marker="o", markersize=3, label=f'{r["label"]} (mean {r["mean"]:.2f})')
         ax.axhline(0.9, color="grey", linestyle="--", linewidth=1, label="criterion 0.9")
         ax.set_xlabel("curb centre (m)")
         ax.set_ylabel("success rate")
