@@ -167,6 +167,11 @@ LIBRARY=(
   # The approach's stride must change 1-2 s (125-250 steps) before the curb, where gamma = 0.99
   # discounts the crash by 0.29-0.08: a longer horizon (0.995) for the credit of the approach
   "v3-walker-jump-horizon walker-jump trpo 20000000 - - skill@ref num_workers=4,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=5.6,task.curb_focus_x2=6.55,task.curb_focus_x3=8.15 runs/v3-walker-jump-focus/latest.sbck"
+  # horizon at 20 M: 0.70 / 0.80 (300 episodes of seed 500), installed below the criterion. Its
+  # weak curb positions (jump_by_curb.py) moved to 6.1-6.4 and 7.8-8.5 m: the bands re-centred
+  # there, and twice the batch (W = 8, 80 000 steps per iteration) for a less noisy step at the
+  # longer horizon. From the installed skill, since runs/ does not survive a new machine.
+  "v3-walker-jump-refocus walker-jump trpo 30000000 - - skill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35 robots/walker2d/skills/walker-jump/latest.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks
