@@ -4,6 +4,7 @@ spec      the sweep file: parsing, checks, errors naming file and line, the grid
 tasks     the binary's task list (skillbridge tasks --json), primitives and their skills
 cells     one cell on disk: its directory, state, progress, atomic writes
 runner    running cells in parallel, resuming, evaluating
+skills    which skills a cell ran on (recorded, checked on resume, reported)
 status    `scripts/sweep --status`
 paper     the paper's Tables 1 and 2
 tables    the report's Markdown tables

@@ -19,6 +19,7 @@ from . import cells as C
 from . import status as S
 from .machine import cpu_model
 from . import ranks as R
+from . import skills as K
 from .spec import shard as shard_cells
 from .tasks import HRL_METHODS, load_tasks, missing_primitives, skills_dir
 
@@ -162,14 +163,23 @@ class Runner:
         budget = sweep.steps[cell.task]
         argv = self._train_argv(cell, run, resume)
         before = C.env_steps(run)
-        self.log(f"start  {cell.name}" +
-                 (f" (resumes at {before} of {budget} env steps)" if resume else
-                  f" ({budget} env steps, W = {sweep.workers})"))
         meta_path = os.path.join(d, "cell.json")
         meta = C.read_json(meta_path) or {"train_wall_s": 0.0, "train_calls": 0}
+        skills = K.identify(spec, cell.method)
+        if resume and "skills" in meta and K.differences(meta["skills"], skills):
+            return self._fail(cell, d, "the skills changed since the cell started: " +
+                              "; ".join(K.differences(meta["skills"], skills)) +
+                              f" in {shown_path(skills_dir(spec))}; put the old ones back, or "
+                              f"delete {shown_path(d)} to train the cell again on the new ones")
+        if not resume or "skills" not in meta:  # a cell of an older sweep: from its resume on
+            meta["skills"], meta["skills_recorded_at"] = skills, "resume" if resume else "start"
         meta.update({"task": cell.task, "method": cell.method, "seed": cell.seed,
                      "budget_env_steps": budget, "workers": sweep.workers,
                      "machine": machine()})
+        C.write_json(meta_path, meta)  # the skills are on record before the first checkpoint
+        self.log(f"start  {cell.name}" +
+                 (f" (resumes at {before} of {budget} env steps)" if resume else
+                  f" ({budget} env steps, W = {sweep.workers})"))
         t0 = time.time()
         rc, stdout, new_log = self._call(cell, argv, d)
         meta["train_wall_s"] += time.time() - t0

@@ -168,3 +168,31 @@ def missing(rec, data):
         why = v["state"] + (f": {v['reason']}" if v["reason"] else "")
         out.append(f"- {c.name}: {why}")
     return out
+
+
+def skills_table(rec, data):
+    """Per task, the skills its evaluated cells ran on (cell.json, sweeplib/skills.py): one row
+    per distinct set, with its cells, so that a report shows when cells used different skills."""
+    from . import skills as K
+    lines = ["| task | skills (criterion, 100-episode success, commit, checkpoint crc32) | "
+             "cells |", "|---|---|---|"]
+    for t in rec["tasks"]:
+        groups, unrecorded = {}, []
+        for c, v in data.items():
+            if c.task != t or not v["eval"] or c.method not in ("no-tp", "tp-task", "tp-sparse",
+                                                                "tp-dense"):
+                continue
+            if "skills" not in v["meta"]:
+                unrecorded.append(c)
+                continue
+            sk = v["meta"]["skills"]
+            key = tuple(sorted((p, e.get("crc32")) for p, e in sk.items()))
+            groups.setdefault(key, (sk, []))[1].append(c)
+        for sk, cells in groups.values():
+            names = "; ".join(f"{p}: {K.describe(e)}" for p, e in sk.items())
+            lines.append(f"| {t} | {names} | {', '.join(f'{c.method}/seed{c.seed}' for c in cells)}"
+                         f" |")
+        if unrecorded:
+            lines.append(f"| {t} | not recorded (cells of an older sweep) | "
+                         f"{', '.join(f'{c.method}/seed{c.seed}' for c in unrecorded)} |")
+    return lines if len(lines) > 2 else []

@@ -7,13 +7,15 @@ from sweeplib import cells as C
 from sweeplib import tables as T
 
 
-def make_cell(out, task, method, seed, mean, std, episodes=50, steps=3000, transitions=None):
+def make_cell(out, task, method, seed, mean, std, episodes=50, steps=3000, transitions=None,
+              skills=None):
     d = out / task / method / f"seed{seed}"
     (d / "run").mkdir(parents=True)
     C.write_json(str(d / "eval.json"), {"episodes": episodes, "mean_successes": mean,
                                         "std_successes": std, "transitions": transitions or []})
     C.write_json(str(d / "cell.json"), {"env_steps": steps + seed, "train_wall_s": 60.0 * seed,
-                                        "machine": {"cpus": 2, "cpu_model": "Test CPU"}})
+                                        "machine": {"cpus": 2, "cpu_model": "Test CPU"},
+                                        **({"skills": skills} if skills else {})})
     if method != "no-tp":
         rows = ["iteration,env_steps,wall_s,steps_per_s,mean_successes,"
                 "walker-forward/transition_length,walker-forward/proximity_reward"]
@@ -33,8 +35,11 @@ def synthetic(tmp_path):
         "eval_episodes": 50, "eval_seed": 1000, "steps_per_worker": 0, "checkpoint_every": 10})
     tr = [{"primitive": "walker-forward", "transitions": 10, "success_rate": 0.5,
            "mean_length": 4.0, "mean_final_proximity": 0.8}]
-    make_cell(out, "walker-patrol", "tp-dense", 1, 1.0, 0.0, transitions=tr)
-    make_cell(out, "walker-patrol", "tp-dense", 2, 3.0, 0.0, transitions=tr)
+    forward = {"crc32": "0badf00d", "criterion": "reached", "success": 0.98, "commit": "abc1234"}
+    make_cell(out, "walker-patrol", "tp-dense", 1, 1.0, 0.0, transitions=tr,
+              skills={"walker-forward": forward})
+    make_cell(out, "walker-patrol", "tp-dense", 2, 3.0, 0.0, transitions=tr,
+              skills={"walker-forward": dict(forward, crc32="12345678", criterion="not reached")})
     make_cell(out, "walker-patrol", "no-tp", 1, 1.0, 0.2)
     make_cell(out, "walker-patrol", "no-tp", 2, 1.0, 0.2)
     make_cell(out, "jaco-serve", "no-tp", 1, 0.1, 0.3)
@@ -74,6 +79,13 @@ def test_report_tables_missing_cells_and_figures(tmp_path):
     # compute and transitions
     assert "| walker-patrol | TP-Dense (ours) | 2 | 3001 / 3002 | 1.0–2.0 min |" in md
     assert "| walker-patrol | TP-Dense (ours) | walker-forward | 20 | 0.50 | 4.0 | 0.80 |" in md
+    # the skills of each task's cells: a row per distinct set, older cells as not recorded
+    assert "| walker-patrol | walker-forward: reached, 0.98, commit abc1234, crc32 0badf00d | " \
+           "tp-dense/seed1 |" in md
+    assert "| walker-patrol | walker-forward: not reached, 0.98, commit abc1234, crc32 12345678 " \
+           "| tp-dense/seed2 |" in md
+    assert "| walker-patrol | not recorded (cells of an older sweep) | no-tp/seed1, no-tp/seed2 |" \
+        in md
     # figures, linked relative to the report and written as PNG and SVG
     for stem in ("fig4_success", "fig5_transitions_walker-patrol"):
         for ext in ("png", "svg"):

@@ -7,6 +7,7 @@ import subprocess
 import time
 
 from conftest import SCRIPTS, calls, run_tool, write
+from sweeplib import skills as K
 
 TEXT = """tasks = ["walker-patrol", "fake-untrained"]
 methods = ["no-tp", "tp-dense"]
@@ -157,3 +158,38 @@ def test_a_cell_locked_by_another_process_is_left_alone(tmp_path, fake_sb):
     assert "skip   walker-patrol/tp-dense/seed1: another sweep process runs it" in r.stdout
     assert "1 done, 1 running elsewhere" in r.stdout
     assert not any("tp-dense" in c for c in trains(log))
+
+
+def test_cells_record_their_skills_and_a_resume_on_other_skills_is_refused(tmp_path, fake_sb):
+    sb, _ = fake_sb
+    path = sweep_file(tmp_path, TEXT.replace(', "fake-untrained"', ""))
+    # seed 1 of tp-dense was started on a skill that is not the installed one
+    d = cell(tmp_path, "walker-patrol/tp-dense/seed1")
+    (d / "run").mkdir(parents=True)
+    (d / "run" / "config.toml").write_text("x")
+    (d / "run" / "latest.sbck").write_text("x")
+    patrol = {"robot": "walker2d",
+              "primitives": ["walker-forward", "walker-backward", "walker-balance"]}
+    installed = K.identify(patrol, "tp-dense")
+    old = dict(installed, **{"walker-balance": dict(installed["walker-balance"],
+                                                    crc32="00000000")})
+    (d / "cell.json").write_text(json.dumps({"train_wall_s": 1.0, "train_calls": 1,
+                                             "skills": old}))
+    r = run_tool("sweep", path, sb=sb)
+    assert r.returncode == 1, r.stdout + r.stderr
+    reason = json.loads((d / "failed.json").read_text())["reason"]
+    assert "the skills changed since the cell started: walker-balance (latest.sbck crc32 " \
+           f"00000000 -> {installed['walker-balance']['crc32']})" in reason
+    assert "robots/walker2d/skills" in reason and "walker-patrol/tp-dense/seed1" in reason
+    assert not (d / "eval.json").exists()
+    # the other cells ran and recorded the installed skills, with what reached.json says
+    meta = json.loads((cell(tmp_path, "walker-patrol/tp-dense/seed2") / "cell.json").read_text())
+    assert meta["skills"] == installed and meta["skills_recorded_at"] == "start"
+    assert installed["walker-forward"]["criterion"] == "reached"
+    assert 0.9 <= installed["walker-forward"]["success"] <= 1.0
+    # the old skill back: the cell resumes
+    (d / "cell.json").write_text(json.dumps({"train_wall_s": 1.0, "train_calls": 1,
+                                             "skills": installed}))
+    r = run_tool("sweep", path, sb=sb)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert (d / "eval.json").exists()

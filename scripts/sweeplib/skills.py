@@ -1,0 +1,64 @@
+"""Which skills a cell trains on, so that a cell's result names them and a resume cannot mix two.
+
+A cell's cell.json records, when it starts, each primitive's checkpoint digest (CRC-32 of
+robots/<robot>/skills/<primitive>/latest.sbck) and what its reached.json or not_reached.json
+says; a resume whose skills differ is refused, and the report lists the skills of every task.
+"""
+import os
+import zlib
+
+from . import cells as C
+from .tasks import HRL_METHODS, skills_dir
+
+
+def _crc32(path):
+    crc = 0
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            crc = zlib.crc32(chunk, crc)
+    return f"{crc:08x}"
+
+
+def identify(spec, method):
+    """{primitive: {"crc32", "criterion", "commit"?, "success"?}} of the skills the method runs
+    ({} for the flat methods). criterion: "reached", "not reached" or "unrecorded"."""
+    if method not in HRL_METHODS:
+        return {}
+    found = {}
+    for p in spec.get("primitives", []):
+        d = os.path.join(skills_dir(spec), p)
+        entry = {"crc32": _crc32(os.path.join(d, "latest.sbck")), "criterion": "unrecorded"}
+        for name, criterion in (("reached.json", "reached"), ("not_reached.json", "not reached")):
+            rec = C.read_json(os.path.join(d, name))
+            if rec is None:
+                continue
+            entry["criterion"] = criterion
+            if rec.get("commit"):
+                entry["commit"] = rec["commit"]
+            success = (rec.get("evaluation") or {}).get("mean_successes")
+            if isinstance(success, (int, float)):
+                entry["success"] = success
+            break
+        found[p] = entry
+    return found
+
+
+def differences(old, new):
+    """Primitives whose skill differs between two identify() results, as readable phrases."""
+    out = []
+    for p in sorted(set(old) | set(new)):
+        a, b = old.get(p, {}).get("crc32"), new.get(p, {}).get("crc32")
+        if a != b:
+            out.append(f"{p} (latest.sbck crc32 {a or 'none'} -> {b or 'none'})")
+    return out
+
+
+def describe(entry):
+    """One skill for a report: 'not reached, 0.80, commit 94954b8, crc32 1a2b3c4d'."""
+    parts = [entry.get("criterion", "unrecorded")]
+    if "success" in entry:
+        parts.append(f"{entry['success']:.2f}")
+    if entry.get("commit"):
+        parts.append(f"commit {entry['commit']}")
+    parts.append(f"crc32 {entry.get('crc32', '?')}")
+    return ", ".join(parts)
