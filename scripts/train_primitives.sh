@@ -171,6 +171,9 @@ LIBRARY=(
   # weak curb positions (jump_by_curb.py) moved to 6.1-6.4 and 7.8-8.5 m: the bands re-centred
   # there, and twice the batch (W = 8, 80 000 steps per iteration) for a less noisy step at the
   # longer horizon. From the installed skill, since runs/ does not survive a new machine.
+  # refocus at 30 M (session 15): 0.80 / 0.85 of 300 (seed 500), 0.92 / 0.95 without pushes; the
+  # curb-position profile flat at 0.63-0.97. Installed below the criterion; its init-from was the
+  # skill as of commit 48acf8f (git show 48acf8f:robots/walker2d/skills/walker-jump/latest.sbck).
   "v3-walker-jump-refocus walker-jump trpo 30000000 - - skill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35 robots/walker2d/skills/walker-jump/latest.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
