@@ -193,6 +193,6 @@ def skills_table(rec, data):
             lines.append(f"| {t} | {names} | {', '.join(f'{c.method}/seed{c.seed}' for c in cells)}"
                          f" |")
         if unrecorded:
-            lines.append(f"| {t} | not recorded (cells of an older sweep) | "
+            lines.append(f"| {t} | not recorded (the cells ran before sweeps recorded skills) | "
                          f"{', '.join(f'{c.method}/seed{c.seed}' for c in unrecorded)} |")
     return lines if len(lines) > 2 else []

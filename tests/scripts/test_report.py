@@ -84,8 +84,8 @@ def test_report_tables_missing_cells_and_figures(tmp_path):
            "tp-dense/seed1 |" in md
     assert "| walker-patrol | walker-forward: not reached, 0.98, commit abc1234, crc32 12345678 " \
            "| tp-dense/seed2 |" in md
-    assert "| walker-patrol | not recorded (cells of an older sweep) | no-tp/seed1, no-tp/seed2 |" \
-        in md
+    assert "| walker-patrol | not recorded (the cells ran before sweeps recorded skills) | " \
+           "no-tp/seed1, no-tp/seed2 |" in md
     # figures, linked relative to the report and written as PNG and SVG
     for stem in ("fig4_success", "fig5_transitions_walker-patrol"):
         for ext in ("png", "svg"):
