@@ -174,7 +174,7 @@ def skills_table(rec, data):
     """Per task, the skills its evaluated cells ran on (cell.json, sweeplib/skills.py): one row
     per distinct set, with its cells, so that a report shows when cells used different skills."""
     from . import skills as K
-    lines = ["| task | skills (criterion, 100-episode success, commit, checkpoint crc32) | "
+    lines = ["| task | skills (criterion, 100-episode success, commit, checkpoint sha256) | "
              "cells |", "|---|---|---|"]
     for t in rec["tasks"]:
         groups, unrecorded = {}, []
@@ -186,7 +186,7 @@ def skills_table(rec, data):
                 unrecorded.append(c)
                 continue
             sk = v["meta"]["skills"]
-            key = tuple(sorted((p, e.get("crc32")) for p, e in sk.items()))
+            key = tuple(sorted((p, e.get("sha256")) for p, e in sk.items()))
             groups.setdefault(key, (sk, []))[1].append(c)
         for sk, cells in groups.values():
             names = "; ".join(f"{p}: {K.describe(e)}" for p, e in sk.items())

@@ -172,14 +172,16 @@ def test_cells_record_their_skills_and_a_resume_on_other_skills_is_refused(tmp_p
               "primitives": ["walker-forward", "walker-backward", "walker-balance"]}
     installed = K.identify(patrol, "tp-dense")
     old = dict(installed, **{"walker-balance": dict(installed["walker-balance"],
-                                                    crc32="00000000")})
+                                                    sha256="0" * 16)})
     (d / "cell.json").write_text(json.dumps({"train_wall_s": 1.0, "train_calls": 1,
                                              "skills": old}))
     r = run_tool("sweep", path, sb=sb)
     assert r.returncode == 1, r.stdout + r.stderr
     reason = json.loads((d / "failed.json").read_text())["reason"]
-    assert "the skills changed since the cell started: walker-balance (latest.sbck crc32 " \
-           f"00000000 -> {installed['walker-balance']['crc32']})" in reason
+    assert "the skills changed since the cell started: walker-balance (latest.sbck sha256 " \
+           f"{'0' * 16} -> {installed['walker-balance']['sha256']})" in reason
+    # every skill has its own digest (a checkpoint's CRC-32 would be the same for all)
+    assert len({e["sha256"] for e in installed.values()}) == 3
     assert "robots/walker2d/skills" in reason and "walker-patrol/tp-dense/seed1" in reason
     assert not (d / "eval.json").exists()
     # the other cells ran and recorded the installed skills, with what reached.json says
