@@ -179,6 +179,8 @@ LIBRARY=(
   # task.apply_force=F): 0.92 at 0 N, 0.89-0.92 at 25-50, 0.86 at 75, 0.80 at the reference's 100,
   # 0.66 at 150. Pushes 40 % stronger than the reference's in training, checked on the reference's:
   "v3-walker-jump-push walker-jump trpo 24000000 - - skill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=140 robots/walker2d/skills/walker-jump/latest.sbck"
+  # push at 24 M (session 15): 0.88 / 0.91 of 100, 0.85 / 0.86 of 300 (seed 500). Installed below
+  # the criterion; its init-from was the skill as of commit 3f8f278 (refocus).
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks
