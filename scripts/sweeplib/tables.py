@@ -123,9 +123,8 @@ def compute_table(rec, data):
                                  for c, v in done)
             budget = ("none (evaluation only)" if m == "no-tp" else
                       " / ".join(sorted({_millions(s) for s in steps})))
-            wall = ("-" if m == "no-tp" else
-                    f"{min(walls) / 60:.1f}–{max(walls) / 60:.1f} min" if len(walls) > 1
-                    else f"{walls[0] / 60:.1f} min")
+            lo, hi = f"{min(walls) / 60:.1f}", f"{max(walls) / 60:.1f}"
+            wall = "-" if m == "no-tp" else f"{lo}–{hi} min" if lo != hi else f"{lo} min"
             lines.append(f"| {t} | {paper.LABEL[m]} | {len(done)} | {budget} | {wall} | "
                          f"{per_seed} | {'; '.join(machines)} |")
     return lines
