@@ -184,6 +184,8 @@ LIBRARY=(
   # push's success against the pushes' bound: 0.92 at 0 and 50 N, 0.85 at 100, 0.67 at 150. Stronger
   # training pushes again (170 N), from it:
   "v3-walker-jump-push2 walker-jump trpo 24000000 - - skill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=170 robots/walker2d/skills/walker-jump/latest.sbck"
+  # push2 passed the 100-episode check at 2 M (0.91 of seed 100) by luck: 0.81 of 300 of seeds 500 and
+  # 700 (push: 0.85, 0.81). Not installed: the push skill stays (docs/learning_results.md).
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks
