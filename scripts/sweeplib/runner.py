@@ -166,9 +166,10 @@ class Runner:
         meta_path = os.path.join(d, "cell.json")
         meta = C.read_json(meta_path) or {"train_wall_s": 0.0, "train_calls": 0}
         skills = K.identify(spec, cell.method)
-        if resume and "skills" in meta and K.differences(meta["skills"], skills):
+        changed = K.differences(meta["skills"], skills) if resume and "skills" in meta else []
+        if changed:
             return self._fail(cell, d, "the skills changed since the cell started: " +
-                              "; ".join(K.differences(meta["skills"], skills)) +
+                              "; ".join(changed) +
                               f" in {shown_path(skills_dir(spec))}; put the old ones back, or "
                               f"delete {shown_path(d)} to train the cell again on the new ones")
         if not resume or "skills" not in meta:  # a cell of an older sweep: from its resume on

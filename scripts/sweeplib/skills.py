@@ -2,8 +2,9 @@
 
 A cell's cell.json records, when it starts, each primitive's checkpoint digest (SHA-256 of
 robots/<robot>/skills/<primitive>/latest.sbck, its first 16 hex digits; not a CRC-32, since a
-checkpoint ends with the CRC-32 of its bytes, which makes every checkpoint's CRC-32 the same) and what its reached.json or not_reached.json
-says; a resume whose skills differ is refused, and the report lists the skills of every task.
+checkpoint ends with the CRC-32 of its bytes, which makes every checkpoint's CRC-32 the same)
+and what its reached.json or not_reached.json says; a resume whose skills differ is refused,
+and the report lists the skills of every task.
 """
 import hashlib
 import os

@@ -5,7 +5,9 @@ import os
 
 from . import cells as C
 from . import paper
+from . import skills as K
 from .spec import Cell
+from .tasks import HRL_METHODS
 
 
 def load_record(d):
@@ -172,14 +174,12 @@ def missing(rec, data):
 def skills_table(rec, data):
     """Per task, the skills its evaluated cells ran on (cell.json, sweeplib/skills.py): one row
     per distinct set, with its cells, so that a report shows when cells used different skills."""
-    from . import skills as K
     lines = ["| task | skills (criterion, 100-episode success, commit, checkpoint sha256) | "
              "cells |", "|---|---|---|"]
     for t in rec["tasks"]:
         groups, unrecorded = {}, []
         for c, v in data.items():
-            if c.task != t or not v["eval"] or c.method not in ("no-tp", "tp-task", "tp-sparse",
-                                                                "tp-dense"):
+            if c.task != t or not v["eval"] or c.method not in HRL_METHODS:
                 continue
             if "skills" not in v["meta"]:
                 unrecorded.append(c)
@@ -189,8 +189,8 @@ def skills_table(rec, data):
             groups.setdefault(key, (sk, []))[1].append(c)
         for sk, cells in groups.values():
             names = "; ".join(f"{p}: {K.describe(e)}" for p, e in sk.items())
-            lines.append(f"| {t} | {names} | {', '.join(f'{c.method}/seed{c.seed}' for c in cells)}"
-                         f" |")
+            lines.append(f"| {t} | {names} | "
+                         f"{', '.join(f'{c.method}/seed{c.seed}' for c in cells)} |")
         if unrecorded:
             lines.append(f"| {t} | not recorded (the cells ran before sweeps recorded skills) | "
                          f"{', '.join(f'{c.method}/seed{c.seed}' for c in unrecorded)} |")

@@ -35,11 +35,13 @@ def synthetic(tmp_path):
         "eval_episodes": 50, "eval_seed": 1000, "steps_per_worker": 0, "checkpoint_every": 10})
     tr = [{"primitive": "walker-forward", "transitions": 10, "success_rate": 0.5,
            "mean_length": 4.0, "mean_final_proximity": 0.8}]
-    forward = {"sha256": "0badf00d0badf00d", "criterion": "reached", "success": 0.98, "commit": "abc1234"}
+    forward = {"sha256": "0badf00d0badf00d", "criterion": "reached", "success": 0.98,
+               "commit": "abc1234"}
     make_cell(out, "walker-patrol", "tp-dense", 1, 1.0, 0.0, transitions=tr,
               skills={"walker-forward": forward})
     make_cell(out, "walker-patrol", "tp-dense", 2, 3.0, 0.0, transitions=tr,
-              skills={"walker-forward": dict(forward, sha256="1234567812345678", criterion="not reached")})
+              skills={"walker-forward": dict(forward, sha256="1234567812345678",
+                                             criterion="not reached")})
     make_cell(out, "walker-patrol", "no-tp", 1, 1.0, 0.2)
     make_cell(out, "walker-patrol", "no-tp", 2, 1.0, 0.2)
     make_cell(out, "jaco-serve", "no-tp", 1, 0.1, 0.3)
@@ -80,10 +82,10 @@ def test_report_tables_missing_cells_and_figures(tmp_path):
     assert "| walker-patrol | TP-Dense (ours) | 2 | 3001 / 3002 | 1.0–2.0 min |" in md
     assert "| walker-patrol | TP-Dense (ours) | walker-forward | 20 | 0.50 | 4.0 | 0.80 |" in md
     # the skills of each task's cells: a row per distinct set, older cells as not recorded
-    assert "| walker-patrol | walker-forward: reached, 0.98, commit abc1234, sha256 0badf00d0badf00d | " \
-           "tp-dense/seed1 |" in md
-    assert "| walker-patrol | walker-forward: not reached, 0.98, commit abc1234, sha256 1234567812345678 " \
-           "| tp-dense/seed2 |" in md
+    assert "| walker-patrol | walker-forward: reached, 0.98, commit abc1234, " \
+           "sha256 0badf00d0badf00d | tp-dense/seed1 |" in md
+    assert "| walker-patrol | walker-forward: not reached, 0.98, commit abc1234, " \
+           "sha256 1234567812345678 | tp-dense/seed2 |" in md
     assert "| walker-patrol | not recorded (the cells ran before sweeps recorded skills) | " \
            "no-tp/seed1, no-tp/seed2 |" in md
     # figures, linked relative to the report and written as PNG and SVG
