@@ -3,7 +3,7 @@
 (docs/learning_results.md): how it was trained and how it did.
 
 Usage: skill_reached.py OUT RUN_DIR TASK TASK_VERSION ALGO SEED SETTINGS INIT_FROM COMMAND \
-           EVAL_JSON EVAL_DET_JSON
+           EVAL_JSON EVAL_DET_JSON [EVAL_CONFIRM_JSON]
 Paths are written relative to the repository; eval JSON loses its machine-specific checkpoint path.
 """
 import json
@@ -46,6 +46,7 @@ def evaluation(text):
 
 def main():
     (out, run_dir, task, version, algo, seed, settings, init_from, command, ev, ev_det) = sys.argv[1:12]
+    ev_confirm = sys.argv[12] if len(sys.argv) > 12 else ""
     root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
     with open(os.path.join(run_dir, "progress.csv")) as f:
         header = f.readline().strip().split(",")
@@ -73,6 +74,9 @@ def main():
         "evaluation": evaluation(ev),
         "evaluation_deterministic": evaluation(ev_det),
     }
+    if ev_confirm:
+        # the second, larger draw (other episodes) that a pass of the 100 must also pass
+        doc["evaluation_confirm"] = evaluation(ev_confirm)
     tmp = out + ".tmp"
     with open(tmp, "w") as f:
         json.dump(doc, f, indent=2)

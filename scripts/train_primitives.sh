@@ -19,14 +19,16 @@
 # (`train-skill --resume --max-iterations`) and evaluates after each chunk (EVAL_EPISODES sampled
 # episodes under the training pushes, seed 7). When that check passes (success rate >= 0.9, plus
 # mean forward speed >= 2 m/s for forward and <= -2 m/s for backward, the speeds Patrol accepts
-# on arrival), 100 fresh episodes (seed 100) decide; if they pass too, the run gets REACHED and,
+# on arrival), 100 fresh episodes (seed 100) decide, confirmed by CONFIRM_EPISODES more (seed 500:
+# a pass near the line can be one lucky draw); if they pass too, the run gets REACHED and,
 # for a library run, its latest.sbck, config.toml and progress.csv are copied to
 # robots/<robot>/skills/<task>/ with reached.json (scripts/skill_reached.py: command, commit,
 # seed, env steps, training wall-clock, machine, the 100-episode figures) and small initiation
 # sets (collect_sets). The install is not committed by the script.
 #
 # Environment: SB (the skillbridge binary; default build/skillbridge), RUNS_DIR (default
-# <repo>/runs), CHUNK (25), EVAL_EPISODES (30), WORKERS (2), ONLY (run names, space-separated).
+# <repo>/runs), CHUNK (25), EVAL_EPISODES (30), CONFIRM_EPISODES (300), WORKERS (2), ONLY (run
+# names, space-separated).
 # SB must simulate the tasks as the checkpoints were written: a resume replays each worker's
 # episode in progress and refuses (train-skill exits non-zero, the driver stops and logs it)
 # if the task version or the replayed observation differs.
@@ -37,6 +39,8 @@ SB=${SB:-$root/build/skillbridge}
 RUNS_DIR=${RUNS_DIR:-$root/runs}
 CHUNK=${CHUNK:-25}
 EVAL_EPISODES=${EVAL_EPISODES:-30}
+# episodes of the confirming draw (seed 500) after the 100 pass; 0 turns it off
+CONFIRM_EPISODES=${CONFIRM_EPISODES:-300}
 WORKERS=${WORKERS:-2}
 # the training's niceness: 10 leaves the machine to interactive work; 0 puts training first
 NICENESS=${NICENESS:-10}
@@ -186,6 +190,9 @@ LIBRARY=(
   "v3-walker-jump-push2 walker-jump trpo 24000000 - - skill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=170 robots/walker2d/skills/walker-jump/latest.sbck"
   # push2 passed the 100-episode check at 2 M (0.91 of seed 100) by luck: 0.81 of 300 of seeds 500 and
   # 700 (push: 0.85, 0.81). Not installed: the push skill stays (docs/learning_results.md).
+  # Session 16: from push (commit 9b087be), the same 140 N pushes half again as often (0.3 per
+  # step) and half the TRPO step (max_kl 0.005), to fine-tune rather than move:
+  "v3-walker-jump-push3 walker-jump trpo 30000000 - - skill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=140,task.prob_apply_force=0.3,trpo.max_kl=0.005 robots/walker2d/skills/walker-jump/latest.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks
@@ -324,7 +331,7 @@ run_command() {
 # initiation sets.
 install_skill() {
   local name=$1 task=$2 algo=$3 steps=$4 settings=$5 init=$6 record=$7 full=$8 full_det=$9
-  local note=${10:-} reference=${11:-}
+  local note=${10:-} reference=${11:-} confirm=${12:-}
   local dir=$RUNS_DIR/$name skill
   skill=$root/robots/$(robot_of "$task")/skills/$task
   local seed=1
@@ -340,7 +347,8 @@ install_skill() {
   fi
   SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/$record" "$dir" "$task" \
     "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" \
-    "$(run_command "$name" "$task" "$algo" "$steps" "$settings" "$init")$note" "$full" "$full_det"
+    "$(run_command "$name" "$task" "$algo" "$steps" "$settings" "$init")$note" "$full" "$full_det" \
+    "$confirm"
   collect_sets "$name" "$task" "$dir" "$skill" "$reference"
 }
 
@@ -421,7 +429,20 @@ train_one() {
       full_det=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${check_args[@]}")
       echo "{\"env_steps\": $env_steps, \"eval100\": $full_json, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
       log "$name: 100 episodes at $env_steps env steps: $full_json"
-      if [[ $(criterion "$lo" "$hi" <<<"$full_json") == ok ]]; then
+      local confirm_json=""
+      if [[ $(criterion "$lo" "$hi" <<<"$full_json") == ok && $CONFIRM_EPISODES -gt 0 ]]; then
+        # the driver looks after every chunk, so a skill near the line passes 100 episodes
+        # by the luck of one draw sooner or later (v3-walker-jump-push2: 0.91 of 100, 0.81 of
+        # 600 more); a second, larger draw of other episodes must pass as well
+        confirm_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$CONFIRM_EPISODES" --seed 500 --json "${check_args[@]}")
+        echo "{\"env_steps\": $env_steps, \"eval_confirm\": $confirm_json}" >>"$dir/evals.jsonl"
+        log "$name: $CONFIRM_EPISODES confirming episodes (seed 500) at $env_steps env steps: $confirm_json"
+        if [[ $(criterion "$lo" "$hi" <<<"$confirm_json") != ok ]]; then
+          log "$name: passed the 100 episodes but not the confirmation; training on"
+          full_json=""
+        fi
+      fi
+      if [[ -n $full_json && $(criterion "$lo" "$hi" <<<"$full_json") == ok ]]; then
         local wall
         wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
         echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall}" >"$dir/REACHED"
@@ -431,7 +452,7 @@ train_one() {
         fi
         log "$name: criterion reached at $env_steps env steps; installing it"
         install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
-          "$full_json" "$full_det" "" "${check_args[*]}"
+          "$full_json" "$full_det" "" "${check_args[*]}" "$confirm_json"
         return 0
       fi
     fi

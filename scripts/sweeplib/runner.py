@@ -19,6 +19,7 @@ from . import cells as C
 from . import status as S
 from .machine import cpu_model
 from . import ranks as R
+from . import extend as E
 from . import skills as K
 from .spec import shard as shard_cells
 from .tasks import HRL_METHODS, load_tasks, missing_primitives, skills_dir
@@ -161,11 +162,19 @@ class Runner:
         if os.path.isdir(run) and not resume:
             shutil.rmtree(run)  # started but never checkpointed: start again
         budget = sweep.steps[cell.task]
-        argv = self._train_argv(cell, run, resume)
-        before = C.env_steps(run)
         meta_path = os.path.join(d, "cell.json")
         meta = C.read_json(meta_path) or {"train_wall_s": 0.0, "train_calls": 0}
         skills = K.identify(spec, cell.method)
+        if not resume and sweep.extends:
+            src, src_meta = E.earlier_cell(sweep, cell, skills)
+            if src:
+                E.copy_run(src, run)
+                meta, resume = E.started_meta(src, src_meta), True
+                self.log(f"extend {cell.name}: from {shown_path(src)}")
+            else:
+                self.log(f"extend {cell.name}: {src_meta}; from the start")
+        argv = self._train_argv(cell, run, resume)
+        before = C.env_steps(run)
         changed = K.differences(meta["skills"], skills) if resume and "skills" in meta else []
         if changed:
             return self._fail(cell, d, "the skills changed since the cell started: " +

@@ -31,6 +31,9 @@ KEYS = {
     "eval_seed": ("evaluation seed", 1000),
     "checkpoint_every": ("iterations between checkpoints", 25),
     "steps_per_worker": ("env steps per worker per iteration (0: the trainers' 10000)", 0),
+    "extends": ("directory of an earlier sweep, relative to the repository root, whose finished "
+                "cells at a smaller budget start this sweep's (they go on to this budget as if "
+                "trained to it directly)", None),
 }
 
 
@@ -61,6 +64,7 @@ class Sweep:
     eval_seed: int
     checkpoint_every: int
     steps_per_worker: int
+    extends: str = None  # absolute directory of the sweep whose cells start this one's
     cells: list = field(default_factory=list)
 
     def settings(self):
@@ -71,8 +75,11 @@ class Sweep:
 
     def record(self):
         """sweep.json: the grid and its settings, for --status and the report."""
-        return {"name": self.name, "files": [shown_path(self.path)], "tasks": self.tasks,
-                "methods": self.methods, "seeds": self.seeds, **self.settings()}
+        record = {"name": self.name, "files": [shown_path(self.path)], "tasks": self.tasks,
+                  "methods": self.methods, "seeds": self.seeds, **self.settings()}
+        if self.extends:  # not a setting: a cell started from it gives the same numbers
+            record["extends"] = shown_path(self.extends)
+        return record
 
 
 class _Lines:
@@ -217,8 +224,17 @@ def load(path, sb, out=None):
         lines.fail(lines.key("out"), "out", out_dir, "expected a path")
     out_dir = os.path.abspath(out_dir) if out else os.path.join(ROOT, out_dir)
 
+    extends = data.get("extends")
+    if extends is not None:
+        if not isinstance(extends, str) or not extends:
+            lines.fail(lines.key("extends"), "extends", extends, "expected a sweep's directory")
+        extends = os.path.join(ROOT, extends)
+        if os.path.realpath(extends) == os.path.realpath(out_dir):
+            lines.fail(lines.key("extends"), "extends", data["extends"],
+                       "is this sweep's own directory")
+
     sweep = Sweep(path=path, name=name, out=out_dir, tasks=tasks, methods=methods,
-                  seeds=list(seeds), steps=budget, **opt)
+                  seeds=list(seeds), steps=budget, extends=extends, **opt)
     i = 0
     for t in tasks:
         for m in methods:

@@ -56,6 +56,10 @@ def test_budget_per_task_table(tmp_path):
      5, ["field 'workers'", "expected an integer"]),
     ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"\nseeds = [1]\nsteps = 9\n',
      3, ["TOML syntax"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\nextends = 3\n',
+     5, ["field 'extends'", "value 3", "expected a sweep's directory"]),
+    ('out = "runs/sweeps/a"\ntasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\n'
+     'steps = 9\nextends = "runs/sweeps/a"\n', 6, ["field 'extends'", "this sweep's own"]),
 ])
 def test_bad_input_names_file_line_and_field(tmp_path, text, line, words):
     path = write(tmp_path / "bad.toml", text)
