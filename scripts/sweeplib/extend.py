@@ -1,8 +1,9 @@
 """A sweep that extends an earlier one (`extends`, docs/sweeps.md): a cell starts from the same
 cell of that sweep when it finished at a budget no larger than this one's, on the same workers,
-steps per worker and skills. The trainers have no schedule over the budget and a resume
-continues bit for bit, so the cell ends as if trained to this budget directly; the extension
-only saves the compute already spent. Without a usable earlier cell it trains from the start.
+steps per worker and skills. The trainers have no schedule over the budget (the learning-rate
+decay, off by default and in every sweep, is refused) and a resume continues bit for bit, so
+the cell ends as if trained to this budget directly; the extension only saves the compute
+already spent. Without a usable earlier cell it trains from the start.
 """
 import os
 import shutil
@@ -26,6 +27,13 @@ def earlier_cell(sweep, cell, skills):
         if settings.get(key) != getattr(sweep, key):
             return None, (f"{shown_path(sweep.extends)}/sweep.json: {key} {settings.get(key)} "
                           f"against this sweep's {getattr(sweep, key)}")
+    # the one schedule over the budget there is: a learning rate decayed to zero at its end
+    config = os.path.join(src, "run", "config.toml")
+    if not os.path.exists(config):
+        return None, f"{shown}/run has no config.toml"
+    with open(config) as f:
+        if any(line.replace(" ", "").startswith("ppo.lr_decay=true") for line in f):
+            return None, f"{shown}/run/config.toml: ppo.lr_decay = true ties the run to its budget"
     meta = C.read_json(os.path.join(src, "cell.json")) or {}
     budget = sweep.steps[cell.task]
     done = C.env_steps(os.path.join(src, "run"))
