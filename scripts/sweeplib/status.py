@@ -1,19 +1,34 @@
 """`scripts/sweep --status FILE`: what is done, running and left, env steps, time to finish."""
 import os
 
-from . import shown_path
+from . import ROOT, shown_path
 from . import cells as C
 
 
+def _earlier_run(record, cell, budget):
+    """The finished run of an `extends` sweep that a pending cell will start from (the runner
+    checks the rest when it starts it), or None."""
+    if not record.get("extends"):
+        return None
+    d = C.cell_dir(os.path.join(ROOT, record["extends"]), cell)
+    run = os.path.join(d, "run")
+    if (os.path.exists(os.path.join(d, "eval.json")) and
+            os.path.exists(os.path.join(run, "latest.sbck")) and C.env_steps(run) <= budget):
+        return run
+    return None
+
+
 def collect(record, out, cells):
-    """One row per cell: cell, state, env steps so far, budget, env steps/s, result, reason."""
+    """One row per cell: cell, state, env steps so far, budget, env steps/s, result, reason,
+    and the earlier sweep's run a pending cell extends."""
     rows = []
     for c in cells:
         d = C.cell_dir(out, c)
         run = os.path.join(d, "run")
-        last = C.last_progress(run)
-        steps = C.env_steps(run)
         budget = 0 if c.method == "no-tp" else record["steps"][c.task]
+        earlier = None if os.path.exists(run) else _earlier_run(record, c, budget)
+        last = C.last_progress(earlier or run)
+        steps = C.env_steps(earlier or run)
         rate = None
         if last:
             try:
@@ -24,7 +39,8 @@ def collect(record, out, cells):
         ev = C.read_json(os.path.join(d, "eval.json"))
         failed = C.read_json(os.path.join(d, "failed.json"))
         rows.append({"cell": c, "state": C.state(d), "steps": steps, "budget": budget,
-                     "rate": rate, "eval": ev, "reason": (failed or {}).get("reason")})
+                     "rate": rate, "eval": ev, "reason": (failed or {}).get("reason"),
+                     "extends": earlier})
     return rows
 
 
@@ -84,6 +100,8 @@ def report(record, out, cells, jobs):
                       f"{e.get('std_successes', float('nan')):.2f} ({e['episodes']} episodes)")
         elif r["reason"]:
             result = r["reason"]
+        elif r["extends"] and r["budget"]:
+            result = f"starts from {shown_path(os.path.dirname(r['extends']))}"
         elif r["state"] in ("running", "started") and r["rate"]:
             result = f"{r['rate']:.0f} env steps/s"
         else:

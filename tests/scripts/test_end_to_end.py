@@ -73,7 +73,10 @@ def test_an_extended_sweep_gives_the_numbers_of_a_direct_one(tmp_path, real_sb):
                  sb=real_sb)
     assert r.returncode == 0, r.stdout + r.stderr
     extended = longer + 'extends = "%s"\n' % (tmp_path / "base")
-    r = run_tool("sweep", write(tmp_path / "ext.toml", extended % (tmp_path / "ext")), sb=real_sb)
+    ext_file = write(tmp_path / "ext.toml", extended % (tmp_path / "ext"))
+    r = run_tool("sweep", "--status", ext_file, sb=real_sb)
+    assert r.returncode == 0 and "starts from " in r.stdout, r.stdout + r.stderr
+    r = run_tool("sweep", ext_file, sb=real_sb)
     assert r.returncode == 0, r.stdout + r.stderr
     cell = "walker-patrol/tp-dense/seed1"
     direct, ext = tmp_path / "direct" / cell, tmp_path / "ext" / cell
