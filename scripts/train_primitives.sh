@@ -27,7 +27,7 @@
 # sets (collect_sets). The install is not committed by the script.
 #
 # Environment: SB (the skillbridge binary; default build/skillbridge), RUNS_DIR (default
-# <repo>/runs), CHUNK (25), EVAL_EPISODES (30), CONFIRM_EPISODES (300), WORKERS (2), ONLY (run
+# <repo>/runs), CHUNK (25), EVAL_EPISODES (30), CONFIRM_EPISODES (1000), WORKERS (2), ONLY (run
 # names, space-separated).
 # SB must simulate the tasks as the checkpoints were written: a resume replays each worker's
 # episode in progress and refuses (train-skill exits non-zero, the driver stops and logs it)
@@ -39,8 +39,10 @@ SB=${SB:-$root/build/skillbridge}
 RUNS_DIR=${RUNS_DIR:-$root/runs}
 CHUNK=${CHUNK:-25}
 EVAL_EPISODES=${EVAL_EPISODES:-30}
-# episodes of the confirming draw (seed 500) after the 100 pass; 0 turns it off
-CONFIRM_EPISODES=${CONFIRM_EPISODES:-300}
+# episodes of the confirming draw (seed 500) after the 100 pass; 0 turns it off. 300 were too
+# few: v3-walker-jump-push3 passed 0.92 of 100 and 0.927 of 300 at its fifth try, and gives
+# 0.878 of 1000 other episodes
+CONFIRM_EPISODES=${CONFIRM_EPISODES:-1000}
 WORKERS=${WORKERS:-2}
 # the training's niceness: 10 leaves the machine to interactive work; 0 puts training first
 NICENESS=${NICENESS:-10}
@@ -193,6 +195,10 @@ LIBRARY=(
   # Session 16: from push (commit 9b087be), the same 140 N pushes half again as often (0.3 per
   # step) and half the TRPO step (max_kl 0.005), to fine-tune rather than move:
   "v3-walker-jump-push3 walker-jump trpo 30000000 - - skill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=140,task.prob_apply_force=0.3,trpo.max_kl=0.005 robots/walker2d/skills/walker-jump/latest.sbck"
+  # push3 passed at 29.7 M (session 16): 0.92 of 100 (seed 100), 0.927 of the 300 confirming
+  # (seed 500; 0.916 of 1000), but 0.884 and 0.872 of 500 each of seeds 700 and 900: 0.898 of
+  # all 2100, at the line. Trained on, the same settings, from it (commit of its install):
+  "v3-walker-jump-push4 walker-jump trpo 30000000 - - reskill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=140,task.prob_apply_force=0.3,trpo.max_kl=0.005 robots/walker2d/skills/walker-jump/latest.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks
