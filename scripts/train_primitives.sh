@@ -197,7 +197,7 @@ LIBRARY=(
   "v3-walker-jump-push3 walker-jump trpo 30000000 - - skill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=140,task.prob_apply_force=0.3,trpo.max_kl=0.005 robots/walker2d/skills/walker-jump/latest.sbck"
   # push3 passed at 29.7 M (session 16): 0.92 of 100 (seed 100), 0.927 of the 300 confirming
   # (seed 500; 0.916 of 1000), but 0.884 and 0.872 of 500 each of seeds 700 and 900: 0.898 of
-  # all 2100, at the line. Trained on, the same settings, from it (commit of its install):
+  # all 2100, at the line. Trained on, the same settings, from it (installed in commit fab9d5d):
   "v3-walker-jump-push4 walker-jump trpo 30000000 - - reskill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=140,task.prob_apply_force=0.3,trpo.max_kl=0.005 robots/walker2d/skills/walker-jump/latest.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the

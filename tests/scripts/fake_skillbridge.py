@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""A stand-in for the skillbridge binary in the sweep tests: `tasks --json`, `train`, `eval`.
+"""A stand-in for the skillbridge binary in the sweep and driver tests: `tasks --json`, `train`,
+`train-skill`, `eval`, `collect`.
 
 It writes what a run directory needs (config.toml, progress.csv, latest.sbck), appends each
 call's argv as JSON to $FAKE_SB_LOG, and behaves per environment:
@@ -7,6 +8,8 @@ call's argv as JSON to $FAKE_SB_LOG, and behaves per environment:
   FAKE_SB_WAIT=FILE          train writes FILE (started), then waits for SIGTERM, checkpoints
                              half its budget and reports stopped_by_signal
   FAKE_SB_SLEEP=SECONDS      train takes that long (so that two sweep processes overlap)
+  FAKE_SB_RATES=S:R,...      eval with --seed S reports success_rate R (default 0.5)
+train-skill does 2 M env steps per iteration, up to --steps, --max-iterations per call.
 """
 import json
 import os
@@ -23,7 +26,9 @@ TASKS = [
     {"name": "fake-untrained", "robot": "walker2d", "complex": True,
      "primitives": ["walker-forward", "fake-missing-skill"]},
     {"name": "jaco-serve", "robot": "jaco", "complex": True, "primitives": ["jaco-toss"]},
+    {"name": "walker-jump", "robot": "walker2d", "complex": False, "primitives": [], "version": 3},
 ]
+SKILL_STEPS_PER_ITERATION = 2000000
 
 
 def arg(argv, name, default=None):
@@ -43,6 +48,32 @@ def write_progress(run, steps_done, budget, seed):
                 "walker-forward/transition_length,walker-forward/proximity_reward\n")
         f.write("\n".join(rows) + ("\n" if rows else ""))
     return s
+
+
+def train_skill(argv):
+    """A primitive's run in chunks, as scripts/train_primitives.sh drives it."""
+    run, budget = arg(argv, "--run"), int(arg(argv, "--steps"))
+    chunk = int(arg(argv, "--max-iterations", "1000000"))
+    progress = os.path.join(run, "progress.csv")
+    if "--resume" in argv and os.path.exists(progress):
+        with open(progress) as f:
+            it = len(f.readlines()) - 1
+    else:
+        os.makedirs(run, exist_ok=True)
+        with open(os.path.join(run, "config.toml"), "w") as f:
+            f.write(f'kind = "skill"\ntask = "{arg(argv, "--task")}"\n')
+        with open(progress, "w") as f:
+            f.write("iteration,env_steps,wall_s,steps_per_s,episodes,mean_return,success_rate\n")
+        it = 0
+    ran = 0
+    with open(progress, "a") as f:
+        while ran < chunk and it * SKILL_STEPS_PER_ITERATION < budget:
+            it, ran = it + 1, ran + 1
+            f.write(f"{it},{it * SKILL_STEPS_PER_ITERATION},{it * 10.0},1,1,1,0.5\n")
+    open(os.path.join(run, "latest.sbck"), "w").write("fake")
+    print(json.dumps({"iterations_this_call": ran, "env_steps": it * SKILL_STEPS_PER_ITERATION,
+                      "stopped_by_signal": False}))
+    return 0
 
 
 def main():
@@ -84,12 +115,21 @@ def main():
         print(json.dumps({"env_steps": steps, "stopped_by_signal": stopped, "task": task,
                           "method": method}))
         return 0
+    if argv[0] == "train-skill":
+        return train_skill(argv)
     if argv[0] == "eval":
         run = arg(argv, "--run")
         n = int(arg(argv, "--episodes", "50"))
+        seed = int(arg(argv, "--seed", "1"))
         assert os.path.exists(os.path.join(run, "latest.sbck"))
+        rates = dict(kv.split(":") for kv in os.environ.get("FAKE_SB_RATES", "").split(",") if kv)
+        rate = float(rates.get(str(seed), 0.5))
         print(json.dumps({"episodes": n, "mean_successes": 1.5, "std_successes": 0.5,
-                          "seed": int(arg(argv, "--seed", "1")), "transitions": []}))
+                          "seed": seed, "transitions": [], "success_rate": rate,
+                          "deterministic": "--deterministic" in argv}))
+        return 0
+    if argv[0] == "collect":
+        print(json.dumps({"episodes": int(arg(argv, "--episodes", "1")), "states": 10}))
         return 0
     print(f"fake skillbridge: unknown command {argv}", file=sys.stderr)
     return 2

@@ -1,0 +1,60 @@
+"""scripts/train_primitives.sh's decision on a fake binary: a skill is installed only when the
+100 fresh episodes and the larger confirming draw both pass; a pass of the 100 alone trains on."""
+import json
+import os
+import shutil
+import subprocess
+
+from conftest import FAKE, ROOT
+
+ROW = "v3-walker-jump-push3"  # a LIBRARY row: walker-jump, 30 M env steps, skill@ref
+
+
+def run_driver(tmp_path, rates):
+    """The driver in the foreground over a copy of the scripts it calls, in tmp_path."""
+    root = tmp_path / "repo"
+    (root / "scripts").mkdir(parents=True)
+    for f in ("train_primitives.sh", "skill_reached.py"):
+        shutil.copy(os.path.join(ROOT, "scripts", f), root / "scripts" / f)
+    shutil.copytree(os.path.join(ROOT, "scripts", "sweeplib"), root / "scripts" / "sweeplib")
+    # the driver's python3 is Debian's, as the tests' (a pyenv shim on PATH costs seconds a call)
+    env = dict(os.environ, TRAIN_PRIMITIVES_ROOT=str(root), RUNS_DIR=str(root / "runs"),
+               SB=FAKE, ONLY=ROW, CHUNK="5", FAKE_SB_RATES=rates, NICENESS="0",
+               PATH="/usr/bin:" + os.environ.get("PATH", ""))
+    r = subprocess.run(["bash", str(root / "scripts" / "train_primitives.sh"), "--driver"],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return root, r.stdout
+
+
+def test_a_pass_of_the_100_that_the_confirmation_refutes_trains_on(tmp_path):
+    root, log = run_driver(tmp_path, "7:0.95,100:0.92,500:0.85")
+    assert f"{ROW}: passed the 100 episodes but not the confirmation; training on" in log
+    assert "1000 confirming episodes (seed 500)" in log
+    assert f"{ROW}: finished its steps without reaching the criterion" in log
+    assert not (root / "robots").exists()
+    evals = [json.loads(l) for l in (root / "runs" / ROW / "evals.jsonl").read_text().splitlines()]
+    confirms = [e for e in evals if "eval_confirm" in e]
+    # one per chunk (15 iterations in chunks of 5), and the last checkpoint once more after
+    # the call that finds the budget used up
+    assert [e["env_steps"] for e in confirms] == [10000000, 20000000, 30000000, 30000000]
+    assert all(e["eval_confirm"]["episodes"] == 1000 for e in confirms)
+
+
+def test_a_confirmed_pass_installs_the_skill_with_both_draws(tmp_path):
+    root, log = run_driver(tmp_path, "7:0.95,100:0.92,500:0.91")
+    assert f"{ROW}: criterion reached at 10000000 env steps; installing it" in log
+    skill = root / "robots" / "walker2d" / "skills" / "walker-jump"
+    reached = json.loads((skill / "reached.json").read_text())
+    assert reached["evaluation"]["success_rate"] == 0.92 and reached["evaluation"]["seed"] == 100
+    assert reached["evaluation_confirm"]["success_rate"] == 0.91
+    assert reached["evaluation_confirm"]["episodes"] == 1000
+    assert reached["task_version"] == 3 and reached["env_steps"] == 10000000
+    # installed on the task's reference settings: the run's task.* lines are not in the skill
+    assert "task." not in (skill / "config.toml").read_text()
+
+
+def test_a_failed_100_needs_no_confirmation(tmp_path):
+    _, log = run_driver(tmp_path, "7:0.95,100:0.88,500:0.99")
+    assert "confirming episodes" not in log
+    assert "criterion reached" not in log
