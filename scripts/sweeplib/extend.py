@@ -64,3 +64,14 @@ def started_meta(src, src_meta):
             "skills_recorded_at": src_meta.get("skills_recorded_at", "start"),
             "extends": {"cell": shown_path(src), "env_steps": C.env_steps(os.path.join(src, "run")),
                         "train_wall_s": src_meta.get("train_wall_s", 0.0)}}
+
+
+def start_finder(sweep, specs):
+    """cell -> the earlier run directory the cell would start from now, or None: what
+    `--status` shows for a pending cell (specs: the binary's tasks by name)."""
+    def find(cell):
+        if not sweep.extends:
+            return None
+        src, _ = earlier_cell(sweep, cell, K.identify(specs[cell.task], cell.method))
+        return os.path.join(src, "run") if src else None
+    return find

@@ -248,7 +248,8 @@ class Runner:
             signal.signal(sig, self._on_signal)
 
     def _status_line(self, cells):
-        rows = S.collect(self.sweep.record() | {"jobs": self.jobs}, self.sweep.out, cells)
+        rows = S.collect(self.sweep.record() | {"jobs": self.jobs}, self.sweep.out, cells,
+                         E.start_finder(self.sweep, self.specs))
         self.log("status: " + S.summary_line(rows, self.jobs))
 
     def run(self):

@@ -1,32 +1,20 @@
 """`scripts/sweep --status FILE`: what is done, running and left, env steps, time to finish."""
 import os
 
-from . import ROOT, shown_path
+from . import shown_path
 from . import cells as C
 
 
-def _earlier_run(record, cell, budget):
-    """The finished run of an `extends` sweep that a pending cell will start from (the runner
-    checks the rest when it starts it), or None."""
-    if not record.get("extends"):
-        return None
-    d = C.cell_dir(os.path.join(ROOT, record["extends"]), cell)
-    run = os.path.join(d, "run")
-    if (os.path.exists(os.path.join(d, "eval.json")) and
-            os.path.exists(os.path.join(run, "latest.sbck")) and C.env_steps(run) <= budget):
-        return run
-    return None
-
-
-def collect(record, out, cells):
+def collect(record, out, cells, starts=None):
     """One row per cell: cell, state, env steps so far, budget, env steps/s, result, reason,
-    and the earlier sweep's run a pending cell extends."""
+    and the earlier sweep's run a pending cell would start from (starts: cell -> that run or
+    None, extend.start_finder)."""
     rows = []
     for c in cells:
         d = C.cell_dir(out, c)
         run = os.path.join(d, "run")
         budget = 0 if c.method == "no-tp" else record["steps"][c.task]
-        earlier = None if os.path.exists(run) else _earlier_run(record, c, budget)
+        earlier = None if os.path.exists(run) or not starts else starts(c)
         last = C.last_progress(earlier or run)
         steps = C.env_steps(earlier or run)
         rate = None
@@ -85,9 +73,9 @@ def summary_line(rows, jobs):
             f"; env steps {steps} of {total}{pct}; {eta}")
 
 
-def report(record, out, cells, jobs):
+def report(record, out, cells, jobs, starts=None):
     """The status table as text lines."""
-    rows = collect(record, out, cells)
+    rows = collect(record, out, cells, starts)
     width = max([len(r["cell"].name) for r in rows] + [4])
     lines = [f"sweep {record['name']} ({', '.join(record.get('files', []))}): {len(rows)} cells in "
              f"{shown_path(out)}",
