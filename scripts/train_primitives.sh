@@ -435,20 +435,19 @@ train_one() {
       full_det=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${check_args[@]}")
       echo "{\"env_steps\": $env_steps, \"eval100\": $full_json, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
       log "$name: 100 episodes at $env_steps env steps: $full_json"
-      local confirm_json=""
-      if [[ $(criterion "$lo" "$hi" <<<"$full_json") == ok && $CONFIRM_EPISODES -gt 0 ]]; then
+      local confirm_json="" passed
+      passed=$(criterion "$lo" "$hi" <<<"$full_json")
+      if [[ $passed == ok && $CONFIRM_EPISODES -gt 0 ]]; then
         # the driver looks after every chunk, so a skill near the line passes 100 episodes
         # by the luck of one draw sooner or later (v3-walker-jump-push2: 0.91 of 100, 0.81 of
         # 600 more); a second, larger draw of other episodes must pass as well
         confirm_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$CONFIRM_EPISODES" --seed 500 --json "${check_args[@]}")
         echo "{\"env_steps\": $env_steps, \"eval_confirm\": $confirm_json}" >>"$dir/evals.jsonl"
         log "$name: $CONFIRM_EPISODES confirming episodes (seed 500) at $env_steps env steps: $confirm_json"
-        if [[ $(criterion "$lo" "$hi" <<<"$confirm_json") != ok ]]; then
-          log "$name: passed the 100 episodes but not the confirmation; training on"
-          full_json=""
-        fi
+        passed=$(criterion "$lo" "$hi" <<<"$confirm_json")
+        [[ $passed == ok ]] || log "$name: passed the 100 episodes but not the confirmation; training on"
       fi
-      if [[ -n $full_json && $(criterion "$lo" "$hi" <<<"$full_json") == ok ]]; then
+      if [[ $passed == ok ]]; then
         local wall
         wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
         echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall}" >"$dir/REACHED"
