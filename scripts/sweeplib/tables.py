@@ -195,3 +195,54 @@ def skills_table(rec, data):
             lines.append(f"| {t} | not recorded (the cells ran before sweeps recorded skills) | "
                          f"{', '.join(f'{c.method}/seed{c.seed}' for c in unrecorded)} |")
     return lines if len(lines) > 2 else []
+
+
+CELLS_CSV_FIELDS = ["task", "method", "seed", "state", "env_steps", "train_wall_s", "episodes",
+                    "mean_successes", "std_successes", "machine_cpus", "machine_cpu_model"]
+TABLE_CSV_FIELDS = ["table", "task", "method", "seeds", "episodes", "mean_successes",
+                    "std_successes", "paper_mean", "paper_std"]
+
+
+def _csv(fields, rows):
+    import csv
+    import io
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=fields, lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
+    return buf.getvalue()
+
+
+def cells_csv(data):
+    """One row per cell of the grid (evaluated or not), for other tools: empty fields where a
+    cell has no evaluation or no cell.json."""
+    rows = []
+    for c, v in data.items():
+        e, meta = v["eval"] or {}, v["meta"]
+        machine = meta.get("machine", {})
+        rows.append({"task": c.task, "method": c.method, "seed": c.seed, "state": v["state"],
+                     "env_steps": meta.get("env_steps", ""),
+                     "train_wall_s": meta.get("train_wall_s", ""),
+                     "episodes": e.get("episodes", ""),
+                     "mean_successes": e.get("mean_successes", ""),
+                     "std_successes": e.get("std_successes", ""),
+                     "machine_cpus": machine.get("cpus", ""),
+                     "machine_cpu_model": machine.get("cpu_model", "")})
+    return _csv(CELLS_CSV_FIELDS, rows)
+
+
+def table_csv(rec, data):
+    """The success tables as rows (task, method), pooled over seeds as report.md pools them, the
+    paper's mean and std beside; a pair without evaluations has empty fields of its own."""
+    title_of = {t: title for title, tasks in paper.TABLES for t, _ in tasks}
+    rows = []
+    for t in rec["tasks"]:
+        for m in [m for m, _, _ in paper.ROWS if m in rec["methods"]]:
+            p = pooled(_evals(data, t, m))
+            ref = paper.NUMBERS.get(t, {}).get(m)
+            rows.append({"table": title_of.get(t, "other"), "task": t, "method": m,
+                         "seeds": p[3] if p else 0, "episodes": p[2] if p else 0,
+                         "mean_successes": f"{p[0]:.6g}" if p else "",
+                         "std_successes": f"{p[1]:.6g}" if p else "",
+                         "paper_mean": ref[0] if ref else "", "paper_std": ref[1] if ref else ""})
+    return _csv(TABLE_CSV_FIELDS, rows)

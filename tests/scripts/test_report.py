@@ -110,3 +110,29 @@ def test_report_without_sweep_json_finds_the_cells(tmp_path):
 def test_report_of_nothing_is_an_error(tmp_path):
     r = run_tool("report", tmp_path / "nope", sb=FAKE)
     assert r.returncode == 2 and "no such directory" in r.stderr
+
+
+def test_report_writes_its_tables_as_csv(tmp_path):
+    import csv
+    out = synthetic(tmp_path)
+    r = run_tool("report", out, "--no-fig6", sb=FAKE)
+    assert r.returncode == 0, r.stderr
+    with open(out / "report" / "table.csv", newline="") as f:
+        table = {(row["task"], row["method"]): row for row in csv.DictReader(f)}
+    # every task x method of the grid, pooled as report.md pools them, the paper's beside
+    assert len(table) == 4
+    patrol = table[("walker-patrol", "tp-dense")]
+    assert (patrol["seeds"], patrol["episodes"]) == ("2", "100")
+    assert float(patrol["mean_successes"]) == 2.0 and float(patrol["std_successes"]) == 1.0
+    assert (patrol["paper_mean"], patrol["paper_std"]) == ("3.33", "1.38")
+    assert patrol["table"] == "Table 2: locomotion (Walker2d)"
+    serve = table[("jaco-serve", "tp-dense")]
+    assert (serve["seeds"], serve["mean_successes"]) == ("0", "")
+    with open(out / "report" / "cells.csv", newline="") as f:
+        cells = {(row["task"], row["method"], row["seed"]): row for row in csv.DictReader(f)}
+    assert len(cells) == 8
+    done = cells[("walker-patrol", "tp-dense", "2")]
+    assert (done["state"], done["env_steps"], done["episodes"]) == ("done", "3002", "50")
+    assert float(done["mean_successes"]) == 3.0
+    assert cells[("jaco-serve", "tp-dense", "1")]["state"] == "failed"
+    assert cells[("jaco-serve", "no-tp", "2")]["mean_successes"] == ""
