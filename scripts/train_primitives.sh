@@ -278,6 +278,15 @@ COMPARISONS=(
   "jaco-catch-trpo jaco-catch trpo 10000000 - - skill"
   "jaco-toss-trpo jaco-toss trpo 10000000 - - skill"
   "jaco-hit-trpo jaco-hit trpo 10000000 - - skill"
+  # the learning-speed comparison again under the current physics (walker v3), from scratch:
+  # both algorithms, three seeds (session 17; run with CONFIRM_EPISODES=0, the rule the v2 rows
+  # above were measured with)
+  "v3-walker-forward-trpo walker-forward trpo 10000000 2 - compare"
+  "v3-walker-forward-trpo-s2 walker-forward trpo 10000000 2 - compare seed=2"
+  "v3-walker-forward-trpo-s3 walker-forward trpo 10000000 2 - compare seed=3"
+  "v3-walker-forward-ppo-lr3e-4 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4"
+  "v3-walker-forward-ppo-lr3e-4-s2 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=2"
+  "v3-walker-forward-ppo-lr3e-4-s3 walker-forward ppo 10000000 2 - compare ppo.learning_rate=3e-4,seed=3"
 )
 
 alive() { [[ -f $1 ]] && kill -0 "$(cat "$1")" 2>/dev/null; }
