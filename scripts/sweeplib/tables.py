@@ -246,3 +246,42 @@ def table_csv(rec, data):
                          "std_successes": f"{p[1]:.6g}" if p else "",
                          "paper_mean": ref[0] if ref else "", "paper_std": ref[1] if ref else ""})
     return _csv(TABLE_CSV_FIELDS, rows)
+
+
+def subtasks_table(rec, data, most=8):
+    """Per task and method, pooled over seeds: of the evaluation episodes that reached the k-th
+    sub-task (success count >= k - 1), the share that completed it (count >= k), for k up to the
+    largest count seen (at most `most`). An episode ends at its first failure or its time
+    limit, so this shows where the success count is lost (e.g. the first catch, before any transition). Needs each
+    eval.json's per-episode `successes`; cells without it are left out."""
+    rows = []
+    for t in rec["tasks"]:
+        per_method = {}
+        for m in [m for m, _, _ in paper.ROWS if m in rec["methods"]]:
+            counts = [int(c) for e in _evals(data, t, m) if e and e.get("successes")
+                      for c in e["successes"]]
+            if counts:
+                per_method[m] = counts
+        if not per_method:
+            continue
+        top = min(max(max(c) for c in per_method.values()), most)
+        rows.append((t, top, per_method))
+    if not rows:
+        return []
+    width = max(top for _, top, _ in rows)
+    lines = ["| task | method | episodes | " + " | ".join(f"sub-task {k}" for k in
+                                                        range(1, width + 1)) + " |",
+             "|---|---|---|" + "---|" * width]
+    for t, top, per_method in rows:
+        for m, counts in per_method.items():
+            cells = []
+            for k in range(1, width + 1):
+                reached = sum(1 for c in counts if c >= k - 1)
+                if k > top or reached == 0:
+                    cells.append("")
+                    continue
+                done = sum(1 for c in counts if c >= k)
+                cells.append(f"{done / reached:.3f} of {reached}")
+            lines.append(f"| {t} | {paper.LABEL[m]} | {len(counts)} | " + " | ".join(cells) +
+                         " |")
+    return lines

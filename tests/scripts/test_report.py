@@ -136,3 +136,24 @@ def test_report_writes_its_tables_as_csv(tmp_path):
     assert float(done["mean_successes"]) == 3.0
     assert cells[("jaco-serve", "tp-dense", "1")]["state"] == "failed"
     assert cells[("jaco-serve", "no-tp", "2")]["mean_successes"] == ""
+
+
+def test_report_shows_where_the_success_count_is_lost(tmp_path):
+    out = synthetic(tmp_path)
+    # per-episode counts of two seeds: seed 1 loses 1 of 4 episodes at the first sub-task, seed 2
+    # one at the third; sub-task k's share is of the episodes that reached it
+    for seed, counts in ((1, [0, 2, 2, 2]), (2, [2, 2, 3, 1])):
+        p = out / "walker-patrol" / "tp-dense" / f"seed{seed}" / "eval.json"
+        e = C.read_json(str(p))
+        e.update(episodes=len(counts), successes=counts,
+                 mean_successes=sum(counts) / len(counts))
+        C.write_json(str(p), e)
+    r = run_tool("report", out, "--no-fig6", sb=FAKE)
+    assert r.returncode == 0, r.stderr
+    md = (out / "report" / "report.md").read_text()
+    assert "## Sub-tasks in the evaluations" in md
+    # counts 0, 2, 2, 2, 2, 2, 3, 1: sub-task 1 completed by 7 of 8, 2 by 6 of the 7 that reached
+    # it, 3 by 1 of 6
+    assert "| walker-patrol | TP-Dense (ours) | 8 | 0.875 of 8 | 0.857 of 7 | 0.167 of 6 |" in md
+    # cells whose eval.json has no per-episode counts (no-tp here) are left out
+    assert "| walker-patrol | Without TP |" not in md.split("## Sub-tasks")[1].split("##")[0]
