@@ -150,6 +150,12 @@ LIBRARY=(
   # the wait on half the throws, then check and install on the reference's
   "v2-jaco-catch-wait jaco-catch trpo 10000000 - - stage:0.9 task.still_throw_prob=0.5,task.still_wait_max=49 runs/v2-jaco-catch-both/latest.sbck"
   "v2-jaco-catch-wait-ref jaco-catch trpo 5000000 - - reskill@ref task.still_throw_prob=0.5,task.still_wait_max=49 runs/v2-jaco-catch-wait/latest.sbck"
+  # session 17: the installed skill (wait-ref, commit 3f2cda0) catches the first box of
+  # jaco-repetitive-catch, which no transition precedes, in about 0.97 of episodes with its mean
+  # action, and the paper's 4.97 needs about 0.995 (docs/results.md, session 17). The same
+  # settings with half the TRPO step, from it: 0.5 M steps gave 0.996 of 500 still throws and 1
+  # failed first box in 500 episodes of the complex task
+  "v3-jaco-catch-fine jaco-catch trpo 10000000 - - reskill@ref task.still_throw_prob=0.5,task.still_wait_max=49,trpo.max_kl=0.005 robots/jaco/skills/jaco-catch/latest.sbck"
   # jump at 60 M: checks 0.30-0.70 from 31 M on (a plateau near 0.55); of 100 sampled episodes
   # 61 succeed and 37 end on a curb contact, 26 of them on the front face
   # (scripts/walker/jump_failures.py). A batch twice as large (W = 8) for a less noisy step:
