@@ -122,13 +122,15 @@ void HrlEpisodeRig::MakeController() {
 
 std::unique_ptr<HrlEpisodeRig> LoadHrlEpisodeRig(const std::string& run_dir,
                                                  const std::string& checkpoint, uint64_t seed,
-                                                 const tasks::TaskOptions& options) {
+                                                 const tasks::TaskOptions& options,
+                                                 const std::string& skills_dir) {
   const HrlRunConfig config = ReadHrlRunConfig(run_dir);
   const std::string path =
       checkpoint.empty() ? run_dir + "/" + hrl::kLatestCheckpointFile : checkpoint;
   auto rig = std::make_unique<HrlEpisodeRig>();
   const env::EnvSpec spec = tasks::FindTask(config.task).spec(tasks::TaskOptions{});
-  const LoadedSkills skills = LoadSkillsFor(spec, config.skills_dir, false);
+  rig->skills_dir = skills_dir.empty() ? config.skills_dir : skills_dir;
+  const LoadedSkills skills = LoadSkillsFor(spec, rig->skills_dir, false);
   rig->parts = MakeHrlWorkerParts(config.task, skills, options);
   rig->models = hrl::LoadHrlModels(path, rig->parts.env->spec(), skills.specs);
   rig->options = CompositeOptionsOf(rig->models.config);

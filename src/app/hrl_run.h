@@ -63,13 +63,18 @@ struct HrlEpisodeRig {
   hrl::CompositeOptions options;
   Rng rng;  // the controller's transition sampling
   std::unique_ptr<hrl::CompositeController> controller;
+  std::string skills_dir;  // the library the primitives came from
   // Rebuilds the controller on parts, models and options (after a change of options).
   void MakeController();
 };
 // checkpoint empty = run_dir/latest.sbck. options: the env's (sparse reward by default).
+// skills_dir empty = the run's own (config.toml `skills`); another library swaps primitives
+// under the trained transition policies, e.g. a retrained skill (same observation and action
+// sizes, or LoadHrlModels refuses it).
 std::unique_ptr<HrlEpisodeRig> LoadHrlEpisodeRig(const std::string& run_dir,
                                                  const std::string& checkpoint, uint64_t seed,
-                                                 const tasks::TaskOptions& options = {});
+                                                 const tasks::TaskOptions& options = {},
+                                                 const std::string& skills_dir = {});
 // The composite options a run's configuration implies (method, decision limit, when
 // transitions run); deterministic_transitions stays false.
 hrl::CompositeOptions CompositeOptionsOf(const hrl::HrlConfig& config);

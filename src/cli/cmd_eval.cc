@@ -5,7 +5,9 @@
 //
 // --reference-task drops the run's own task.* settings (a curriculum's reset, say) and --set
 // task.KEY=VALUE adds settings after them, so one policy can be measured on other resets without
-// copying its run directory (docs/learning_results.md: the catch by kind of throw).
+// copying its run directory (docs/learning_results.md: the catch by kind of throw). For an hrl
+// run, --skills DIR plays its transition policies between the primitives of another library,
+// so one retrained skill can be measured under them without training them again.
 //
 // Episodes follow rl::Evaluate's protocol: reset seeds and action noise come from
 // Rng(MixSeed(seed, 0)); actions are sampled unless --deterministic (algorithms.md 6.1).
@@ -40,6 +42,7 @@ struct EvalArgs {
   bool json = false;
   bool reference_task = false;    // drop the run's task.* settings
   std::vector<std::string> sets;  // task.KEY=VALUE lists, applied after the run's settings
+  std::string skills_dir;         // hrl runs: a skill library other than the run's
 };
 
 // The task settings the episodes run under: the run's (unless reference_task), then --set's.
@@ -158,15 +161,21 @@ void EvaluateSkillRun(const EvalArgs& args) {
 
 void RunEval(const EvalArgs& args) {
   const std::string kind = hrl::ReadRunKind(args.run_dir);
-  if (kind == hrl::kSkillKind) return EvaluateSkillRun(args);
+  if (kind == hrl::kSkillKind) {
+    if (!args.skills_dir.empty())
+      throw InputError(args.run_dir + "/" + hrl::kRunConfigFile +
+                       ": key 'kind': value 'skill': --skills applies to hrl runs only (a skill "
+                       "run is one policy; evaluate the other skill's directory instead)");
+    return EvaluateSkillRun(args);
+  }
   // dispatch point: one line per other run kind (config.toml `kind`)
   if (kind == kHrlKind) {
     if (args.reference_task || !args.sets.empty())
       throw InputError(args.run_dir + "/" + hrl::kRunConfigFile +
                        ": key 'kind': value 'hrl': --set and --reference-task apply to skill "
                        "runs only (an hrl run's task has no curriculum settings)");
-    return EvaluateHrlRun(
-        {args.run_dir, args.checkpoint, args.episodes, args.seed, args.json, args.deterministic});
+    return EvaluateHrlRun({args.run_dir, args.checkpoint, args.episodes, args.seed, args.json,
+                           args.deterministic, args.skills_dir});
   }
   throw InputError(args.run_dir + "/" + hrl::kRunConfigFile + ": key 'kind': value '" + kind +
                    "': no evaluator for this kind of run (known: skill, hrl)");
@@ -189,6 +198,9 @@ void AddEvalCommand(CLI::App& app) {
                 "Drop the run's task.* settings: episodes on the task's reference settings");
   cmd->add_option("--set", args->sets,
                   "task.KEY=VALUE[,...] after the run's settings (repeatable)");
+  cmd->add_option("--skills", args->skills_dir,
+                  "hrl runs: primitives from this skill library instead of the run's (e.g. one "
+                  "retrained skill under the trained transition policies)");
   cmd->callback([args] { RunEval(*args); });
 }
 

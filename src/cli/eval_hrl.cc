@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/paths.h"
 #include "hrl/hrl_evaluate.h"
 #include "hrl/skill_library.h"
 
@@ -17,7 +18,7 @@ nlohmann::json NumberOrNull(double x) { return std::isfinite(x) ? nlohmann::json
 }  // namespace
 
 void EvaluateHrlRun(const HrlEvalArgs& args) {
-  auto rig = LoadHrlEpisodeRig(args.run_dir, args.checkpoint, args.seed);
+  auto rig = LoadHrlEpisodeRig(args.run_dir, args.checkpoint, args.seed, {}, args.skills_dir);
   rig->options.deterministic_transitions = args.deterministic;
   std::vector<hrl::Primitive*> prims;
   for (auto& p : rig->parts.primitives) prims.push_back(p.get());
@@ -43,6 +44,7 @@ void EvaluateHrlRun(const HrlEvalArgs& args) {
                                 {"episodes", r.episodes},
                                 {"seed", args.seed},
                                 {"deterministic_transitions", args.deterministic},
+                                {"skills", ToStoredPath(rig->skills_dir)},
                                 {"mean_successes", r.mean_successes},
                                 {"std_successes", r.std_successes},
                                 {"successes", r.successes},
@@ -56,7 +58,8 @@ void EvaluateHrlRun(const HrlEvalArgs& args) {
   }
   std::cout << "eval: task " << task << ", method " << method << ", " << checkpoint << ", "
             << r.episodes << " episodes, seed " << args.seed << ", transitions "
-            << (args.deterministic ? "deterministic" : "sampled") << ", primitives deterministic\n"
+            << (args.deterministic ? "deterministic" : "sampled") << ", primitives deterministic"
+            << (args.skills_dir.empty() ? "" : " from " + ToStoredPath(rig->skills_dir)) << "\n"
             << std::fixed << std::setprecision(2) << "  success count     " << r.mean_successes
             << " +- " << r.std_successes << "\n"
             << "  episode length    " << std::setprecision(1) << r.mean_length << "\n";

@@ -26,6 +26,7 @@ struct HrlEvalArgs {
   uint64_t seed = 1;
   bool json = false;
   bool deterministic = false;  // transitions take the mean action and the argmax termination
+  std::string skills_dir;      // empty = the run's own skill library
 };
 // Prints the success count's mean and std over the episodes (the paper's table entries) and per
 // primitive the transitions' count, success rate, length and final proximity; --json: one object.
