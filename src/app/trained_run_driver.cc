@@ -125,13 +125,14 @@ ResolvedRun ResolveTrainedRun(const TrainedRunArgs& args) {
   }
   if (!fs::is_directory(args.run))
     throw InputError("--run: value '" + args.run + "': not a directory");
-  if (!args.skills.empty())
-    throw InputError("--skills: value '" + args.skills + "': a run names its own skills (" +
-                     RunConfigPath(args.run) + "); --skills is for --method no-tp without --run");
   if (!args.checkpoint.empty() && !fs::exists(args.checkpoint))
     throw InputError("--checkpoint: value '" + args.checkpoint + "': no such file");
   out.kind = hrl::ReadRunKind(args.run);
   if (out.kind == hrl::kSkillKind) {
+    if (!args.skills.empty())
+      throw InputError("--skills: value '" + args.skills + "': " + RunConfigPath(args.run) +
+                       " is a skill run, one policy (--skills is for hrl runs, or --method no-tp "
+                       "without --run)");
     const hrl::RunConfig config = hrl::ReadRunConfig(args.run);
     out.task = config.task;
     out.method = config.trainer.algorithm;
@@ -169,13 +170,15 @@ std::unique_ptr<EpisodeDriver> MakeTrainedRunDriver(const TrainedRunArgs& args) 
   }
   const tasks::TaskOptions options = tasks::MakeTaskOptions("sparse", {}, args.no_noise);
   if (run.kind == kHrlKind) {
-    std::unique_ptr<HrlEpisodeRig> rig = LoadHrlEpisodeRig(args.run, args.checkpoint, 0, options);
+    std::unique_ptr<HrlEpisodeRig> rig =
+        LoadHrlEpisodeRig(args.run, args.checkpoint, 0, options, args.skills);
     rig->options.deterministic_transitions = !args.sampled;
     const std::string checkpoint =
         args.checkpoint.empty() ? args.run + "/" + hrl::kLatestCheckpointFile : args.checkpoint;
     return std::make_unique<CompositeDriver>(
         std::move(rig->parts), std::move(rig->models), rig->options,
-        "method " + run.method + " from run " + args.run + " (" + checkpoint + "), " + sampling);
+        "method " + run.method + " from run " + args.run + " (" + checkpoint + "), " + sampling +
+            (args.skills.empty() ? "" : ", primitives from " + args.skills));
   }
   // no-tp from a skills directory: the primitives back to back, no transition policy
   const env::EnvSpec spec = tasks::FindTask(run.task).spec(tasks::TaskOptions{});

@@ -84,7 +84,8 @@ struct TrainedRunArgs {
   std::string method{};      // empty: the run's; otherwise must be the run's (trpo | ppo for a
                              // skill run; tp-dense | tp-sparse | tp-task | no-tp for an HRL run)
   std::string task{};        // empty: the run's; otherwise must be the run's
-  std::string skills{};      // no-tp without a run: the primitives (default robots/<robot>/skills)
+  std::string skills{};      // no-tp without a run: the primitives (default robots/<robot>/skills);
+                             // an hrl run: another library than its own (empty: the run's)
   std::string checkpoint{};  // empty: run/latest.sbck
   bool sampled = false;      // sample actions / transitions instead of the mean / argmax
   bool no_noise = false;     // TaskOptions::randomize = false
@@ -97,7 +98,8 @@ struct ResolvedRun {
 };
 // Reads the run's config.toml and checks args against it, each failure an InputError naming
 // the option, its value and the run's: --method contradicting the run's method, --task another
-// task than the run's, --skills with a run, --checkpoint without one, a missing or unknown run.
+// task than the run's, --skills with a skill run, --checkpoint without one, a missing or unknown
+// run.
 ResolvedRun ResolveTrainedRun(const TrainedRunArgs& args);
 // ResolveTrainedRun, then loads the policies and models.
 std::unique_ptr<EpisodeDriver> MakeTrainedRunDriver(const TrainedRunArgs& args);

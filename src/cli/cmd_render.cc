@@ -54,7 +54,8 @@ void AddRenderCommand(CLI::App& app) {
                   "The run's method (checked against it): trpo | ppo | tp-dense | tp-sparse | "
                   "tp-task | no-tp; no-tp without --run: the primitives of --skills back to back");
   cmd->add_option("--skills", c->skills,
-                  "--method no-tp without --run: skills directory (default robots/<robot>/skills)");
+                  "--method no-tp without --run: skills directory (default robots/<robot>/skills); "
+                  "with an hrl run: primitives from this library instead of the run's");
   cmd->add_option("--checkpoint", c->checkpoint,
                   "With --run: checkpoint (default DIR/latest.sbck)");
   cmd->add_flag("--sampled", c->sampled,

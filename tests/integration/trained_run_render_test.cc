@@ -193,8 +193,11 @@ TEST_CASE("--method and --task must agree with the run; trained runs take no --p
   CHECK(e.find("'walker-hurdle'") != std::string::npos);
   CHECK(error_with([](RenderEpisodeConfig& x) { x.policy = "random"; }).find("--policy") !=
         std::string::npos);
-  CHECK(error_with([&](RenderEpisodeConfig& x) { x.skills = skills; }).find("--skills") !=
-        std::string::npos);
+  // an hrl run plays between another library's primitives when given one (eval --skills too)
+  CHECK(error_with([&](RenderEpisodeConfig& x) { x.skills = skills; }).empty());
+  CHECK(sb::testing::InputErrorOf([&] {
+          MakeTrainedRunDriver({.run = run, .skills = dir.path + "/elsewhere"});
+        }).find("no skill for task") != std::string::npos);
   CHECK(error_with([&](RenderEpisodeConfig& x) {
           x.checkpoint = dir.path + "/none.sbck";
         }).find("--checkpoint") != std::string::npos);
@@ -204,6 +207,9 @@ TEST_CASE("--method and --task must agree with the run; trained runs take no --p
   c.run = skill;
   c.method = "trpo";
   CHECK(ErrorOf(c).empty());
+  c.skills = skills;  // one policy: no library to swap
+  CHECK(ErrorOf(c).find("--skills: value") != std::string::npos);
+  c.skills = "";
   c.method = "tp-dense";
   e = ErrorOf(c);
   CHECK(e.find("--method: value 'tp-dense'") != std::string::npos);
