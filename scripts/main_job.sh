@@ -3,26 +3,28 @@
 #
 #   bash scripts/main_job.sh
 #
-# From the shipped catch skill (robots/jaco/skills/jaco-catch) it trains transition policies with
-# proximity rewards (tp-dense) for jaco-repetitive-catch (five boxes thrown one after the other:
-# between catches the transition has to bring the arm back while the next box hangs), evaluates
-# them against the skill chained without transition policies (no-tp), renders a video of a
-# trained episode (transitions tinted, with the proximity bar), plots the learning curve, and
-# prints a summary. Under 10 minutes on a 2-core machine after the build (docs/results.md, "The
-# main job"). MAIN_TASK=walker-patrol runs the Walker2d task instead (where this budget shows no
-# gain yet).
+# From the shipped Walker2d skills (robots/walker2d/skills: forward, jump, crawl) it trains
+# transition policies with proximity rewards (tp-dense) for walker-obstacle-course (curbs to
+# jump and ceilings to crawl under: each hand-over is a change of gait), evaluates them against
+# the skills chained without transition policies (no-tp), renders a video of a trained episode
+# (transitions tinted, with the proximity bar), plots the learning curve, and prints a summary.
+# Under 10 minutes on a 2-core machine after the build (docs/results.md, "The main job").
+# MAIN_TASK=jaco-repetitive-catch runs the Jaco task of sessions 11-16 instead.
 #
 # Idempotent: a second run resumes or reuses what is there. Environment: MAIN_TASK
-# (jaco-repetitive-catch), MAIN_STEPS (transition-policy training budget, env steps; 2000000), MAIN_RUN
-# (output directory; runs/main_job). The worker count is fixed at 2, so the numbers repeat bit
+# (walker-obstacle-course), MAIN_STEPS (transition-policy training budget, env steps; 6000000 for
+# a Walker2d task, 2000000 for a Jaco one, whose env steps cost about four times as much),
+# MAIN_RUN (output directory; runs/main_job). The worker count is fixed at 2, so the numbers repeat bit
 # for bit on any machine (a run's bits depend on its seed and worker count).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/setup.sh"
 bash "$root/scripts/build.sh" "$root/build"
 bin="$root/build/skillbridge"
-task=${MAIN_TASK:-jaco-repetitive-catch}
-steps=${MAIN_STEPS:-2000000}
+task=${MAIN_TASK:-walker-obstacle-course}
+default_steps=6000000
+[[ $task == jaco-* ]] && default_steps=2000000
+steps=${MAIN_STEPS:-$default_steps}
 out=${MAIN_RUN:-runs/main_job}
 cd "$root"  # skills and run directories are named relative to the repository
 mkdir -p "$out"
