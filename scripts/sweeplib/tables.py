@@ -64,6 +64,11 @@ def pooled(evals):
     return mean, math.sqrt(max(second - mean * mean, 0.0)), n, len(evals)
 
 
+def _methods(rec):
+    """The sweep's methods in the order of the paper's table rows."""
+    return [m for m, _, _ in paper.ROWS if m in rec["methods"]]
+
+
 def _evals(data, task, method):
     return [v["eval"] for c, v in data.items() if c.task == task and c.method == method]
 
@@ -79,7 +84,7 @@ def _here(data, rec, task, method):
 
 def success_tables(rec, data):
     lines = []
-    methods = [m for m, _, _ in paper.ROWS if m in rec["methods"]]
+    methods = _methods(rec)
     groups = [(title, [(t, n) for t, n in tasks if t in rec["tasks"]])
               for title, tasks in paper.TABLES]
     known = {t for _, tasks in paper.TABLES for t, _ in tasks}
@@ -112,7 +117,7 @@ def compute_table(rec, data):
     lines = ["| task | method | seeds evaluated | env steps per cell | training wall-clock per "
              "cell | success count per seed | machine |", "|---|---|---|---|---|---|---|"]
     for t in rec["tasks"]:
-        for m in [m for m, _, _ in paper.ROWS if m in rec["methods"]]:
+        for m in _methods(rec):
             done = [(c, v) for c, v in data.items() if c.task == t and c.method == m and v["eval"]]
             if not done:
                 continue
@@ -237,7 +242,7 @@ def table_csv(rec, data):
     title_of = {t: title for title, tasks in paper.TABLES for t, _ in tasks}
     rows = []
     for t in rec["tasks"]:
-        for m in [m for m, _, _ in paper.ROWS if m in rec["methods"]]:
+        for m in _methods(rec):
             p = pooled(_evals(data, t, m))
             ref = paper.NUMBERS.get(t, {}).get(m)
             rows.append({"table": title_of.get(t, "other"), "task": t, "method": m,
@@ -252,12 +257,13 @@ def subtasks_table(rec, data, most=8):
     """Per task and method, pooled over seeds: of the evaluation episodes that reached the k-th
     sub-task (success count >= k - 1), the share that completed it (count >= k), for k up to the
     largest count seen (at most `most`). An episode ends at its first failure or its time
-    limit, so this shows where the success count is lost (e.g. the first catch, before any transition). Needs each
-    eval.json's per-episode `successes`; cells without it are left out."""
+    limit, so this shows where the success count is lost (e.g. the first catch, before any
+    transition). Needs each eval.json's per-episode `successes`; cells without it are left
+    out."""
     rows = []
     for t in rec["tasks"]:
         per_method = {}
-        for m in [m for m, _, _ in paper.ROWS if m in rec["methods"]]:
+        for m in _methods(rec):
             counts = [int(c) for e in _evals(data, t, m) if e and e.get("successes")
                       for c in e["successes"]]
             if counts:
