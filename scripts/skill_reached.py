@@ -74,6 +74,12 @@ def main():
         "evaluation": evaluation(ev),
         "evaluation_deterministic": evaluation(ev_det),
     }
+    # train-skill --init-logstd: the warm start's log sigma, as the run's config.toml records it
+    with open(os.path.join(run_dir, "config.toml")) as f:
+        for line in f:
+            key, _, value = line.partition("=")
+            if key.strip() == "init_logstd":
+                doc["init_logstd"] = float(value)
     if ev_confirm:
         # the second, larger draw (other episodes) that a pass of the 100 must also pass
         doc["evaluation_confirm"] = evaluation(ev_confirm)

@@ -65,6 +65,7 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # seed=2,num_workers=4 or task.curb_height=0.05; init-from: a checkpoint, relative to the
 # repository, whose policy starts the run ("-" = none): the skill of the previous task version
 # (trained under the previous physics), or the previous stage.
+# "PATH@logstd=V" also sets every log sigma of that policy to V (train-skill --init-logstd).
 # walker-jump's curriculum raises the curb's half-height 0.05 -> 0.1 -> 0.15 (stopped at 7.6 M
 # steps in session 5), then puts the reference's 0.4 m curb nearer the start (centre 3.5 +- 1 m
 # instead of 7 +- 1.5 m: a jump attempt every ~150 steps instead of ~350) with the reference's
@@ -241,6 +242,15 @@ LIBRARY=(
   "v2-jaco-hit-rc0 jaco-hit trpo 4000000 - - stage:0.8 task.demo_start_prob=1,task.demo_start_min_steps=0,task.demo_start_max_steps=20 runs/v2-jaco-hit-rc10/latest.sbck"
   "v2-jaco-hit-half jaco-hit trpo 5000000 - - stage:0.8 task.demo_start_prob=0.5 runs/v2-jaco-hit-rc0/latest.sbck"
   "v2-jaco-hit jaco-hit trpo 20000000 - - skill - runs/v2-jaco-hit-half/latest.sbck"
+  # session 18: pick, toss and hit passed their 100 episodes (0.92-0.93) but not larger draws
+  # (0.87 of 500), and TRPO had left their log sigma where it began (-3.5, -4, -3.5). toss's mean
+  # action succeeds in 0.995 of 200 episodes of seed 700 against 0.88 sampled, and the same
+  # policy with sigma = e^-4.5 samples 0.975 (0.985 at e^-5): a warm start with the narrower
+  # Gaussian and half the TRPO step. pick's and hit's mean actions are the limit (0.865 and 0.93;
+  # sampled at e^-4.5: 0.88, 0.90), so they train on from a slightly narrower one.
+  "v3-jaco-toss-narrow jaco-toss trpo 4000000 - - reskill network.base_controller=stateless-toss,network.init_logstd=-4,trpo.max_kl=0.005 robots/jaco/skills/jaco-toss/latest.sbck@logstd=-4.5"
+  "v3-jaco-hit-narrow jaco-hit trpo 6000000 - - reskill network.base_controller=stateless-hit,network.init_logstd=-3.5,trpo.max_kl=0.005 robots/jaco/skills/jaco-hit/latest.sbck@logstd=-4"
+  "v3-jaco-pick-narrow jaco-pick trpo 6000000 - - reskill network.base_controller=stateless-pick,network.init_logstd=-3.5,trpo.max_kl=0.005 robots/jaco/skills/jaco-pick/latest.sbck@logstd=-4"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
@@ -338,39 +348,57 @@ installed_by() {
   python3 -c 'import json,sys; sys.exit(" --run runs/%s " % sys.argv[2] not in json.load(open(sys.argv[1]))["command"] + " ")' "$file" "$name"
 }
 
+# The train-skill arguments of an init-from column: "PATH" or "PATH@logstd=V" (one per line).
+warm_start_args() {
+  local init=$1
+  [[ $init == - ]] && return 0
+  printf '%s\n' --init-from "${init%%@*}"
+  if [[ $init == *@logstd=* ]]; then printf '%s\n' --init-logstd "${init##*@logstd=}"; fi
+}
+
 # The train-skill command a run is trained with, as reached.json records it.
 run_command() {
   local name=$1 task=$2 algo=$3 steps=$4 settings=$5 init=$6
   local command="skillbridge train-skill --task $task --algo $algo --steps $steps --workers $WORKERS --seed 1 --run runs/$name --checkpoint-every 5"
   [[ $settings != - ]] && command+=" --set $settings"
-  [[ $init != - ]] && command+=" --init-from $init"
+  [[ $init != - ]] && command+=" $(warm_start_args "$init" | tr '\n' ' ' | sed 's/ $//')"
   echo "$command (in chunks: --max-iterations $CHUNK --resume; scripts/train_primitives.sh)"
 }
 
 # Copies a run's checkpoint, config and progress into robots/<robot>/skills/<task>/ with
 # reached.json or not_reached.json (RECORD) from the 100-episode evaluations, then collects its
-# initiation sets.
+# initiation sets. Everything is put together in a staging directory beside the skill's, which
+# then replaces it: a failure anywhere (logged; returns 1) leaves the installed skill as it was.
 install_skill() {
   local name=$1 task=$2 algo=$3 steps=$4 settings=$5 init=$6 record=$7 full=$8 full_det=$9
   local note=${10:-} reference=${11:-} confirm=${12:-}
   local dir=$RUNS_DIR/$name skill
   skill=$root/robots/$(robot_of "$task")/skills/$task
+  local staging=$skill.installing
   local seed=1
   [[ $settings =~ (^|,)seed=([0-9]+) ]] && seed=${BASH_REMATCH[2]}
-  mkdir -p "$skill"
-  rm -f "$skill/reached.json" "$skill/not_reached.json"
-  cp "$dir/latest.sbck" "$dir/config.toml" "$dir/progress.csv" "$skill/"
+  rm -rf "$staging"
+  mkdir -p "$staging" || { log "$name: cannot create $staging"; return 1; }
   if [[ -n $reference ]]; then
     # checked on the reference's settings: the skill runs under them (its task.* lines go; the
     # command in reached.json keeps the training's --set)
-    grep -v '^task\.' "$dir/config.toml" >"$skill/config.toml"
     note+=" (trained on those settings; checked and installed on the task's reference settings: eval --reference-task)"
   fi
-  SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$skill/$record" "$dir" "$task" \
-    "$(task_version "$task")" "$algo" "$seed" "$settings" "$init" \
-    "$(run_command "$name" "$task" "$algo" "$steps" "$settings" "$init")$note" "$full" "$full_det" \
-    "$confirm"
-  collect_sets "$name" "$task" "$dir" "$skill" "$reference"
+  if ! { cp "$dir/latest.sbck" "$dir/progress.csv" "$staging/" &&
+    if [[ -n $reference ]]; then grep -v '^task\.' "$dir/config.toml" >"$staging/config.toml"
+    else cp "$dir/config.toml" "$staging/"; fi &&
+    SB_BINARY=$SB python3 "$root/scripts/skill_reached.py" "$staging/$record" "$dir" "$task" \
+      "$(task_version "$task")" "$algo" "$seed" "$settings" "${init%%@*}" \
+      "$(run_command "$name" "$task" "$algo" "$steps" "$settings" "$init")$note" "$full" "$full_det" \
+      "$confirm" 2>>"$dir/train.log" &&
+    collect_sets "$name" "$task" "$dir" "$staging" "$reference"; }; then
+    log "$name: installing into ${skill#"$root"/} failed (see $dir/train.log); the installed skill is unchanged"
+    rm -rf "$staging"
+    return 1
+  fi
+  rm -rf "$skill.replaced"
+  if [[ -d $skill ]]; then mv "$skill" "$skill.replaced" || return 1; fi
+  mv "$staging" "$skill" && rm -rf "$skill.replaced"
 }
 
 # train_one name task algo steps lo hi role settings init_from
@@ -402,7 +430,7 @@ train_one() {
     if [[ -f $dir/config.toml ]]; then
       resume=(--resume)
     elif [[ $init != - ]]; then
-      init_args=(--init-from "$init")  # relative: config.toml records it as given
+      mapfile -t init_args < <(warm_start_args "$init")  # relative: config.toml records it as given
     fi
     nice -n "$NICENESS" "$SB" train-skill --task "$task" --algo "$algo" --steps "$steps" \
       --workers "$WORKERS" --seed 1 --run "$dir" --checkpoint-every 5 \
@@ -472,7 +500,7 @@ train_one() {
         fi
         log "$name: criterion reached at $env_steps env steps; installing it"
         install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
-          "$full_json" "$full_det" "" "${check_args[*]}" "$confirm_json"
+          "$full_json" "$full_det" "" "${check_args[*]}" "$confirm_json" || return 1
         return 0
       fi
     fi
@@ -504,10 +532,15 @@ print(max(1, int(900000 / (portion * length * obs_dim * 4))))' "$task")
   # the primitive (appendix B.2), so it holds the states the skill learned to start from
   local from=$skill
   [[ -n $reference ]] && from=$dir
-  nice -n "$NICENESS" "$SB" collect --run "$from" --out "$skill/initiation_set.sbis" --episodes "$small" --seed 11 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
-    log "$name: small initiation set: $(tail -n 1 "$dir/collect.jsonl")"
-  nice -n "$NICENESS" "$SB" collect --run "$dir" --episodes 1000 --seed 1 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" &&
+  nice -n "$NICENESS" "$SB" collect --run "$from" --out "$skill/initiation_set.sbis" --episodes "$small" --seed 11 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log" ||
+    return 1
+  log "$name: small initiation set: $(tail -n 1 "$dir/collect.jsonl")"
+  # the run's own larger set (docs/learning_results.md); the skill does not need it
+  if nice -n "$NICENESS" "$SB" collect --run "$dir" --episodes 1000 --seed 1 --json >>"$dir/collect.jsonl" 2>>"$dir/train.log"; then
     log "$name: 1000-episode initiation set: $(tail -n 1 "$dir/collect.jsonl")"
+  else
+    log "$name: the run's 1000-episode initiation set failed (see $dir/train.log)"
+  fi
 }
 
 # every table row as "name task algo steps lo hi role settings init"
@@ -597,7 +630,7 @@ case ${1:-start} in
     full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${ref_args[@]}")
     full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${ref_args[@]}")
     install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" not_reached.json \
-      "$full" "$full_det" ", stopped before its criterion" "${ref_args[*]}"
+      "$full" "$full_det" ", stopped before its criterion" "${ref_args[*]}" || exit 1
     echo "installed $dir in robots/$(robot_of "$task")/skills/$task with not_reached.json"
     ;;
   stop)

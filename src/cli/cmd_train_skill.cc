@@ -104,8 +104,9 @@ void RequireRanksAgree(rl::Collective& comm, const hrl::RunConfig& config,
                        const TrainSkillArgs& args, int task_version) {
   std::ostringstream flags;
   flags << hrl::FormatRunConfig(config) << "\nrun=" << args.run_dir << " resume=" << args.resume
-        << " init_from=" << args.init_from << " max_iterations=" << args.max_iterations
-        << " video_every=" << args.video.every;
+        << " init_from=" << args.init_from
+        << " init_logstd=" << (args.init_logstd ? std::to_string(*args.init_logstd) : "-")
+        << " max_iterations=" << args.max_iterations << " video_every=" << args.video.every;
   dist::RequireRanksAgree(comm, dist::ThisRankIdentity(flags.str(), config.task, task_version),
                           "digest of config.toml's text and --run, --resume, --init-from, "
                           "--max-iterations, --video-every");
@@ -134,9 +135,19 @@ Prepared PrepareRun(const TrainSkillArgs& args, const hrl::RunConfig& resolved, 
                      "continues from its own (drop --init-from)");
   if (!args.init_from.empty() && !fs::exists(args.init_from))
     throw InputError("--init-from: " + args.init_from + ": no such checkpoint");
+  if (args.init_logstd && args.init_from.empty())
+    throw InputError(
+        "--init-logstd: only with --init-from (it sets the warm-started policy's "
+        "log sigma; a fresh run takes network.init_logstd)");
+  if (args.init_logstd && !std::isfinite(*args.init_logstd))
+    throw InputError("--init-logstd: value " + std::to_string(*args.init_logstd) +
+                     ": expected a finite number");
   if (args.resume && fs::exists(config_path)) {
     hrl::RunConfig stored = hrl::ReadRunConfig(args.run_dir);
-    if (config.init_from.empty()) config.init_from = stored.init_from;
+    if (config.init_from.empty()) {
+      config.init_from = stored.init_from;
+      config.init_logstd = stored.init_logstd;
+    }
     // TRPO ignores max_iters apart from stopping (lrmult scales only PPO's lr and clip), so a
     // TRPO run may be extended; for PPO it changes the schedule and must match.
     if (stored.trainer.algorithm == "trpo" && config.trainer.algorithm == "trpo" &&
@@ -168,6 +179,7 @@ void TrainOnRanks(const TrainSkillArgs& args, rl::Collective& comm) {
       throw InputError("--algo: value '" + args.algo + "': expected 'trpo' or 'ppo'");
     config = ResolveConfig(args, ranks);
     config.init_from = args.init_from;
+    config.init_logstd = args.init_logstd;
     options = OptionsOf(config);
     // an unknown task or task key fails here, before the run directory is touched
     task_version = tasks::MakeTask(config.task, options)->spec().version;
@@ -204,7 +216,8 @@ void TrainOnRanks(const TrainSkillArgs& args, rl::Collective& comm) {
     if (lead) rl::TrimProgressCsv(args.run_dir + "/progress.csv", trainer.iteration());
   } else {
     // validated before the run directory gets its config, so a refused warm start leaves none
-    if (!config.init_from.empty()) Agreed(comm, [&] { trainer.InitPolicyFrom(config.init_from); });
+    if (!config.init_from.empty())
+      Agreed(comm, [&] { trainer.InitPolicyFrom(config.init_from, config.init_logstd); });
     // a run killed before its first checkpoint: start its log again
     if (lead && fs::exists(args.run_dir + "/progress.csv"))
       fs::remove(args.run_dir + "/progress.csv");
@@ -334,6 +347,9 @@ void AddTrainSkillCommand(CLI::App& app) {
                   "Warm start: the new run's first policy, value net and normaliser from this "
                   "checkpoint (a skill's latest.sbck or any run's; same task, any of its versions, "
                   "same networks)");
+  cmd->add_option("--init-logstd", args->init_logstd,
+                  "With --init-from: set every log sigma of the warm-started policy to this "
+                  "(e.g. a narrower Gaussian than the checkpoint's; recorded in config.toml)");
   cmd->add_option("--reward", args->reward, "Complex tasks: sparse | dense (flat baselines)")
       ->capture_default_str();
   cmd->add_option("--set", args->sets, "Override key=value[,key=value] (trainer or task.<key>)");

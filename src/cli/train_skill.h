@@ -1,6 +1,7 @@
 #pragma once
 // `skillbridge train-skill` as a function (cmd_train_skill.cc), so that `train --method
 // ppo|trpo`, the flat baselines, runs the same code in the same process.
+#include <optional>
 #include <string>
 
 #include "cli/run_args.h"
@@ -11,6 +12,7 @@ struct TrainSkillArgs : RunArgs {
   std::string algo = "trpo";
   std::string config_file;
   std::string init_from;  // warm start: a checkpoint whose policy the new run starts from
+  std::optional<double> init_logstd;  // and every log sigma of that policy set to this
   std::string reward = "sparse";
 };
 

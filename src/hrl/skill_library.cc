@@ -1,6 +1,7 @@
 #include "hrl/skill_library.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -44,6 +45,8 @@ std::string FormatRunConfig(const RunConfig& config) {
   for (const auto& o : config.task_overrides)
     out << kTaskPrefix << o.key << " = " << Quote(o.value) << "\n";
   if (!config.init_from.empty()) out << "init_from = " << Quote(config.init_from) << "\n";
+  if (config.init_logstd)
+    out << "init_logstd = " << rl::ConfigValueToText(*config.init_logstd) << "\n";
   for (const auto& [key, value] : rl::ConfigToStrings(config.trainer))
     out << key << " = " << (rl::IsTextField<rl::TrainerConfig>(key) ? Quote(value) : value) << "\n";
   return out.str();
@@ -65,6 +68,12 @@ RunConfig ParseRunConfig(const std::string& source, const std::string& text) {
       config.reward = item.value;
     } else if (item.key == "init_from") {
       config.init_from = item.value;
+    } else if (item.key == "init_logstd") {
+      double value = 0.0;
+      if (!rl::ConfigValueFromText(item.value, &value) || !std::isfinite(value))
+        throw InputError(where + ": key 'init_logstd': value '" + item.value +
+                         "': expected a finite number");
+      config.init_logstd = value;
     } else if (auto task_item = TaskOverrideOf(item)) {
       config.task_overrides.push_back(*task_item);
     } else {
@@ -76,6 +85,9 @@ RunConfig ParseRunConfig(const std::string& source, const std::string& text) {
     throw InputError(source + ": key 'kind': value '" + config.kind + "': expected '" + kSkillKind +
                      "' (a run of another trainer)");
   if (config.task.empty()) throw InputError(source + ": key 'task': missing");
+  if (config.init_logstd && config.init_from.empty())
+    throw InputError(source +
+                     ": key 'init_logstd': set, but no init_from (it acts on a warm start)");
   return config;
 }
 

@@ -41,6 +41,10 @@ struct RunConfig {
   // the checkpoint a warm-started run took its first policy from (train-skill --init-from);
   // empty for a run from scratch. Recorded, not compared on resume.
   std::string init_from;
+  // train-skill --init-logstd: every log sigma of the warm-started policy set to this value
+  // (e.g. a narrower Gaussian than the one the checkpoint's training ended with); unset keeps
+  // the checkpoint's. Recorded beside init_from, and like it not compared on resume.
+  std::optional<double> init_logstd;
 };
 
 // A "task.KEY = value" item as the task override "KEY = value" (source and line kept); nullopt

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,8 +83,9 @@ class Trainer {
   // statistics of another run's checkpoint (any algorithm or worker count) for this task.
   // Optimiser moments and RNG streams stay fresh. Throws InputError naming the file and field
   // when the checkpoint is for another task, version or observation layout, or its networks or
-  // input groups are not this configuration's.
-  void InitPolicyFrom(const std::string& path);
+  // input groups are not this configuration's. A given logstd replaces every log sigma of the
+  // loaded policy (a warm start with a narrower or wider Gaussian).
+  void InitPolicyFrom(const std::string& path, std::optional<double> logstd = std::nullopt);
   // Another start in memory (behaviour cloning, rl/behaviour_cloning.h): replaces the networks,
   // log-std and normaliser before the first iteration; ac must have policy()'s shapes.
   void SetInitialPolicy(ActorCritic ac) {

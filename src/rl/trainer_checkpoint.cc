@@ -8,6 +8,8 @@
 //   worker.<w>.{rng,started,episode_seed,actions,episode,obs}
 //   counters.{iteration,env_steps,wall_s}
 
+#include <cmath>
+
 #include "common/error.h"
 #include "rl/checkpoint.h"
 #include "rl/checkpoint_fields.h"
@@ -156,7 +158,7 @@ ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spe
   return ac;
 }
 
-void Trainer::InitPolicyFrom(const std::string& path) {
+void Trainer::InitPolicyFrom(const std::string& path, std::optional<double> logstd) {
   SB_CHECK(iteration_ == 0, "a warm start must come before the first iteration");
   // why: a warm start is only an initialisation, so a policy trained under an earlier version
   // of the task (before a physics change) may start the run; the layout must still match
@@ -177,6 +179,10 @@ void Trainer::InitPolicyFrom(const std::string& path) {
   if (ActivationNames(loaded.pi()) != ActivationNames(ac_.pi()) ||
       ActivationNames(loaded.vf()) != ActivationNames(ac_.vf()))
     fail("policy.pi.activations", "not this run's activations");
+  if (logstd) {
+    SB_CHECK(std::isfinite(*logstd), "warm start: log sigma " << *logstd);
+    loaded.mutable_logstd().setConstant(*logstd);
+  }
   ac_ = std::move(loaded);
 }
 

@@ -86,7 +86,29 @@ TEST_CASE("skill library: config.toml round-trips every field") {
   warm.init_from = "robots/walker2d/skills/walker-forward/latest.sbck";
   const RunConfig warm_back = ParseRunConfig("config.toml", FormatRunConfig(warm));
   CHECK(warm_back.init_from == warm.init_from);
+  CHECK(!warm_back.init_logstd);
   CHECK(RunConfigDifferences(rc, warm_back).empty());
+  // and so is its log sigma (train-skill --init-logstd), exactly
+  warm.init_logstd = -4.5 + 1e-13;
+  const std::string warm_text = FormatRunConfig(warm);
+  CHECK(warm_text.find("init_logstd = ") != std::string::npos);
+  const RunConfig narrow_back = ParseRunConfig("config.toml", warm_text);
+  REQUIRE(narrow_back.init_logstd);
+  CHECK(*narrow_back.init_logstd == *warm.init_logstd);
+  CHECK(RunConfigDifferences(warm_back, narrow_back).empty());
+}
+
+TEST_CASE("skill library: a bad init_logstd names the file, line and value") {
+  const std::string head = "kind = \"skill\"\ntask = \"jaco-toss\"\n";
+  CHECK_THROWS_WITH_AS(
+      ParseRunConfig("c.toml", head + "init_from = \"a.sbck\"\ninit_logstd = \"x\"\n"),
+      doctest::Contains("c.toml:4: key 'init_logstd': value 'x'"), InputError);
+  CHECK_THROWS_WITH_AS(
+      ParseRunConfig("c.toml", head + "init_from = \"a.sbck\"\ninit_logstd = nan\n"),
+      doctest::Contains("expected a finite number"), InputError);
+  CHECK_THROWS_WITH_AS(ParseRunConfig("c.toml", head + "init_logstd = -4\n"),
+                       doctest::Contains("c.toml: key 'init_logstd': set, but no init_from"),
+                       InputError);
 }
 
 TEST_CASE("skill library: differences name each differing key with both values") {

@@ -474,5 +474,18 @@ TEST_CASE("trainer: InitPolicyFrom warm-starts a fresh run from another run's po
   CHECK(other.policy().GetParams() == before);
 }
 
+TEST_CASE("trainer: a warm start with its own log sigma changes only the log sigma") {
+  const std::string dir = TempDir("warm-logstd");
+  Trainer donor(SmallConfig("trpo", 2, 100), PointMass());
+  donor.RunIteration();
+  donor.SaveCheckpoint(dir + "/donor.sbck");
+  Trainer narrow(SmallConfig("trpo", 2, 100), PointMass());
+  narrow.InitPolicyFrom(dir + "/donor.sbck", -2.5);
+  CHECK((narrow.policy().logstd().array() == -2.5).all());
+  CHECK(narrow.policy().pi().params() == donor.policy().pi().params());
+  CHECK(narrow.policy().vf().params() == donor.policy().vf().params());
+  CHECK(donor.policy().logstd() != narrow.policy().logstd());
+}
+
 }  // namespace
 }  // namespace sb::rl

@@ -27,6 +27,7 @@ TASKS = [
      "primitives": ["walker-forward", "fake-missing-skill"]},
     {"name": "jaco-serve", "robot": "jaco", "complex": True, "primitives": ["jaco-toss"]},
     {"name": "walker-jump", "robot": "walker2d", "complex": False, "primitives": [], "version": 3},
+    {"name": "jaco-toss", "robot": "jaco", "complex": False, "primitives": [], "version": 2},
 ]
 SKILL_STEPS_PER_ITERATION = 2000000
 
@@ -62,6 +63,10 @@ def train_skill(argv):
         os.makedirs(run, exist_ok=True)
         with open(os.path.join(run, "config.toml"), "w") as f:
             f.write(f'kind = "skill"\ntask = "{arg(argv, "--task")}"\n')
+            if "--init-from" in argv:
+                f.write(f'init_from = "{arg(argv, "--init-from")}"\n')
+            if "--init-logstd" in argv:
+                f.write(f'init_logstd = {arg(argv, "--init-logstd")}\n')
         with open(progress, "w") as f:
             f.write("iteration,env_steps,wall_s,steps_per_s,episodes,mean_return,success_rate\n")
         it = 0
@@ -129,6 +134,9 @@ def main():
                           "deterministic": "--deterministic" in argv}))
         return 0
     if argv[0] == "collect":
+        if "--out" in argv and os.environ.get("FAKE_SB_FAIL_COLLECT"):
+            print("skillbridge: error: fake collect failure", file=sys.stderr)
+            return 1
         print(json.dumps({"episodes": int(arg(argv, "--episodes", "1")), "states": 10}))
         return 0
     print(f"fake skillbridge: unknown command {argv}", file=sys.stderr)

@@ -10,17 +10,23 @@ from conftest import FAKE, ROOT
 ROW = "v3-walker-jump-push3"  # a LIBRARY row: walker-jump, 30 M env steps, skill@ref
 
 
-def run_driver(tmp_path, rates):
-    """The driver in the foreground over a copy of the scripts it calls, in tmp_path."""
+def run_driver(tmp_path, rates, row=ROW, installed=None, **extra_env):
+    """The driver in the foreground over a copy of the scripts it calls, in tmp_path;
+    `installed` = (task's skill path under robots/, its reached.json text) before the run."""
     root = tmp_path / "repo"
     (root / "scripts").mkdir(parents=True)
+    if installed:
+        (root / installed[0]).mkdir(parents=True)
+        (root / installed[0] / "reached.json").write_text(installed[1])
     for f in ("train_primitives.sh", "skill_reached.py"):
         shutil.copy(os.path.join(ROOT, "scripts", f), root / "scripts" / f)
     shutil.copytree(os.path.join(ROOT, "scripts", "sweeplib"), root / "scripts" / "sweeplib")
     # the driver's python3 is Debian's, as the tests' (a pyenv shim on PATH costs seconds a call)
     env = dict(os.environ, TRAIN_PRIMITIVES_ROOT=str(root), RUNS_DIR=str(root / "runs"),
-               SB=FAKE, ONLY=ROW, CHUNK="5", FAKE_SB_RATES=rates, NICENESS="0",
+               SB=FAKE, ONLY=row, CHUNK="5", FAKE_SB_RATES=rates, NICENESS="0",
                PATH="/usr/bin:" + os.environ.get("PATH", ""))
+    env["FAKE_SB_LOG"] = str(tmp_path / "calls.jsonl")
+    env.update(extra_env)
     r = subprocess.run(["bash", str(root / "scripts" / "train_primitives.sh"), "--driver"],
                        capture_output=True, text=True, env=env, timeout=300)
     assert r.returncode == 0, r.stdout + r.stderr
@@ -58,3 +64,34 @@ def test_a_failed_100_needs_no_confirmation(tmp_path):
     _, log = run_driver(tmp_path, "7:0.95,100:0.88,500:0.99")
     assert "confirming episodes" not in log
     assert "criterion reached" not in log
+
+
+def test_a_warm_start_with_its_own_log_sigma_is_passed_on_and_recorded(tmp_path):
+    row = "v3-jaco-toss-narrow"  # init-from "robots/jaco/skills/jaco-toss/latest.sbck@logstd=-4.5"
+    root, log = run_driver(tmp_path, "7:0.95,100:0.93,500:0.92", row=row)
+    assert f"{row}: criterion reached" in log
+    calls = [json.loads(l) for l in (tmp_path / "calls.jsonl").read_text().splitlines()]
+    first = next(c for c in calls if c[0] == "train-skill")
+    at = first.index("--init-from")
+    assert first[at:at + 4] == ["--init-from", "robots/jaco/skills/jaco-toss/latest.sbck",
+                                "--init-logstd", "-4.5"]
+    # later chunks resume from the run's own checkpoint, without a warm start
+    assert all("--init-from" not in c for c in calls if c[0] == "train-skill" and c != first)
+    reached = json.loads((root / "robots" / "jaco" / "skills" / "jaco-toss" / "reached.json")
+                         .read_text())
+    assert reached["init_from"] == "robots/jaco/skills/jaco-toss/latest.sbck"
+    assert reached["init_logstd"] == -4.5
+    assert "--init-from robots/jaco/skills/jaco-toss/latest.sbck --init-logstd -4.5" in \
+        reached["command"]
+
+
+def test_a_failed_install_leaves_the_installed_skill_and_stops_the_driver(tmp_path):
+    row, skill = "v3-jaco-toss-narrow", "robots/jaco/skills/jaco-toss"
+    old = '{"reached": true, "command": "the installed skill"}'
+    root, log = run_driver(tmp_path, "7:0.95,100:0.93,500:0.92", row=row,
+                           installed=(skill, old), FAKE_SB_FAIL_COLLECT="1")
+    assert f"{row}: installing into {skill} failed" in log
+    assert f"driver stops at {row}" in log
+    assert (root / skill / "reached.json").read_text() == old
+    assert sorted(p.name for p in (root / skill).iterdir()) == ["reached.json"]
+    assert not (root / (skill + ".installing")).exists()
