@@ -11,6 +11,7 @@
 #include "tasks/jaco_pick.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "env/config.h"
 #include "tasks/jaco_action_priors.h"
@@ -78,12 +79,32 @@ class JacoPick final : public JacoDemoTask<JacoPickConfig> {
   const PickTracker& tracker() const { return tracker_; }
 
  private:
+  // redraws per reset before a disturbed_start_prob reset keeps an undisturbed box (at a 6.5 %
+  // rate, 200 draws all miss in about 1e-6 of resets)
+  static constexpr int kMaxDisturbedTries = 200;
+
+  // whether the random-action steps moved the box more than 2 mm from where it was placed or
+  // turned it (the placement's own quaternion noise keeps w above 0.9998)
+  bool BoxDisturbed() const {
+    const Eigen::VectorXd q = world_.qpos();
+    const Eigen::Vector4d quat = q.segment<4>(12);
+    return (q.segment<3>(9) - tracker_.box0()).norm() > 0.002 ||
+           std::abs(quat[0]) / quat.norm() < 0.999;
+  }
+
   bool DoReset() override {
-    AddInitNoise(config_.init_randomness);
-    tracker_.ResetBox(&world_, randomize_ ? config_.init_randomness : 0.0,
-                      [this](double lo, double hi) { return Uniform(lo, hi); });
-    // prev_dist is not refreshed after them (7.1)
-    if (!PreSteps(config_.random_steps)) return false;
+    // drawn only when on, so that the reference's resets keep their random stream
+    const bool want_disturbed = randomize_ && config_.disturbed_start_prob > 0.0 &&
+                                rng_.Uniform(0.0, 1.0) < config_.disturbed_start_prob;
+    for (int attempt = 0;; ++attempt) {
+      if (attempt > 0) world_.ResetModel();
+      AddInitNoise(config_.init_randomness);
+      tracker_.ResetBox(&world_, randomize_ ? config_.init_randomness : 0.0,
+                        [this](double lo, double hi) { return Uniform(lo, hi); });
+      // prev_dist is not refreshed after them (7.1)
+      if (!PreSteps(config_.random_steps)) return false;
+      if (!want_disturbed || BoxDisturbed() || attempt + 1 >= kMaxDisturbedTries) break;
+    }
     // a start along the scripted pick begins its counters afresh
     const auto never = [] { return false; };
     const DemoStart start = MaybeStartAlongDemo<ScriptedPick>(never, never);

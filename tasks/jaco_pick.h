@@ -8,6 +8,10 @@ namespace sb::tasks {
 
 struct JacoPickConfig : JacoConfigBase, DemoStartConfig, JacoPickRewards {
   int random_steps = 10;  // random-action steps at reset
+  // A training curriculum (0 = the reference): this share of resets is redrawn until the
+  // random-action steps have moved or turned the box, as they do in about 6.5 % of the
+  // reference's resets (MuJoCo, jaco_pick.xml) and of these, and where a skill fails most.
+  double disturbed_start_prob = 0.0;
 
   // The demonstration is the scripted pick (tasks/jaco_scripted_pick.h); raising min first and
   // lowering it stage by stage is a reverse curriculum.
@@ -22,6 +26,8 @@ struct JacoPickConfig : JacoConfigBase, DemoStartConfig, JacoPickRewards {
     VisitCtrl(v);
     VisitInitRandomness(v);
     v("random_steps", random_steps, "random-action steps at reset");
+    v("disturbed_start_prob", disturbed_start_prob,
+      "training: share of resets redrawn until the random steps have moved or turned the box");
     v("hold_duration", hold_duration, "held steps for success");
     VisitLimit(v);
     VisitDemoStart(v, "pick");

@@ -87,5 +87,37 @@ TEST_CASE("jaco-pick: the scripted controller picks and holds the cube in >= 9 o
   CHECK(successes >= 9);
 }
 
+// The box's position and quaternion in the first observation (obs = qpos first: arm 0-8, box
+// 9-15), and whether the random-action reset steps moved it more than 2 mm from `placed` (the
+// position it was put at, unknown here: the first draw's) or turned it.
+bool Disturbed(const Eigen::VectorXd& obs, const Eigen::Vector2d& square_lo) {
+  const Eigen::Vector4d quat = obs.segment<4>(12);
+  const bool off_square = (obs.segment<2>(9) - square_lo).minCoeff() < -0.002 ||
+                          (obs.segment<2>(9) - square_lo).maxCoeff() > 0.1 + 0.002;
+  return off_square || std::abs(obs[11] - 0.03) > 0.002 || std::abs(quat[0]) / quat.norm() < 0.999;
+}
+
+TEST_CASE("jaco-pick: disturbed_start_prob redraws resets until the random steps moved the box") {
+  const Eigen::Vector2d square_lo(0.5, 0.2);
+  auto reference = kJacoPickTask.make(Options());
+  auto disturbed = kJacoPickTask.make(Options("disturbed_start_prob=1"));
+  auto off = kJacoPickTask.make(Options("disturbed_start_prob=0"));
+  int reference_disturbed = 0, curriculum_disturbed = 0;
+  const int n = 60;
+  for (uint64_t seed = 0; seed < n; ++seed) {
+    const Eigen::VectorXd a = reference->Reset(seed);
+    // the key at 0 is the reference: the same resets, bit for bit
+    CHECK((off->Reset(seed).array() == a.array()).all());
+    reference_disturbed += Disturbed(a, square_lo);
+    curriculum_disturbed += Disturbed(disturbed->Reset(seed), square_lo);
+  }
+  MESSAGE("disturbed boxes: reference " << reference_disturbed << " of " << n
+                                        << ", disturbed_start_prob=1 " << curriculum_disturbed);
+  // the reference disturbs a few in a hundred, the curriculum every one (56 of 60 by this
+  // test's reading, which misses a box slid a few mm within its square, flat and untilted)
+  CHECK(reference_disturbed < n / 4);
+  CHECK(curriculum_disturbed >= 3 * n / 4);
+}
+
 }  // namespace
 }  // namespace sb::tasks
