@@ -10,6 +10,7 @@ import json
 import os
 import subprocess
 import sys
+import tomllib
 
 from sweeplib.machine import cpu_model, memory_gib
 
@@ -75,11 +76,10 @@ def main():
         "evaluation_deterministic": evaluation(ev_det),
     }
     # train-skill --init-logstd: the warm start's log sigma, as the run's config.toml records it
-    with open(os.path.join(run_dir, "config.toml")) as f:
-        for line in f:
-            key, _, value = line.partition("=")
-            if key.strip() == "init_logstd":
-                doc["init_logstd"] = float(value)
+    with open(os.path.join(run_dir, "config.toml"), "rb") as f:
+        init_logstd = tomllib.load(f).get("init_logstd")
+    if init_logstd is not None:
+        doc["init_logstd"] = float(init_logstd)
     if ev_confirm:
         # the second, larger draw (other episodes) that a pass of the 100 must also pass
         doc["evaluation_confirm"] = evaluation(ev_confirm)

@@ -251,10 +251,11 @@ LIBRARY=(
   "v3-jaco-toss-narrow jaco-toss trpo 4000000 - - reskill network.base_controller=stateless-toss,network.init_logstd=-4,trpo.max_kl=0.005 robots/jaco/skills/jaco-toss/latest.sbck@logstd=-4.5"
   "v3-jaco-hit-narrow jaco-hit trpo 6000000 - - reskill network.base_controller=stateless-hit,network.init_logstd=-3.5,trpo.max_kl=0.005 robots/jaco/skills/jaco-hit/latest.sbck@logstd=-4"
   "v3-jaco-pick-narrow jaco-pick trpo 6000000 - - reskill network.base_controller=stateless-pick,network.init_logstd=-3.5,trpo.max_kl=0.005 robots/jaco/skills/jaco-pick/latest.sbck@logstd=-4"
-  # pick-narrow's failures: of 300 mean-action episodes 32 fail, 18 of them on a box that the
-  # reset's 10 random-action steps had moved or turned (2 of the 268 successes had one); with
-  # task.random_steps=0 the skill picks 0.997 of 300. Those steps disturb the box in about 6.5 %
-  # of resets here and in MuJoCo on jaco_pick.xml alike, so the skill must learn them: half of
+  # pick-narrow's failures: it picks 2 of the 15 boxes in 300 resets that the reset's 10
+  # random-action steps moved or turned, and 266 of the 285 others (mean action,
+  # scripts/jaco/pick_reset_disturbance.py); with task.random_steps=0 it picks 0.997 of 300.
+  # Those steps disturb the box in about 5 % of resets here and in MuJoCo on jaco_pick.xml
+  # alike (scripts/jaco/pick_reset_mujoco.cc), so the skill must learn them: half of
   # the training's resets redrawn until the box is disturbed (task.disturbed_start_prob),
   # checked and installed on the reference's resets
   "v3-jaco-pick-disturbed jaco-pick trpo 10000000 - - reskill@ref network.base_controller=stateless-pick,network.init_logstd=-3.5,task.disturbed_start_prob=0.5 robots/jaco/skills/jaco-pick/latest.sbck"

@@ -79,8 +79,8 @@ class JacoPick final : public JacoDemoTask<JacoPickConfig> {
   const PickTracker& tracker() const { return tracker_; }
 
  private:
-  // redraws per reset before a disturbed_start_prob reset keeps an undisturbed box (at a 6.5 %
-  // rate, 200 draws all miss in about 1e-6 of resets)
+  // redraws per reset before a disturbed_start_prob reset keeps an undisturbed box (at a 5 %
+  // rate, 200 draws all miss in about 4e-5 of resets)
   static constexpr int kMaxDisturbedTries = 200;
 
   // whether the random-action steps moved the box more than 2 mm from where it was placed or

@@ -9,8 +9,8 @@ namespace sb::tasks {
 struct JacoPickConfig : JacoConfigBase, DemoStartConfig, JacoPickRewards {
   int random_steps = 10;  // random-action steps at reset
   // A training curriculum (0 = the reference): this share of resets is redrawn until the
-  // random-action steps have moved or turned the box, as they do in about 6.5 % of the
-  // reference's resets (MuJoCo, jaco_pick.xml) and of these, and where a skill fails most.
+  // random-action steps have moved or turned the box, as they do in about 5 % of resets here
+  // and in MuJoCo on jaco_pick.xml (docs/tasks_jaco.md), and where a skill fails most.
   double disturbed_start_prob = 0.0;
 
   // The demonstration is the scripted pick (tasks/jaco_scripted_pick.h); raising min first and

@@ -104,9 +104,8 @@ void RequireRanksAgree(rl::Collective& comm, const hrl::RunConfig& config,
                        const TrainSkillArgs& args, int task_version) {
   std::ostringstream flags;
   flags << hrl::FormatRunConfig(config) << "\nrun=" << args.run_dir << " resume=" << args.resume
-        << " init_from=" << args.init_from
-        << " init_logstd=" << (args.init_logstd ? std::to_string(*args.init_logstd) : "-")
-        << " max_iterations=" << args.max_iterations << " video_every=" << args.video.every;
+        << " init_from=" << args.init_from << " max_iterations=" << args.max_iterations
+        << " video_every=" << args.video.every;
   dist::RequireRanksAgree(comm, dist::ThisRankIdentity(flags.str(), config.task, task_version),
                           "digest of config.toml's text and --run, --resume, --init-from, "
                           "--max-iterations, --video-every");
