@@ -259,6 +259,13 @@ LIBRARY=(
   # the training's resets redrawn until the box is disturbed (task.disturbed_start_prob),
   # checked and installed on the reference's resets
   "v3-jaco-pick-disturbed jaco-pick trpo 10000000 - - reskill@ref network.base_controller=stateless-pick,network.init_logstd=-3.5,task.disturbed_start_prob=0.5 robots/jaco/skills/jaco-pick/latest.sbck"
+  # session 19: the base alone now picks more often than any trained residual. Under the current
+  # physics the stateless pick picks 0.933 of 1000 bc episodes, and an untrained (zero) residual
+  # sampled at e^-5 / e^-4.5 picks 0.934 / 0.932 of 1000 (seed 500), in 169 steps on average;
+  # the installed skill picks faster (147 steps, return 161 against 144) but less often (0.885):
+  # TRPO on the reference's reward, whose success bonus is 200 - t, traded reliability for speed.
+  # So the residual starts again from zero at e^-4.5, with a fifth of the TRPO step:
+  "v3-jaco-pick-zero jaco-pick trpo 4000000 - - reskill network.base_controller=stateless-pick,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
