@@ -266,6 +266,11 @@ LIBRARY=(
   # TRPO on the reference's reward, whose success bonus is 200 - t, traded reliability for speed.
   # So the residual starts again from zero at e^-4.5, with a fifth of the TRPO step:
   "v3-jaco-pick-zero jaco-pick trpo 4000000 - - reskill network.base_controller=stateless-pick,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
+  # hit-narrow's mean action hits 0.932 of 1000 (seed 500) against 0.907 sampled at e^-4; with
+  # every log sigma at -5 / -6 it samples 0.913 / 0.928: the noise, not the mean, holds it on
+  # the line. Inside the complex tasks the primitives act with their mean anyway. So a warm
+  # start at e^-6 with a fifth of the TRPO step, checked and installed as ever:
+  "v3-jaco-hit-sharp jaco-hit trpo 1000000 - - reskill network.base_controller=stateless-hit,network.init_logstd=-3.5,trpo.max_kl=0.002 robots/jaco/skills/jaco-hit/latest.sbck@logstd=-6"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
