@@ -271,6 +271,10 @@ LIBRARY=(
   # the line. Inside the complex tasks the primitives act with their mean anyway. So a warm
   # start at e^-6 with a fifth of the TRPO step, checked and installed as ever:
   "v3-jaco-hit-sharp jaco-hit trpo 1000000 - - reskill network.base_controller=stateless-hit,network.init_logstd=-3.5,trpo.max_kl=0.002 robots/jaco/skills/jaco-hit/latest.sbck@logstd=-6"
+  # jaco-catch likewise: 0.908 of 500 sampled (seed 300), 0.960 with the mean action, and with
+  # every log sigma at -2 / -3 / -4 it samples 0.932 / 0.966 / 0.968. A warm start at e^-3 with
+  # a fifth of the TRPO step on the reference's throws:
+  "v3-jaco-catch-sharp jaco-catch trpo 1000000 - - reskill trpo.max_kl=0.002 robots/jaco/skills/jaco-catch/latest.sbck@logstd=-3"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
