@@ -275,6 +275,12 @@ LIBRARY=(
   # every log sigma at -2 / -3 / -4 it samples 0.932 / 0.966 / 0.968. A warm start at e^-3 with
   # a fifth of the TRPO step on the reference's throws:
   "v3-jaco-catch-sharp jaco-catch trpo 1000000 - - reskill trpo.max_kl=0.002 robots/jaco/skills/jaco-catch/latest.sbck@logstd=-3"
+  # catch-sharp passed (0.95 of 100, 0.962 of 1000) but its 0.5 M steps moved the mean: with
+  # it, the catch17 tp-dense runs score 4.94 / 4.92 / 4.82 (from 5.00 / 4.88 / 4.94) and no-tp
+  # 1.48 (from 1.64). Not installed. The mean is what the complex tasks use, so the Gaussian
+  # narrows to e^-4 under a trust region too small to move the mean (max_kl 1e-5: at most about
+  # 1e-4 per iteration):
+  "v3-jaco-catch-sigma jaco-catch trpo 500000 - - reskill trpo.max_kl=0.00001 robots/jaco/skills/jaco-catch/latest.sbck@logstd=-4"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
