@@ -281,6 +281,14 @@ LIBRARY=(
   # narrows to e^-4 under a trust region too small to move the mean (max_kl 1e-5: at most about
   # 1e-4 per iteration):
   "v3-jaco-catch-sigma jaco-catch trpo 500000 - - reskill trpo.max_kl=0.00001 robots/jaco/skills/jaco-catch/latest.sbck@logstd=-4"
+  # walker-balance for walker-patrol's hand-overs: the transitions hand the walker to balance at
+  # |x velocity| 2-4 m/s (the seed-1 patrol run: all 151 of them above 2, balance holding 0.74;
+  # seed 3's, 0.93), where the skill, from the task's standing start plus U(+-3) m/s, succeeds
+  # (1000 steps under the pushes) in 0.53 of 60 episodes (0.87 without). A stage on moving
+  # starts (task.start_speed, U(+-4)) until a 30-episode check holds 0.85 of them, then the
+  # reference's check and install:
+  "v3-walker-balance-moving walker-balance trpo 10000000 - - stage:0.85 task.start_speed=4 robots/walker2d/skills/walker-balance/latest.sbck"
+  "v3-walker-balance-moving-ref walker-balance trpo 6000000 - - reskill@ref task.start_speed=4 runs/v3-walker-balance-moving/latest.sbck"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are

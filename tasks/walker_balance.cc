@@ -7,6 +7,7 @@
 // wrench then also acts during the next agent step.
 #include "tasks/walker_balance.h"
 
+#include "common/error.h"
 #include "env/config.h"
 #include "tasks/task_config.h"
 #include "tasks/walker_task.h"
@@ -17,6 +18,14 @@ namespace {
 
 constexpr int kVersion = 3;
 
+WalkerBalanceConfig ResolveBalance(const TaskOptions& options) {
+  WalkerBalanceConfig c = ConfigFrom<WalkerBalanceConfig>(options);
+  if (!(c.start_speed >= 0.0 && c.start_speed <= 20.0))
+    throw InputError("walker-balance: start_speed " + std::to_string(c.start_speed) +
+                     " must be in [0, 20] m/s");
+  return c;
+}
+
 env::EnvSpec WalkerBalanceSpec(const TaskOptions& options) {
   return WalkerSpecOf<WalkerBalanceConfig>("walker-balance", kVersion, options);
 }
@@ -24,8 +33,8 @@ env::EnvSpec WalkerBalanceSpec(const TaskOptions& options) {
 class WalkerBalance final : public ConfiguredTask<WalkerTask<env::Env>, WalkerBalanceConfig> {
  public:
   explicit WalkerBalance(const TaskOptions& options)
-      : ConfiguredTask(ConfigFrom<WalkerBalanceConfig>(options), WalkerBalanceSpec(options),
-                       WalkerSceneSpec{}, options.randomize) {
+      : ConfiguredTask(ResolveBalance(options), WalkerBalanceSpec(options), WalkerSceneSpec{},
+                       options.randomize) {
     Reset(0);
   }
 
@@ -34,7 +43,15 @@ class WalkerBalance final : public ConfiguredTask<WalkerTask<env::Env>, WalkerBa
   }
 
  private:
-  bool DoReset() override { return ResetPrimitive(config_, 0.0, 0.0); }
+  bool DoReset() override {
+    if (!ResetPrimitive(config_, 0.0, 0.0)) return false;
+    if (!randomize_ || config_.start_speed <= 0.0) return true;  // no draw: the stream stays
+    const physics::Simulation& sim = world_.sim();
+    Eigen::VectorXd qvel = sim.qvel();
+    qvel[0] += rng_.Uniform(-config_.start_speed, config_.start_speed);
+    world_.SetState(sim.qpos(), qvel);
+    return true;
+  }
 
   void DoStep(const Eigen::VectorXd& a, StepOutcome* out) override {
     const WalkerFrames before = world_.Frames();

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "common/error.h"
 #include "tasks/walker_balance.h"
 #include "tests/tasks/task_test_util.h"
 
@@ -81,6 +82,28 @@ TEST_CASE("walker-balance: standing still scores 0 velocity penalty, moving is p
   SetUpright(*e, 0.0, 1.25, -2.0);
   CHECK(Term(e->Step(Eigen::VectorXd::Zero(6)), "x_vel") ==
         doctest::Approx(-2.0).epsilon(kSpeedTol));
+}
+
+TEST_CASE(
+    "walker-balance: start_speed adds a uniform x velocity after the pre-steps, off by default") {
+  auto reference = kWalkerBalanceTask.make(Options());
+  auto off = kWalkerBalanceTask.make(Options("start_speed=0"));
+  auto moving = kWalkerBalanceTask.make(Options("start_speed=3"));
+  int fast = 0;
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    const Eigen::VectorXd a = reference->Reset(seed);
+    CHECK(
+        (off->Reset(seed).array() == a.array()).all());  // the key at 0: the reference, bit for bit
+    const Eigen::VectorXd b = moving->Reset(seed);
+    // the same noise and pre-steps, then only the root's x velocity (obs[8]) changed
+    CHECK((b.head(8).array() == a.head(8).array()).all());
+    CHECK((b.segment(9, 8).array() == a.segment(9, 8).array()).all());
+    CHECK(std::abs(b[8] - a[8]) <= 3.0);
+    fast += std::abs(b[8] - a[8]) > 1.5;
+  }
+  CHECK(fast >= 10);  // U(+-3): about half beyond 1.5 m/s
+  CHECK_THROWS_WITH_AS(kWalkerBalanceTask.make(Options("start_speed=-1")),
+                       doctest::Contains("start_speed"), InputError);
 }
 
 TEST_CASE("walker-forward: reset noise stays within U(+-0.01) of qpos0 before the pre-steps") {
