@@ -72,6 +72,6 @@ def start_finder(sweep, specs):
     def find(cell):
         if not sweep.extends:
             return None
-        src, _ = earlier_cell(sweep, cell, K.identify(specs[cell.task], cell.method))
+        src, _ = earlier_cell(sweep, cell, K.identify(specs[cell.task], cell.method, sweep.skills))
         return os.path.join(src, "run") if src else None
     return find

@@ -56,6 +56,10 @@ def record_sweep(sweep):
                                  f"the sweep file {shown_path(sweep.path)} says {value!r} "
                                  f"(use another out, or the same settings)")
             new[key] = value
+        if "skills" in old and "skills" not in sweep.settings():
+            raise SweepError(f"{shown_path(path)}: field 'skills': value {old['skills']!r}: the "
+                             f"sweep file {shown_path(sweep.path)} has none (use another out, or "
+                             f"the same settings)")
         for key in ("files", "tasks", "methods", "seeds"):
             new[key] = old.get(key, []) + [v for v in new[key] if v not in old.get(key, [])]
     C.write_json(path, new)
@@ -141,7 +145,7 @@ class Runner:
                 "--workers", str(sweep.workers), "--run", shown_path(run), "--json",
                 "--checkpoint-every", str(sweep.checkpoint_every)]
         if cell.method in HRL_METHODS:
-            argv += ["--skills", shown_path(skills_dir(self.specs[cell.task]))]
+            argv += ["--skills", shown_path(skills_dir(self.specs[cell.task], sweep.skills))]
         if sweep.steps_per_worker:
             argv += ["--set", f"steps_per_worker={sweep.steps_per_worker}"]
         return argv + (["--resume"] if resume else [])
@@ -150,9 +154,9 @@ class Runner:
         sweep, spec = self.sweep, self.specs[cell.task]
         if os.path.exists(os.path.join(d, "eval.json")):
             return "done"
-        missing = missing_primitives(spec, cell.method)
+        missing = missing_primitives(spec, cell.method, sweep.skills)
         if missing:
-            where = shown_path(skills_dir(spec))
+            where = shown_path(skills_dir(spec, sweep.skills))
             return self._fail(cell, d, f"primitives not trained: {', '.join(missing)} (no " +
                               ", ".join(f"{where}/{p}/latest.sbck" for p in missing) + ")")
         if os.path.exists(os.path.join(d, "failed.json")):
@@ -164,7 +168,7 @@ class Runner:
         budget = sweep.steps[cell.task]
         meta_path = os.path.join(d, "cell.json")
         meta = C.read_json(meta_path) or {"train_wall_s": 0.0, "train_calls": 0}
-        skills = K.identify(spec, cell.method)
+        skills = K.identify(spec, cell.method, sweep.skills)
         if not resume and sweep.extends:
             src, src_meta = E.earlier_cell(sweep, cell, skills)
             if src:
@@ -179,10 +183,13 @@ class Runner:
         if changed:
             return self._fail(cell, d, "the skills changed since the cell started: " +
                               "; ".join(changed) +
-                              f" in {shown_path(skills_dir(spec))}; put the old ones back, or "
-                              f"delete {shown_path(d)} to train the cell again on the new ones")
+                              f" in {shown_path(skills_dir(spec, sweep.skills))}; put the old "
+                              f"ones back, or delete {shown_path(d)} to train the cell again on "
+                              f"the new ones")
         if not resume or "skills" not in meta:  # a cell of an older sweep: from its resume on
             meta["skills"], meta["skills_recorded_at"] = skills, "resume" if resume else "start"
+        if cell.method in HRL_METHODS:
+            meta["skills_dir"] = shown_path(skills_dir(spec, sweep.skills))
         meta.update({"task": cell.task, "method": cell.method, "seed": cell.seed,
                      "budget_env_steps": budget, "workers": sweep.workers,
                      "machine": machine()})

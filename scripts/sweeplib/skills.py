@@ -1,7 +1,8 @@
 """Which skills a cell trains on, so that a cell's result names them and a resume cannot mix two.
 
 A cell's cell.json records, when it starts, each primitive's checkpoint digest (SHA-256 of
-robots/<robot>/skills/<primitive>/latest.sbck, its first 16 hex digits; not a CRC-32, since a
+<library>/<primitive>/latest.sbck, the library being robots/<robot>/skills or the
+sweep's `skills` entry; its first 16 hex digits; not a CRC-32, since a
 checkpoint ends with the CRC-32 of its bytes, which makes every checkpoint's CRC-32 the same)
 and what its reached.json or not_reached.json says; a resume whose skills differ is refused,
 and the report lists the skills of every task.
@@ -21,14 +22,14 @@ def _digest(path):
     return h.hexdigest()[:16]
 
 
-def identify(spec, method):
+def identify(spec, method, libraries=None):
     """{primitive: {"sha256", "criterion", "commit"?, "success"?}} of the skills the method runs
     ({} for the flat methods). criterion: "reached", "not reached" or "unrecorded"."""
     if method not in HRL_METHODS:
         return {}
     found = {}
     for p in spec.get("primitives", []):
-        d = os.path.join(skills_dir(spec), p)
+        d = os.path.join(skills_dir(spec, libraries), p)
         entry = {"sha256": _digest(os.path.join(d, "latest.sbck")), "criterion": "unrecorded"}
         for name, criterion in (("reached.json", "reached"), ("not_reached.json", "not reached")):
             rec = C.read_json(os.path.join(d, name))

@@ -31,6 +31,8 @@ KEYS = {
     "eval_seed": ("evaluation seed", 1000),
     "checkpoint_every": ("iterations between checkpoints", 25),
     "steps_per_worker": ("env steps per worker per iteration (0: the trainers' 10000)", 0),
+    "skills": ("a table robot = skill library (a directory relative to the repository root) "
+               "that the cells of that robot's tasks use instead of robots/<robot>/skills", None),
     "extends": ("directory of an earlier sweep, relative to the repository root, whose finished "
                 "cells at a smaller budget start this sweep's (they go on to this budget as if "
                 "trained to it directly)", None),
@@ -65,13 +67,17 @@ class Sweep:
     checkpoint_every: int
     steps_per_worker: int
     extends: str = None  # absolute directory of the sweep whose cells start this one's
+    skills: dict = field(default_factory=dict)  # robot -> absolute skill library directory
     cells: list = field(default_factory=list)
 
     def settings(self):
         """What a cell's results depend on (sweep.json; a resumed sweep must match)."""
-        return {"workers": self.workers, "eval_episodes": self.eval_episodes,
-                "eval_seed": self.eval_seed, "checkpoint_every": self.checkpoint_every,
-                "steps_per_worker": self.steps_per_worker, "steps": dict(self.steps)}
+        settings = {"workers": self.workers, "eval_episodes": self.eval_episodes,
+                    "eval_seed": self.eval_seed, "checkpoint_every": self.checkpoint_every,
+                    "steps_per_worker": self.steps_per_worker, "steps": dict(self.steps)}
+        if self.skills:  # only when set, so that sweeps recorded before the key still resume
+            settings["skills"] = {r: shown_path(d) for r, d in sorted(self.skills.items())}
+        return settings
 
     def record(self):
         """sweep.json: the grid and its settings, for --status and the report."""
@@ -233,8 +239,28 @@ def load(path, sb, out=None):
             lines.fail(lines.key("extends"), "extends", data["extends"],
                        "is this sweep's own directory")
 
+    libraries = {}
+    if "skills" in data:
+        table = data["skills"]
+        if not isinstance(table, dict) or not table:
+            lines.fail(lines.key("skills"), "skills", table,
+                       "expected a table robot = directory, e.g. [skills] walker2d = \"...\"")
+        robots = sorted({all_tasks[t]["robot"] for t in tasks})
+        for robot, folder in table.items():
+            line = lines.key(robot, table="skills")
+            if robot not in robots:
+                lines.fail(line, f"skills.{robot}", None,
+                           f"not a robot of this sweep's tasks ({', '.join(robots)})")
+            if not isinstance(folder, str) or not folder:
+                lines.fail(line, f"skills.{robot}", folder, "expected a directory")
+            where = os.path.join(ROOT, folder)
+            if not os.path.isdir(where):
+                lines.fail(line, f"skills.{robot}", folder,
+                           "no such directory (relative to the repository root)")
+            libraries[robot] = os.path.normpath(where)
+
     sweep = Sweep(path=path, name=name, out=out_dir, tasks=tasks, methods=methods,
-                  seeds=list(seeds), steps=budget, extends=extends, **opt)
+                  seeds=list(seeds), steps=budget, extends=extends, skills=libraries, **opt)
     i = 0
     for t in tasks:
         for m in methods:

@@ -194,6 +194,9 @@ def skills_table(rec, data):
             groups.setdefault(key, (sk, []))[1].append(c)
         for sk, cells in groups.values():
             names = "; ".join(f"{p}: {K.describe(e)}" for p, e in sk.items())
+            where = {data[c]["meta"].get("skills_dir") for c in cells} - {None}
+            if where:  # the library the cells named (the sweep's `skills` or the default)
+                names = f"{', '.join(sorted(where))}: {names}"
             lines.append(f"| {t} | {names} | "
                          f"{', '.join(f'{c.method}/seed{c.seed}' for c in cells)} |")
         if unrecorded:

@@ -29,16 +29,19 @@ def load_tasks(sb):
     return _cache[sb]
 
 
-def skills_dir(spec):
-    """robots/<robot>/skills of a task's robot (the binary's default for --skills)."""
+def skills_dir(spec, libraries=None):
+    """The skill library of a task's robot: the sweep's `skills` entry for it (libraries, robot
+    -> absolute directory), else robots/<robot>/skills (the binary's default for --skills)."""
+    if libraries and spec["robot"] in libraries:
+        return libraries[spec["robot"]]
     return os.path.join(ROOT, "robots", spec["robot"], "skills")
 
 
-def missing_primitives(spec, method):
+def missing_primitives(spec, method, libraries=None):
     """The primitives of the task that method needs and that have no trained skill directory
-    (robots/<robot>/skills/<primitive>/latest.sbck); empty when nothing is missing."""
+    (<library>/<primitive>/latest.sbck); empty when nothing is missing."""
     if method not in HRL_METHODS:
         return []
-    d = skills_dir(spec)
+    d = skills_dir(spec, libraries)
     return [p for p in spec.get("primitives", [])
             if not os.path.exists(os.path.join(d, p, "latest.sbck"))]

@@ -195,3 +195,32 @@ def test_cells_record_their_skills_and_a_resume_on_other_skills_is_refused(tmp_p
     r = run_tool("sweep", path, sb=sb)
     assert r.returncode == 0, r.stdout + r.stderr
     assert (d / "eval.json").exists()
+
+
+def test_a_sweep_skills_library_replaces_the_robots_default(tmp_path, fake_sb):
+    sb, log = fake_sb
+    library = tmp_path / "library"
+    for p in ("walker-forward", "walker-backward"):  # walker-balance missing at first
+        (library / p).mkdir(parents=True)
+        (library / p / "latest.sbck").write_text(p)
+    text = TEXT.replace(', "fake-untrained"', "").replace("[1, 2]", "[1]")
+    path = sweep_file(tmp_path, text + f'[skills]\nwalker2d = "{library}"\n')
+    r = run_tool("sweep", path, sb=sb)
+    assert r.returncode == 1, r.stdout + r.stderr
+    reason = json.loads((cell(tmp_path, "walker-patrol/tp-dense/seed1") / "failed.json")
+                        .read_text())["reason"]
+    assert f"primitives not trained: walker-balance (no {library}/walker-balance/latest.sbck)" \
+        in reason
+    (library / "walker-balance").mkdir()
+    (library / "walker-balance" / "latest.sbck").write_text("walker-balance")
+    os.remove(log)
+    r = run_tool("sweep", path, sb=sb)
+    assert r.returncode == 0, r.stdout + r.stderr
+    t = next(c for c in trains(log) if "tp-dense" in c)
+    assert t[t.index("--skills") + 1] == str(library)
+    meta = json.loads((cell(tmp_path, "walker-patrol/tp-dense/seed1") / "cell.json").read_text())
+    assert meta["skills_dir"] == str(library)
+    assert meta["skills"]["walker-balance"]["criterion"] == "unrecorded"
+    # the library is a setting: the same directory without it is refused
+    r = run_tool("sweep", sweep_file(tmp_path, text), sb=sb)
+    assert r.returncode == 2 and "field 'skills'" in r.stderr, r.stdout + r.stderr

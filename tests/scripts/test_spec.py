@@ -60,6 +60,16 @@ def test_budget_per_task_table(tmp_path):
      5, ["field 'extends'", "value 3", "expected a sweep's directory"]),
     ('out = "runs/sweeps/a"\ntasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\n'
      'steps = 9\nextends = "runs/sweeps/a"\n', 6, ["field 'extends'", "this sweep's own"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\n[skills]\n'
+     'jaco = "robots/jaco/skills"\n', 6, ["field 'skills.jaco'", "not a robot of this sweep's",
+                                        "walker2d"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\n[skills]\n'
+     'walker2d = "runs/no/such/library"\n', 6, ["field 'skills.walker2d'",
+                                               "'runs/no/such/library'", "no such directory"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\n[skills]\n'
+     'walker2d = 3\n', 6, ["field 'skills.walker2d'", "value 3", "expected a directory"]),
+    ('tasks = ["walker-patrol"]\nmethods = ["tp-dense"]\nseeds = [1]\nsteps = 9\n'
+     'skills = "robots"\n', 5, ["field 'skills'", "expected a table robot = directory"]),
 ])
 def test_bad_input_names_file_line_and_field(tmp_path, text, line, words):
     path = write(tmp_path / "bad.toml", text)
@@ -69,6 +79,15 @@ def test_bad_input_names_file_line_and_field(tmp_path, text, line, words):
     assert msg.startswith(f"{path}:{line}: "), msg
     for w in words:
         assert w in msg, msg
+
+
+def test_skills_table_names_a_library_per_robot(tmp_path):
+    text = GOOD + '[skills]\nwalker2d = "robots/walker2d/skills"\n'
+    s = spec.load(write(tmp_path / "s.toml", text), FAKE)
+    assert s.skills == {"walker2d": os.path.join(ROOT, "robots", "walker2d", "skills")}
+    # a setting that changes results, recorded relative to the repository
+    assert s.settings()["skills"] == {"walker2d": "robots/walker2d/skills"}
+    assert "skills" not in spec.load(write(tmp_path / "t.toml", GOOD), FAKE).settings()
 
 
 def test_missing_required_key(tmp_path):
