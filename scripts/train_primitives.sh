@@ -288,7 +288,11 @@ LIBRARY=(
   # starts (task.start_speed, U(+-4)) until a 30-episode check holds 0.85 of them, then the
   # reference's check and install:
   "v3-walker-balance-moving walker-balance trpo 10000000 - - stage:0.85 task.start_speed=4 robots/walker2d/skills/walker-balance/latest.sbck"
-  "v3-walker-balance-moving-ref walker-balance trpo 6000000 - - reskill@ref task.start_speed=4 runs/v3-walker-balance-moving/latest.sbck"
+  # it did not get there: its 30-episode checks on moving starts stayed at 0.57-0.83 over the
+  # 10 M steps (306 s); 100 episodes of seed 300 at U(+-3): 0.65 against 0.61 before (0.92 and
+  # 0.88 on the reference's starts). With it, the three patrol-24m tp-dense runs score 2.40,
+  # 2.06 and 4.18 (eval --skills; from 2.84, 2.26, 4.28). A kick to a standing walker is not the
+  # running state that patrol hands over, so no reference check and install row follows.
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
