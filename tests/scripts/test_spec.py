@@ -107,7 +107,13 @@ def test_repository_sweep_files_are_valid(real_sb):
     files = sorted(glob.glob(os.path.join(ROOT, "scripts", "sweeps", "*.toml")))
     assert len(files) >= 3
     for f in files:
-        s = spec.load(f, real_sb)
+        try:
+            s = spec.load(f, real_sb)
+        except SweepError as e:
+            # a sweep on a candidate library that a session builds under runs/ (the file says
+            # how): on a fresh clone it is absent, and the error says so by field
+            assert "field 'skills." in str(e) and "no such directory" in str(e), str(e)
+            continue
         assert s.cells
     paper = {os.path.basename(f): spec.load(f, real_sb) for f in files
              if os.path.basename(f).startswith("paper_table")}
