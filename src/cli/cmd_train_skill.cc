@@ -28,6 +28,7 @@
 #include "common/error.h"
 #include "dist/rank_checks.h"
 #include "hrl/skill_library.h"
+#include "hrl/skill_starts.h"
 #include "rl/collective.h"
 #include "rl/run_dir.h"
 #include "rl/trainer.h"
@@ -46,9 +47,34 @@ void ApplyItem(const env::ConfigOverride& item, hrl::RunConfig* config) {
   } else if (item.key == "task" || item.key == "kind" || item.key == "reward") {
     throw InputError(env::OverrideLocation(item) + ": key '" + item.key +
                      "': set it with --task/--reward, not in the config");
-  } else {
+  } else if (!hrl::ApplySkillStartItem(item, &config->start)) {
     rl::SetConfigField(env::OverrideLocation(item), item.key, item.value, &config->trainer);
   }
+}
+
+// The policies of config.start.skills from robots/<robot>/skills: primitives of the task's own
+// robot with its observation layout and action size (hrl/skill_starts.h).
+std::vector<std::shared_ptr<const rl::ActorCritic>> LoadStartSkills(const hrl::RunConfig& config,
+                                                                    const env::EnvSpec& spec) {
+  std::vector<std::shared_ptr<const rl::ActorCritic>> out;
+  for (const std::string& name : config.start.skills) {
+    const env::EnvSpec start = tasks::FindTask(name).spec(tasks::TaskOptions{});
+    const auto fail = [&](const std::string& problem) {
+      throw InputError("start.skills: '" + name + "': " + problem);
+    };
+    if (!start.primitives.empty()) fail("a complex task, not a primitive");
+    if (start.robot != spec.robot) fail("a " + start.robot + " skill, not " + spec.robot);
+    if (start.act_dim != spec.act_dim || start.obs_dim != spec.obs_dim)
+      fail("observation and action sizes differ from " + spec.task + "'s");
+    for (const env::ObsGroup& g : start.obs_groups) {
+      const env::ObsGroup* own = spec.FindGroup(g.name);
+      if (own == nullptr || own->start != g.start || own->size != g.size)
+        fail("observation group '" + g.name + "' is not where " + spec.task + " has it");
+    }
+    hrl::Skill skill = hrl::LoadSkill(hrl::DefaultSkillsDir(spec.robot), start);
+    out.push_back(std::make_shared<const rl::ActorCritic>(std::move(skill.policy)));
+  }
+  return out;
 }
 
 // Defaults, then --config, then the flags, then --set items.
@@ -74,6 +100,7 @@ hrl::RunConfig ResolveConfig(const TrainSkillArgs& args, int ranks) {
     config.trainer.max_iters = static_cast<int>((args.steps + per_iter - 1) / per_iter);
   }
   config.trainer.Validate();
+  hrl::CheckSkillStarts("train-skill configuration", config.start);
   return config;
 }
 
@@ -202,8 +229,18 @@ void TrainOnRanks(const TrainSkillArgs& args, rl::Collective& comm) {
                                    quiet ? nullptr : &std::cerr);
   std::unique_ptr<rl::Trainer> trainer_ptr;
   Agreed(comm, [&] {
+    const auto starters =
+        config.start.active()
+            ? LoadStartSkills(config, tasks::MakeTask(config.task, options)->spec())
+            : std::vector<std::shared_ptr<const rl::ActorCritic>>{};
     trainer_ptr = std::make_unique<rl::Trainer>(
-        config.trainer, [&](int) { return tasks::MakeTask(config.task, options); }, &comm);
+        config.trainer,
+        [&](int) -> std::unique_ptr<env::Env> {
+          auto task = tasks::MakeTask(config.task, options);
+          if (starters.empty()) return task;
+          return std::make_unique<hrl::SkillStartEnv>(std::move(task), starters, config.start);
+        },
+        &comm);
   });
   rl::Trainer& trainer = *trainer_ptr;
   if (args.resume && lead)

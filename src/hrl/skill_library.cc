@@ -47,6 +47,7 @@ std::string FormatRunConfig(const RunConfig& config) {
   if (!config.init_from.empty()) out << "init_from = " << Quote(config.init_from) << "\n";
   if (config.init_logstd)
     out << "init_logstd = " << rl::ConfigValueToText(*config.init_logstd) << "\n";
+  out << FormatSkillStarts(config.start);
   for (const auto& [key, value] : rl::ConfigToStrings(config.trainer))
     out << key << " = " << (rl::IsTextField<rl::TrainerConfig>(key) ? Quote(value) : value) << "\n";
   return out.str();
@@ -76,10 +77,11 @@ RunConfig ParseRunConfig(const std::string& source, const std::string& text) {
       config.init_logstd = value;
     } else if (auto task_item = TaskOverrideOf(item)) {
       config.task_overrides.push_back(*task_item);
-    } else {
+    } else if (!ApplySkillStartItem(item, &config.start)) {
       rl::SetConfigField(where, item.key, item.value, &config.trainer);
     }
   }
+  CheckSkillStarts(source, config.start);
   if (config.kind.empty()) throw InputError(source + ": key 'kind': missing");
   if (config.kind != kSkillKind)
     throw InputError(source + ": key 'kind': value '" + config.kind + "': expected '" + kSkillKind +
@@ -115,6 +117,7 @@ std::vector<std::string> RunConfigDifferences(const RunConfig& a, const RunConfi
   compare("task", a.task, b.task);
   compare("reward", a.reward, b.reward);
   compare("task.*", OverridesText(a.task_overrides), OverridesText(b.task_overrides));
+  compare("start.*", FormatSkillStarts(a.start), FormatSkillStarts(b.start));
   const auto fa = rl::ConfigToStrings(a.trainer), fb = rl::ConfigToStrings(b.trainer);
   SB_CHECK(fa.size() == fb.size(), "config field lists differ in length");
   // update_threads changes the speed, never the numbers

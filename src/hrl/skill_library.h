@@ -15,6 +15,7 @@
 //   task = "walker-forward" the registered task
 //   reward = "sparse"       sparse | dense (complex tasks only; primitives are always dense)
 //   task.<key> = <value>    task config overrides (TaskOptions::overrides), in order
+//   start.<key> = <value>   (only when set) skill starts, hrl/skill_starts.h
 //   <trainer key> = <value> every TrainerConfig field (trainer_config.h Visit), all listed
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 
 #include "env/config_parse.h"
 #include "env/env.h"
+#include "hrl/skill_starts.h"
 #include "rl/actor_critic.h"
 #include "rl/trainer_config.h"
 
@@ -45,6 +47,9 @@ struct RunConfig {
   // (e.g. a narrower Gaussian than the one the checkpoint's training ended with); unset keeps
   // the checkpoint's. Recorded beside init_from, and like it not compared on resume.
   std::optional<double> init_logstd;
+  // start.* keys (hrl/skill_starts.h): other skills act first in a share of the training's
+  // resets. Compared on resume, since they change the training.
+  SkillStarts start;
 };
 
 // A "task.KEY = value" item as the task override "KEY = value" (source and line kept); nullopt
