@@ -266,6 +266,13 @@ LIBRARY=(
   # TRPO on the reference's reward, whose success bonus is 200 - t, traded reliability for speed.
   # So the residual starts again from zero at e^-4.5, with a fifth of the TRPO step:
   "v3-jaco-pick-zero jaco-pick trpo 4000000 - - reskill network.base_controller=stateless-pick,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
+  # pick-zero's failures are mostly boxes the reset's random steps knocked: they come to rest
+  # within 40-120 steps, on a side in about half, and the arm never picks them
+  # (pick_reset_disturbance.py --trace). The stateless pick now reads the cube's yaw from its
+  # level axis once the x axis is tipped (yaw_from_level_axis): as a controller it picks 0.946 of
+  # 1000 bc episodes, from 0.933, and upright cubes keep their bits. The same residual from zero
+  # on it:
+  "v3-jaco-pick-level jaco-pick trpo 4000000 - - reskill network.base_controller=stateless-pick,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
   # hit-narrow's mean action hits 0.932 of 1000 (seed 500) against 0.907 sampled at e^-4; with
   # every log sigma at -5 / -6 it samples 0.913 / 0.928: the noise, not the mean, holds it on
   # the line. Inside the complex tasks the primitives act with their mean anyway. So a warm

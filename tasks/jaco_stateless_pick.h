@@ -43,6 +43,12 @@ struct StatelessPickConfig {
   double closed_angle = 0.33;   // rad, mean finger angle that counts as closed on the cube
   double rot_ok = 0.35;         // rad of rotation error allowed to insert
   double lifted_z = 0.045;      // m, cube centre above its resting 0.03
+  // Read the cube's yaw from whichever of its x and y axes lies more level once the x axis is
+  // clearly tipped: a cube that the reset's random steps knocked onto its side may have its x
+  // axis upright, and the yaw read from it is then noise (docs/learning_results.md, session
+  // 19: 953 of 1000 episodes picked, against 942 from the x axis alone). False: the x axis
+  // always, as before session 19.
+  bool yaw_from_level_axis = true;
 };
 
 class StatelessPick {
@@ -64,7 +70,13 @@ class StatelessPick {
     SB_CHECK(obs.size() == 49, "StatelessPick needs the 49-d observation, got " << obs.size());
     const Eigen::VectorXd q = obs.head(9), qd = obs.segment(16, 9);
     const Vec3 cube = obs.segment<3>(9);
-    const Vec3 x = Quat(obs[12], obs[13], obs[14], obs[15]).normalized() * Vec3::UnitX();
+    const Quat box = Quat(obs[12], obs[13], obs[14], obs[15]).normalized();
+    Vec3 x = box * Vec3::UnitX();
+    if (c_.yaw_from_level_axis) {
+      const Vec3 y = box * Vec3::UnitY();
+      // only for a clearly tipped x axis, so that an upright cube keeps the original's bits
+      if (std::abs(x.z()) > 0.5 && std::abs(y.z()) < std::abs(x.z())) x = y;
+    }
     const double yaw = std::remainder(std::atan2(x.y(), x.x()), M_PI / 2);
     const Quat R = Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) *
                    Quat(Eigen::AngleAxisd(-c_.pitch, Vec3::UnitY())) *

@@ -7,8 +7,11 @@
 
 #include "env/reward_terms.h"
 #include "physics/simulation.h"
+#include "physics/urdf_loader.h"
+#include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_pick.h"
 #include "tasks/jaco_scripted_pick.h"
+#include "tasks/jaco_stateless_pick.h"
 #include "tasks/jaco_world.h"
 #include "tests/tasks/task_test_util.h"
 
@@ -117,6 +120,31 @@ TEST_CASE("jaco-pick: disturbed_start_prob redraws resets until the random steps
   // test's reading, which misses a box slid a few mm within its square, flat and untilted)
   CHECK(reference_disturbed < n / 4);
   CHECK(curriculum_disturbed >= 3 * n / 4);
+}
+
+TEST_CASE("stateless pick: the yaw of a cube on its side comes from its level axis") {
+  const physics::RobotModel model = physics::LoadUrdfFile(JacoUrdfPath());
+  const JacoKinematics kin(model);
+  StatelessPickConfig original;
+  original.yaw_from_level_axis = false;
+  const StatelessPick level(kin), old(kin, original);
+  auto env = kJacoPickTask.make(Options("random_steps=0"));
+  Eigen::VectorXd obs = env->Reset(4);
+  // an upright cube (its x axis level): both read the same yaw, bit for bit
+  CHECK(level.Act(obs) == old.Act(obs));
+  // the same cube turned 30 degrees about z, then a quarter turn about its y axis: its x axis
+  // points up, its y axis stays level at 30 degrees, so the grasp is that of an upright cube
+  // at 30 degrees
+  const physics::Quat yaw30(Eigen::AngleAxisd(M_PI / 6, physics::Vec3::UnitZ()));
+  const physics::Quat side =
+      yaw30 * physics::Quat(Eigen::AngleAxisd(-M_PI / 2, physics::Vec3::UnitY()));
+  const auto with_box = [&](const physics::Quat& q) {
+    Eigen::VectorXd o = obs;
+    o[12] = q.w(), o[13] = q.x(), o[14] = q.y(), o[15] = q.z();
+    return o;
+  };
+  CHECK((level.Act(with_box(side)) - level.Act(with_box(yaw30))).norm() < 1e-9);
+  CHECK((old.Act(with_box(side)) - old.Act(with_box(yaw30))).norm() > 1e-3);
 }
 
 }  // namespace
