@@ -46,8 +46,8 @@ struct StatelessPickConfig {
   // Read the cube's yaw from whichever of its x and y axes lies more level once the x axis is
   // clearly tipped: a cube that the reset's random steps knocked onto its side may have its x
   // axis upright, and the yaw read from it is then noise (docs/learning_results.md, session
-  // 19: 953 of 1000 episodes picked, against 942 from the x axis alone). False: the x axis
-  // always, as before session 19.
+  // 19: 0.946 of 1000 bc episodes picked, against 0.933 from the x axis alone). False: the x
+  // axis always, as before session 19.
   bool yaw_from_level_axis = true;
 };
 

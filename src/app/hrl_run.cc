@@ -61,13 +61,10 @@ LoadedSkills LoadSkillsFor(const env::EnvSpec& complex_spec, const std::string& 
     const env::EnvSpec spec = tasks::FindTask(name).spec(tasks::TaskOptions{});
     // the predictor reads the first obs_dim entries of the task's observation as this
     // primitive's observation, so its groups must sit at the same offsets
-    for (const env::ObsGroup& g : spec.obs_groups) {
-      const env::ObsGroup* c = complex_spec.FindGroup(g.name);
-      if (c == nullptr || c->start != g.start || c->size != g.size)
-        throw InputError(name + ": observation group '" + g.name + "' [" + std::to_string(g.start) +
-                         ", " + std::to_string(g.start + g.size) +
-                         ") is not at the same place in '" + complex_spec.task + "'");
-    }
+    if (const env::ObsGroup* g = complex_spec.GroupPlacedElsewhere(spec))
+      throw InputError(name + ": observation group '" + g->name + "' [" + std::to_string(g->start) +
+                       ", " + std::to_string(g->start + g->size) +
+                       ") is not at the same place in '" + complex_spec.task + "'");
     hrl::Skill skill = hrl::LoadSkill(skills_dir, spec);
     out.notes.push_back(name + ": policy " + skill.checkpoint);
     out.policies.push_back(std::make_shared<const rl::ActorCritic>(std::move(skill.policy)));

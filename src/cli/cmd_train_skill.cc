@@ -64,13 +64,9 @@ std::vector<std::shared_ptr<const rl::ActorCritic>> LoadStartSkills(const hrl::R
     };
     if (!start.primitives.empty()) fail("a complex task, not a primitive");
     if (start.robot != spec.robot) fail("a " + start.robot + " skill, not " + spec.robot);
-    if (start.act_dim != spec.act_dim || start.obs_dim != spec.obs_dim)
-      fail("observation and action sizes differ from " + spec.task + "'s");
-    for (const env::ObsGroup& g : start.obs_groups) {
-      const env::ObsGroup* own = spec.FindGroup(g.name);
-      if (own == nullptr || own->start != g.start || own->size != g.size)
-        fail("observation group '" + g.name + "' is not where " + spec.task + " has it");
-    }
+    // sizes: hrl::SkillStartEnv checks them against each loaded policy
+    if (const env::ObsGroup* g = spec.GroupPlacedElsewhere(start))
+      fail("observation group '" + g->name + "' is not where " + spec.task + " has it");
     hrl::Skill skill = hrl::LoadSkill(hrl::DefaultSkillsDir(spec.robot), start);
     out.push_back(std::make_shared<const rl::ActorCritic>(std::move(skill.policy)));
   }
@@ -229,10 +225,9 @@ void TrainOnRanks(const TrainSkillArgs& args, rl::Collective& comm) {
                                    quiet ? nullptr : &std::cerr);
   std::unique_ptr<rl::Trainer> trainer_ptr;
   Agreed(comm, [&] {
-    const auto starters =
-        config.start.active()
-            ? LoadStartSkills(config, tasks::MakeTask(config.task, options)->spec())
-            : std::vector<std::shared_ptr<const rl::ActorCritic>>{};
+    const auto starters = config.start.active()
+                              ? LoadStartSkills(config, tasks::FindTask(config.task).spec(options))
+                              : std::vector<std::shared_ptr<const rl::ActorCritic>>{};
     trainer_ptr = std::make_unique<rl::Trainer>(
         config.trainer,
         [&](int) -> std::unique_ptr<env::Env> {

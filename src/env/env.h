@@ -40,6 +40,16 @@ struct EnvSpec {
       if (g.name == name) return &g;
     return nullptr;
   }
+  // The first of `part`'s observation groups that this spec lacks or holds at another place
+  // (nullptr: every group of part sits here at the same offsets, so part's policy or predictor
+  // can read this observation's head).
+  const ObsGroup* GroupPlacedElsewhere(const EnvSpec& part) const {
+    for (const auto& g : part.obs_groups) {
+      const ObsGroup* own = FindGroup(g.name);
+      if (own == nullptr || own->start != g.start || own->size != g.size) return &g;
+    }
+    return nullptr;
+  }
 };
 
 struct StepInfo {
