@@ -300,6 +300,11 @@ LIBRARY=(
   # 0.88 on the reference's starts). With it, the three patrol-24m tp-dense runs score 2.40,
   # 2.06 and 4.18 (eval --skills; from 2.84, 2.26, 4.28). A kick to a standing walker is not the
   # running state that patrol hands over, so no reference check and install row follows.
+  # On the reference's criterion, though, it is the better balance: 0.896 of 500 (seed 500)
+  # against the shipped skill's 0.860 (mean actions: 0.896 and 0.872), so the pushes, not the
+  # sampling, fell it. Patrol on it (patrol19): tp-dense 3.95 over three seeds, against 3.13.
+  # It trains on from there, on the reference's task, with half the TRPO step:
+  "v3-walker-balance-firm walker-balance trpo 20000000 - - reskill trpo.max_kl=0.005 runs/v3-walker-balance-moving/latest.sbck"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
