@@ -4,6 +4,7 @@
 
 #include "physics/urdf_loader.h"
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_stateless_catch.h"
 #include "tasks/jaco_stateless_hit.h"
 #include "tasks/jaco_stateless_pick.h"
 #include "tasks/jaco_stateless_toss.h"
@@ -51,6 +52,10 @@ std::vector<env::NamedActionPrior> JacoTossActionPriors() {
 
 std::vector<env::NamedActionPrior> JacoHitActionPriors() {
   return {Prior<StatelessHit>("stateless-hit")};
+}
+
+std::vector<env::NamedActionPrior> JacoCatchActionPriors() {
+  return {Prior<StatelessCatch>("stateless-catch")};
 }
 
 }  // namespace sb::tasks

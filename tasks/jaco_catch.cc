@@ -10,6 +10,7 @@
 #include "tasks/jaco_catch.h"
 
 #include "env/config.h"
+#include "tasks/jaco_action_priors.h"
 #include "tasks/jaco_completion.h"
 #include "tasks/jaco_kinematics.h"
 #include "tasks/jaco_scripted_catch.h"
@@ -85,8 +86,10 @@ JacoCatchConfig ResolveCatch(const TaskOptions& options) {
 }
 
 env::EnvSpec JacoCatchSpec(const TaskOptions& options) {
-  return MakeJacoSpec("jaco-catch", kVersion,
-                      ConfigFrom<JacoCatchConfig>(options).max_episode_steps, true);
+  env::EnvSpec spec = MakeJacoSpec("jaco-catch", kVersion,
+                                   ConfigFrom<JacoCatchConfig>(options).max_episode_steps, true);
+  spec.action_priors = JacoCatchActionPriors();
+  return spec;
 }
 
 env::EnvSpec JacoKeepCatchSpec(const TaskOptions& options) {

@@ -284,10 +284,9 @@ void AddBcCommand(CLI::App& app) {
                          "Behaviour cloning from a scripted controller: a trainer checkpoint for "
                          "train-skill --init-from");
   cmd->add_option("--task", args->task, "Primitive task (see `skillbridge tasks`)")->required();
-  cmd->add_option(
-         "--demo", args->demo,
-         "Demonstration controller (scripted-pick, stateless-pick, scripted-catch, scripted-toss, "
-         "scripted-hit, stateless-toss, stateless-hit, catch-experts, policy)")
+  std::string demo_names;
+  for (const auto& c : DemoControllers()) demo_names += (demo_names.empty() ? "" : ", ") + c.name;
+  cmd->add_option("--demo", args->demo, "Demonstration controller (" + demo_names + ")")
       ->required();
   cmd->add_option("--teachers", args->teachers,
                   "--demo policy: one checkpoint of the task, whose mean acts (distillation into "

@@ -16,6 +16,7 @@
 #include "tasks/jaco_scripted_hit.h"
 #include "tasks/jaco_scripted_pick.h"
 #include "tasks/jaco_scripted_toss.h"
+#include "tasks/jaco_stateless_catch.h"
 #include "tasks/jaco_stateless_hit.h"
 #include "tasks/jaco_stateless_pick.h"
 #include "tasks/jaco_stateless_toss.h"
@@ -29,15 +30,13 @@ struct DemoControllerInfo {
 };
 
 inline std::vector<DemoControllerInfo> DemoControllers() {
-  return {{"scripted-pick", {"jaco-pick"}},
-          {"stateless-pick", {"jaco-pick"}},
-          {"scripted-catch", {"jaco-catch"}},
-          {"scripted-toss", {"jaco-toss"}},
-          {"stateless-toss", {"jaco-toss"}},
-          {"stateless-hit", {"jaco-hit"}},
-          {"scripted-hit", {"jaco-hit"}},
-          {"catch-experts", {"jaco-catch"}},
-          {"policy", {}}};
+  return {
+      {"scripted-pick", {"jaco-pick"}},   {"stateless-pick", {"jaco-pick"}},
+      {"scripted-catch", {"jaco-catch"}}, {"stateless-catch", {"jaco-catch"}},
+      {"scripted-toss", {"jaco-toss"}},   {"stateless-toss", {"jaco-toss"}},
+      {"stateless-hit", {"jaco-hit"}},    {"scripted-hit", {"jaco-hit"}},
+      {"catch-experts", {"jaco-catch"}},  {"policy", {}},
+  };
 }
 
 // A scripted controller built on its own kinematics of `model`, shared by the returned
@@ -92,6 +91,7 @@ inline rl::DemoController MakeDemoController(const std::string& name, const std:
   if (name == "stateless-pick") return OnOwnKinematics<tasks::StatelessPick, false>(name, model);
   if (name == "stateless-toss") return OnOwnKinematics<tasks::StatelessToss, false>(name, model);
   if (name == "stateless-hit") return OnOwnKinematics<tasks::StatelessHit, false>(name, model);
+  if (name == "stateless-catch") return OnOwnKinematics<tasks::StatelessCatch, false>(name, model);
   // a plan made at reset from the first observation (the throw's flight)
   if (name == "scripted-catch") return OnOwnKinematics<tasks::ScriptedCatch, true>(name, model);
   if (name == "scripted-toss") return OnOwnKinematics<tasks::ScriptedToss, true>(name, model);

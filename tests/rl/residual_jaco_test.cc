@@ -1,6 +1,6 @@
 // The Jaco tasks' base controllers (tasks/jaco_action_priors.h), jaco-pick's "stateless-pick",
-// jaco-toss's "stateless-toss" and jaco-hit's "stateless-hit": a residual policy whose network
-// adds nothing plays the controller's episodes, action for action.
+// jaco-toss's "stateless-toss", jaco-hit's "stateless-hit" and jaco-catch's "stateless-catch": a
+// residual policy whose network adds nothing plays the controller's episodes, action for action.
 #include <string>
 
 #include <doctest/doctest.h>
@@ -8,6 +8,7 @@
 #include "physics/urdf_loader.h"
 #include "rl/actor_critic.h"
 #include "tasks/jaco_kinematics.h"
+#include "tasks/jaco_stateless_catch.h"
 #include "tasks/jaco_stateless_hit.h"
 #include "tasks/jaco_stateless_pick.h"
 #include "tasks/jaco_stateless_toss.h"
@@ -64,6 +65,13 @@ TEST_CASE("residual hit: with a silent network the policy is the stateless hit")
   const tasks::JacoKinematics kin(model);
   // the catch alone takes about 45 steps
   CHECK(SilentResidualEpisode("jaco-hit", "stateless-hit", 3, tasks::StatelessHit(kin)) > 40);
+}
+
+TEST_CASE("residual catch: with a silent network the policy is the stateless catch") {
+  const physics::RobotModel model = physics::LoadUrdfFile(tasks::JacoUrdfPath());
+  const tasks::JacoKinematics kin(model);
+  // a catch holds the box for 50 steps after a flight of about 40
+  CHECK(SilentResidualEpisode("jaco-catch", "stateless-catch", 3, tasks::StatelessCatch(kin)) > 80);
 }
 
 }  // namespace
