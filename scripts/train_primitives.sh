@@ -305,6 +305,11 @@ LIBRARY=(
   # sampling, fell it. Patrol on it (patrol19): tp-dense 3.95 over three seeds, against 3.13.
   # It trains on from there, on the reference's task, with half the TRPO step:
   "v3-walker-balance-firm walker-balance trpo 20000000 - - reskill trpo.max_kl=0.005 runs/v3-walker-balance-moving/latest.sbck"
+  # jaco-catch within the budget: its distillation and curricula took 2.7 h before session 17.
+  # The observation-only catch (stateless-catch, tasks/jaco_stateless_catch.h) alone catches
+  # 0.93 of 1000 reference throws and every still throw; jaco-pick's recipe of session 19 on it
+  # (a residual from zero at log sigma -4.5, a fifth of the TRPO step):
+  "v3-jaco-catch-residual jaco-catch trpo 4000000 - - reskill network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
