@@ -308,8 +308,12 @@ LIBRARY=(
   # jaco-catch within the budget: its distillation and curricula took 2.7 h before session 17.
   # The observation-only catch (stateless-catch, tasks/jaco_stateless_catch.h) alone catches
   # 0.93 of 1000 reference throws and every still throw; jaco-pick's recipe of session 19 on it
-  # (a residual from zero at log sigma -4.5, a fifth of the TRPO step):
-  "v3-jaco-catch-residual jaco-catch trpo 4000000 - - reskill network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
+  # (a residual from zero at log sigma -4.5, a fifth of the TRPO step). It passed at its first
+  # check (0.5 M steps, 67 s: 0.90 of 100, 0.917 of 1000) and was taken out again: with it,
+  # repetitive catching's session-17 tp-dense runs score 3.58 / 3.78 / 3.64 (from 5.00 / 4.98 /
+  # 4.88; their transitions hand over to the shipped catch) and no-tp 4.04 (from 1.65). So it
+  # is a stage, not installed; shipping it means retraining that task's cells:
+  "v3-jaco-catch-residual jaco-catch trpo 4000000 - - stage network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
