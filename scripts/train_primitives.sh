@@ -305,6 +305,11 @@ LIBRARY=(
   # sampling, fell it. Patrol on it (patrol19): tp-dense 3.95 over three seeds, against 3.13.
   # It trains on from there, on the reference's task, with half the TRPO step:
   "v3-walker-balance-firm walker-balance trpo 20000000 - - reskill trpo.max_kl=0.005 runs/v3-walker-balance-moving/latest.sbck"
+  # installed at 4 M (0.91 of 100, 0.907 of 1000), but patrol on it scores less than on the
+  # moving-start stage (tp-dense seed 1: 2.40, against 3.86; the stage's transitions with it:
+  # 3.08): it lost some of the moving take-over. So the stage also trains on, on its moving
+  # starts at half the TRPO step, for a candidate that keeps both:
+  "v3-walker-balance-moving2 walker-balance trpo 10000000 - - stage task.start_speed=4,trpo.max_kl=0.005 runs/v3-walker-balance-moving/latest.sbck"
   # jaco-catch within the budget: its distillation and curricula took 2.7 h before session 17.
   # The observation-only catch (stateless-catch, tasks/jaco_stateless_catch.h) alone catches
   # 0.93 of 1000 reference throws and every still throw; jaco-pick's recipe of session 19 on it
