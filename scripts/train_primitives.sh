@@ -310,6 +310,10 @@ LIBRARY=(
   # 3.08): it lost some of the moving take-over. So the stage also trains on, on its moving
   # starts at half the TRPO step, for a candidate that keeps both:
   "v3-walker-balance-moving2 walker-balance trpo 10000000 - - stage task.start_speed=4,trpo.max_kl=0.005 runs/v3-walker-balance-moving/latest.sbck"
+  # it does: 0.937 of 1000 on the reference's task (seed 500; firm: 0.907), and the stage's
+  # patrol transitions score 3.58 / 3.26 / 3.54 with it (firm: 3.08 / 3.14 / 2.44; the stage
+  # itself: 3.86 / 4.24 / 3.76). Checked and installed on the reference's task:
+  "v3-walker-balance-moving3 walker-balance trpo 2000000 - - reskill@ref task.start_speed=4,trpo.max_kl=0.005 runs/v3-walker-balance-moving2/latest.sbck"
   # jaco-catch within the budget: its distillation and curricula took 2.7 h before session 17.
   # The observation-only catch (stateless-catch, tasks/jaco_stateless_catch.h) alone catches
   # 0.93 of 1000 reference throws and every still throw; jaco-pick's recipe of session 19 on it
