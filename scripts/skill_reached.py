@@ -10,7 +10,6 @@ import json
 import os
 import subprocess
 import sys
-import tomllib
 
 from sweeplib.machine import cpu_model, memory_gib
 
@@ -37,6 +36,18 @@ def commit(root):
         return subprocess.run(["git", "-C", root, *args], capture_output=True, text=True).stdout.strip()
     return (git("rev-parse", "HEAD"), git("status", "--porcelain", "--untracked-files=no") == "",
             repo_relative(binary, root) if binary else None)
+
+
+def config_value(path, key):
+    """A top-level `key = value` of a run's config.toml, or None. Read line by line, not with
+    tomllib: the trainer writes `task = "..."` beside `task.<key> = ...` lines, which TOML
+    refuses (a key cannot be both a value and a table)."""
+    with open(path) as f:
+        for line in f:
+            name, eq, value = line.partition("=")
+            if eq and name.strip() == key:
+                return value.split("#", 1)[0].strip().strip('"')
+    return None
 
 
 def evaluation(text):
@@ -76,8 +87,7 @@ def main():
         "evaluation_deterministic": evaluation(ev_det),
     }
     # train-skill --init-logstd: the warm start's log sigma, as the run's config.toml records it
-    with open(os.path.join(run_dir, "config.toml"), "rb") as f:
-        init_logstd = tomllib.load(f).get("init_logstd")
+    init_logstd = config_value(os.path.join(run_dir, "config.toml"), "init_logstd")
     if init_logstd is not None:
         doc["init_logstd"] = float(init_logstd)
     if ev_confirm:

@@ -63,6 +63,12 @@ def train_skill(argv):
         os.makedirs(run, exist_ok=True)
         with open(os.path.join(run, "config.toml"), "w") as f:
             f.write(f'kind = "skill"\ntask = "{arg(argv, "--task")}"\n')
+            # the trainer's task settings beside its task line (which TOML itself refuses)
+            settings = arg(argv, "--set") if "--set" in argv else ""
+            for kv in filter(None, settings.split(",")):
+                if kv.startswith("task."):
+                    key, value = kv.split("=", 1)
+                    f.write(f'{key} = "{value}"\n')
             if "--init-from" in argv:
                 f.write(f'init_from = "{arg(argv, "--init-from")}"\n')
             if "--init-logstd" in argv:
