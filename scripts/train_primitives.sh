@@ -571,8 +571,10 @@ train_one() {
           return 0
         fi
         log "$name: criterion reached at $env_steps env steps; installing it"
+        # a failed install takes REACHED back, so that the next start trains on and tries again
         install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
-          "$full_json" "$full_det" "" "${check_args[*]}" "$confirm_json" || return 1
+          "$full_json" "$full_det" "" "${check_args[*]}" "$confirm_json" ||
+          { rm -f "$dir/REACHED"; return 1; }
         return 0
       fi
     fi

@@ -95,3 +95,5 @@ def test_a_failed_install_leaves_the_installed_skill_and_stops_the_driver(tmp_pa
     assert (root / skill / "reached.json").read_text() == old
     assert sorted(p.name for p in (root / skill).iterdir()) == ["reached.json"]
     assert not (root / (skill + ".installing")).exists()
+    # and the run is not marked reached, so the next start trains on and tries again
+    assert not (root / "runs" / row / "REACHED").exists()
