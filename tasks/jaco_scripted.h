@@ -26,6 +26,28 @@ inline double FallThroughTime(double z, double vz, double h) {
   return disc > 0 ? std::max(0.0, (-b - std::sqrt(disc)) / (2 * a)) : 0.0;
 }
 
+// A free flight from p with velocity v, t seconds on (gravity only): its point and its velocity.
+inline physics::Vec3 FlightPoint(const physics::Vec3& p, const physics::Vec3& v, double t) {
+  return physics::Vec3(p + v * t + physics::Vec3(0, 0, kScriptedHalfG * t * t));
+}
+inline physics::Vec3 FlightVelocity(const physics::Vec3& v, double t) {
+  return physics::Vec3(v + physics::Vec3(0, 0, -kScriptedGravity * t));
+}
+
+// The hand rotation that meets a body flying with velocity v (the catches): its +z (palm to
+// wrist) along v, so the fingers point back up the flight path, and its closing axis x
+// horizontal. `otherwise` when v is too short or vertical to fix x.
+inline physics::Quat MeetingRotation(const physics::Vec3& v, const physics::Quat& otherwise) {
+  if (v.norm() < 1e-6) return otherwise;
+  const physics::Vec3 z = v.normalized();
+  const physics::Vec3 x_raw = physics::Vec3::UnitZ().cross(z);
+  if (x_raw.norm() < 1e-6) return otherwise;
+  const physics::Vec3 x = x_raw.normalized();
+  Eigen::Matrix3d axes;
+  axes << x, z.cross(x), z;
+  return physics::Quat(axes);
+}
+
 // The point a fraction s of the way from a to b, s clamped to [0, 1] (a straight-line move).
 inline physics::Vec3 Lerp(const physics::Vec3& a, const physics::Vec3& b, double s) {
   return physics::Vec3(a + std::clamp(s, 0.0, 1.0) * (b - a));

@@ -25,15 +25,9 @@ void ScriptedCatch::Reset(const Eigen::VectorXd& obs) {
   const Vec3 box = obs.segment<3>(9), v = obs.segment<3>(25);
   const double t = FallThroughTime(box.z(), v.z(), config_.intercept_height);
   intercept_step_ = t / kScriptedDt;
-  const Vec3 meet = box + v * t + Vec3(0, 0, kScriptedHalfG * t * t);
-  // the hand's +z (palm to wrist) along the box's velocity there: the fingers point back up the
-  // flight path, and the hand's closing axis x stays horizontal
-  const Vec3 z = (v + Vec3(0, 0, -kScriptedGravity * t)).normalized();
-  const Vec3 x = Vec3::UnitZ().cross(z).normalized();
-  Eigen::Matrix3d axes;
-  axes << x, z.cross(x), z;
-  R_ = Quat(axes);
-  target_ = meet;
+  // the fingers pointing back up the flight path there
+  R_ = MeetingRotation(FlightVelocity(v, t), R0_);
+  target_ = FlightPoint(box, v, t);
 }
 
 Eigen::VectorXd ScriptedCatch::Act(const Eigen::VectorXd& obs) {

@@ -16,20 +16,6 @@ using physics::Vec3;
 
 namespace {
 
-// The hand rotation that meets a box flying with velocity v: its +z (palm to wrist) along v, so
-// the fingers point back up the flight path, and its closing axis x horizontal (ScriptedCatch's).
-// Falls back on `otherwise` when v is too short or vertical to fix x.
-Quat MeetingRotation(const Vec3& v, const Quat& otherwise) {
-  if (v.norm() < 1e-6) return otherwise;
-  const Vec3 z = v.normalized();
-  const Vec3 x_raw = Vec3::UnitZ().cross(z);
-  if (x_raw.norm() < 1e-6) return otherwise;
-  const Vec3 x = x_raw.normalized();
-  Eigen::Matrix3d axes;
-  axes << x, z.cross(x), z;
-  return Quat(axes);
-}
-
 // When a body at p moving with horizontal velocity (vx, vy) comes within horizontal distance r of
 // the vertical through the origin (the arm's base): the earlier root of |p + v t| = r, 0 if it is
 // within r already, and infinity if it never comes that near.
@@ -51,9 +37,9 @@ StatelessCatch::StatelessCatch(const JacoKinematics& kinematics, const Stateless
   // (1.07, -3.91, -0.49) m/s from about (0, 1.97, 1.47) m), solved from the arm at rest
   const Vec3 box(0.0, 1.97, 1.47), v(1.07, -3.91, -0.49);
   const double t = FallThroughTime(box.z(), v.z(), c_.intercept_height);
-  const Vec3 meet = box + v * t + Vec3(0, 0, kScriptedHalfG * t * t);
+  const Vec3 meet = FlightPoint(box, v, t);
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(9);
-  const Quat R = MeetingRotation(v + Vec3(0, 0, -kScriptedGravity * t), kin_->HandRotation(rest));
+  const Quat R = MeetingRotation(FlightVelocity(v, t), kin_->HandRotation(rest));
   kin_->SolveHandPose(meet, R, rest, &seed_q_, 200);
 }
 
@@ -71,8 +57,8 @@ Eigen::VectorXd StatelessCatch::Act(const Eigen::VectorXd& obs, Phase* phase) co
   } else {
     const double t = std::min(FallThroughTime(box.z(), v.z(), c_.intercept_height),
                               RadiusTime(box, v, c_.intercept_radius));
-    const Vec3 meet = box + v * t + Vec3(0, 0, kScriptedHalfG * t * t);
-    const Quat R = MeetingRotation(v + Vec3(0, 0, -kScriptedGravity * t), kin_->HandRotation(q));
+    const Vec3 meet = FlightPoint(box, v, t);
+    const Quat R = MeetingRotation(FlightVelocity(v, t), kin_->HandRotation(q));
     Eigen::VectorXd q_meet;
     kin_->SolveHandPose(meet, R, seed_q_, &q_meet, 50);
     q_des = JointCarrot(q, q_meet, c_.joint_step);
