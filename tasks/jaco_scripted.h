@@ -1,8 +1,9 @@
 #pragma once
 // What the scripted Jaco controllers (pick, catch, toss, hit) share: the kinematics they plan on,
 // their config, the IK seed, the hand's point and rotation at Reset, the check of the
-// observation they read, the step and gravity of their free-flight plans and a flight's fall
-// through a height, straight-line moves and the phase clock.
+// observation they read, the step and gravity of their free-flight plans, a flight's fall
+// through a height, its point and velocity and the hand rotation that meets it, straight-line
+// moves and the phase clock.
 #include <algorithm>
 #include <cmath>
 
