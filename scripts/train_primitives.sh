@@ -59,7 +59,8 @@ driver_log=$RUNS_DIR/primitives_driver.log
 # skipped once the installed skill's reached.json names its run; give it no settings, so that
 # its criterion and installed config are the reference's, or add "@ref"); "stage" is a step of a curriculum (it only records REACHED, and the
 # next row starts from it); "stage:X" also ends, as DONE, once a 30-episode check's sampled
-# success reaches X. A role with "@ref" (e.g. reskill@ref) trains on its settings but checks on
+# success reaches X; "train" is a step that trains all its env steps whatever its checks say (they
+# are logged in evals.jsonl, for the curve), records DONE, and the next row starts from it. A role with "@ref" (e.g. reskill@ref) trains on its settings but checks on
 # the task's reference settings (eval --reference-task) and installs the skill without its
 # task.* lines. settings: a train-skill --set list ("-" = none), e.g.
 # seed=2,num_workers=4 or task.curb_height=0.05; init-from: a checkpoint, relative to the
@@ -323,6 +324,9 @@ LIBRARY=(
   # 4.88; their transitions hand over to the shipped catch) and no-tp 4.04 (from 1.65). So it
   # is a stage, not installed; shipping it means retraining that task's cells:
   "v3-jaco-catch-residual jaco-catch trpo 4000000 - - stage network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
+  # (session 21) that residual trains on for its whole budget, whatever the checks say, to see
+  # how far above the line the recipe gets within the hour (the shipped catch: 0.971 of 1000):
+  "v3-jaco-catch-residual-long jaco-catch trpo 6000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 runs/v3-jaco-catch-residual/latest.sbck"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
@@ -543,7 +547,7 @@ train_one() {
       log "$name: stage check reached ${BASH_REMATCH[1]} at $env_steps env steps; the next row starts from it"
       return 0
     fi
-    if [[ $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
+    if [[ $role != train && $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
       # the check passed: 100 fresh episodes decide
       local full_json full_det
       full_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${check_args[@]}")
@@ -577,6 +581,11 @@ train_one() {
           { rm -f "$dir/REACHED"; return 1; }
         return 0
       fi
+    fi
+    if [[ $iters -eq 0 && $role == train ]]; then
+      echo "steps=$steps trained (role train: its checks decide nothing)" >"$dir/DONE"
+      log "$name: trained all its steps; the next row starts from it"
+      return 0
     fi
     if [[ $iters -eq 0 ]]; then
       echo "steps=$steps used up without reaching the criterion" >"$dir/DONE"

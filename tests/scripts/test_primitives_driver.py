@@ -97,3 +97,15 @@ def test_a_failed_install_leaves_the_installed_skill_and_stops_the_driver(tmp_pa
     assert not (root / (skill + ".installing")).exists()
     # and the run is not marked reached, so the next start trains on and tries again
     assert not (root / "runs" / row / "REACHED").exists()
+
+
+def test_a_train_step_trains_its_whole_budget_whatever_its_checks_say(tmp_path):
+    row = "v3-jaco-catch-residual-long"  # role "train", 6 M env steps
+    root, log = run_driver(tmp_path, "7:0.99,100:0.99,500:0.99", row=row)
+    assert "criterion reached" not in log and "100 episodes at" not in log
+    assert f"{row}: trained all its steps; the next row starts from it" in log
+    done = root / "runs" / row / "DONE"
+    assert done.read_text().startswith("steps=6000000 ")
+    evals = [json.loads(l) for l in (root / "runs" / row / "evals.jsonl").read_text().splitlines()]
+    assert evals[-1]["env_steps"] == 6000000 and all("eval100" not in e for e in evals)
+    assert not (root / "robots").exists()
