@@ -6,6 +6,11 @@
 #   scripts/train_primitives.sh status    one line per run: iteration, env steps, success, state
 #   scripts/train_primitives.sh stop      SIGTERM to the training process (it checkpoints and
 #                                         exits) and to the driver
+#   scripts/train_primitives.sh install RUN
+#                                         checks a library run that is not training (a "train"
+#                                         step that used up its steps, say) as the driver checks
+#                                         a pass: 100 fresh episodes, then the confirming draw;
+#                                         installs it with reached.json if both pass
 #   scripts/train_primitives.sh install-unreached RUN
 #                                         installs a library run below its criterion as the
 #                                         skill, with not_reached.json (a complex task that
@@ -697,6 +702,38 @@ case ${1:-start} in
     driver
     ;;
   status) status ;;
+  install)
+    # the driver's check of a pass, on a run's last checkpoint, once
+    name=${2:?usage: $0 install RUN}
+    spec=$(all_runs | awk -v n="$name" '$1 == n')
+    [[ -n $spec ]] || { echo "no run $name in LIBRARY" >&2; exit 2; }
+    read -r name task algo steps lo hi role settings init <<<"$spec"
+    dir=$RUNS_DIR/$name
+    [[ -f $dir/latest.sbck ]] || { echo "$dir has no checkpoint" >&2; exit 2; }
+    alive "$dir/pid" && { echo "$name is training; stop it first" >&2; exit 2; }
+    ref_args=()
+    [[ $role == *@ref ]] && ref_args=(--reference-task)
+    env_steps=$(tail -n 1 "$dir/progress.csv" | cut -d, -f2)
+    full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${ref_args[@]}") || exit 1
+    full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${ref_args[@]}") || exit 1
+    echo "{\"env_steps\": $env_steps, \"eval100\": $full, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
+    log "$name: install: 100 episodes at $env_steps env steps: $full"
+    [[ $(criterion "$lo" "$hi" <<<"$full") == ok ]] ||
+      { echo "$name: 100 episodes below the criterion: $full" >&2; exit 1; }
+    confirm=""
+    if [[ $CONFIRM_EPISODES -gt 0 ]]; then
+      confirm=$("$SB" eval --run "$dir" --episodes "$CONFIRM_EPISODES" --seed 500 --json "${ref_args[@]}") || exit 1
+      echo "{\"env_steps\": $env_steps, \"eval_confirm\": $confirm}" >>"$dir/evals.jsonl"
+      log "$name: install: $CONFIRM_EPISODES confirming episodes (seed 500): $confirm"
+      [[ $(criterion "$lo" "$hi" <<<"$confirm") == ok ]] ||
+        { echo "$name: the confirming draw is below the criterion: $confirm" >&2; exit 1; }
+    fi
+    wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
+    echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall}" >"$dir/REACHED"
+    install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
+      "$full" "$full_det" "" "${ref_args[*]}" "$confirm" || { rm -f "$dir/REACHED"; exit 1; }
+    echo "installed $dir in robots/$(robot_of "$task")/skills/$task with reached.json"
+    ;;
   install-unreached)
     # installs a library run that has not reached its criterion (yet) as its skill, with
     # not_reached.json: for a complex task that needs the primitive before it is good
@@ -723,5 +760,5 @@ case ${1:-start} in
     done < <(all_runs)
     echo "stop requested (the training process checkpoints and exits; the driver then stops)"
     ;;
-  *) echo "usage: $0 [start|status|stop|install-unreached RUN]" >&2; exit 2 ;;
+  *) echo "usage: $0 [start|status|stop|install RUN|install-unreached RUN]" >&2; exit 2 ;;
 esac

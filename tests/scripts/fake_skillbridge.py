@@ -28,6 +28,7 @@ TASKS = [
     {"name": "jaco-serve", "robot": "jaco", "complex": True, "primitives": ["jaco-toss"]},
     {"name": "walker-jump", "robot": "walker2d", "complex": False, "primitives": [], "version": 3},
     {"name": "jaco-toss", "robot": "jaco", "complex": False, "primitives": [], "version": 2},
+    {"name": "jaco-catch", "robot": "jaco", "complex": False, "primitives": [], "version": 2},
 ]
 SKILL_STEPS_PER_ITERATION = 2000000
 

@@ -27,10 +27,22 @@ def run_driver(tmp_path, rates, row=ROW, installed=None, **extra_env):
                PATH="/usr/bin:" + os.environ.get("PATH", ""))
     env["FAKE_SB_LOG"] = str(tmp_path / "calls.jsonl")
     env.update(extra_env)
-    r = subprocess.run(["bash", str(root / "scripts" / "train_primitives.sh"), "--driver"],
-                       capture_output=True, text=True, env=env, timeout=300)
+    r = driver_command(root, env, "--driver")
     assert r.returncode == 0, r.stdout + r.stderr
     return root, r.stdout
+
+
+def driver_command(root, env, *args):
+    return subprocess.run(["bash", str(root / "scripts" / "train_primitives.sh"), *args],
+                          capture_output=True, text=True, env=env, timeout=300)
+
+
+def driver_env(tmp_path, rates):
+    root = tmp_path / "repo"
+    return dict(os.environ, TRAIN_PRIMITIVES_ROOT=str(root), RUNS_DIR=str(root / "runs"), SB=FAKE,
+                CHUNK="5", FAKE_SB_RATES=rates, NICENESS="0",
+                FAKE_SB_LOG=str(tmp_path / "calls.jsonl"),
+                PATH="/usr/bin:" + os.environ.get("PATH", ""))
 
 
 def test_a_pass_of_the_100_that_the_confirmation_refutes_trains_on(tmp_path):
@@ -109,3 +121,26 @@ def test_a_train_step_trains_its_whole_budget_whatever_its_checks_say(tmp_path):
     evals = [json.loads(l) for l in (root / "runs" / row / "evals.jsonl").read_text().splitlines()]
     assert evals[-1]["env_steps"] == 6000000 and all("eval100" not in e for e in evals)
     assert not (root / "robots").exists()
+
+
+def test_install_checks_a_finished_train_step_once_and_installs_it(tmp_path):
+    row = "v3-jaco-catch-residual-long"
+    root, _ = run_driver(tmp_path, "7:0.99,100:0.99,500:0.99", row=row)
+    r = driver_command(root, driver_env(tmp_path, "7:0.5,100:0.93,500:0.92"), "install", row)
+    assert r.returncode == 0, r.stdout + r.stderr
+    reached = json.loads((root / "robots/jaco/skills/jaco-catch/reached.json").read_text())
+    assert reached["evaluation"]["success_rate"] == 0.93
+    assert reached["evaluation_confirm"]["success_rate"] == 0.92
+    assert reached["env_steps"] == 6000000
+    assert (root / "runs" / row / "REACHED").exists()
+
+
+def test_install_refuses_a_run_below_the_criterion_and_installs_nothing(tmp_path):
+    row = "v3-jaco-catch-residual-long"
+    root, _ = run_driver(tmp_path, "7:0.99,100:0.99,500:0.99", row=row)
+    r = driver_command(root, driver_env(tmp_path, "7:0.99,100:0.93,500:0.85"), "install", row)
+    assert r.returncode == 1
+    assert "the confirming draw is below the criterion" in r.stderr
+    assert not (root / "robots").exists() and not (root / "runs" / row / "REACHED").exists()
+    r = driver_command(root, driver_env(tmp_path, "7:0.99"), "install", "no-such-run")
+    assert r.returncode == 2 and "no run no-such-run in LIBRARY" in r.stderr
