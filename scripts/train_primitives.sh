@@ -331,7 +331,11 @@ LIBRARY=(
   "v3-jaco-catch-residual jaco-catch trpo 4000000 - - stage network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 -"
   # (session 21) that residual trains on for its whole budget, whatever the checks say, to see
   # how far above the line the recipe gets within the hour (the shipped catch: 0.971 of 1000):
+  # it did not move: training success 0.92 from 0.5 M to 3.7 M (stopped there); at a fifth of
+  # the TRPO step and sigma e^-4.5 the residual stays the base. A residual from zero at the
+  # default step and sigma e^-3.5, as the toss and hit residuals learned (session 13):
   "v3-jaco-catch-residual-long jaco-catch trpo 6000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 runs/v3-jaco-catch-residual/latest.sbck"
+  "v3-jaco-catch-residual-wide jaco-catch trpo 8000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5 -"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
@@ -675,6 +679,21 @@ status() {
   alive "$driver_pid_file" && echo "driver: pid $(cat "$driver_pid_file")" || echo "driver: not running"
 }
 
+# For install and install-unreached: the LIBRARY row of run $1, as the globals name task algo
+# steps lo hi role settings init dir ref_args; exits 2 if it is no row, has no checkpoint or trains.
+installable_run() {
+  local spec
+  spec=$(all_runs | awk -v n="$1" '$1 == n')
+  [[ -n $spec ]] || { echo "no run $1 in LIBRARY" >&2; exit 2; }
+  read -r name task algo steps lo hi role settings init <<<"$spec"
+  dir=$RUNS_DIR/$name
+  [[ -f $dir/latest.sbck ]] || { echo "$dir has no checkpoint" >&2; exit 2; }
+  alive "$dir/pid" && { echo "$name is training; stop it first" >&2; exit 2; }
+  # "@ref": evaluated and installed on the task's reference settings, as train_one does
+  ref_args=()
+  if [[ $role == *@ref ]]; then ref_args=(--reference-task); fi
+}
+
 mkdir -p "$RUNS_DIR"
 case ${1:-start} in
   start)
@@ -704,15 +723,7 @@ case ${1:-start} in
   status) status ;;
   install)
     # the driver's check of a pass, on a run's last checkpoint, once
-    name=${2:?usage: $0 install RUN}
-    spec=$(all_runs | awk -v n="$name" '$1 == n')
-    [[ -n $spec ]] || { echo "no run $name in LIBRARY" >&2; exit 2; }
-    read -r name task algo steps lo hi role settings init <<<"$spec"
-    dir=$RUNS_DIR/$name
-    [[ -f $dir/latest.sbck ]] || { echo "$dir has no checkpoint" >&2; exit 2; }
-    alive "$dir/pid" && { echo "$name is training; stop it first" >&2; exit 2; }
-    ref_args=()
-    [[ $role == *@ref ]] && ref_args=(--reference-task)
+    installable_run "${2:?usage: $0 install RUN}"
     env_steps=$(tail -n 1 "$dir/progress.csv" | cut -d, -f2)
     full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${ref_args[@]}") || exit 1
     full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${ref_args[@]}") || exit 1
@@ -737,16 +748,7 @@ case ${1:-start} in
   install-unreached)
     # installs a library run that has not reached its criterion (yet) as its skill, with
     # not_reached.json: for a complex task that needs the primitive before it is good
-    name=${2:?usage: $0 install-unreached RUN}
-    spec=$(all_runs | awk -v n="$name" '$1 == n')
-    [[ -n $spec ]] || { echo "no run $name in LIBRARY" >&2; exit 2; }
-    read -r name task algo steps lo hi role settings init <<<"$spec"
-    dir=$RUNS_DIR/$name
-    [[ -f $dir/latest.sbck ]] || { echo "$dir has no checkpoint" >&2; exit 2; }
-    alive "$dir/pid" && { echo "$name is training; stop it first" >&2; exit 2; }
-    # "@ref": evaluated and installed on the task's reference settings, as train_one does
-    ref_args=()
-    [[ $role == *@ref ]] && ref_args=(--reference-task)
+    installable_run "${2:?usage: $0 install-unreached RUN}"
     full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${ref_args[@]}")
     full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${ref_args[@]}")
     install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" not_reached.json \
