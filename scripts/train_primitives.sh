@@ -336,6 +336,10 @@ LIBRARY=(
   # default step and sigma e^-3.5, as the toss and hit residuals learned (session 13):
   "v3-jaco-catch-residual-long jaco-catch trpo 6000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-4.5,trpo.max_kl=0.002 runs/v3-jaco-catch-residual/latest.sbck"
   "v3-jaco-catch-residual-wide jaco-catch trpo 8000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5 -"
+  # it learns: training success 0.91 -> 0.97 over the 8 M; then 0.97 of 100 (seed 100), 0.956 of
+  # 1000 (seed 500), 0.987 of 300 still throws (seed 7); 3710 s beside two sweeps and a CI run
+  # (7.4 k env steps/s alone: about 18 min). A candidate for scripts/sweeps/jaco_catch_session21.toml;
+  # if repetitive catching holds on it: scripts/train_primitives.sh install v3-jaco-catch-residual-wide
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
