@@ -339,7 +339,9 @@ LIBRARY=(
   # it learns: training success 0.91 -> 0.97 over the 8 M; then 0.97 of 100 (seed 100), 0.956 of
   # 1000 (seed 500), 0.987 of 300 still throws (seed 7); 3710 s beside two sweeps and a CI run
   # (7.4 k env steps/s alone: about 18 min). A candidate for scripts/sweeps/jaco_catch_session21.toml;
-  # if repetitive catching holds on it: scripts/train_primitives.sh install v3-jaco-catch-residual-wide
+  # repetitive catching on it: no-tp 4.62, tp-dense seed 1 4.64 (the shipped catch: 5.00), since
+  # it catches 0.96-0.98 of the boxes handed to it; so it is not installed
+  # (scripts/train_primitives.sh install v3-jaco-catch-residual-wide would install it)
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
