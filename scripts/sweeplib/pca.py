@@ -53,10 +53,14 @@ def read_sbis(path):
 
 
 def import_module(sb):
-    """The skillbridge Python module built next to binary sb (build/python), or an error text."""
-    path = os.path.join(os.path.dirname(os.path.abspath(sb)), "python")
-    if path not in sys.path:
-        sys.path.insert(0, path)
+    """The skillbridge Python module built next to binary sb (build/python), else this checkout's
+    build/python, or an error text. Why the second: a pinned binary (runs/bin/) has no module
+    beside it, and Debian's python3 would otherwise import whichever checkout scripts/build.sh
+    built last (its .pth file), which resolves a run's relative skills against that checkout."""
+    for i, path in enumerate((os.path.join(os.path.dirname(os.path.abspath(sb)), "python"),
+                              os.path.join(ROOT, "build", "python"))):
+        if os.path.isdir(path) and path not in sys.path:
+            sys.path.insert(i, path)
     try:
         import skillbridge
         return skillbridge, None
