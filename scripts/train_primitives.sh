@@ -492,6 +492,45 @@ install_skill() {
   mv "$staging" "$skill" && rm -rf "$skill.replaced"
 }
 
+# After a passing check of run $1 (directory $2, criterion speeds $3 $4, at $5 env steps; the
+# rest: eval's check arguments): 100 fresh episodes (seed 100), and if they pass, CONFIRM_EPISODES
+# more (seed 500), each logged and appended to evals.jsonl. Returns 0 if every draw passes. Sets
+# full_json, full_det and confirm_json (empty when the 100 failed or no confirmation ran).
+decide_pass() {
+  local name=$1 dir=$2 lo=$3 hi=$4 env_steps=$5
+  shift 5
+  confirm_json=""
+  full_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --json "$@") || return 2
+  full_det=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "$@") || return 2
+  echo "{\"env_steps\": $env_steps, \"eval100\": $full_json, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
+  log "$name: 100 episodes at $env_steps env steps: $full_json"
+  [[ $(criterion "$lo" "$hi" <<<"$full_json") == ok ]] || return 1
+  [[ $CONFIRM_EPISODES -gt 0 ]] || return 0
+  # the driver looks after every chunk, so a skill near the line passes 100 episodes by the luck
+  # of one draw sooner or later (v3-walker-jump-push2: 0.91 of 100, 0.81 of 600 more); a second,
+  # larger draw of other episodes must pass as well
+  confirm_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$CONFIRM_EPISODES" --seed 500 --json "$@") || return 2
+  echo "{\"env_steps\": $env_steps, \"eval_confirm\": $confirm_json}" >>"$dir/evals.jsonl"
+  log "$name: $CONFIRM_EPISODES confirming episodes (seed 500) at $env_steps env steps: $confirm_json"
+  [[ $(criterion "$lo" "$hi" <<<"$confirm_json") == ok ]]
+}
+
+mark_reached() {
+  local wall
+  wall=$(tail -n 1 "$1/progress.csv" | cut -d, -f3)
+  echo "{\"env_steps\": $2, \"train_wall_s\": $wall}" >"$1/REACHED"
+}
+
+# REACHED, then the install with decide_pass's draws; a failed install takes REACHED back, so
+# that the next start trains on and tries again.
+reach_and_install() {
+  local name=$1 task=$2 algo=$3 steps=$4 settings=$5 init=$6 env_steps=$7 reference=$8
+  local dir=$RUNS_DIR/$name
+  mark_reached "$dir" "$env_steps"
+  install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
+    "$full_json" "$full_det" "" "$reference" "$confirm_json" || { rm -f "$dir/REACHED"; return 1; }
+}
+
 # train_one name task algo steps lo hi role settings init_from
 train_one() {
   local name=$1 task=$2 algo=$3 steps=$4 lo=$5 hi=$6 role=$7 settings=${8:--} init=${9:--}
@@ -563,39 +602,19 @@ train_one() {
       return 0
     fi
     if [[ $role != train && $(criterion "$lo" "$hi" <<<"$eval_json") == ok ]]; then
-      # the check passed: 100 fresh episodes decide
-      local full_json full_det
-      full_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${check_args[@]}")
-      full_det=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${check_args[@]}")
-      echo "{\"env_steps\": $env_steps, \"eval100\": $full_json, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
-      log "$name: 100 episodes at $env_steps env steps: $full_json"
-      local confirm_json="" passed
-      passed=$(criterion "$lo" "$hi" <<<"$full_json")
-      if [[ $passed == ok && $CONFIRM_EPISODES -gt 0 ]]; then
-        # the driver looks after every chunk, so a skill near the line passes 100 episodes
-        # by the luck of one draw sooner or later (v3-walker-jump-push2: 0.91 of 100, 0.81 of
-        # 600 more); a second, larger draw of other episodes must pass as well
-        confirm_json=$(nice -n "$NICENESS" "$SB" eval --run "$dir" --episodes "$CONFIRM_EPISODES" --seed 500 --json "${check_args[@]}")
-        echo "{\"env_steps\": $env_steps, \"eval_confirm\": $confirm_json}" >>"$dir/evals.jsonl"
-        log "$name: $CONFIRM_EPISODES confirming episodes (seed 500) at $env_steps env steps: $confirm_json"
-        passed=$(criterion "$lo" "$hi" <<<"$confirm_json")
-        [[ $passed == ok ]] || log "$name: passed the 100 episodes but not the confirmation; training on"
-      fi
-      if [[ $passed == ok ]]; then
-        local wall
-        wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
-        echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall}" >"$dir/REACHED"
+      # the check passed: 100 fresh episodes decide, then a confirming draw
+      if decide_pass "$name" "$dir" "$lo" "$hi" "$env_steps" "${check_args[@]}"; then
         if [[ $role != skill && $role != reskill ]]; then
+          mark_reached "$dir" "$env_steps"
           log "$name: criterion reached at $env_steps env steps (comparison run: not installed)"
           return 0
         fi
         log "$name: criterion reached at $env_steps env steps; installing it"
-        # a failed install takes REACHED back, so that the next start trains on and tries again
-        install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
-          "$full_json" "$full_det" "" "${check_args[*]}" "$confirm_json" ||
-          { rm -f "$dir/REACHED"; return 1; }
+        reach_and_install "$name" "$task" "$algo" "$steps" "$settings" "$init" "$env_steps" \
+          "${check_args[*]}" || return 1
         return 0
       fi
+      [[ -n $confirm_json ]] && log "$name: passed the 100 episodes but not the confirmation; training on"
     fi
     if [[ $iters -eq 0 && $role == train ]]; then
       echo "steps=$steps trained (role train: its checks decide nothing)" >"$dir/DONE"
@@ -731,24 +750,16 @@ case ${1:-start} in
     # the driver's check of a pass, on a run's last checkpoint, once
     installable_run "${2:?usage: $0 install RUN}"
     env_steps=$(tail -n 1 "$dir/progress.csv" | cut -d, -f2)
-    full=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --json "${ref_args[@]}") || exit 1
-    full_det=$("$SB" eval --run "$dir" --episodes 100 --seed 100 --deterministic --json "${ref_args[@]}") || exit 1
-    echo "{\"env_steps\": $env_steps, \"eval100\": $full, \"eval100_deterministic\": $full_det}" >>"$dir/evals.jsonl"
-    log "$name: install: 100 episodes at $env_steps env steps: $full"
-    [[ $(criterion "$lo" "$hi" <<<"$full") == ok ]] ||
-      { echo "$name: 100 episodes below the criterion: $full" >&2; exit 1; }
-    confirm=""
-    if [[ $CONFIRM_EPISODES -gt 0 ]]; then
-      confirm=$("$SB" eval --run "$dir" --episodes "$CONFIRM_EPISODES" --seed 500 --json "${ref_args[@]}") || exit 1
-      echo "{\"env_steps\": $env_steps, \"eval_confirm\": $confirm}" >>"$dir/evals.jsonl"
-      log "$name: install: $CONFIRM_EPISODES confirming episodes (seed 500): $confirm"
-      [[ $(criterion "$lo" "$hi" <<<"$confirm") == ok ]] ||
-        { echo "$name: the confirming draw is below the criterion: $confirm" >&2; exit 1; }
-    fi
-    wall=$(tail -n 1 "$dir/progress.csv" | cut -d, -f3)
-    echo "{\"env_steps\": $env_steps, \"train_wall_s\": $wall}" >"$dir/REACHED"
-    install_skill "$name" "$task" "$algo" "$steps" "$settings" "$init" reached.json \
-      "$full" "$full_det" "" "${ref_args[*]}" "$confirm" || { rm -f "$dir/REACHED"; exit 1; }
+    decide_pass "$name" "$dir" "$lo" "$hi" "$env_steps" "${ref_args[@]}"
+    case $? in
+      0) ;;
+      1) if [[ -z $confirm_json ]]; then echo "$name: 100 episodes below the criterion: $full_json" >&2
+         else echo "$name: the confirming draw is below the criterion: $confirm_json" >&2; fi
+         exit 1 ;;
+      *) echo "$name: eval failed (see above)" >&2; exit 1 ;;
+    esac
+    reach_and_install "$name" "$task" "$algo" "$steps" "$settings" "$init" "$env_steps" \
+      "${ref_args[*]}" || exit 1
     echo "installed $dir in robots/$(robot_of "$task")/skills/$task with reached.json"
     ;;
   install-unreached)

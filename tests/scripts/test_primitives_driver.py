@@ -21,12 +21,7 @@ def run_driver(tmp_path, rates, row=ROW, installed=None, **extra_env):
     for f in ("train_primitives.sh", "skill_reached.py"):
         shutil.copy(os.path.join(ROOT, "scripts", f), root / "scripts" / f)
     shutil.copytree(os.path.join(ROOT, "scripts", "sweeplib"), root / "scripts" / "sweeplib")
-    # the driver's python3 is Debian's, as the tests' (a pyenv shim on PATH costs seconds a call)
-    env = dict(os.environ, TRAIN_PRIMITIVES_ROOT=str(root), RUNS_DIR=str(root / "runs"),
-               SB=FAKE, ONLY=row, CHUNK="5", FAKE_SB_RATES=rates, NICENESS="0",
-               PATH="/usr/bin:" + os.environ.get("PATH", ""))
-    env["FAKE_SB_LOG"] = str(tmp_path / "calls.jsonl")
-    env.update(extra_env)
+    env = dict(driver_env(tmp_path, rates), ONLY=row, **extra_env)
     r = driver_command(root, env, "--driver")
     assert r.returncode == 0, r.stdout + r.stderr
     return root, r.stdout
@@ -38,6 +33,8 @@ def driver_command(root, env, *args):
 
 
 def driver_env(tmp_path, rates):
+    """The driver's environment over the copy in tmp_path/repo, on the fake binary. Its python3
+    is Debian's, as the tests' (a pyenv shim on PATH costs seconds a call)."""
     root = tmp_path / "repo"
     return dict(os.environ, TRAIN_PRIMITIVES_ROOT=str(root), RUNS_DIR=str(root / "runs"), SB=FAKE,
                 CHUNK="5", FAKE_SB_RATES=rates, NICENESS="0",
