@@ -342,6 +342,9 @@ LIBRARY=(
   # repetitive catching on it: no-tp 4.62, tp-dense seed 1 4.64 (the shipped catch: 5.00), since
   # it catches 0.96-0.98 of the boxes handed to it; so it is not installed
   # (scripts/train_primitives.sh install v3-jaco-catch-residual-wide would install it)
+  # (session 22) it was still rising (0.005 per million steps): the same recipe trained on for
+  # 16 M more, to see whether it reaches the shipped catch's 0.97-0.99 per handed box:
+  "v3-jaco-catch-residual-wide2 jaco-catch trpo 16000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5 runs/v3-jaco-catch-residual-wide/latest.sbck"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
