@@ -345,6 +345,10 @@ LIBRARY=(
   # (session 22) it was still rising (0.005 per million steps): the same recipe trained on for
   # 16 M more, to see whether it reaches the shipped catch's 0.97-0.99 per handed box:
   "v3-jaco-catch-residual-wide2 jaco-catch trpo 16000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5 runs/v3-jaco-catch-residual-wide/latest.sbck"
+  # and, from the same 8 M, on half still throws with hangs of 0-49 steps, as the shipped catch
+  # learned them (repetitive catching throws every box after the first from rest, after a
+  # hang): wide catches 0.96-0.98 of the boxes handed to it there, where 0.99 is needed
+  "v3-jaco-catch-residual-still jaco-catch trpo 12000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5,task.still_throw_prob=0.5,task.still_wait_max=49 runs/v3-jaco-catch-residual-wide/latest.sbck"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
