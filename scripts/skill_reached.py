@@ -50,6 +50,36 @@ def config_value(path, key):
     return None
 
 
+def last_progress_row(run_dir):
+    with open(os.path.join(run_dir, "progress.csv")) as f:
+        header = f.readline().strip().split(",")
+        rows = f.readlines()
+    return dict(zip(header, rows[-1].strip().split(","))) if rows else None
+
+
+def training_chain(run_dir, root):
+    """The runs this one grew from by warm starts (config.toml's init_from, followed back while it
+    names a checkpoint in a run directory with a progress.csv), oldest first, then this run:
+    each with its env steps and training wall-clock, so that a skill trained in stages states
+    its whole budget. A stage's figures are its run directory's as they stand at the install."""
+    chain, seen, here = [], set(), os.path.abspath(run_dir)
+    while here not in seen:
+        seen.add(here)
+        row = last_progress_row(here)
+        if row is None:
+            break
+        config = os.path.join(here, "config.toml")
+        init = config_value(config, "init_from") if os.path.exists(config) else None
+        chain.insert(0, {"run": repo_relative(here, root), "init_from": repo_relative(
+            os.path.join(root, init), root) if init else None,
+            "env_steps": int(row["env_steps"]), "train_wall_s": float(row["wall_s"])})
+        parent = os.path.dirname(os.path.join(root, init)) if init else None
+        if not parent or not os.path.exists(os.path.join(parent, "progress.csv")):
+            break
+        here = parent
+    return chain
+
+
 def evaluation(text):
     e = json.loads(text)
     e.pop("checkpoint", None)
@@ -90,6 +120,12 @@ def main():
     init_logstd = config_value(os.path.join(run_dir, "config.toml"), "init_logstd")
     if init_logstd is not None:
         doc["init_logstd"] = float(init_logstd)
+    chain = training_chain(run_dir, root)
+    if len(chain) > 1:
+        # the earlier stages' budget belongs to this skill too (issue 13's 60 minutes per skill)
+        doc["training_chain"] = chain
+        doc["chain_env_steps"] = sum(c["env_steps"] for c in chain)
+        doc["chain_train_wall_s"] = round(sum(c["train_wall_s"] for c in chain), 3)
     if ev_confirm:
         # the second, larger draw (other episodes) that a pass of the 100 must also pass
         doc["evaluation_confirm"] = evaluation(ev_confirm)

@@ -141,3 +141,28 @@ def test_install_refuses_a_run_below_the_criterion_and_installs_nothing(tmp_path
     assert not (root / "robots").exists() and not (root / "runs" / row / "REACHED").exists()
     r = driver_command(root, driver_env(tmp_path, "7:0.99"), "install", "no-such-run")
     assert r.returncode == 2 and "no run no-such-run in LIBRARY" in r.stderr
+
+
+def test_a_skill_trained_in_stages_records_every_stage_and_their_sum(tmp_path):
+    first, second = "v3-jaco-catch-residual-wide", "v3-jaco-catch-residual-still"  # 8 M, then 12 M
+    root, _ = run_driver(tmp_path, "7:0.99,100:0.99,500:0.99", row=f"{first} {second}")
+    r = driver_command(root, driver_env(tmp_path, "7:0.5,100:0.95,500:0.94"), "install", second)
+    assert r.returncode == 0, r.stdout + r.stderr
+    reached = json.loads((root / "robots/jaco/skills/jaco-catch/reached.json").read_text())
+    chain = reached["training_chain"]
+    assert [c["run"] for c in chain] == [f"runs/{first}", f"runs/{second}"]
+    assert chain[0]["init_from"] is None
+    assert chain[1]["init_from"] == f"runs/{first}/latest.sbck"
+    # the fake trains 2 M env steps per iteration in 10 s of wall-clock
+    assert [c["env_steps"] for c in chain] == [8000000, 12000000]
+    assert reached["chain_env_steps"] == 20000000 and reached["chain_train_wall_s"] == 100.0
+    assert reached["env_steps"] == 12000000
+
+
+def test_a_skill_trained_in_one_run_has_no_chain(tmp_path):
+    row = "v3-jaco-catch-residual-long"  # warm-started from a run that is not there
+    root, _ = run_driver(tmp_path, "7:0.99,100:0.99,500:0.99", row=row)
+    r = driver_command(root, driver_env(tmp_path, "7:0.5,100:0.93,500:0.92"), "install", row)
+    assert r.returncode == 0, r.stdout + r.stderr
+    reached = json.loads((root / "robots/jaco/skills/jaco-catch/reached.json").read_text())
+    assert "training_chain" not in reached and "chain_env_steps" not in reached
