@@ -347,8 +347,10 @@ LIBRARY=(
   "v3-jaco-catch-residual-wide2 jaco-catch trpo 16000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5 runs/v3-jaco-catch-residual-wide/latest.sbck"
   # and, from the same 8 M, on half still throws with hangs of 0-49 steps, as the shipped catch
   # learned them (repetitive catching throws every box after the first from rest, after a
-  # hang): wide catches 0.96-0.98 of the boxes handed to it there, where 0.99 is needed
-  "v3-jaco-catch-residual-still jaco-catch trpo 12000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5,task.still_throw_prob=0.5,task.still_wait_max=49 runs/v3-jaco-catch-residual-wide/latest.sbck"
+  # hang): wide catches 0.96-0.98 of the boxes handed to it there, where 0.99 is needed.
+  # Checked and installed on the reference's task (@ref; its training checks, before the @ref
+  # was added, ran on its own settings: the role decides the checks, not the training)
+  "v3-jaco-catch-residual-still jaco-catch trpo 12000000 - - train@ref network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5,task.still_throw_prob=0.5,task.still_wait_max=49 runs/v3-jaco-catch-residual-wide/latest.sbck"
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are

@@ -157,6 +157,13 @@ def test_a_skill_trained_in_stages_records_every_stage_and_their_sum(tmp_path):
     assert [c["env_steps"] for c in chain] == [8000000, 12000000]
     assert reached["chain_env_steps"] == 20000000 and reached["chain_train_wall_s"] == 100.0
     assert reached["env_steps"] == 12000000
+    # train@ref: trained on still throws, checked and installed on the reference's task
+    config = (root / "robots/jaco/skills/jaco-catch/config.toml").read_text()
+    assert "task.still_throw_prob" not in config
+    (root / "runs" / second / "config.toml").read_text().index("task.still_throw_prob")
+    calls = [json.loads(l) for l in (tmp_path / "calls.jsonl").read_text().splitlines()]
+    installs = [c for c in calls if c[0] == "eval" and f"runs/{second}" in " ".join(c)]
+    assert installs and all("--reference-task" in c for c in installs[-3:])
 
 
 def test_a_skill_trained_in_one_run_has_no_chain(tmp_path):
