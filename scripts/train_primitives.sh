@@ -16,7 +16,8 @@
 #                                         skill, with not_reached.json (a complex task that
 #                                         needs the primitive can then run)
 #
-# Idempotent: `start` skips every skill whose reached.json is for the current task version,
+# Idempotent: without ONLY, `start` skips every row of a task whose installed skill's reached.json
+# is for the current task version when it starts (so on a fresh checkout it trains nothing);
 # resumes every run that has a checkpoint, starts those that do not, and skips those marked done;
 # running it while the driver is alive does nothing. Without ONLY it trains LIBRARY (one recipe
 # per skill); ONLY="<run> ..." names runs of LIBRARY or COMPARISONS. The driver works through
@@ -682,13 +683,24 @@ driver() {
   cd "$root" || exit 1
   trap 'if [[ -n ${current:-} && -f $current/pid ]]; then kill -TERM "$(cat "$current/pid")"; fi' TERM INT
   log "driver $$ started (SB=$SB)"
-  local library_names=" "
+  local library_names=" " current_tasks=" " task
   for spec in "${LIBRARY[@]}"; do library_names+="${spec%% *} "; done
+  if [[ -z ${ONLY:-} ]]; then
+    for task in $(for spec in "${LIBRARY[@]}"; do read -r _ t _ <<<"$spec"; echo "$t"; done | sort -u); do
+      if skill_current "$task"; then
+        current_tasks+="$task "
+        log "robots/$(robot_of "$task")/skills/$task is current: its rows are skipped"
+      fi
+    done
+  fi
   while read -r name task algo steps lo hi role settings init; do
     if [[ -n ${ONLY:-} ]]; then
       [[ " $ONLY " != *" $name "* ]] && continue
     else
       [[ $library_names != *" $name "* ]] && continue
+      # why: the table keeps every recipe tried; with the task's skill installed for its current
+      # version when the driver starts, none of its rows is needed (ONLY= runs one anyway)
+      [[ $current_tasks == *" $task "* ]] && continue
     fi
     current=$RUNS_DIR/$name
     train_one "$name" "$task" "$algo" "$steps" "$lo" "$hi" "$role" "$settings" "$init" </dev/null

@@ -18,8 +18,10 @@ import sys
 import time
 
 TASKS = [
-    {"name": "walker-forward", "robot": "walker2d", "complex": False, "primitives": []},
-    {"name": "walker-balance", "robot": "walker2d", "complex": False, "primitives": []},
+    {"name": "walker-forward", "robot": "walker2d", "complex": False, "primitives": [],
+     "version": 3},
+    {"name": "walker-balance", "robot": "walker2d", "complex": False, "primitives": [],
+     "version": 3},
     {"name": "walker-patrol", "robot": "walker2d", "complex": True,
      "primitives": ["walker-forward", "walker-backward", "walker-balance"]},
     # a complex task whose primitive is never trained
@@ -29,6 +31,11 @@ TASKS = [
     {"name": "walker-jump", "robot": "walker2d", "complex": False, "primitives": [], "version": 3},
     {"name": "jaco-toss", "robot": "jaco", "complex": False, "primitives": [], "version": 2},
     {"name": "jaco-catch", "robot": "jaco", "complex": False, "primitives": [], "version": 2},
+    # the rest of the driver's LIBRARY tasks, so that a whole library can be installed
+    {"name": "walker-backward", "robot": "walker2d", "complex": False, "primitives": [], "version": 3},
+    {"name": "walker-crawl", "robot": "walker2d", "complex": False, "primitives": [], "version": 3},
+    {"name": "jaco-pick", "robot": "jaco", "complex": False, "primitives": [], "version": 2},
+    {"name": "jaco-hit", "robot": "jaco", "complex": False, "primitives": [], "version": 2},
 ]
 SKILL_STEPS_PER_ITERATION = 2000000
 

@@ -173,3 +173,30 @@ def test_a_skill_trained_in_one_run_has_no_chain(tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     reached = json.loads((root / "robots/jaco/skills/jaco-catch/reached.json").read_text())
     assert "training_chain" not in reached and "chain_env_steps" not in reached
+
+
+def test_start_on_a_checkout_whose_skills_are_all_current_trains_nothing(tmp_path):
+    """A fresh clone ships every skill: the driver without ONLY must not retrain the table's
+    recipes (its stage and train rows included); a task whose skill is out of date still trains."""
+    root = tmp_path / "repo"
+    for t in ("walker-forward", "walker-backward", "walker-crawl", "walker-balance", "walker-jump",
+              "jaco-pick", "jaco-catch", "jaco-toss", "jaco-hit"):
+        robot = "jaco" if t.startswith("jaco") else "walker2d"
+        skill = root / "robots" / robot / "skills" / t
+        skill.mkdir(parents=True)
+        version = 2 if robot == "jaco" else 3
+        (skill / "reached.json").write_text(json.dumps({"task_version": version}))
+    (root / "robots/jaco/skills/jaco-toss/reached.json").write_text(json.dumps({"task_version": 1}))
+    (root / "scripts").mkdir(parents=True)
+    for f in ("train_primitives.sh", "skill_reached.py"):
+        shutil.copy(os.path.join(ROOT, "scripts", f), root / "scripts" / f)
+    shutil.copytree(os.path.join(ROOT, "scripts", "sweeplib"), root / "scripts" / "sweeplib")
+    env = driver_env(tmp_path, "7:0.0,100:0.0,500:0.0")
+    env.pop("ONLY", None)
+    r = driver_command(root, env, "--driver")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "skills/jaco-catch is current: its rows are skipped" in r.stdout
+    trained = {json.loads(l)[json.loads(l).index("--task") + 1]
+               for l in (tmp_path / "calls.jsonl").read_text().splitlines()
+               if json.loads(l)[0] == "train-skill"}
+    assert trained == {"jaco-toss"}
