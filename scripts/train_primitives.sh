@@ -346,12 +346,17 @@ LIBRARY=(
   # (session 22) it was still rising (0.005 per million steps): the same recipe trained on for
   # 16 M more, to see whether it reaches the shipped catch's 0.97-0.99 per handed box:
   "v3-jaco-catch-residual-wide2 jaco-catch trpo 16000000 - - train network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5 runs/v3-jaco-catch-residual-wide/latest.sbck"
+  # (stopped at 8.24 M: training success flat at 0.96 from 2 M on, and its mean action caught
+  # 0.82 of still throws after hangs, from wide's 0.95)
   # and, from the same 8 M, on half still throws with hangs of 0-49 steps, as the shipped catch
   # learned them (repetitive catching throws every box after the first from rest, after a
   # hang): wide catches 0.96-0.98 of the boxes handed to it there, where 0.99 is needed.
   # Checked and installed on the reference's task (@ref; its training checks, before the @ref
   # was added, ran on its own settings: the role decides the checks, not the training)
   "v3-jaco-catch-residual-still jaco-catch trpo 12000000 - - train@ref network.base_controller=stateless-catch,network.pi_out_normc=0,network.init_logstd=-3.5,task.still_throw_prob=0.5,task.still_wait_max=49 runs/v3-jaco-catch-residual-wide/latest.sbck"
+  # installed (session 22): 0.96 of 100, 0.963 of 1000 on the reference's throws, 0.984 of 500
+  # still throws after hangs (mean action); wide alone 1003 s, this row 1717 s: 45 min in all.
+  # Repetitive catching on it: no-tp 4.86, tp-dense seed 1 5.00
 )
 
 # The comparisons of docs/learning_results.md (walker tasks v2, jaco v1: their binaries are
