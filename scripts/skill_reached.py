@@ -70,13 +70,12 @@ def training_chain(run_dir, root):
             break
         config = os.path.join(here, "config.toml")
         init = config_value(config, "init_from") if os.path.exists(config) else None
-        chain.insert(0, {"run": repo_relative(here, root), "init_from": repo_relative(
-            os.path.join(root, init), root) if init else None,
-            "env_steps": int(row["env_steps"]), "train_wall_s": float(row["wall_s"])})
-        parent = os.path.dirname(os.path.join(root, init)) if init else None
-        if not parent or not os.path.exists(os.path.join(parent, "progress.csv")):
+        init_path = os.path.join(root, init) if init else None
+        chain.insert(0, {"run": repo_relative(here, root), "init_from": repo_relative(init_path, root),
+                         "env_steps": int(row["env_steps"]), "train_wall_s": float(row["wall_s"])})
+        if not init_path or not os.path.exists(os.path.join(os.path.dirname(init_path), "progress.csv")):
             break
-        here = parent
+        here = os.path.dirname(init_path)
     return chain
 
 
@@ -90,10 +89,7 @@ def main():
     (out, run_dir, task, version, algo, seed, settings, init_from, command, ev, ev_det) = sys.argv[1:12]
     ev_confirm = sys.argv[12] if len(sys.argv) > 12 else ""
     root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-    with open(os.path.join(run_dir, "progress.csv")) as f:
-        header = f.readline().strip().split(",")
-        last = f.readlines()[-1].strip().split(",")
-    row = dict(zip(header, last))
+    row = last_progress_row(run_dir)
     sha, clean, binary = commit(root)
     doc = {
         "reached": not os.path.basename(out).startswith("not_reached"),

@@ -13,18 +13,24 @@ ROW = "v3-walker-jump-push3"  # a LIBRARY row: walker-jump, 30 M env steps, skil
 def run_driver(tmp_path, rates, row=ROW, installed=None, **extra_env):
     """The driver in the foreground over a copy of the scripts it calls, in tmp_path;
     `installed` = (task's skill path under robots/, its reached.json text) before the run."""
-    root = tmp_path / "repo"
-    (root / "scripts").mkdir(parents=True)
+    root = copy_scripts(tmp_path)
     if installed:
         (root / installed[0]).mkdir(parents=True)
         (root / installed[0] / "reached.json").write_text(installed[1])
-    for f in ("train_primitives.sh", "skill_reached.py"):
-        shutil.copy(os.path.join(ROOT, "scripts", f), root / "scripts" / f)
-    shutil.copytree(os.path.join(ROOT, "scripts", "sweeplib"), root / "scripts" / "sweeplib")
     env = dict(driver_env(tmp_path, rates), ONLY=row, **extra_env)
     r = driver_command(root, env, "--driver")
     assert r.returncode == 0, r.stdout + r.stderr
     return root, r.stdout
+
+
+def copy_scripts(tmp_path):
+    """tmp_path/repo with a copy of the scripts the driver calls; returns that root."""
+    root = tmp_path / "repo"
+    (root / "scripts").mkdir(parents=True)
+    for f in ("train_primitives.sh", "skill_reached.py"):
+        shutil.copy(os.path.join(ROOT, "scripts", f), root / "scripts" / f)
+    shutil.copytree(os.path.join(ROOT, "scripts", "sweeplib"), root / "scripts" / "sweeplib")
+    return root
 
 
 def driver_command(root, env, *args):
@@ -36,7 +42,8 @@ def driver_env(tmp_path, rates):
     """The driver's environment over the copy in tmp_path/repo, on the fake binary. Its python3
     is Debian's, as the tests' (a pyenv shim on PATH costs seconds a call)."""
     root = tmp_path / "repo"
-    return dict(os.environ, TRAIN_PRIMITIVES_ROOT=str(root), RUNS_DIR=str(root / "runs"), SB=FAKE,
+    inherited = {k: v for k, v in os.environ.items() if k != "ONLY"}  # the tests choose the rows
+    return dict(inherited, TRAIN_PRIMITIVES_ROOT=str(root), RUNS_DIR=str(root / "runs"), SB=FAKE,
                 CHUNK="5", FAKE_SB_RATES=rates, NICENESS="0",
                 FAKE_SB_LOG=str(tmp_path / "calls.jsonl"),
                 PATH="/usr/bin:" + os.environ.get("PATH", ""))
@@ -160,7 +167,7 @@ def test_a_skill_trained_in_stages_records_every_stage_and_their_sum(tmp_path):
     # train@ref: trained on still throws, checked and installed on the reference's task
     config = (root / "robots/jaco/skills/jaco-catch/config.toml").read_text()
     assert "task.still_throw_prob" not in config
-    (root / "runs" / second / "config.toml").read_text().index("task.still_throw_prob")
+    assert "task.still_throw_prob" in (root / "runs" / second / "config.toml").read_text()
     calls = [json.loads(l) for l in (tmp_path / "calls.jsonl").read_text().splitlines()]
     installs = [c for c in calls if c[0] == "eval" and f"runs/{second}" in " ".join(c)]
     assert installs and all("--reference-task" in c for c in installs[-3:])
@@ -178,7 +185,7 @@ def test_a_skill_trained_in_one_run_has_no_chain(tmp_path):
 def test_start_on_a_checkout_whose_skills_are_all_current_trains_nothing(tmp_path):
     """A fresh clone ships every skill: the driver without ONLY must not retrain the table's
     recipes (its stage and train rows included); a task whose skill is out of date still trains."""
-    root = tmp_path / "repo"
+    root = copy_scripts(tmp_path)
     for t in ("walker-forward", "walker-backward", "walker-crawl", "walker-balance", "walker-jump",
               "jaco-pick", "jaco-catch", "jaco-toss", "jaco-hit"):
         robot = "jaco" if t.startswith("jaco") else "walker2d"
@@ -187,16 +194,9 @@ def test_start_on_a_checkout_whose_skills_are_all_current_trains_nothing(tmp_pat
         version = 2 if robot == "jaco" else 3
         (skill / "reached.json").write_text(json.dumps({"task_version": version}))
     (root / "robots/jaco/skills/jaco-toss/reached.json").write_text(json.dumps({"task_version": 1}))
-    (root / "scripts").mkdir(parents=True)
-    for f in ("train_primitives.sh", "skill_reached.py"):
-        shutil.copy(os.path.join(ROOT, "scripts", f), root / "scripts" / f)
-    shutil.copytree(os.path.join(ROOT, "scripts", "sweeplib"), root / "scripts" / "sweeplib")
-    env = driver_env(tmp_path, "7:0.0,100:0.0,500:0.0")
-    env.pop("ONLY", None)
-    r = driver_command(root, env, "--driver")
+    r = driver_command(root, driver_env(tmp_path, "7:0.0,100:0.0,500:0.0"), "--driver")
     assert r.returncode == 0, r.stdout + r.stderr
     assert "skills/jaco-catch is current: its rows are skipped" in r.stdout
-    trained = {json.loads(l)[json.loads(l).index("--task") + 1]
-               for l in (tmp_path / "calls.jsonl").read_text().splitlines()
-               if json.loads(l)[0] == "train-skill"}
+    calls = [json.loads(l) for l in (tmp_path / "calls.jsonl").read_text().splitlines()]
+    trained = {c[c.index("--task") + 1] for c in calls if c[0] == "train-skill"}
     assert trained == {"jaco-toss"}
