@@ -376,8 +376,9 @@ void AddTrainSkillCommand(CLI::App& app) {
                 "Continue from DIR/latest.sbck (the configuration must be the run's)");
   cmd->add_option("--init-from", args->init_from,
                   "Warm start: the new run's first policy, value net and normaliser from this "
-                  "checkpoint (a skill's latest.sbck or any run's; same task, any of its versions, "
-                  "same networks)");
+                  "checkpoint (a skill's latest.sbck or any run's; any version of this task, or "
+                  "another task of the same robot; same hidden layers; input groups the "
+                  "checkpoint lacks start at zero weight)");
   cmd->add_option("--init-logstd", args->init_logstd,
                   "With --init-from: set every log sigma of the warm-started policy to this "
                   "(e.g. a narrower Gaussian than the checkpoint's; recorded in config.toml)");

@@ -80,11 +80,13 @@ class Trainer {
   static ActorCritic LoadPolicy(const std::string& path, const env::EnvSpec& spec,
                                 bool any_task_version = false);
   // A warm start: before the first iteration, takes the policy, value network and normaliser
-  // statistics of another run's checkpoint (any algorithm or worker count) for this task.
-  // Optimiser moments and RNG streams stay fresh. Throws InputError naming the file and field
-  // when the checkpoint is for another task, version or observation layout, or its networks or
-  // input groups are not this configuration's. A given logstd replaces every log sigma of the
-  // loaded policy (a warm start with a narrower or wider Gaussian).
+  // statistics of another run's checkpoint (any algorithm or worker count). The checkpoint may
+  // be of any version of this task, or of another task of the same robot and action size
+  // (rl/widen_inputs.h: the input groups it lacks start at zero weight). Optimiser moments and
+  // RNG streams stay fresh. Throws InputError naming the file and field when its robot, hidden
+  // layers, activations or base controller are not this run's, or it reads a group this run's
+  // policy does not. A given logstd replaces every log sigma of the loaded policy (a warm start
+  // with a narrower or wider Gaussian).
   void InitPolicyFrom(const std::string& path, std::optional<double> logstd = std::nullopt);
   // Another start in memory (behaviour cloning, rl/behaviour_cloning.h): replaces the networks,
   // log-std and normaliser before the first iteration; ac must have policy()'s shapes.

@@ -14,6 +14,7 @@
 #include "rl/checkpoint.h"
 #include "rl/checkpoint_fields.h"
 #include "rl/trainer.h"
+#include "rl/widen_inputs.h"
 
 namespace sb::rl {
 
@@ -158,17 +159,50 @@ ActorCritic Trainer::LoadPolicy(const std::string& path, const env::EnvSpec& spe
   return ac;
 }
 
+namespace {
+
+// The layout a checkpoint of another task was written for, so that its policy can be read;
+// only the same robot and action size can warm-start this run.
+env::EnvSpec DonorSpec(const CheckpointReader& in, const env::EnvSpec& run) {
+  in.ExpectString("robot", run.robot);
+  in.ExpectInts("act_dim", {run.act_dim});
+  env::EnvSpec donor = run;
+  donor.task = in.GetString("task");
+  donor.version = static_cast<int>(in.GetInt("task_version"));
+  donor.obs_dim = static_cast<int>(in.GetInt("obs_dim"));
+  const std::vector<std::string> names = in.GetStrings("obs_groups.names");
+  const std::vector<int64_t> starts = in.GetInts("obs_groups.starts", names.size());
+  const std::vector<int64_t> sizes = in.GetInts("obs_groups.sizes", names.size());
+  donor.obs_groups.clear();
+  for (size_t k = 0; k < names.size(); ++k) {
+    if (starts[k] < 0 || sizes[k] < 0 || starts[k] + sizes[k] > donor.obs_dim)
+      in.Fail("obs_groups.starts",
+              "group '" + names[k] + "' lies outside obs_dim " + std::to_string(donor.obs_dim));
+    donor.obs_groups.push_back({names[k], static_cast<int>(starts[k]), static_cast<int>(sizes[k])});
+  }
+  donor.primitives.clear();
+  return donor;
+}
+
+}  // namespace
+
 void Trainer::InitPolicyFrom(const std::string& path, std::optional<double> logstd) {
   SB_CHECK(iteration_ == 0, "a warm start must come before the first iteration");
-  // why: a warm start is only an initialisation, so a policy trained under an earlier version
-  // of the task (before a physics change) may start the run; the layout must still match
-  ActorCritic loaded = LoadPolicy(path, spec_, /*any_task_version=*/true);
   const auto fail = [&](const std::string& field, const std::string& what) {
     throw InputError(path + ": field '" + field + "': " + what +
                      " (--init-from needs the network settings of this run)");
   };
-  if (loaded.input_groups() != ac_.input_groups())
-    fail("policy.input_groups", "not this run's input groups");
+  // why: a warm start is only an initialisation, so a policy trained under an earlier version
+  // of the task (before a physics change) may start the run, and so may another task's policy
+  // of the same robot (walker-forward's for walker-jump) if this run reads all its inputs
+  const CheckpointReader in = CheckpointReader::Open(path);
+  in.ExpectString("kind", "rl-trainer");
+  const bool same_task = in.GetString("task") == spec_.task;
+  ActorCritic loaded = LoadPolicy(path, same_task ? spec_ : DonorSpec(in, spec_),
+                                  /*any_task_version=*/true);
+  // another task's layout, or fewer input groups: onto this run's input layout
+  if (!same_task || loaded.input_groups() != ac_.input_groups())
+    loaded = WidenInputs(loaded, ac_, fail);
   if (loaded.base_controller() != ac_.base_controller())
     fail("config network.base_controller",
          "'" + loaded.base_controller() + "', not this run's '" + ac_.base_controller() + "'");
