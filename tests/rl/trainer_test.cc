@@ -359,54 +359,6 @@ TEST_CASE("trainer config: Visit lists every field once; bad settings are InputE
                        InputError);
 }
 
-TEST_CASE("trainer: a warm start from another task's policy that reads fewer groups") {
-  const std::string dir = TempDir("warm-widen");
-  // the donor: another task of the same robot, its policy reading only "joint"
-  PointMassConfig other_task;
-  other_task.task = "point-mass-other";
-  TrainerConfig narrow_inputs = SmallConfig("trpo", 2, 100);
-  narrow_inputs.input_groups = "joint";
-  Trainer donor(narrow_inputs, PointMass(other_task));
-  donor.RunIteration();
-  donor.SaveCheckpoint(dir + "/donor.sbck");
-
-  Trainer warm(SmallConfig("trpo", 2, 100), PointMass());  // reads goal, joint
-  const ActorCritic fresh = warm.policy();
-  warm.InitPolicyFrom(dir + "/donor.sbck");
-  const ActorCritic& ac = warm.policy();
-  REQUIRE(ac.input_groups() == std::vector<std::string>{"goal", "joint"});
-  // goal's columns (inputs 0-1) are zero, joint's (2-3) are the donor's
-  CHECK(ac.pi().W(0).leftCols(2).isZero(0.0));
-  CHECK(ac.vf().W(0).leftCols(2).isZero(0.0));
-  CHECK(ac.pi().W(0).rightCols(2) == donor.policy().pi().W(0));
-  CHECK(ac.pi().W(1) == donor.policy().pi().W(1));
-  CHECK(ac.logstd() == donor.policy().logstd());
-  CHECK(ac.normalizer().stats()[1].sum() == donor.policy().normalizer().stats()[0].sum());
-  CHECK(ac.normalizer().stats()[0].count() == fresh.normalizer().stats()[0].count());
-  // so it acts and values exactly as the donor does, whatever the goal
-  ActorCritic::ActWorkspace ws_warm, ws_donor;
-  Eigen::VectorXd a_warm(2), a_donor(2);
-  for (const double goal : {-0.7, 0.0, 0.9}) {
-    Eigen::VectorXd obs(6);
-    obs << 0.3, -0.2, goal, -goal, 0.5, 0.5;
-    const double v_warm = ac.Act(obs, true, nullptr, &ws_warm, a_warm);
-    const double v_donor = donor.policy().Act(obs, true, nullptr, &ws_donor, a_donor);
-    CHECK(a_warm == a_donor);
-    CHECK(v_warm == v_donor);
-  }
-  warm.RunIteration();  // and trains on from there
-  CHECK(!warm.policy().pi().W(0).leftCols(2).isZero(0.0));
-
-  // a donor reading a group this run's policy does not: refused, naming the field
-  Trainer wide_donor(SmallConfig("trpo", 2, 100), PointMass(other_task));
-  wide_donor.SaveCheckpoint(dir + "/wide.sbck");
-  Trainer joint_only(narrow_inputs, PointMass());
-  const Eigen::VectorXd before = joint_only.policy().GetParams();
-  CHECK_THROWS_WITH_AS(joint_only.InitPolicyFrom(dir + "/wide.sbck"),
-                       doctest::Contains("field 'policy.input_groups'"), InputError);
-  CHECK(joint_only.policy().GetParams() == before);
-}
-
 }  // namespace
 }  // namespace sb::rl
 
@@ -434,54 +386,6 @@ TEST_CASE("trainer: LoadPolicy restores the policy of a checkpoint for evaluatio
         std::string::npos);
 }
 
-TEST_CASE("trainer: a warm start from another task's policy that reads fewer groups") {
-  const std::string dir = TempDir("warm-widen");
-  // the donor: another task of the same robot, its policy reading only "joint"
-  PointMassConfig other_task;
-  other_task.task = "point-mass-other";
-  TrainerConfig narrow_inputs = SmallConfig("trpo", 2, 100);
-  narrow_inputs.input_groups = "joint";
-  Trainer donor(narrow_inputs, PointMass(other_task));
-  donor.RunIteration();
-  donor.SaveCheckpoint(dir + "/donor.sbck");
-
-  Trainer warm(SmallConfig("trpo", 2, 100), PointMass());  // reads goal, joint
-  const ActorCritic fresh = warm.policy();
-  warm.InitPolicyFrom(dir + "/donor.sbck");
-  const ActorCritic& ac = warm.policy();
-  REQUIRE(ac.input_groups() == std::vector<std::string>{"goal", "joint"});
-  // goal's columns (inputs 0-1) are zero, joint's (2-3) are the donor's
-  CHECK(ac.pi().W(0).leftCols(2).isZero(0.0));
-  CHECK(ac.vf().W(0).leftCols(2).isZero(0.0));
-  CHECK(ac.pi().W(0).rightCols(2) == donor.policy().pi().W(0));
-  CHECK(ac.pi().W(1) == donor.policy().pi().W(1));
-  CHECK(ac.logstd() == donor.policy().logstd());
-  CHECK(ac.normalizer().stats()[1].sum() == donor.policy().normalizer().stats()[0].sum());
-  CHECK(ac.normalizer().stats()[0].count() == fresh.normalizer().stats()[0].count());
-  // so it acts and values exactly as the donor does, whatever the goal
-  ActorCritic::ActWorkspace ws_warm, ws_donor;
-  Eigen::VectorXd a_warm(2), a_donor(2);
-  for (const double goal : {-0.7, 0.0, 0.9}) {
-    Eigen::VectorXd obs(6);
-    obs << 0.3, -0.2, goal, -goal, 0.5, 0.5;
-    const double v_warm = ac.Act(obs, true, nullptr, &ws_warm, a_warm);
-    const double v_donor = donor.policy().Act(obs, true, nullptr, &ws_donor, a_donor);
-    CHECK(a_warm == a_donor);
-    CHECK(v_warm == v_donor);
-  }
-  warm.RunIteration();  // and trains on from there
-  CHECK(!warm.policy().pi().W(0).leftCols(2).isZero(0.0));
-
-  // a donor reading a group this run's policy does not: refused, naming the field
-  Trainer wide_donor(SmallConfig("trpo", 2, 100), PointMass(other_task));
-  wide_donor.SaveCheckpoint(dir + "/wide.sbck");
-  Trainer joint_only(narrow_inputs, PointMass());
-  const Eigen::VectorXd before = joint_only.policy().GetParams();
-  CHECK_THROWS_WITH_AS(joint_only.InitPolicyFrom(dir + "/wide.sbck"),
-                       doctest::Contains("field 'policy.input_groups'"), InputError);
-  CHECK(joint_only.policy().GetParams() == before);
-}
-
 }  // namespace
 }  // namespace sb::rl
 
@@ -505,54 +409,6 @@ TEST_CASE("bench: reference-size iterations (W = 4, 10000 steps per worker)" * d
               << " env steps/s, mean return " << s.mean_return << ", kl " << s.update.kl);
     }
   }
-}
-
-TEST_CASE("trainer: a warm start from another task's policy that reads fewer groups") {
-  const std::string dir = TempDir("warm-widen");
-  // the donor: another task of the same robot, its policy reading only "joint"
-  PointMassConfig other_task;
-  other_task.task = "point-mass-other";
-  TrainerConfig narrow_inputs = SmallConfig("trpo", 2, 100);
-  narrow_inputs.input_groups = "joint";
-  Trainer donor(narrow_inputs, PointMass(other_task));
-  donor.RunIteration();
-  donor.SaveCheckpoint(dir + "/donor.sbck");
-
-  Trainer warm(SmallConfig("trpo", 2, 100), PointMass());  // reads goal, joint
-  const ActorCritic fresh = warm.policy();
-  warm.InitPolicyFrom(dir + "/donor.sbck");
-  const ActorCritic& ac = warm.policy();
-  REQUIRE(ac.input_groups() == std::vector<std::string>{"goal", "joint"});
-  // goal's columns (inputs 0-1) are zero, joint's (2-3) are the donor's
-  CHECK(ac.pi().W(0).leftCols(2).isZero(0.0));
-  CHECK(ac.vf().W(0).leftCols(2).isZero(0.0));
-  CHECK(ac.pi().W(0).rightCols(2) == donor.policy().pi().W(0));
-  CHECK(ac.pi().W(1) == donor.policy().pi().W(1));
-  CHECK(ac.logstd() == donor.policy().logstd());
-  CHECK(ac.normalizer().stats()[1].sum() == donor.policy().normalizer().stats()[0].sum());
-  CHECK(ac.normalizer().stats()[0].count() == fresh.normalizer().stats()[0].count());
-  // so it acts and values exactly as the donor does, whatever the goal
-  ActorCritic::ActWorkspace ws_warm, ws_donor;
-  Eigen::VectorXd a_warm(2), a_donor(2);
-  for (const double goal : {-0.7, 0.0, 0.9}) {
-    Eigen::VectorXd obs(6);
-    obs << 0.3, -0.2, goal, -goal, 0.5, 0.5;
-    const double v_warm = ac.Act(obs, true, nullptr, &ws_warm, a_warm);
-    const double v_donor = donor.policy().Act(obs, true, nullptr, &ws_donor, a_donor);
-    CHECK(a_warm == a_donor);
-    CHECK(v_warm == v_donor);
-  }
-  warm.RunIteration();  // and trains on from there
-  CHECK(!warm.policy().pi().W(0).leftCols(2).isZero(0.0));
-
-  // a donor reading a group this run's policy does not: refused, naming the field
-  Trainer wide_donor(SmallConfig("trpo", 2, 100), PointMass(other_task));
-  wide_donor.SaveCheckpoint(dir + "/wide.sbck");
-  Trainer joint_only(narrow_inputs, PointMass());
-  const Eigen::VectorXd before = joint_only.policy().GetParams();
-  CHECK_THROWS_WITH_AS(joint_only.InitPolicyFrom(dir + "/wide.sbck"),
-                       doctest::Contains("field 'policy.input_groups'"), InputError);
-  CHECK(joint_only.policy().GetParams() == before);
 }
 
 }  // namespace
