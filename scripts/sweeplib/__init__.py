@@ -11,6 +11,7 @@ tables    the report's Markdown tables
 curves    Figures 4 and 5 (progress.csv)
 pca       Figure 6 (initiation sets and transition trajectories)
 machine   the CPU and memory a result came from (also for scripts/skill_reached.py)
+compare   scripts/compare: cells of several sources pooled, bootstrap intervals, the ordering
 """
 import os
 

@@ -1,0 +1,231 @@
+"""Methods compared with intervals (scripts/compare): cells from several sweeps or reports pooled
+by task and method, each pool's mean success count with a bootstrap interval, its distance from
+the paper's tp-dense mean, and the paper's ordering tp-dense > tp-sparse > tp-task > no-tp tested
+pair by pair.
+
+The interval resamples at two levels, as a sweep's noise has two sources: the seeds (a cell is
+drawn with replacement from the pool's cells) and each cell's 50 evaluation episodes (its mean is
+drawn from a normal with the cell's own standard error, std / sqrt(episodes)). With one seed only
+the episodes' noise is left, which understates the spread between seeds; the table says so."""
+import csv
+import math
+import os
+
+import numpy as np
+
+from . import SweepError, shown_path
+from . import paper
+from . import tables as T
+
+ORDER = ["tp-dense", "tp-sparse", "tp-task", "no-tp"]  # the paper's claimed order, best first
+FIELDS = ["task", "method", "seeds", "episodes", "mean", "std", "low", "high", "interval",
+          "paper_mean", "paper_std", "sources"]
+
+
+def _number(path, line, row, field, kind):
+    value = row.get(field)
+    try:
+        return kind(value)
+    except (TypeError, ValueError):
+        raise SweepError(f"{path}:{line}: field '{field}': value '{value}' is not a number")
+
+
+def cells_from_csv(path):
+    """The evaluated cells of a report's cells.csv, as dicts."""
+    out = []
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [k for k in ("task", "method", "seed", "state", "episodes", "mean_successes",
+                               "std_successes") if k not in (reader.fieldnames or [])]
+        if missing:
+            raise SweepError(f"{shown_path(path)}:1: no column '{missing[0]}' (not a report's "
+                             f"cells.csv)")
+        for line, row in enumerate(reader, start=2):
+            if row["state"] != "done" or not row["episodes"]:
+                continue
+            out.append({"task": row["task"], "method": row["method"],
+                        "seed": _number(path, line, row, "seed", int),
+                        "episodes": _number(path, line, row, "episodes", int),
+                        "mean": _number(path, line, row, "mean_successes", float),
+                        "std": _number(path, line, row, "std_successes", float),
+                        "env_steps": _number(path, line, row, "env_steps", float)
+                        if row.get("env_steps") else 0.0,
+                        "source": shown_path(path)})
+    return out
+
+
+def cells_from_sweep(d):
+    """The evaluated cells of a sweep directory (its cells' eval.json)."""
+    rec = T.load_record(d)
+    out = []
+    for c, v in T.gather(d, rec).items():
+        e = v["eval"]
+        if not e or not e.get("episodes"):
+            continue
+        out.append({"task": c.task, "method": c.method, "seed": c.seed,
+                    "episodes": int(e["episodes"]), "mean": float(e["mean_successes"]),
+                    "std": float(e.get("std_successes", 0.0)),
+                    "env_steps": float((v["meta"] or {}).get("env_steps", 0) or 0),
+                    "source": shown_path(d)})
+    return out
+
+
+def load(paths, tasks=None):
+    """Every evaluated cell of the given cells.csv files, report directories and sweep
+    directories (of the given tasks, else all). The same task, method and seed from two sources
+    is an error: two budgets or two libraries must not pool as two seeds."""
+    cells = []
+    for source in paths:
+        # SOURCE::TASK[,TASK]: only those tasks of this source (a sweep that ran several tasks
+        # on skills of which only some are current)
+        p, _, only = source.partition("::")
+        before = len(cells)
+        if os.path.isfile(p):
+            cells += cells_from_csv(p)
+        elif os.path.isfile(os.path.join(p, "cells.csv")):
+            cells += cells_from_csv(os.path.join(p, "cells.csv"))
+        elif os.path.isdir(p):
+            cells += cells_from_sweep(p)
+        else:
+            raise SweepError(f"{shown_path(p)}: no such file or directory")
+        if only:
+            keep = only.split(",")
+            found = {c["task"] for c in cells[before:]}
+            unknown = [t for t in keep if t not in found]
+            if unknown:
+                raise SweepError(f"{source}: no evaluated cell of task '{unknown[0]}' in "
+                                 f"{shown_path(p)} (it has: {', '.join(sorted(found)) or 'none'})")
+            cells[before:] = [c for c in cells[before:] if c["task"] in keep]
+    cells = [c for c in cells if tasks is None or c["task"] in tasks]
+    seen = {}
+    for c in cells:
+        key = (c["task"], c["method"], c["seed"])
+        if key in seen and seen[key] != c["source"]:
+            raise SweepError(f"{key[0]}/{key[1]}/seed{key[2]} is in both {seen[key]} and "
+                             f"{c['source']}: pass one of them")
+        seen[key] = c["source"]
+    return cells
+
+
+def pools(cells):
+    """{(task, method): [cell, ...]}. Cells that trained nothing (no-tp) and evaluate alike are
+    one evaluation repeated (eval's seed does not depend on the cell's), so they count once."""
+    out = {}
+    for c in cells:
+        out.setdefault((c["task"], c["method"]), []).append(c)
+    for key, group in out.items():
+        if all(c["env_steps"] == 0 for c in group):
+            distinct = {(c["episodes"], c["mean"], c["std"]) for c in group}
+            if len(distinct) == 1:
+                out[key] = group[:1]
+    return out
+
+
+def draws(group, rng, n):
+    """n bootstrap draws of the pool's mean: seeds resampled, then each cell's episode noise."""
+    means = np.array([c["mean"] for c in group])
+    errors = np.array([c["std"] / math.sqrt(c["episodes"]) for c in group])
+    pick = rng.integers(0, len(group), size=(n, len(group)))
+    return (means[pick] + errors[pick] * rng.standard_normal(pick.shape)).mean(axis=1)
+
+
+def summarise(key, group, rng, n, level):
+    episodes = sum(c["episodes"] for c in group)
+    mean = sum(c["episodes"] * c["mean"] for c in group) / episodes
+    second = sum(c["episodes"] * (c["std"] ** 2 + c["mean"] ** 2) for c in group) / episodes
+    d = draws(group, rng, n)
+    tail = (1.0 - level) / 2.0
+    p = paper.NUMBERS.get(key[0], {}).get(key[1])
+    return {"task": key[0], "method": key[1], "seeds": len(group), "episodes": episodes,
+            "mean": mean, "std": math.sqrt(max(second - mean * mean, 0.0)),
+            "low": float(np.quantile(d, tail)), "high": float(np.quantile(d, 1.0 - tail)),
+            "interval": "seeds and episodes" if len(group) > 1 else "episodes only (1 seed)",
+            "paper_mean": p[0] if p else None, "paper_std": p[1] if p else None,
+            "sources": " ".join(sorted({c["source"] for c in group})), "_draws": d}
+
+
+def verdict(low, high):
+    return "above" if low > 0 else "below" if high < 0 else "within noise"
+
+
+def compare(paths, tasks=None, level=0.95, n=20000, seed=1):
+    """(rows, pairs, against_paper): one row per (task, method) pool, the ordering pairs, and
+    tp-dense against the paper's tp-dense mean (the paper's own episode noise included)."""
+    if not 0.5 <= level < 1.0:
+        raise SweepError(f"--level: value '{level}' is not in [0.5, 1)")
+    if n < 100:
+        raise SweepError(f"--draws: value '{n}' is below 100")
+    cells = load(paths, tasks)
+    if not cells:
+        raise SweepError("no evaluated cells in " + ", ".join(shown_path(p) for p in paths) +
+                         (f" for task(s) {', '.join(tasks)}" if tasks else ""))
+    rng = np.random.default_rng(seed)
+    method_rank = {m: i for i, (m, _, _) in enumerate(paper.ROWS)}
+    rows = [summarise(k, g, rng, n, level) for k, g in
+            sorted(pools(cells).items(), key=lambda kv: (kv[0][0], method_rank.get(kv[0][1], 99)))]
+    by = {(r["task"], r["method"]): r for r in rows}
+    tail = (1.0 - level) / 2.0
+    pairs, against = [], []
+    for task in dict.fromkeys(r["task"] for r in rows):
+        for better, worse in zip(ORDER, ORDER[1:]):
+            a, b = by.get((task, better)), by.get((task, worse))
+            if a is None or b is None:
+                continue
+            d = a["_draws"] - b["_draws"]
+            low, high = float(np.quantile(d, tail)), float(np.quantile(d, 1.0 - tail))
+            pairs.append({"task": task, "better": better, "worse": worse,
+                          "difference": a["mean"] - b["mean"], "low": low, "high": high,
+                          "verdict": verdict(low, high)})
+        r = by.get((task, "tp-dense"))
+        if r is not None and r["paper_mean"] is not None:
+            theirs = r["paper_mean"] + r["paper_std"] / math.sqrt(150) * rng.standard_normal(n)
+            d = r["_draws"] - theirs
+            low, high = float(np.quantile(d, tail)), float(np.quantile(d, 1.0 - tail))
+            against.append({"task": task, "here": r["mean"], "paper": r["paper_mean"],
+                            "difference": r["mean"] - r["paper_mean"], "low": low, "high": high,
+                            "verdict": verdict(low, high)})
+    return rows, pairs, against
+
+
+def markdown(rows, pairs, against, level, paths):
+    pct = f"{100 * level:g} %"
+    out = ["Cells from " + ", ".join(f"`{shown_path(p)}`" for p in paths) + ".", "",
+           f"Success count per task and method: pooled mean ± std over every seed's evaluation "
+           f"episodes, and a {pct} bootstrap interval of the mean (seeds resampled, then each "
+           f"seed's episode noise; with one seed, the episodes' noise only).", "",
+           f"| task | method | seeds | episodes | here | {pct} interval | paper |",
+           "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        theirs = "-" if r["paper_mean"] is None else f"{r['paper_mean']:.2f} ± {r['paper_std']:.2f}"
+        note = "" if r["seeds"] > 1 else " (1 seed)"
+        out.append(f"| {r['task']} | {paper.LABEL.get(r['method'], r['method'])} | {r['seeds']} | "
+                   f"{r['episodes']} | {r['mean']:.2f} ± {r['std']:.2f} | "
+                   f"{r['low']:.2f} to {r['high']:.2f}{note} | {theirs} |")
+    if against:
+        out += ["", f"TP-Dense against the paper's TP-Dense mean (the paper's own noise taken as "
+                f"its std over 150 episodes): the difference and its {pct} interval.", "",
+                "| task | here | paper | difference | interval | reading |", "|---|---|---|---|---|---|"]
+        for a in against:
+            out.append(f"| {a['task']} | {a['here']:.2f} | {a['paper']:.2f} | "
+                       f"{a['difference']:+.2f} | {a['low']:+.2f} to {a['high']:+.2f} | "
+                       f"{a['verdict']} |")
+    if pairs:
+        out += ["", f"The paper's ordering, pair by pair: the difference of the means and its {pct} "
+                f"interval; \"holds\" when the interval lies above zero.", "",
+                "| task | pair | difference | interval | reading |", "|---|---|---|---|---|"]
+        for p in pairs:
+            reading = {"above": "holds", "below": "reversed", "within noise": "within noise"}
+            out.append(f"| {p['task']} | {p['better']} > {p['worse']} | {p['difference']:+.2f} | "
+                       f"{p['low']:+.2f} to {p['high']:+.2f} | {reading[p['verdict']]} |")
+    return out
+
+
+def rows_csv(rows):
+    import io
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=FIELDS, extrasaction="ignore", lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: ("" if r[k] is None else round(r[k], 6) if isinstance(r[k], float)
+                        else r[k]) for k in FIELDS})
+    return buf.getvalue()
