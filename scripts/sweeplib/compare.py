@@ -1,7 +1,7 @@
 """Methods compared with intervals (scripts/compare): cells from several sweeps or reports pooled
 by task and method, each pool's mean success count with a bootstrap interval, its distance from
 the paper's tp-dense mean, and the paper's ordering tp-dense > tp-sparse > tp-task > no-tp tested
-pair by pair.
+pair by pair (neighbours among the methods evaluated: tp-dense > no-tp when the two are all).
 
 The interval resamples at two levels, as a sweep's noise has two sources: the seeds (a cell is
 drawn with replacement from the pool's cells) and each cell's 50 evaluation episodes (its mean is
@@ -167,10 +167,9 @@ def compare(paths, tasks=None, level=0.95, n=20000, seed=1):
     tail = (1.0 - level) / 2.0
     pairs, against = [], []
     for task in dict.fromkeys(r["task"] for r in rows):
-        for better, worse in zip(ORDER, ORDER[1:]):
-            a, b = by.get((task, better)), by.get((task, worse))
-            if a is None or b is None:
-                continue
+        present = [m for m in ORDER if (task, m) in by]  # neighbours among those evaluated
+        for better, worse in zip(present, present[1:]):
+            a, b = by[(task, better)], by[(task, worse)]
             d = a["_draws"] - b["_draws"]
             low, high = float(np.quantile(d, tail)), float(np.quantile(d, 1.0 - tail))
             pairs.append({"task": task, "better": better, "worse": worse,

@@ -74,6 +74,11 @@ def test_report_tables_missing_cells_and_figures(tmp_path):
     assert "| Without TP | sparse | **1.00 ± 0.20** | 1.02 ± 0.14 |" in md
     assert "| Without TP | sparse | **0.10 ± 0.30** (1 of 2 seeds) | 0.11 ± 0.32 |" in md
     assert "| TP-Dense (ours) | sparse | missing | 0.92 ± 0.27 |" in md
+    # intervals: two seeds of 1.0 and 3.0 (no episode noise) resample to 1, 2 or 3
+    assert "## Intervals and the paper's ordering" in md
+    assert "| walker-patrol | TP-Dense (ours) | 2 | 100 | 2.00 ± 1.00 | 1.00 to 3.00 |" in md
+    # the order's neighbours among the methods evaluated: tp-dense against no-tp
+    assert "| walker-patrol | tp-dense > no-tp | +1.00 |" in md
     # the missing cells, and why
     assert "### Missing cells (3 of 8; not in the tables)" in md
     assert "- jaco-serve/tp-dense/seed1: failed: primitives not trained: jaco-toss" in md
