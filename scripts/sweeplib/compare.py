@@ -130,18 +130,20 @@ def draws(group, rng, n):
 
 
 def summarise(key, group, rng, n, level):
-    episodes = sum(c["episodes"] for c in group)
-    mean = sum(c["episodes"] * c["mean"] for c in group) / episodes
-    second = sum(c["episodes"] * (c["std"] ** 2 + c["mean"] ** 2) for c in group) / episodes
+    mean, std, episodes, _ = T.pooled([{"episodes": c["episodes"], "mean_successes": c["mean"],
+                                        "std_successes": c["std"]} for c in group])
     d = draws(group, rng, n)
-    tail = (1.0 - level) / 2.0
+    low, high = _quantiles(d, (1.0 - level) / 2.0)
     p = paper.NUMBERS.get(key[0], {}).get(key[1])
     return {"task": key[0], "method": key[1], "seeds": len(group), "episodes": episodes,
-            "mean": mean, "std": math.sqrt(max(second - mean * mean, 0.0)),
-            "low": float(np.quantile(d, tail)), "high": float(np.quantile(d, 1.0 - tail)),
+            "mean": mean, "std": std, "low": low, "high": high,
             "interval": "seeds and episodes" if len(group) > 1 else "episodes only (1 seed)",
             "paper_mean": p[0] if p else None, "paper_std": p[1] if p else None,
             "sources": " ".join(sorted({c["source"] for c in group})), "_draws": d}
+
+
+def _quantiles(d, tail):
+    return float(np.quantile(d, tail)), float(np.quantile(d, 1.0 - tail))
 
 
 def verdict(low, high):
@@ -170,16 +172,14 @@ def compare(paths, tasks=None, level=0.95, n=20000, seed=1):
         present = [m for m in ORDER if (task, m) in by]  # neighbours among those evaluated
         for better, worse in zip(present, present[1:]):
             a, b = by[(task, better)], by[(task, worse)]
-            d = a["_draws"] - b["_draws"]
-            low, high = float(np.quantile(d, tail)), float(np.quantile(d, 1.0 - tail))
+            low, high = _quantiles(a["_draws"] - b["_draws"], tail)
             pairs.append({"task": task, "better": better, "worse": worse,
                           "difference": a["mean"] - b["mean"], "low": low, "high": high,
                           "verdict": verdict(low, high)})
         r = by.get((task, "tp-dense"))
         if r is not None and r["paper_mean"] is not None:
             theirs = r["paper_mean"] + r["paper_std"] / math.sqrt(150) * rng.standard_normal(n)
-            d = r["_draws"] - theirs
-            low, high = float(np.quantile(d, tail)), float(np.quantile(d, 1.0 - tail))
+            low, high = _quantiles(r["_draws"] - theirs, tail)
             against.append({"task": task, "here": r["mean"], "paper": r["paper_mean"],
                             "difference": r["mean"] - r["paper_mean"], "low": low, "high": high,
                             "verdict": verdict(low, high)})
@@ -200,22 +200,27 @@ def markdown(rows, pairs, against, level, paths):
         out.append(f"| {r['task']} | {paper.LABEL.get(r['method'], r['method'])} | {r['seeds']} | "
                    f"{r['episodes']} | {r['mean']:.2f} ± {r['std']:.2f} | "
                    f"{r['low']:.2f} to {r['high']:.2f}{note} | {theirs} |")
-    if against:
-        out += ["", f"TP-Dense against the paper's TP-Dense mean (the paper's own noise taken as "
-                f"its std over 150 episodes): the difference and its {pct} interval.", "",
-                "| task | here | paper | difference | interval | reading |", "|---|---|---|---|---|---|"]
-        for a in against:
-            out.append(f"| {a['task']} | {a['here']:.2f} | {a['paper']:.2f} | "
-                       f"{a['difference']:+.2f} | {a['low']:+.2f} to {a['high']:+.2f} | "
-                       f"{a['verdict']} |")
-    if pairs:
-        out += ["", f"The paper's ordering, pair by pair: the difference of the means and its {pct} "
-                f"interval; \"holds\" when the interval lies above zero.", "",
-                "| task | pair | difference | interval | reading |", "|---|---|---|---|---|"]
-        for p in pairs:
-            reading = {"above": "holds", "below": "reversed", "within noise": "within noise"}
-            out.append(f"| {p['task']} | {p['better']} > {p['worse']} | {p['difference']:+.2f} | "
-                       f"{p['low']:+.2f} to {p['high']:+.2f} | {reading[p['verdict']]} |")
+    readings = {"above": "holds", "below": "reversed", "within noise": "within noise"}
+    out += _differences(
+        f"TP-Dense against the paper's TP-Dense mean (the paper's own noise taken as its std over "
+        f"150 episodes): the difference and its {pct} interval.", "here against the paper",
+        [(a, f"{a['here']:.2f} against {a['paper']:.2f}", a["verdict"]) for a in against])
+    out += _differences(
+        f"The paper's ordering, pair by pair: the difference of the means and its {pct} interval; "
+        f"\"holds\" when the interval lies above zero.", "pair",
+        [(p, f"{p['better']} > {p['worse']}", readings[p["verdict"]]) for p in pairs])
+    return out
+
+
+def _differences(intro, what, items):
+    """A table of differences with their intervals: items are (record, label, reading)."""
+    if not items:
+        return []
+    out = ["", intro, "", f"| task | {what} | difference | interval | reading |",
+           "|---|---|---|---|---|"]
+    for rec, label, reading in items:
+        out.append(f"| {rec['task']} | {label} | {rec['difference']:+.2f} | {rec['low']:+.2f} to "
+                   f"{rec['high']:+.2f} | {reading} |")
     return out
 
 
