@@ -134,16 +134,35 @@ def summarise(key, group, rng, n, level):
                                         "std_successes": c["std"]} for c in group])
     d = draws(group, rng, n)
     low, high = _quantiles(d, (1.0 - level) / 2.0)
+    # the variance of one seed's mean: as the seeds spread, but at least its episodes' noise
+    # (seeds that happen to agree would otherwise claim a certainty they do not have)
+    seed_var = (max(float(np.var([c["mean"] for c in group], ddof=1)),
+                    float(np.mean([c["std"] ** 2 / c["episodes"] for c in group])))
+                if len(group) > 1 else None)
     p = paper.NUMBERS.get(key[0], {}).get(key[1])
     return {"task": key[0], "method": key[1], "seeds": len(group), "episodes": episodes,
             "mean": mean, "std": std, "low": low, "high": high,
             "interval": "seeds and episodes" if len(group) > 1 else "episodes only (1 seed)",
             "paper_mean": p[0] if p else None, "paper_std": p[1] if p else None,
-            "sources": " ".join(sorted({c["source"] for c in group})), "_draws": d}
+            "sources": " ".join(sorted({c["source"] for c in group})), "seed_var": seed_var,
+            "_draws": d}
 
 
 def _quantiles(d, tail):
     return float(np.quantile(d, tail)), float(np.quantile(d, 1.0 - tail))
+
+
+def seeds_to_tell(difference, spread, fixed=0.0):
+    """Seeds (per method) at which this difference would be two standard errors, were the
+    difference and the spread (the sum of the compared pools' variances of one seed's mean) what
+    they are now; `fixed` is a variance more seeds do not shrink (the paper's). math.inf when no
+    number of seeds would do, None without a spread (a pool of one seed)."""
+    if spread is None:
+        return None
+    room = (difference / 2.0) ** 2 - fixed
+    if room <= 0:
+        return math.inf
+    return max(2, math.ceil(spread / room))
 
 
 def verdict(low, high):
@@ -173,16 +192,22 @@ def compare(paths, tasks=None, level=0.95, n=20000, seed=1):
         for better, worse in zip(present, present[1:]):
             a, b = by[(task, better)], by[(task, worse)]
             low, high = _quantiles(a["_draws"] - b["_draws"], tail)
-            pairs.append({"task": task, "better": better, "worse": worse,
-                          "difference": a["mean"] - b["mean"], "low": low, "high": high,
-                          "verdict": verdict(low, high)})
+            diff = a["mean"] - b["mean"]
+            spread = (None if a["seed_var"] is None or b["seed_var"] is None
+                      else a["seed_var"] + b["seed_var"])
+            pairs.append({"task": task, "better": better, "worse": worse, "difference": diff,
+                          "low": low, "high": high, "verdict": verdict(low, high),
+                          "seeds_to_tell": seeds_to_tell(diff, spread)})
         r = by.get((task, "tp-dense"))
         if r is not None and r["paper_mean"] is not None:
             theirs = r["paper_mean"] + r["paper_std"] / math.sqrt(150) * rng.standard_normal(n)
             low, high = _quantiles(r["_draws"] - theirs, tail)
+            diff = r["mean"] - r["paper_mean"]
             against.append({"task": task, "here": r["mean"], "paper": r["paper_mean"],
-                            "difference": r["mean"] - r["paper_mean"], "low": low, "high": high,
-                            "verdict": verdict(low, high)})
+                            "difference": diff, "low": low, "high": high,
+                            "verdict": verdict(low, high),
+                            "seeds_to_tell": seeds_to_tell(diff, r["seed_var"],
+                                                           (r["paper_std"] ** 2) / 150)})
     return rows, pairs, against
 
 
@@ -200,6 +225,10 @@ def markdown(rows, pairs, against, level, paths):
         out.append(f"| {r['task']} | {paper.LABEL.get(r['method'], r['method'])} | {r['seeds']} | "
                    f"{r['episodes']} | {r['mean']:.2f} ± {r['std']:.2f} | "
                    f"{r['low']:.2f} to {r['high']:.2f}{note} | {theirs} |")
+    out += ["", "Seeds to tell: seeds per method at which the difference would be two standard "
+            "errors, if it and the seeds' spread stayed as measured (against the paper, whose "
+            "own noise no seed of ours shrinks, it can be never); a rough guide to where more "
+            "seeds answer, '-' where a pool has one seed."]
     readings = {"above": "holds", "below": "reversed", "within noise": "within noise"}
     out += _differences(
         f"TP-Dense against the paper's TP-Dense mean (the paper's own noise taken as its std over "
@@ -216,11 +245,14 @@ def _differences(intro, what, items):
     """A table of differences with their intervals: items are (record, label, reading)."""
     if not items:
         return []
-    out = ["", intro, "", f"| task | {what} | difference | interval | reading |",
-           "|---|---|---|---|---|"]
+    out = ["", intro, "", f"| task | {what} | difference | interval | reading | seeds to tell |",
+           "|---|---|---|---|---|---|"]
     for rec, label, reading in items:
+        n = rec["seeds_to_tell"]
+        tell = "-" if n is None else "never" if n == math.inf else f"{n:,}" if n <= 10000 \
+            else "> 10,000"
         out.append(f"| {rec['task']} | {label} | {rec['difference']:+.2f} | {rec['low']:+.2f} to "
-                   f"{rec['high']:+.2f} | {reading} |")
+                   f"{rec['high']:+.2f} | {reading} | {tell} |")
     return out
 
 

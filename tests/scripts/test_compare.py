@@ -51,6 +51,19 @@ def test_pools_over_sources_and_reads_the_ordering(tmp_path):
     assert read[("tp-task", "no-tp")] == "above"
     assert against[0]["task"] == "walker-patrol" and against[0]["paper"] == 3.33
     assert against[0]["verdict"] == "above"
+    # seeds to tell: tp-dense's seed means 4.0, 4.2, 3.8 (sample variance 0.04) against the
+    # paper's 3.33 (its noise 1.38^2 / 150): 0.04 / (0.335^2 - 0.0127) -> 1, at least 2;
+    # tp-sparse against tp-task: one seed, none
+    assert against[0]["seeds_to_tell"] == 2
+    tell = {(p["better"], p["worse"]): p["seeds_to_tell"] for p in pairs}
+    assert tell[("tp-dense", "tp-sparse")] == 2  # (0.04 + 0.02) / 0.25^2 = 0.96
+    assert tell[("tp-sparse", "tp-task")] is None
+    assert K.seeds_to_tell(0.1, 0.5) == 200 and K.seeds_to_tell(0.0, 0.5) == float("inf")
+    assert K.seeds_to_tell(0.1, 0.5, fixed=0.003) == float("inf")  # the paper's noise alone
+    # seeds that agree exactly still carry their episodes' noise
+    same = cells_csv(tmp_path / "same.csv", [("jaco-serve", "tp-dense", s, 1, 0.96, 0.2)
+                                             for s in (1, 2, 3)])
+    assert K.compare([same], n=500)[0][0]["seed_var"] == pytest.approx(0.04 / 50)
 
 
 def test_the_interval_widens_with_the_seeds_spread_and_repeats_by_seed(tmp_path):
