@@ -27,6 +27,9 @@ def earlier_cell(sweep, cell, skills):
         if settings.get(key) != getattr(sweep, key):
             return None, (f"{shown_path(sweep.extends)}/sweep.json: {key} {settings.get(key)} "
                           f"against this sweep's {getattr(sweep, key)}")
+    if settings.get("set", {}) != sweep.overrides:
+        return None, (f"{shown_path(sweep.extends)}/sweep.json: set {settings.get('set', {})} "
+                      f"against this sweep's {sweep.overrides}")
     # the one schedule over the budget there is: a learning rate decayed to zero at its end
     config = os.path.join(src, "run", "config.toml")
     if not os.path.exists(config):

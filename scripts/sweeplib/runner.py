@@ -56,10 +56,11 @@ def record_sweep(sweep):
                                  f"the sweep file {shown_path(sweep.path)} says {value!r} "
                                  f"(use another out, or the same settings)")
             new[key] = value
-        if "skills" in old and "skills" not in sweep.settings():
-            raise SweepError(f"{shown_path(path)}: field 'skills': value {old['skills']!r}: the "
-                             f"sweep file {shown_path(sweep.path)} has none (use another out, or "
-                             f"the same settings)")
+        for key in ("skills", "set"):  # recorded only when set: a file without it differs too
+            if key in old and key not in sweep.settings():
+                raise SweepError(f"{shown_path(path)}: field '{key}': value {old[key]!r}: the "
+                                 f"sweep file {shown_path(sweep.path)} has none (use another "
+                                 f"out, or the same settings)")
         for key in ("files", "tasks", "methods", "seeds"):
             new[key] = old.get(key, []) + [v for v in new[key] if v not in old.get(key, [])]
     C.write_json(path, new)
@@ -146,9 +147,7 @@ class Runner:
                 "--checkpoint-every", str(sweep.checkpoint_every)]
         if cell.method in HRL_METHODS:
             argv += ["--skills", shown_path(skills_dir(self.specs[cell.task], sweep.skills))]
-        if sweep.steps_per_worker:
-            argv += ["--set", f"steps_per_worker={sweep.steps_per_worker}"]
-        return argv + (["--resume"] if resume else [])
+        return argv + sweep.set_argv() + (["--resume"] if resume else [])
 
     def _run_locked(self, cell, d):
         sweep, spec = self.sweep, self.specs[cell.task]

@@ -7,11 +7,13 @@ element's) line is found by scanning the text.
 import os
 import re
 import reprlib
+import subprocess
+import tempfile
 import tomllib
 from dataclasses import dataclass, field
 
 from . import ROOT, SweepError, shown_path
-from .tasks import METHODS, load_tasks
+from .tasks import HRL_METHODS, METHODS, load_tasks, skills_dir
 
 _SHOWN = reprlib.Repr()  # how a bad value is shown in an error (bounded depth and length)
 _SHOWN.maxstring = _SHOWN.maxother = 80
@@ -33,6 +35,8 @@ KEYS = {
     "steps_per_worker": ("env steps per worker per iteration (0: the trainers' 10000)", 0),
     "skills": ("a table robot = skill library (a directory relative to the repository root) "
                "that the cells of that robot's tasks use instead of robots/<robot>/skills", None),
+    "set": ("a table key = value of `train --set` overrides for every cell (the one change to "
+            "measure: hrl/hrl_config.h keys, task.<key>, or the flat baselines' keys)", None),
     "extends": ("directory of an earlier sweep, relative to the repository root, whose finished "
                 "cells at a smaller budget start this sweep's (they go on to this budget as if "
                 "trained to it directly)", None),
@@ -68,7 +72,14 @@ class Sweep:
     steps_per_worker: int
     extends: str = None  # absolute directory of the sweep whose cells start this one's
     skills: dict = field(default_factory=dict)  # robot -> absolute skill library directory
+    overrides: dict = field(default_factory=dict)  # [set]: key -> value text, in file order
     cells: list = field(default_factory=list)
+
+    def set_argv(self):
+        """`train --set` arguments of every cell: the sweep's steps_per_worker and [set]."""
+        items = ([f"steps_per_worker={self.steps_per_worker}"] if self.steps_per_worker else [])
+        items += [f"{k}={v}" for k, v in self.overrides.items()]
+        return [a for item in items for a in ("--set", item)]
 
     def settings(self):
         """What a cell's results depend on (sweep.json; a resumed sweep must match)."""
@@ -77,6 +88,8 @@ class Sweep:
                     "steps_per_worker": self.steps_per_worker, "steps": dict(self.steps)}
         if self.skills:  # only when set, so that sweeps recorded before the key still resume
             settings["skills"] = {r: shown_path(d) for r, d in sorted(self.skills.items())}
+        if self.overrides:  # likewise
+            settings["set"] = dict(self.overrides)
         return settings
 
     def record(self):
@@ -259,8 +272,11 @@ def load(path, sb, out=None):
                            "no such directory (relative to the repository root)")
             libraries[robot] = os.path.normpath(where)
 
+    overrides = _overrides(lines, data["set"]) if "set" in data else {}
+
     sweep = Sweep(path=path, name=name, out=out_dir, tasks=tasks, methods=methods,
-                  seeds=list(seeds), steps=budget, extends=extends, skills=libraries, **opt)
+                  seeds=list(seeds), steps=budget, extends=extends, skills=libraries,
+                  overrides=overrides, **opt)
     i = 0
     for t in tasks:
         for m in methods:
@@ -268,6 +284,75 @@ def load(path, sb, out=None):
                 sweep.cells.append(Cell(t, m, s, i))
                 i += 1
     return sweep
+
+
+# [set] keys that the sweep's own keys and budget decide
+_SWEEP_OWNS = {"steps_per_worker": "the sweep's key steps_per_worker",
+               "max_iters": "the sweep's steps", "max_env_steps": "the sweep's steps",
+               "save_every": "the sweep's key checkpoint_every"}
+
+
+def _flatten(table, prefix=""):
+    """TOML's dotted keys (proximity.learning_rate = ...) as nested tables, back to dotted."""
+    for key, value in table.items():
+        if isinstance(value, dict):
+            yield from _flatten(value, f"{prefix}{key}.")
+        else:
+            yield f"{prefix}{key}", value
+
+
+def _overrides(lines, table):
+    """[set]: {key: value as `--set` text}, with each problem named at its line."""
+    if not isinstance(table, dict) or not table:
+        lines.fail(lines.key("set"), "set", table,
+                   "expected a table key = value, e.g. [set] proximity.learning_rate = 3e-4")
+    out = {}
+    for key, value in _flatten(table):
+        line = lines.key(key, table="set")
+        if key in _SWEEP_OWNS:
+            lines.fail(line, f"set.{key}", value, f"set by {_SWEEP_OWNS[key]}, not by [set]")
+        if isinstance(value, bool):
+            text = "true" if value else "false"
+        elif isinstance(value, (int, float)):
+            text = repr(value)
+        elif isinstance(value, str) and value and not any(c in value for c in ",= \t\n"):
+            text = value
+        else:
+            lines.fail(line, f"set.{key}", value,
+                       "expected a number, true/false, or a string without spaces, ',' or '='")
+        out[key] = text
+    return out
+
+
+def check_overrides(sweep, sb):
+    """Asks the binary whether every (task, method) of the grid accepts the [set] overrides:
+    `train --max-iterations 0` in a scratch directory, which refuses an unknown key or value
+    before it trains. A refusal is a SweepError at the key's line; anything else (a primitive
+    not trained, say) is left for the cell to report."""
+    if not sweep.overrides:
+        return
+    specs = load_tasks(sb)
+    with open(sweep.path, "rb") as f:
+        lines = _Lines(sweep.path, f.read().decode("utf-8", errors="replace"))
+    with tempfile.TemporaryDirectory(prefix="sweep-set-") as scratch:
+        for task in sweep.tasks:
+            for method in sweep.methods:
+                run = os.path.join(scratch, f"{task}-{method}")
+                argv = [sb, "train", "--task", task, "--method", method, "--steps", "1",
+                        "--workers", "1", "--run", run, "--max-iterations", "0", "--quiet"]
+                if method in HRL_METHODS and sweep.skills:
+                    argv += ["--skills", skills_dir(specs[task], sweep.skills)]
+                res = subprocess.run(argv + sweep.set_argv(), capture_output=True, text=True,
+                                     cwd=ROOT)
+                message = res.stderr.strip().splitlines()[-1] if res.stderr.strip() else ""
+                if res.returncode != 0 and "--set" in message:
+                    m = re.search(r"field '([^']+)'", message)
+                    key = m.group(1) if m and m.group(1) in sweep.overrides else None
+                    line = lines.key(key, table="set") if key else lines.key("set")
+                    detail = message.split("error: ", 1)[-1]
+                    raise SweepError(f"{lines.path}:{line}: field 'set{'.' + key if key else ''}"
+                                     f"': refused by `train --task {task} --method {method}`: "
+                                     f"{detail}")
 
 
 def parse_shard(text):

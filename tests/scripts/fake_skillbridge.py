@@ -9,6 +9,7 @@ call's argv as JSON to $FAKE_SB_LOG, and behaves per environment:
                              half its budget and reports stopped_by_signal
   FAKE_SB_SLEEP=SECONDS      train takes that long (so that two sweep processes overlap)
   FAKE_SB_RATES=S:R,...      eval with --seed S reports success_rate R (default 0.5)
+train refuses --set keys that start with "bogus", and proximity.* keys of the flat methods.
 train-skill does 2 M env steps per iteration, up to --steps, --max-iterations per call.
 """
 import json
@@ -105,6 +106,14 @@ def main():
         return 0
     if argv[0] == "train":
         task, method = arg(argv, "--task"), arg(argv, "--method")
+        for i, a in enumerate(argv[:-1]):  # as the binary refuses an unknown --set key
+            for item in argv[i + 1].split(",") if a == "--set" else []:
+                key = item.split("=", 1)[0]
+                if key.startswith("bogus") or (key.startswith("proximity.") and
+                                               method in ("ppo", "trpo")):
+                    print(f"skillbridge: error: --set: field '{key}': unknown setting",
+                          file=sys.stderr)
+                    return 1
         if os.environ.get("FAKE_SB_FAIL") == f"{task}/{method}":
             print(f"skillbridge: error: fake failure of {task}/{method}", file=sys.stderr)
             return 1

@@ -146,6 +146,25 @@ def test_changed_settings_in_the_same_directory_are_refused(tmp_path, fake_sb):
     assert rec["seeds"] == [1, 2, 3]
 
 
+def test_set_overrides_reach_every_train_and_a_changed_set_is_refused(tmp_path, fake_sb):
+    sb, log = fake_sb
+    text = TEXT.replace(', "fake-untrained"', "") + "\n[set]\nlabel.linear = true\n"
+    path = sweep_file(tmp_path, text)
+    assert run_tool("sweep", path, sb=sb).returncode == 0
+    runs = [c for c in trains(log) if "--max-iterations" not in c]  # not the --set check's
+    assert len(runs) == 4  # both methods, both seeds
+    for t in runs:
+        sets = [t[i + 1] for i, a in enumerate(t) if a == "--set"]
+        assert sets == ["steps_per_worker=1000", "label.linear=true"]
+    rec = json.loads((tmp_path / "out" / "sweep.json").read_text())
+    assert rec["set"] == {"label.linear": "true"}
+    # the same directory with another change, or none, is refused
+    for body in ("[set]\nlabel.linear = false\n", ""):
+        other = write(tmp_path / "s2.toml", open(path).read().split("[set]")[0] + body)
+        r = run_tool("sweep", other, sb=sb)
+        assert r.returncode == 2 and "sweep.json: field 'set'" in r.stderr
+
+
 def test_a_cell_locked_by_another_process_is_left_alone(tmp_path, fake_sb):
     from sweeplib import cells as C
     sb, log = fake_sb

@@ -126,3 +126,46 @@ def test_repository_sweep_files_are_valid(real_sb):
                                             "tp-dense"])
         assert s.seeds == [1, 2, 3]
         assert s.settings() == walker.settings() | {"steps": s.steps}  # one shared directory
+
+
+def test_set_table_gives_the_cells_overrides(tmp_path):
+    text = GOOD + ('[set]\nproximity.learning_rate = 3e-4\n"ppo.lr_decay" = true\n'
+                   'label.linear = "true"\nnum_workers = 4\n')
+    s = spec.load(write(tmp_path / "s.toml", text.replace('"ppo"]', '"tp-sparse"]')), FAKE)
+    assert s.overrides == {"proximity.learning_rate": "0.0003", "ppo.lr_decay": "true",
+                           "label.linear": "true", "num_workers": "4"}
+    assert s.set_argv() == ["--set", "proximity.learning_rate=0.0003", "--set", "ppo.lr_decay=true",
+                            "--set", "label.linear=true", "--set", "num_workers=4"]
+    assert s.settings()["set"] == s.overrides
+    spec.check_overrides(s, FAKE)  # the fake binary accepts them for every task and method
+
+
+@pytest.mark.parametrize("body, line, words", [
+    ("[set]\nsteps_per_worker = 100\n", 8, ["field 'set.steps_per_worker'",
+                                              "the sweep's key steps_per_worker"]),
+    ("[set]\nmax_iters = 3\n", 8, ["field 'set.max_iters'", "the sweep's steps"]),
+    ("[set]\na = [1, 2]\n", 8, ["field 'set.a'", "expected a number"]),
+    ("[set]\nb = \"x,y=1\"\n", 8, ["field 'set.b'", "without spaces"]),
+])
+def test_bad_set_entries_name_their_line(tmp_path, body, line, words):
+    with pytest.raises(SweepError) as e:
+        spec.load(write(tmp_path / "s.toml", GOOD + body), FAKE)
+    assert f"s.toml:{line}:" in str(e.value)
+    for w in words:
+        assert w in str(e.value)
+
+
+def test_the_binary_refuses_a_set_key_at_its_line(tmp_path):
+    text = GOOD + "[set]\nlabel.linear = true\nbogus.key = 1\n"
+    s = spec.load(write(tmp_path / "s.toml", text), FAKE)
+    with pytest.raises(SweepError) as e:
+        spec.check_overrides(s, FAKE)
+    assert "s.toml:9: field 'set.bogus.key': refused by `train --task walker-patrol" in str(e.value)
+    assert "unknown setting" in str(e.value)
+    # a key the HRL methods know but a flat baseline does not: named with that method
+    s = spec.load(write(tmp_path / "s.toml", GOOD + "[set]\nproximity.steps = 5\n"), FAKE)
+    with pytest.raises(SweepError, match=r"s.toml:8: field 'set.proximity.steps': refused by "
+                                         r"`train --task walker-patrol --method ppo`"):
+        spec.check_overrides(s, FAKE)
+    r = run_tool("sweep", "--check", tmp_path / "s.toml", sb=FAKE)
+    assert r.returncode == 2 and "field 'set.proximity.steps'" in r.stderr
