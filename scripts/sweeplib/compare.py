@@ -10,6 +10,7 @@ the episodes' noise is left, which understates the spread between seeds; the tab
 import csv
 import math
 import os
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -18,7 +19,7 @@ from . import paper
 from . import tables as T
 
 ORDER = ["tp-dense", "tp-sparse", "tp-task", "no-tp"]  # the paper's claimed order, best first
-FIELDS = ["task", "method", "seeds", "episodes", "mean", "std", "low", "high", "interval",
+FIELDS = ["arm", "task", "method", "seeds", "episodes", "mean", "std", "low", "high", "interval",
           "paper_mean", "paper_std", "sources"]
 
 
@@ -117,7 +118,7 @@ def pools(cells):
         if all(c["env_steps"] == 0 for c in group):
             distinct = {(c["episodes"], c["mean"], c["std"]) for c in group}
             if len(distinct) == 1:
-                out[key] = group[:1]
+                out[key] = [dict(group[0], untrained=True)]
     return out
 
 
@@ -139,13 +140,16 @@ def summarise(key, group, rng, n, level):
     seed_var = (max(float(np.var([c["mean"] for c in group], ddof=1)),
                     float(np.mean([c["std"] ** 2 / c["episodes"] for c in group])))
                 if len(group) > 1 else None)
+    # an evaluation that no seed changes (no-tp): its episodes' noise, which more seeds keep
+    fixed_var = group[0]["std"] ** 2 / group[0]["episodes"] if group[0].get("untrained") else 0.0
     p = paper.NUMBERS.get(key[0], {}).get(key[1])
-    return {"task": key[0], "method": key[1], "seeds": len(group), "episodes": episodes,
+    return {"arm": "sources", "task": key[0], "method": key[1], "seeds": len(group),
+            "episodes": episodes,
             "mean": mean, "std": std, "low": low, "high": high,
             "interval": "seeds and episodes" if len(group) > 1 else "episodes only (1 seed)",
             "paper_mean": p[0] if p else None, "paper_std": p[1] if p else None,
             "sources": " ".join(sorted({c["source"] for c in group})), "seed_var": seed_var,
-            "_draws": d}
+            "fixed_var": fixed_var, "_draws": d}
 
 
 def _quantiles(d, tail):
@@ -169,49 +173,81 @@ def verdict(low, high):
     return "above" if low > 0 else "below" if high < 0 else "within noise"
 
 
-def compare(paths, tasks=None, level=0.95, n=20000, seed=1):
-    """(rows, pairs, against_paper): one row per (task, method) pool, the ordering pairs, and
-    tp-dense against the paper's tp-dense mean (the paper's own episode noise included)."""
-    if not 0.5 <= level < 1.0:
-        raise SweepError(f"--level: value '{level}' is not in [0.5, 1)")
-    if n < 100:
-        raise SweepError(f"--draws: value '{n}' is below 100")
+def _difference(a, b, tail):
+    """a's pool against b's: the difference of the means, its interval, reading, seeds to tell."""
+    low, high = _quantiles(a["_draws"] - b["_draws"], tail)
+    diff = a["mean"] - b["mean"]
+    # a pool that trains nothing adds a fixed variance; a one-seed pool that trains, no estimate
+    trained = [p for p in (a, b) if not p["fixed_var"]]
+    spread = (None if any(p["seed_var"] is None for p in trained)
+              else sum(p["seed_var"] for p in trained))
+    return {"task": a["task"], "difference": diff, "low": low, "high": high,
+            "verdict": verdict(low, high),
+            "seeds_to_tell": seeds_to_tell(diff, spread, a["fixed_var"] + b["fixed_var"])}
+
+
+def _summaries(paths, tasks, rng, n, level):
     cells = load(paths, tasks)
     if not cells:
         raise SweepError("no evaluated cells in " + ", ".join(shown_path(p) for p in paths) +
                          (f" for task(s) {', '.join(tasks)}" if tasks else ""))
-    rng = np.random.default_rng(seed)
     method_rank = {m: i for i, (m, _, _) in enumerate(paper.ROWS)}
-    rows = [summarise(k, g, rng, n, level) for k, g in
+    return [summarise(k, g, rng, n, level) for k, g in
             sorted(pools(cells).items(), key=lambda kv: (kv[0][0], method_rank.get(kv[0][1], 99)))]
+
+
+@dataclass
+class Comparison:
+    rows: list       # one per (task, method) pool of the sources
+    pairs: list      # the paper's ordering, neighbour by neighbour
+    against: list    # tp-dense against the paper's tp-dense mean
+    changed: list = field(default_factory=list)  # the --change sources' pools
+    changes: list = field(default_factory=list)  # each changed pool against the same pool here
+
+
+def compare(paths, tasks=None, level=0.95, n=20000, seed=1, change=None):
+    """The sources' pools, the ordering pairs and tp-dense against the paper (its own episode
+    noise included); with `change` (other sources: the same grid after one change), each of
+    their pools against the sources' pool of the same task and method."""
+    if not 0.5 <= level < 1.0:
+        raise SweepError(f"--level: value '{level}' is not in [0.5, 1)")
+    if n < 100:
+        raise SweepError(f"--draws: value '{n}' is below 100")
+    rng = np.random.default_rng(seed)
+    rows = _summaries(paths, tasks, rng, n, level)
     by = {(r["task"], r["method"]): r for r in rows}
     tail = (1.0 - level) / 2.0
-    pairs, against = [], []
+    result = Comparison(rows, [], [])
     for task in dict.fromkeys(r["task"] for r in rows):
         present = [m for m in ORDER if (task, m) in by]  # neighbours among those evaluated
         for better, worse in zip(present, present[1:]):
-            a, b = by[(task, better)], by[(task, worse)]
-            low, high = _quantiles(a["_draws"] - b["_draws"], tail)
-            diff = a["mean"] - b["mean"]
-            spread = (None if a["seed_var"] is None or b["seed_var"] is None
-                      else a["seed_var"] + b["seed_var"])
-            pairs.append({"task": task, "better": better, "worse": worse, "difference": diff,
-                          "low": low, "high": high, "verdict": verdict(low, high),
-                          "seeds_to_tell": seeds_to_tell(diff, spread)})
+            result.pairs.append({**_difference(by[(task, better)], by[(task, worse)], tail),
+                                 "better": better, "worse": worse})
         r = by.get((task, "tp-dense"))
         if r is not None and r["paper_mean"] is not None:
             theirs = r["paper_mean"] + r["paper_std"] / math.sqrt(150) * rng.standard_normal(n)
             low, high = _quantiles(r["_draws"] - theirs, tail)
             diff = r["mean"] - r["paper_mean"]
-            against.append({"task": task, "here": r["mean"], "paper": r["paper_mean"],
-                            "difference": diff, "low": low, "high": high,
-                            "verdict": verdict(low, high),
-                            "seeds_to_tell": seeds_to_tell(diff, r["seed_var"],
-                                                           (r["paper_std"] ** 2) / 150)})
-    return rows, pairs, against
+            result.against.append({"task": task, "here": r["mean"], "paper": r["paper_mean"],
+                                   "difference": diff, "low": low, "high": high,
+                                   "verdict": verdict(low, high),
+                                   "seeds_to_tell": seeds_to_tell(diff, r["seed_var"],
+                                                                  (r["paper_std"] ** 2) / 150)})
+    if change:
+        result.changed = [dict(r, arm="change") for r in _summaries(change, tasks, rng, n, level)]
+        for c in result.changed:
+            base = by.get((c["task"], c["method"]))
+            if base is not None:
+                result.changes.append({**_difference(c, base, tail), "method": c["method"],
+                                       "base": base["mean"], "changed": c["mean"]})
+        if not result.changes:
+            raise SweepError("--change: no task and method in both " +
+                             ", ".join(shown_path(p) for p in change) + " and the sources")
+    return result
 
 
-def markdown(rows, pairs, against, level, paths):
+def markdown(result, level, paths, change=None):
+    rows, pairs, against = result.rows, result.pairs, result.against
     pct = f"{100 * level:g} %"
     out = ["Cells from " + ", ".join(f"`{shown_path(p)}`" for p in paths) + ".", "",
            f"Success count per task and method: pooled mean ± std over every seed's evaluation "
@@ -238,6 +274,13 @@ def markdown(rows, pairs, against, level, paths):
         f"The paper's ordering, pair by pair: the difference of the means and its {pct} interval; "
         f"\"holds\" when the interval lies above zero.", "pair",
         [(p, f"{p['better']} > {p['worse']}", readings[p["verdict"]]) for p in pairs])
+    if result.changes:
+        out += _differences(
+            "The change (" + ", ".join(f"`{shown_path(p)}`" for p in change) + ") against the "
+            f"sources, per task and method: its pool's mean less theirs, and its {pct} interval.",
+            "method: sources → change",
+            [(c, f"{paper.LABEL.get(c['method'], c['method'])}: {c['base']:.2f} → "
+                 f"{c['changed']:.2f}", c["verdict"]) for c in result.changes])
     return out
 
 

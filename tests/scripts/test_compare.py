@@ -34,7 +34,8 @@ def test_pools_over_sources_and_reads_the_ordering(tmp_path):
         ("walker-patrol", "tp-sparse", 1, 24e6, 4.4, 0.5),
         ("walker-patrol", "tp-sparse", 2, 24e6, 4.6, 0.5),
         ("walker-patrol", "tp-task", 1, 24e6, 2.0, 0.3)])
-    rows, pairs, against = K.compare([str(tmp_path / "a"), b], n=4000)
+    res = K.compare([str(tmp_path / "a"), b], n=4000)
+    rows, pairs, against = res.rows, res.pairs, res.against
     r = by_method(rows)
     dense = r[("walker-patrol", "tp-dense")]
     assert dense["seeds"] == 3 and dense["episodes"] == 150
@@ -58,12 +59,17 @@ def test_pools_over_sources_and_reads_the_ordering(tmp_path):
     tell = {(p["better"], p["worse"]): p["seeds_to_tell"] for p in pairs}
     assert tell[("tp-dense", "tp-sparse")] == 2  # (0.04 + 0.02) / 0.25^2 = 0.96
     assert tell[("tp-sparse", "tp-task")] is None
+    # no-tp trains nothing: its episodes' noise (0.2^2 / 50) is fixed, tp-task's one seed has no
+    # spread to estimate; tp-dense against no-tp alone would count tp-dense's spread only
+    assert tell[("tp-task", "no-tp")] is None
+    assert K._difference(r[("walker-patrol", "tp-dense")], r[("walker-patrol", "no-tp")],
+                         0.025)["seeds_to_tell"] == 2  # 0.04 / (1.5^2 - 0.0008)
     assert K.seeds_to_tell(0.1, 0.5) == 200 and K.seeds_to_tell(0.0, 0.5) == float("inf")
     assert K.seeds_to_tell(0.1, 0.5, fixed=0.003) == float("inf")  # the paper's noise alone
     # seeds that agree exactly still carry their episodes' noise
     same = cells_csv(tmp_path / "same.csv", [("jaco-serve", "tp-dense", s, 1, 0.96, 0.2)
                                              for s in (1, 2, 3)])
-    assert K.compare([same], n=500)[0][0]["seed_var"] == pytest.approx(0.04 / 50)
+    assert K.compare([same], n=500).rows[0]["seed_var"] == pytest.approx(0.04 / 50)
 
 
 def test_the_interval_widens_with_the_seeds_spread_and_repeats_by_seed(tmp_path):
@@ -71,12 +77,12 @@ def test_the_interval_widens_with_the_seeds_spread_and_repeats_by_seed(tmp_path)
                                            for s in (1, 2, 3)])
     wide = cells_csv(tmp_path / "w.csv", [("walker-hurdle", "tp-dense", s, 1, m, 1.0)
                                           for s, m in ((1, 2.0), (2, 3.0), (3, 4.0))])
-    t = K.compare([tight], n=4000)[0][0]
-    w = K.compare([wide], n=4000)[0][0]
+    t = K.compare([tight], n=4000).rows[0]
+    w = K.compare([wide], n=4000).rows[0]
     assert w["high"] - w["low"] > 3 * (t["high"] - t["low"])
-    again = K.compare([wide], n=4000)[0][0]
+    again = K.compare([wide], n=4000).rows[0]
     assert (again["low"], again["high"]) == (w["low"], w["high"])
-    other = K.compare([wide], n=4000, seed=2)[0][0]
+    other = K.compare([wide], n=4000, seed=2).rows[0]
     assert (other["low"], other["high"]) != (w["low"], w["high"])
 
 
@@ -87,9 +93,9 @@ def test_the_same_cell_from_two_sources_is_refused(tmp_path):
     with pytest.raises(SweepError, match="walker-patrol/tp-dense/seed1 is in both"):
         K.compare([a, b], n=200)
     # taking only the hurdle from b, or only the hurdle overall, resolves it
-    rows = K.compare([a, b + "::walker-hurdle"], n=200)[0]
+    rows = K.compare([a, b + "::walker-hurdle"], n=200).rows
     assert {r["task"] for r in rows} == {"walker-patrol", "walker-hurdle"}
-    assert len(K.compare([a, b], tasks=["walker-hurdle"], n=200)[0]) == 1
+    assert len(K.compare([a, b], tasks=["walker-hurdle"], n=200).rows) == 1
     with pytest.raises(SweepError, match="no evaluated cell of task 'walker-serve'"):
         K.compare([b + "::walker-serve"], n=200)
 
@@ -120,7 +126,7 @@ def test_a_sweep_directory_reads_its_cells_eval(tmp_path):
                                             "std_successes": 1.0})
         C.write_json(str(d / "cell.json"), {"env_steps": 1000})
     (out / "walker-patrol" / "tp-dense" / "seed3").mkdir()  # not evaluated: left out
-    r = K.compare([str(out)], n=500)[0][0]
+    r = K.compare([str(out)], n=500).rows[0]
     assert (r["seeds"], r["mean"]) == (2, pytest.approx(3.0))
 
 
@@ -133,7 +139,26 @@ def test_the_command_writes_markdown_csv_and_plots(tmp_path):
     assert res.returncode == 0, res.stderr
     assert "| walker-patrol | tp-dense > tp-sparse |" in res.stdout
     assert (tmp_path / "c.md").read_text() == res.stdout
-    assert (tmp_path / "c.csv").read_text().startswith("task,method,seeds,episodes,mean")
+    assert (tmp_path / "c.csv").read_text().startswith("arm,task,method,seeds,episodes,mean")
     assert os.path.getsize(tmp_path / "c.png") > 0 and os.path.getsize(tmp_path / "c.svg") > 0
     bad = run_tool("compare", tmp_path / "nothing.csv", sb=FAKE)
     assert bad.returncode == 2 and "compare: error:" in bad.stderr
+
+
+def test_a_change_is_read_against_the_same_pool_of_the_sources(tmp_path):
+    base = cells_csv(tmp_path / "base.csv", [("walker-patrol", "tp-dense", s, 1, m, 1.0)
+                                             for s, m in ((1, 3.0), (2, 3.2), (3, 2.8))] +
+                     [("walker-patrol", "no-tp", 1, 0, 1.4, 0.5)])
+    # the same seeds after one change: a separate arm, so no duplicate-cell error
+    changed = cells_csv(tmp_path / "changed.csv", [("walker-patrol", "tp-dense", s, 1, m, 1.0)
+                                                   for s, m in ((1, 4.0), (2, 4.2), (3, 3.8))])
+    res = K.compare([base], n=4000, change=[changed])
+    assert len(res.changes) == 1
+    c = res.changes[0]
+    assert (c["method"], c["base"], c["changed"]) == ("tp-dense", 3.0, pytest.approx(4.0))
+    assert c["difference"] == pytest.approx(1.0) and c["verdict"] == "above"
+    md = "\n".join(K.markdown(res, 0.95, [base], [changed]))
+    assert "| walker-patrol | TP-Dense (ours): 3.00 → 4.00 | +1.00 |" in md
+    with pytest.raises(SweepError, match="--change: no task and method in both"):
+        K.compare([base], n=200, change=[cells_csv(tmp_path / "c2.csv", [
+            ("walker-hurdle", "tp-dense", 1, 1, 3.0, 1.0)])])
