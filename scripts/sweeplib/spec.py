@@ -292,13 +292,19 @@ _SWEEP_OWNS = {"steps_per_worker": "the sweep's key steps_per_worker",
                "save_every": "the sweep's key checkpoint_every"}
 
 
-def _flatten(table, prefix=""):
-    """TOML's dotted keys (proximity.learning_rate = ...) as nested tables, back to dotted."""
-    for key, value in table.items():
-        if isinstance(value, dict):
-            yield from _flatten(value, f"{prefix}{key}.")
+def _flatten(table):
+    """TOML's dotted keys (proximity.learning_rate = ...) as nested tables, back to dotted
+    names, in file order (a stack, not recursion: the nesting has no bound of its own)."""
+    stack = [("", iter(table.items()))]
+    while stack:
+        prefix, items = stack[-1]
+        item = next(items, None)
+        if item is None:
+            stack.pop()
+        elif isinstance(item[1], dict):
+            stack.append((f"{prefix}{item[0]}.", iter(item[1].items())))
         else:
-            yield f"{prefix}{key}", value
+            yield f"{prefix}{item[0]}", item[1]
 
 
 def _overrides(lines, table):
