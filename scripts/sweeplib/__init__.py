@@ -34,3 +34,20 @@ def shown_path(path):
 
 class SweepError(Exception):
     """Bad input; the message names the file, line and field."""
+
+
+def run_command(main, prog):
+    """Runs a command's main() and exits with its status: bad input (SweepError) is one line on
+    stderr and status 2; a reader that closed the pipe (`| head`) ends it quietly, as cat does."""
+    import sys
+    try:
+        status = main()
+        sys.stdout.flush()
+    except SweepError as e:
+        print(f"{prog}: error: {e}", file=sys.stderr)
+        status = 2
+    except BrokenPipeError:
+        # Python would report the flush of the closed stdout at exit: point it at nothing
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        status = 141  # as a shell reports SIGPIPE
+    sys.exit(status)
