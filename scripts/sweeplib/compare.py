@@ -308,3 +308,42 @@ def rows_csv(rows):
         w.writerow({k: ("" if r[k] is None else round(r[k], 6) if isinstance(r[k], float)
                         else r[k]) for k in FIELDS})
     return buf.getvalue()
+
+
+def plot(rows, path, plt):
+    """Each task's pools (mean and interval) beside the paper's means: PATH as PNG and SVG."""
+    tasks = list(dict.fromkeys(r["task"] for r in rows))
+    fig, axes = plt.subplots(1, len(tasks), figsize=(max(5.0, 3.6 * len(tasks)), 3.4),
+                             squeeze=False)
+    for ax, task in zip(axes[0], tasks):
+        mine = [r for r in rows if r["task"] == task]
+        ys = range(len(mine))
+        for y, r in zip(ys, mine):
+            colour = "C2" if r["arm"] == "change" else "C0" if r["seeds"] > 1 else "C1"
+            ax.errorbar(r["mean"], y, xerr=[[r["mean"] - r["low"]], [r["high"] - r["mean"]]],
+                        fmt="o", color=colour, capsize=3)
+            if r["paper_mean"] is not None:
+                ax.plot(r["paper_mean"], y, "x", color="k")
+        ax.set_yticks(list(ys))
+        ax.set_yticklabels([f"{paper.LABEL.get(r['method'], r['method'])} ({r['seeds']})"
+                            + (" changed" if r["arm"] == "change" else "") for r in mine])
+        ax.set_title(task, fontsize=9)
+        ax.set_xlabel("success count")
+        ax.grid(axis="x", alpha=0.3)
+    from matplotlib.lines import Line2D
+    fig.legend(handles=[Line2D([], [], color="C0", marker="o", label="here, seeds (n)"),
+                        Line2D([], [], color="C1", marker="o", label="here, one seed"),
+                        *([Line2D([], [], color="C2", marker="o", label="--change")]
+                          if any(r["arm"] == "change" for r in rows) else []),
+                        Line2D([], [], color="k", marker="x", ls="", label="paper")],
+               loc="lower center", ncol=4, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    base = os.path.splitext(path)[0]
+    written = []
+    for ext in (".png", ".svg"):
+        tmp = base + ".tmp" + ext
+        fig.savefig(tmp, dpi=120)
+        os.replace(tmp, base + ext)
+        written.append(base + ext)
+    plt.close(fig)
+    return written

@@ -94,7 +94,7 @@ def test_report_tables_missing_cells_and_figures(tmp_path):
     assert "| walker-patrol | not recorded (the cells ran before sweeps recorded skills) | " \
            "no-tp/seed1, no-tp/seed2 |" in md
     # figures, linked relative to the report and written as PNG and SVG
-    for stem in ("fig4_success", "fig5_transitions_walker-patrol"):
+    for stem in ("fig_intervals", "fig4_success", "fig5_transitions_walker-patrol"):
         for ext in ("png", "svg"):
             assert (out / "report" / f"{stem}.{ext}").stat().st_size > 1000
     assert "![Figure 4](fig4_success.png)" in md
