@@ -28,7 +28,8 @@ def _number(path, line, row, field, kind):
     try:
         return kind(value)
     except (TypeError, ValueError):
-        raise SweepError(f"{path}:{line}: field '{field}': value '{value}' is not a number")
+        raise SweepError(f"{shown_path(path)}:{line}: field '{field}': value '{value}' is not a "
+                         f"number")
 
 
 def cells_from_csv(path):
@@ -256,7 +257,8 @@ def markdown(result, level, paths, change=None):
            f"| task | method | seeds | episodes | here | {pct} interval | paper |",
            "|---|---|---|---|---|---|---|"]
     for r in rows:
-        theirs = "-" if r["paper_mean"] is None else f"{r['paper_mean']:.2f} ± {r['paper_std']:.2f}"
+        theirs = ("-" if r["paper_mean"] is None
+                  else f"{r['paper_mean']:.2f} ± {r['paper_std']:.2f}")
         note = "" if r["seeds"] > 1 else " (1 seed)"
         out.append(f"| {r['task']} | {paper.LABEL.get(r['method'], r['method'])} | {r['seeds']} | "
                    f"{r['episodes']} | {r['mean']:.2f} ± {r['std']:.2f} | "

@@ -73,6 +73,8 @@ class Sweep:
     extends: str = None  # absolute directory of the sweep whose cells start this one's
     skills: dict = field(default_factory=dict)  # robot -> absolute skill library directory
     overrides: dict = field(default_factory=dict)  # [set]: key -> value text, in file order
+    # [set]: key -> its line in the file; None -> the table's own line
+    override_lines: dict = field(default_factory=dict)
     cells: list = field(default_factory=list)
 
     def set_argv(self):
@@ -272,11 +274,11 @@ def load(path, sb, out=None):
                            "no such directory (relative to the repository root)")
             libraries[robot] = os.path.normpath(where)
 
-    overrides = _overrides(lines, data["set"]) if "set" in data else {}
+    overrides, override_lines = _overrides(lines, data["set"]) if "set" in data else ({}, {})
 
     sweep = Sweep(path=path, name=name, out=out_dir, tasks=tasks, methods=methods,
                   seeds=list(seeds), steps=budget, extends=extends, skills=libraries,
-                  overrides=overrides, **opt)
+                  overrides=overrides, override_lines=override_lines, **opt)
     i = 0
     for t in tasks:
         for m in methods:
@@ -308,13 +310,14 @@ def _flatten(table):
 
 
 def _overrides(lines, table):
-    """[set]: {key: value as `--set` text}, with each problem named at its line."""
+    """[set]: ({key: value as `--set` text}, {key: line, None: the table's line}), each problem
+    named at its line."""
     if not isinstance(table, dict) or not table:
         lines.fail(lines.key("set"), "set", table,
                    "expected a table key = value, e.g. [set] proximity.learning_rate = 3e-4")
-    out = {}
+    out, where = {}, {None: lines.key("set")}
     for key, value in _flatten(table):
-        line = lines.key(key, table="set")
+        line = where[key] = lines.key(key, table="set")
         if key in _SWEEP_OWNS:
             lines.fail(line, f"set.{key}", value, f"set by {_SWEEP_OWNS[key]}, not by [set]")
         if isinstance(value, bool):
@@ -327,7 +330,7 @@ def _overrides(lines, table):
             lines.fail(line, f"set.{key}", value,
                        "expected a number, true/false, or a string without spaces, ',' or '='")
         out[key] = text
-    return out
+    return out, where
 
 
 def check_overrides(sweep, sb):
@@ -338,14 +341,13 @@ def check_overrides(sweep, sb):
     if not sweep.overrides:
         return
     specs = load_tasks(sb)
-    with open(sweep.path, "rb") as f:
-        lines = _Lines(sweep.path, f.read().decode("utf-8", errors="replace"))
     with tempfile.TemporaryDirectory(prefix="sweep-set-") as scratch:
         for task in sweep.tasks:
             for method in sweep.methods:
                 run = os.path.join(scratch, f"{task}-{method}")
-                argv = [sb, "train", "--task", task, "--method", method, "--steps", "1",
-                        "--workers", "1", "--run", run, "--max-iterations", "0", "--quiet"]
+                argv = [os.path.abspath(sb), "train", "--task", task, "--method", method,
+                        "--steps", "1", "--workers", "1", "--run", run, "--max-iterations", "0",
+                        "--quiet"]
                 if method in HRL_METHODS and sweep.skills:
                     argv += ["--skills", skills_dir(specs[task], sweep.skills)]
                 res = subprocess.run(argv + sweep.set_argv(), capture_output=True, text=True,
@@ -354,10 +356,11 @@ def check_overrides(sweep, sb):
                 if res.returncode != 0 and "--set" in message:
                     m = re.search(r"field '([^']+)'", message)
                     key = m.group(1) if m and m.group(1) in sweep.overrides else None
-                    line = lines.key(key, table="set") if key else lines.key("set")
+                    field_name = "set" + (f".{key}" if key else "")
                     detail = message.split("error: ", 1)[-1]
-                    raise SweepError(f"{lines.path}:{line}: field 'set{'.' + key if key else ''}"
-                                     f"': refused by `train --task {task} --method {method}`: "
+                    raise SweepError(f"{shown_path(sweep.path)}:{sweep.override_lines[key]}: "
+                                     f"field '{field_name}': refused by `train --task {task} "
+                                     f"--method {method}`: "
                                      f"{detail}")
 
 

@@ -132,7 +132,8 @@ def test_a_sweep_directory_reads_its_cells_eval(tmp_path):
 
 def test_the_command_writes_markdown_csv_and_plots(tmp_path):
     src = cells_csv(tmp_path / "r" / "cells.csv", [
-        ("walker-patrol", "tp-dense", 1, 1, 3.0, 1.0), ("walker-patrol", "tp-dense", 2, 1, 3.4, 1.0),
+        ("walker-patrol", "tp-dense", 1, 1, 3.0, 1.0),
+        ("walker-patrol", "tp-dense", 2, 1, 3.4, 1.0),
         ("walker-patrol", "tp-sparse", 1, 1, 2.0, 1.0)])
     res = run_tool("compare", src, "--out", tmp_path / "c.md", "--csv", tmp_path / "c.csv",
                    "--plot", tmp_path / "c.png", "--draws", 500, sb=FAKE)
