@@ -34,22 +34,31 @@ SKILL=${SKILL:-walker-forward}
 [ "$ITERS" -ge 2 ] || { echo "ITERS must be >= 2 (iterations 2..ITERS are the steady state)" >&2; exit 2; }
 bench_start "bench method: train $TASK $METHOD vs train-skill $SKILL, W = $WORKERS, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $ROUNDS rounds"
 
-# measure NAME COMMAND...: runs the command with --run DIR appended, then appends
-# "<rate all iterations> <rate iterations 2..> <cpu us per env step>" to $tmp/NAME
+# measure NAME COMMAND...: runs the command with --run DIR --json appended, then appends
+# "<rate all iterations> <rate iterations 2..> <cpu us per env step> <env steps per iteration>
+# <collection s per iteration> <update s per iteration>" to $tmp/NAME (the phases from the
+# command's --json summary: train-skill reports its iterations' and its rollouts' wall time,
+# train its rollouts' and its updates')
 measure() {
   local name=$1 dir
   shift
   dir=$tmp/run-$name-$RANDOM$RANDOM
-  /usr/bin/time -o "$dir.time" -f "%U %S" "$@" --run "$dir" --quiet >/dev/null
-  /usr/bin/python3 - "$dir/progress.csv" "$dir.time" >>"$tmp/$name" <<'EOF'
-import csv, sys
+  /usr/bin/time -o "$dir.time" -f "%U %S" "$@" --run "$dir" --quiet --json >"$dir.json"
+  /usr/bin/python3 - "$dir/progress.csv" "$dir.time" "$dir.json" >>"$tmp/$name" <<'EOF'
+import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 steps = [float(r["env_steps"]) for r in rows]
 wall = [float(r["wall_s"]) for r in rows]
 cpu = sum(float(v) for v in open(sys.argv[2]).read().split())
-print(steps[-1] / wall[-1], (steps[-1] - steps[0]) / (wall[-1] - wall[0]), 1e6 * cpu / steps[-1])
+summary = json.loads(open(sys.argv[3]).read().strip().splitlines()[-1])
+nan = float("nan")  # a binary from before these fields
+collect = summary.get("collect_wall_s_this_call", nan)
+update = summary.get("update_wall_s_this_call", summary.get("iterations_wall_s_this_call", nan) - collect)
+n = len(rows)
+print(steps[-1] / wall[-1], (steps[-1] - steps[0]) / (wall[-1] - wall[0]), 1e6 * cpu / steps[-1],
+      steps[-1] / n, collect / n, update / n)
 EOF
-  rm -rf "$dir" "$dir.time"
+  rm -rf "$dir" "$dir.time" "$dir.json"
 }
 
 skill() {
@@ -85,5 +94,15 @@ m = [r[2] for r in rows["method"]]
 ratio = [a / b for a, b in zip(s, m)]
 print(f"CPU per env step (all threads, start-up included): train-skill {med(s):.1f} us, "
       f"train {med(m):.1f} us; train-skill / train = {med(ratio):.2f} (rounds {span(ratio)})")
+# where an iteration's wall time goes, and what train's rollout alone allows: its env steps per
+# second of collection against train-skill's per second of whole iteration
+for name in ("skill", "method"):
+    r = rows[name]
+    print(f"per iteration, {'train-skill' if name == 'skill' else 'train'}: "
+          f"{med([x[3] for x in r]):.0f} env steps, {med([x[4] for x in r]):.3f} s collecting + "
+          f"{med([x[5] for x in r]):.3f} s updating")
+bound = [(m[3] / m[4]) / (s[3] / (s[4] + s[5])) for s, m in zip(rows["skill"], rows["method"])]
+print(f"train's collection alone / train-skill's whole iteration = {med(bound):.2f} "
+      f"(rounds {span(bound)}): the ratio train would reach if its updates took no time")
 EOF
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -175,9 +175,16 @@ void FinishVideos(app::TrainingVideoRecorder* video, bool stopped, bool quiet) {
               << " discarded\n";
 }
 
+struct HrlRunResult {
+  int ran = 0;  // iterations in this call
+  hrl::HrlIterationStats last;
+  double comm_s = 0.0;
+  double collect_s = 0.0, update_s = 0.0;  // the rollouts' and the updates' wall seconds
+};
+
 void PrintJsonSummary(const env::EnvSpec& spec, const HrlRunConfig& config,
                       const hrl::HrlTrainer& trainer, int ran, const hrl::HrlIterationStats& last,
-                      bool stopped, double comm_s) {
+                      bool stopped, const HrlRunResult& r) {
   nlohmann::json summary{{"task", spec.task},
                          {"method", config.hrl.method},
                          {"iterations", trainer.iteration()},
@@ -186,10 +193,12 @@ void PrintJsonSummary(const env::EnvSpec& spec, const HrlRunConfig& config,
                          {"mean_successes", ran > 0 && std::isfinite(last.mean_successes)
                                                 ? nlohmann::json(last.mean_successes)
                                                 : nlohmann::json(nullptr)},
-                         {"stopped_by_signal", stopped}};
+                         {"stopped_by_signal", stopped},
+                         {"collect_wall_s_this_call", r.collect_s},
+                         {"update_wall_s_this_call", r.update_s}};
   if (trainer.ranks() > 1) {
     summary["ranks"] = trainer.ranks();
-    summary["comm_wall_s_this_call"] = comm_s;
+    summary["comm_wall_s_this_call"] = r.comm_s;
   }
   std::cout << summary.dump() << "\n";
 }
@@ -288,12 +297,6 @@ void PrepareRunDir(const TrainArgs& args, const HrlRunStart& run, bool quiet,
   }
 }
 
-struct HrlRunResult {
-  int ran = 0;  // iterations in this call
-  hrl::HrlIterationStats last;
-  double comm_s = 0.0;
-};
-
 // Trains until the budget, --max-iterations or `stop`; a progress line per iteration unless quiet,
 // and the video of the iterations it falls on.
 HrlRunResult TrainIterations(const TrainArgs& args, const HrlRunConfig& config,
@@ -306,6 +309,8 @@ HrlRunResult TrainIterations(const TrainArgs& args, const HrlRunConfig& config,
                             [&](const hrl::HrlIterationStats& s) {
                               r.last = s;
                               r.comm_s += s.comm_s;
+                              r.collect_s += s.collect_s;
+                              r.update_s += s.update_s;
                               video->OnIteration(s.iteration, [&] {
                                 return app::SnapshotHrlModels(*trainer, config.task, skills);
                               });
@@ -344,7 +349,7 @@ void RunHrlTrain(const TrainArgs& args, rl::Collective& comm) {
               << trainer->iteration() << " iterations, " << trainer->env_steps()
               << " env steps; checkpoint " << LatestCheckpoint(args) << "\n";
   if (args.json && lead)
-    PrintJsonSummary(run.spec, config, *trainer, r.ran, r.last, stop.load(), r.comm_s);
+    PrintJsonSummary(run.spec, config, *trainer, r.ran, r.last, stop.load(), r);
 }
 
 void RunTrain(const TrainArgs& args) {

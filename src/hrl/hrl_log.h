@@ -35,6 +35,9 @@ struct HrlIterationStats {
   int physics_diverged = 0;
   double lrmult = 1.0;
   double comm_s = 0.0;  // seconds spent exchanging with the other ranks (0 in one process)
+  // wall seconds of this iteration's rollout and of its updates (not in the CSV: they vary
+  // from run to run; `train --json` sums them, scripts/bench_method.sh reads them)
+  double collect_s = 0.0, update_s = 0.0;
   std::vector<PrimitiveIterationStats> primitives;
 };
 

@@ -111,6 +111,9 @@ HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
       initiation_crc_.push_back(FloatCrc(set, n));
     }
   }
+  // in one process only: over ranks the predictors' steps are collectives (hrl_rank_predictors.cc)
+  if (local > 1 && UsesPredictors(method_) && comm().size() == 1)
+    update_pool_ = std::make_unique<rl::WorkerPool>(K + 1);
 
   const CompositeModels m = models();
   CompositeOptions options;
@@ -353,6 +356,8 @@ HrlIterationStats HrlTrainer::RunIteration() {
   stats.primitives.resize(K);
 
   Collect();
+  const auto collected = std::chrono::steady_clock::now();
+  stats.collect_s = std::chrono::duration<double>(collected - t0).count();
   std::vector<CompositeSegment> remote;  // the other ranks' workers' segments
   std::vector<const CompositeSegment*> segments;
   stats.comm_s = AllSegments(&remote, &segments);
@@ -372,19 +377,24 @@ HrlIterationStats HrlTrainer::RunIteration() {
       stats.comm_s += TrainOnRanks(batches, &stats);
     else
       TrainTransitions(batches, &stats);  // every rank holds the whole batch: the same step
+    stats.update_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - collected).count();
     return FinishIteration(t0, steps, &stats);
   }
 
   // Each predictor and the transition policies train on disjoint state with their own RNG
   // streams (this iteration's rewards were computed at collection), so they run as independent
-  // tasks on W threads and give the same bits in any order.
+  // tasks, a thread each when W > 1, and give the same bits in any order.
   const int num_tasks = 1 + (UsesPredictors(method_) ? K : 0);
-  rl::ParallelFor(pool_.get(), num_tasks, [&](int task) {
-    if (task == 0)
-      TrainTransitions(batches, &stats);
-    else
-      TrainPredictor(task - 1, batches[task - 1], &stats.primitives[task - 1]);
-  });
+  rl::ParallelFor(update_pool_ != nullptr ? update_pool_.get() : pool_.get(), num_tasks,
+                  [&](int task) {
+                    if (task == 0)
+                      TrainTransitions(batches, &stats);
+                    else
+                      TrainPredictor(task - 1, batches[task - 1], &stats.primitives[task - 1]);
+                  });
+  stats.update_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - collected).count();
   return FinishIteration(t0, steps, &stats);
 }
 

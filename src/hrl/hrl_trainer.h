@@ -211,6 +211,10 @@ class HrlTrainer {
   Rng update_rng_;
   std::vector<Rng> predictor_rngs_;       // one per primitive: the predictors train in parallel
   std::unique_ptr<rl::WorkerPool> pool_;  // W threads: collection, update; none when W = 1
+  // one thread per update task (K predictors and the transition policies) when W > 1 in one
+  // process: the tasks take unequal times, and W threads would leave one core idle while another
+  // trains a second predictor; with a thread each, the OS shares the cores among them
+  std::unique_ptr<rl::WorkerPool> update_pool_;
   int iteration_ = 0;
   int64_t env_steps_ = 0;
   double wall_s_ = 0.0;
