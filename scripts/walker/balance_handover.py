@@ -10,7 +10,9 @@ holds 100 steps (walker-patrol's balance completion, tasks.md 4.6):
         [--episodes 60] [--seed 2000]
 
 With --run, the hand-overs of a trained walker-patrol run instead: at each switch to balance, the
-x velocity, and whether balance then completed (the controller moved on) or the episode ended:
+x velocity, whether balance then completed (the controller moved on) or the episode ended, and
+the proximity P(s) that the run's predictor gave the transition's last state (for methods with
+predictors):
 
     PYTHONPATH=build/python scripts/walker/balance_handover.py --run RUN_DIR [--skills LIBRARY]
         [--episodes 60] [--seed 1000]
@@ -74,19 +76,22 @@ def from_run(args):
             skillbridge.load_run(args.run)
     except skillbridge.InputError as e:
         sys.exit(f"balance_handover.py: {e}")
-    handovers = []  # [x velocity, completed]
+    handovers = []  # [x velocity, completed, P(s) of the transition's last state]
     for i in range(args.episodes):
         run.reset(seed=args.seed + i)
-        previous, current = None, None
+        # a transition reports its target as the controller, with in_transition set; the
+        # hand-over is the first step of balance itself
+        previous, current, last_p = None, None, np.nan
         while True:
             obs, _, terminated, truncated, info = run.step()
-            controller = info["controller"]
-            if controller == "walker-balance" and previous != "walker-balance":
-                current = [obs[SPEED], False]
+            key = (info["controller"], info["in_transition"])
+            if key == ("walker-balance", False) and previous != key:
+                current = [obs[SPEED], False, last_p]
                 handovers.append(current)
-            elif previous == "walker-balance" and controller != "walker-balance" and current:
+            elif previous == ("walker-balance", False) and key != previous and current:
                 current[1], current = True, None
-            previous = controller
+            last_p = info["proximity"] if key == ("walker-balance", True) else np.nan
+            previous = key
             if terminated or truncated:
                 break
     if not handovers:
@@ -94,12 +99,24 @@ def from_run(args):
         return
     v = np.array([h[0] for h in handovers])
     done = np.array([h[1] for h in handovers])
+    prox = np.array([h[2] for h in handovers], dtype=float)
     print(f"{args.run}: {len(v)} hand-overs to walker-balance in {args.episodes} episodes; "
           f"balance completed {done.mean():.2f}")
+    if np.isfinite(prox).any():
+        print(f"  {np.isfinite(prox).sum()} of them after transition steps (the others switched "
+              f"straight from the previous skill)")
+
+    def mean_p(mask):
+        p = prox[mask & np.isfinite(prox)]
+        return f"{p.mean():.2f}" if p.size else "-"
+
     for lo, hi in ((-99, -3), (-3, -2), (-2, 0), (0, 2), (2, 3), (3, 99)):
         m = (v >= lo) & (v < hi)
         if m.any():
-            print(f"  x velocity in [{lo}, {hi}) m/s: {m.sum():4d}, completed {done[m].mean():.2f}")
+            line = f"  x velocity in [{lo}, {hi}) m/s: {m.sum():4d}, completed {done[m].mean():.2f}"
+            if np.isfinite(prox).any():
+                line += f"; P(s) before it: {mean_p(m & done)} completed, {mean_p(m & ~done)} not"
+            print(line)
 
 
 def main():
