@@ -76,7 +76,8 @@ def from_run(args):
             skillbridge.load_run(args.run)
     except skillbridge.InputError as e:
         sys.exit(f"balance_handover.py: {e}")
-    handovers = []  # [x velocity, completed, P(s) of the transition's last state]
+    # [x velocity, completed, P(s) of the transition's last state, after transition steps]
+    handovers = []
     for i in range(args.episodes):
         run.reset(seed=args.seed + i)
         # a transition reports its target as the controller, with in_transition set; the
@@ -86,7 +87,7 @@ def from_run(args):
             obs, _, terminated, truncated, info = run.step()
             key = (info["controller"], info["in_transition"])
             if key == ("walker-balance", False) and previous != key:
-                current = [obs[SPEED], False, last_p]
+                current = [obs[SPEED], False, last_p, previous == ("walker-balance", True)]
                 handovers.append(current)
             elif previous == ("walker-balance", False) and key != previous and current:
                 current[1], current = True, None
@@ -100,11 +101,17 @@ def from_run(args):
     v = np.array([h[0] for h in handovers])
     done = np.array([h[1] for h in handovers])
     prox = np.array([h[2] for h in handovers], dtype=float)
+    stepped = np.array([h[3] for h in handovers])
     print(f"{args.run}: {len(v)} hand-overs to walker-balance in {args.episodes} episodes; "
           f"balance completed {done.mean():.2f}")
-    if np.isfinite(prox).any():
-        print(f"  {np.isfinite(prox).sum()} of them after transition steps (the others switched "
-              f"straight from the previous skill)")
+    print(f"  {stepped.sum()} of them after transition steps (the others switched straight from "
+          f"the previous skill: the transition policy terminated at its first decision)")
+    for name, moving in (("forward", v > 0), ("backward", v <= 0)):
+        cells = []
+        for what, m in (("zero-step", moving & ~stepped), ("after transition steps", moving & stepped)):
+            rate = f", completed {done[m].mean():.2f}" if m.any() else ""
+            cells.append(f"{what} {m.sum()}{rate}")
+        print(f"  moving {name} at the hand-over: " + "; ".join(cells))
 
     def mean_p(mask):
         p = prox[mask & np.isfinite(prox)]
