@@ -39,6 +39,8 @@ TransitionPolicy::TransitionPolicy(const env::EnvSpec& complex_spec,
   trunk_.InitNormc(std::vector<double>(c.hidden_layers, c.pi_hidden_normc), init_rng);
   mean_.InitNormc({c.pi_out_normc}, init_rng);
   term_.InitNormc({config.term_normc}, init_rng);
+  // one layer: W then b in params(), and b(1) is the "terminate" class's
+  term_.mutable_params()[term_.num_params() - 1] = config.term_bias;
   std::vector<double> vf_sigma(c.hidden_layers, c.vf_hidden_normc);
   vf_sigma.push_back(c.vf_out_normc);
   vf_.InitNormc(vf_sigma, init_rng);

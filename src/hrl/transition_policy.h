@@ -27,11 +27,16 @@ namespace sb::hrl {
 struct TransitionNetworkConfig {
   rl::NetworkConfig network;  // hidden layers, size, activation, normc of trunk/mean/value
   double term_normc = 0.01;   // the termination head
+  // initial bias of the "terminate" logit ("continue" keeps 0): P(terminate) at the start is
+  // about 1 / (1 + exp(-term_bias)). 0 is the reference's (about 0.5 at every step); negative
+  // values start with longer transitions (docs/method.md, "Hyperparameters")
+  double term_bias = 0.0;
 
   template <class V>
   void Visit(V& v) {
     rl::VisitNested(v, "network.", network);
     v("term_normc", term_normc);
+    v("term_bias", term_bias);
   }
 };
 

@@ -61,6 +61,25 @@ TEST_CASE("transition policy: the termination head starts near P(terminate) = 0.
   CHECK(det.terminate == rl::CategoricalMode(det.logits));
 }
 
+TEST_CASE("transition policy: term_bias sets the starting P(terminate), and 0 changes nothing") {
+  TwoSkillEnv env;
+  TransitionNetworkConfig biased;
+  biased.term_bias = -2.0;
+  Rng r0(3), r1(3);
+  const TransitionPolicy plain(env.spec(), {"acc", "pos"}, 1, 2, TransitionNetworkConfig{}, &r0);
+  const TransitionPolicy pi(env.spec(), {"acc", "pos"}, 1, 2, biased, &r1);
+  // the same draws: only the "terminate" bias differs
+  const Eigen::VectorXd diff = pi.GetParams() - plain.GetParams();
+  CHECK((diff.array() != 0.0).count() == 1);
+  CHECK(diff.cwiseAbs().maxCoeff() == 2.0);
+  TransitionPolicy::ActWorkspace ws;
+  Rng rng(5);
+  Eigen::VectorXd a(2), obs = Eigen::Vector4d(1.0, 0.5, 0.0, 0.0);
+  const auto d = pi.Act(obs, false, &rng, &ws, a);
+  const double p1 = std::exp(rl::CategoricalLogProb(d.logits, {1})[0]);
+  CHECK(p1 == doctest::Approx(1.0 / (1.0 + std::exp(2.0))).epsilon(0.05));
+}
+
 // A batch of 4 entries: two env steps ("continue"), one termination entry the policy chose, and a
 // forced stop at the decision limit.
 TransitionBatch MakeBatch(const TransitionPolicy& pi, Eigen::MatrixXd* obs_out) {
