@@ -183,15 +183,14 @@ struct HrlRunResult {
 };
 
 void PrintJsonSummary(const env::EnvSpec& spec, const HrlRunConfig& config,
-                      const hrl::HrlTrainer& trainer, int ran, const hrl::HrlIterationStats& last,
-                      bool stopped, const HrlRunResult& r) {
+                      const hrl::HrlTrainer& trainer, const HrlRunResult& r, bool stopped) {
   nlohmann::json summary{{"task", spec.task},
                          {"method", config.hrl.method},
                          {"iterations", trainer.iteration()},
-                         {"iterations_this_call", ran},
+                         {"iterations_this_call", r.ran},
                          {"env_steps", trainer.env_steps()},
-                         {"mean_successes", ran > 0 && std::isfinite(last.mean_successes)
-                                                ? nlohmann::json(last.mean_successes)
+                         {"mean_successes", r.ran > 0 && std::isfinite(r.last.mean_successes)
+                                                ? nlohmann::json(r.last.mean_successes)
                                                 : nlohmann::json(nullptr)},
                          {"stopped_by_signal", stopped},
                          {"collect_wall_s_this_call", r.collect_s},
@@ -348,8 +347,7 @@ void RunHrlTrain(const TrainArgs& args, rl::Collective& comm) {
     std::cerr << "train: " << (stop.load() ? "stopped by signal" : "done") << " after "
               << trainer->iteration() << " iterations, " << trainer->env_steps()
               << " env steps; checkpoint " << LatestCheckpoint(args) << "\n";
-  if (args.json && lead)
-    PrintJsonSummary(run.spec, config, *trainer, r.ran, r.last, stop.load(), r);
+  if (args.json && lead) PrintJsonSummary(run.spec, config, *trainer, r, stop.load());
 }
 
 void RunTrain(const TrainArgs& args) {

@@ -377,9 +377,7 @@ HrlIterationStats HrlTrainer::RunIteration() {
       stats.comm_s += TrainOnRanks(batches, &stats);
     else
       TrainTransitions(batches, &stats);  // every rank holds the whole batch: the same step
-    stats.update_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - collected).count();
-    return FinishIteration(t0, steps, &stats);
+    return FinishIteration(t0, collected, steps, &stats);
   }
 
   // Each predictor and the transition policies train on disjoint state with their own RNG
@@ -393,16 +391,17 @@ HrlIterationStats HrlTrainer::RunIteration() {
                     else
                       TrainPredictor(task - 1, batches[task - 1], &stats.primitives[task - 1]);
                   });
-  stats.update_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - collected).count();
-  return FinishIteration(t0, steps, &stats);
+  return FinishIteration(t0, collected, steps, &stats);
 }
 
 HrlIterationStats HrlTrainer::FinishIteration(std::chrono::steady_clock::time_point t0,
+                                              std::chrono::steady_clock::time_point collected,
                                               int64_t steps, HrlIterationStats* stats) {
   ++iteration_;
   env_steps_ += steps;
-  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto now = std::chrono::steady_clock::now();
+  const double dt = std::chrono::duration<double>(now - t0).count();
+  stats->update_s = std::chrono::duration<double>(now - collected).count();
   wall_s_ += dt;
   stats->iteration = iteration_;
   stats->env_steps = env_steps_;

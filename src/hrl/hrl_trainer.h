@@ -175,8 +175,9 @@ class HrlTrainer {
   void PutUpdate(int task, const HrlIterationStats& stats, rl::CheckpointWriter* out) const;
   void GetUpdate(const rl::CheckpointReader& in, int task, HrlIterationStats* stats);
   void TrainTransitions(const std::vector<PrimitiveBatch>& batches, HrlIterationStats* stats);
-  // The counters and timings that end RunIteration.
-  HrlIterationStats FinishIteration(std::chrono::steady_clock::time_point t0, int64_t steps,
+  // The counters and timings that end RunIteration (t0 its start, collected the rollout's end).
+  HrlIterationStats FinishIteration(std::chrono::steady_clock::time_point t0,
+                                    std::chrono::steady_clock::time_point collected, int64_t steps,
                                     HrlIterationStats* stats);
   int local_workers() const { return static_cast<int>(workers_.size()); }
   double LrMult() const;
