@@ -213,6 +213,15 @@ LIBRARY=(
   # (seed 500; 0.916 of 1000), but 0.884 and 0.872 of 500 each of seeds 700 and 900: 0.898 of
   # all 2100, at the line. Trained on, the same settings, from it (installed in commit fab9d5d):
   "v3-walker-jump-push4 walker-jump trpo 30000000 - - reskill@ref num_workers=8,network.hidden_size=64,gamma=0.995,task.curb_focus_prob=0.5,task.curb_focus_x1=6.25,task.curb_focus_x2=7.95,task.curb_focus_x3=8.35,task.apply_force=140,task.prob_apply_force=0.3,trpo.max_kl=0.005 robots/walker2d/skills/walker-jump/latest.sbck"
+  # Session 26: a chain within the 60 minutes (about 100 M env steps at W = 2). The jump
+  # from walker-forward's policy (the curb inputs at zero weight), and in half of the resets
+  # walker-forward runs first for 100-260 env steps, so that those episodes start at running
+  # speed 0-4 m before the curb (skill starts, hrl/skill_starts.h): a jump attempt within
+  # ~100 steps instead of ~350. The reference's batch (W = 4) and gamma 0.995. A curb half as
+  # tall first, until a 30-episode check reaches 0.5; then the reference's, checked and
+  # installed on the reference's reset.
+  "v3-walker-jump-fs10 walker-jump trpo 15000000 - - stage:0.5 num_workers=4,gamma=0.995,task.curb_height=0.1,start.skills=walker-forward,start.prob=0.5,start.min_steps=100,start.max_steps=260 robots/walker2d/skills/walker-forward/latest.sbck"
+  "v3-walker-jump-fs walker-jump trpo 85000000 - - reskill@ref num_workers=4,gamma=0.995,start.skills=walker-forward,start.prob=0.5,start.min_steps=100,start.max_steps=260 runs/v3-walker-jump-fs10/latest.sbck"
   # jaco-pick as a residual policy (network.base_controller, env/action_prior.h): the action is
   # the stateless scripted pick's (tasks/jaco_stateless_pick.h: 0.95 of 100 episodes with the
   # mean action) plus the network's Gaussian. Sampled at the default sigma = 1 it never picks

@@ -99,12 +99,13 @@ SkillStartEnv::SkillStartEnv(std::unique_ptr<env::Env> inner,
                             << " skills");
   const env::EnvSpec& spec = inner_->spec();
   for (size_t i = 0; i < starters_.size(); ++i)
-    if (starters_[i]->obs_dim() != spec.obs_dim || starters_[i]->act_dim() != spec.act_dim)
+    if (starters_[i]->obs_dim() > spec.obs_dim || starters_[i]->act_dim() != spec.act_dim)
       throw InputError("start.skills: '" + starts_.skills[i] + "' reads " +
                        std::to_string(starters_[i]->obs_dim()) + " observations and writes " +
                        std::to_string(starters_[i]->act_dim()) + " actions; " + spec.task +
                        " has " + std::to_string(spec.obs_dim) + " and " +
-                       std::to_string(spec.act_dim));
+                       std::to_string(spec.act_dim) +
+                       " (a skill may read the head of the observation, not more)");
   action_.resize(spec.act_dim);
 }
 
@@ -121,7 +122,9 @@ Eigen::VectorXd SkillStartEnv::Reset(uint64_t seed) {
     const int steps = starts_.min_steps + static_cast<int>(rng.UniformInt(span));
     bool ended = false;
     for (int t = 0; t < steps && !ended; ++t) {
-      starters_[skill]->Act(obs, /*deterministic=*/true, nullptr, &ws_, action_);
+      // walker-forward reads walker-jump's observation without its curb group: the head
+      starters_[skill]->Act(obs.head(starters_[skill]->obs_dim()), /*deterministic=*/true, nullptr,
+                            &ws_, action_);
       env::StepResult r = inner_->Step(action_);
       obs = std::move(r.obs);
       ended = r.terminated || r.truncated;

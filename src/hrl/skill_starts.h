@@ -45,7 +45,8 @@ void CheckSkillStarts(const std::string& source, const SkillStarts& starts);
 std::string FormatSkillStarts(const SkillStarts& starts);
 
 // The env of a primitive with skill starts. starters[i] is the policy of starts.skills[i]; each
-// must read inner's observation and write its action (same sizes). Reset(seed) is a function of
+// reads inner's observation or its head (a skill without the task's last groups: walker-forward
+// starting walker-jump, which adds the curb) and writes its action. Reset(seed) is a function of
 // the seed alone: the draws come from their own stream of it, and a start whose skill falls or
 // hits the time limit is drawn again from a new reset (up to kMaxAttempts, then the plain
 // reset). Step and elapsed_steps are inner's.

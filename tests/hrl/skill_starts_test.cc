@@ -103,6 +103,23 @@ TEST_CASE("skill starts: prob 0 is the task's own reset; prob 1 runs a skill fir
   CHECK(moved >= 8);
   CHECK(both_skills[0]);
   CHECK(both_skills[1]);
+  // a skill may read the head of the observation: walker-forward's policy starts walker-jump,
+  // whose observation adds the curb group after forward's
+  const auto make_jump = [] { return tasks::MakeTask("walker-jump"); };
+  const env::EnvSpec forward = tasks::MakeTask("walker-forward")->spec();
+  REQUIRE(forward.obs_dim < make_jump()->spec().obs_dim);
+  SkillStartEnv jump(make_jump(), {UntrainedPolicy(forward, 4)}, SkillStarts{{"f"}, 1.0, 5, 9});
+  SkillStartEnv jump_again(make_jump(), {UntrainedPolicy(forward, 4)},
+                           SkillStarts{{"f"}, 1.0, 5, 9});
+  int jump_started = 0;
+  for (uint64_t seed = 0; seed < 4; ++seed) {
+    const Eigen::VectorXd a = jump.Reset(seed);
+    CHECK((jump_again.Reset(seed).array() == a.array()).all());
+    if (jump.last_skill() < 0) continue;
+    ++jump_started;
+    CHECK(jump.elapsed_steps() == jump.last_start_steps());
+  }
+  CHECK(jump_started >= 1);
   // a policy of another size is refused by name
   const env::EnvSpec jaco = tasks::MakeTask("jaco-pick")->spec();
   CHECK_THROWS_WITH_AS(
