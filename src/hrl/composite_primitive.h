@@ -28,6 +28,9 @@ class Primitive {
   virtual void Reset() = 0;
   // complex_obs: the complex task's flat observation; writes act_dim values.
   virtual void Act(const Eigen::VectorXd& complex_obs, Eigen::Ref<Eigen::VectorXd> action) = 0;
+  // The trained network behind it (transition.init_from_skill starts the transition policy
+  // from it); nullptr for a scripted controller.
+  virtual const rl::ActorCritic* trained_policy() const { return nullptr; }
 };
 
 // Builds a primitive's own flat observation from the complex task's (algorithms.md 2.1 "In
@@ -59,6 +62,7 @@ class PolicyPrimitive final : public Primitive {
   const env::EnvSpec& spec() const override { return spec_; }
   void Reset() override {}
   void Act(const Eigen::VectorXd& complex_obs, Eigen::Ref<Eigen::VectorXd> action) override;
+  const rl::ActorCritic* trained_policy() const override { return policy_.get(); }
 
  private:
   std::shared_ptr<const rl::ActorCritic> policy_;

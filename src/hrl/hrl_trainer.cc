@@ -81,6 +81,13 @@ HrlTrainer::HrlTrainer(const HrlConfig& config, const CompositeFactory& factory,
   for (int p = 0; p < K; ++p) {
     transitions_.emplace_back(spec_, TransitionInputGroups(spec_, primitive_specs_[p], exclude), p,
                               K, config_.transition, &init_rng);
+    if (config_.transition.init_from_skill) {  // after the draws: the same stream either way
+      const rl::ActorCritic* skill = workers_[0]->parts.primitives[p]->trained_policy();
+      if (skill == nullptr)
+        throw InputError("transition.init_from_skill: primitive '" + primitive_specs_[p].task +
+                         "' is a scripted controller, not a trained policy");
+      transitions_.back().StartFromSkill(*skill, primitive_specs_[p].task);
+    }
     transition_adam_.push_back(MakeTransitionAdam(transitions_.back(), config_.ppo));
   }
   if (UsesPredictors(method_)) {

@@ -1,5 +1,7 @@
 #include "hrl/transition_policy.h"
 
+#include <algorithm>
+
 #include "common/error.h"
 #include "rl/categorical.h"
 #include "rl/gaussian.h"
@@ -80,6 +82,51 @@ std::vector<rl::ParamSegment> TransitionPolicy::Tensors() const {
   at += act_dim();
   for (const rl::ParamSegment& s : vf_.Tensors(at)) out.push_back(s);
   return out;
+}
+
+void TransitionPolicy::StartFromSkill(const rl::ActorCritic& skill, const std::string& skill_name) {
+  const auto fail = [&](const std::string& problem) {
+    throw InputError("transition.init_from_skill: skill '" + skill_name + "': " + problem);
+  };
+  if (skill.has_base()) fail("a residual policy (its base controller is not a network)");
+  if (skill.act_dim() != act_dim())
+    fail("writes " + std::to_string(skill.act_dim()) + " actions, the task " +
+         std::to_string(act_dim()));
+  // the skill's pi: input -> hidden... -> act; here: trunk (input -> hidden...) then mean
+  const rl::Mlp& pi = skill.pi();
+  const int hidden = trunk_.num_layers();
+  const auto& sizes = pi.layer_sizes();
+  if (pi.num_layers() != hidden + 1 ||
+      !std::equal(sizes.begin() + 1, sizes.end() - 1, trunk_.layer_sizes().begin() + 1) ||
+      !std::equal(trunk_.activations().begin(), trunk_.activations().end(),
+                  pi.activations().begin()))
+    fail("its policy network is not this transition network's shape (transition.network.*)");
+  for (int l = 1; l < hidden; ++l) {
+    trunk_.mutable_W(l) = pi.W(l);
+    trunk_.mutable_b(l) = pi.b(l);
+  }
+  mean_.mutable_W(0) = pi.W(hidden);
+  mean_.mutable_b(0) = pi.b(hidden);
+  logstd_ = skill.logstd();
+  // the first layer, group by group; every other input column at zero weight
+  trunk_.mutable_W(0).setZero();
+  trunk_.mutable_b(0) = pi.b(0);
+  const auto& own_groups = normalizer_.groups();
+  int skill_at = 0;
+  for (size_t g = 0; g < skill.normalizer().groups().size(); ++g) {
+    const env::ObsGroup& sg = skill.normalizer().groups()[g];
+    int own_at = 0;
+    size_t k = 0;
+    while (k < own_groups.size() && own_groups[k].name != sg.name) own_at += own_groups[k++].size;
+    if (k == own_groups.size()) fail("reads group '" + sg.name + "', which this policy does not");
+    if (own_groups[k].size != sg.size)
+      fail("group '" + sg.name + "' has " + std::to_string(sg.size) + " values there, " +
+           std::to_string(own_groups[k].size) + " here");
+    trunk_.mutable_W(0).middleCols(own_at, sg.size) = pi.W(0).middleCols(skill_at, sg.size);
+    const rl::RunningMeanStd& stats = skill.normalizer().stats()[g];
+    normalizer_.mutable_stats()[k].SetState(stats.sum(), stats.sumsq(), stats.count());
+    skill_at += sg.size;
+  }
 }
 
 void TransitionPolicy::MakeInput(const Eigen::Ref<const Eigen::VectorXd>& obs,

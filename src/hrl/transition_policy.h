@@ -31,12 +31,17 @@ struct TransitionNetworkConfig {
   // about 1 / (1 + exp(-term_bias)). 0 is the reference's (about 0.5 at every step); negative
   // values start with longer transitions (docs/method.md, "Hyperparameters")
   double term_bias = 0.0;
+  // start each transition policy's trunk, mean head, logstd and input statistics from its
+  // target primitive's trained policy (TransitionPolicy::StartFromSkill); false is the
+  // reference's (fresh weights). A project key (docs/method.md, "Hyperparameters")
+  bool init_from_skill = false;
 
   template <class V>
   void Visit(V& v) {
     rl::VisitNested(v, "network.", network);
     v("term_normc", term_normc);
     v("term_bias", term_bias);
+    v("init_from_skill", init_from_skill);
   }
 };
 
@@ -83,6 +88,15 @@ class TransitionPolicy {
   void MakeInput(const Eigen::Ref<const Eigen::VectorXd>& obs,
                  Eigen::Ref<Eigen::VectorXd> input) const;
   Eigen::MatrixXd MakeInputs(const Eigen::Ref<const Eigen::MatrixXd>& obs) const;
+
+  // transition.init_from_skill: the policy acts as `skill` (its target primitive's trained
+  // policy) from the start. The trunk's and mean head's weights and the logstd are the skill's;
+  // the first layer reads each of the skill's input groups where this policy has it, and the
+  // groups the skill does not read (acc) and the one-hot start at zero weight; those groups'
+  // statistics are copied with them. The termination head and the value network keep their
+  // fresh weights. InputError naming the key and `skill_name` when the networks' shapes
+  // differ, a group differs in size, or the skill is a residual policy.
+  void StartFromSkill(const rl::ActorCritic& skill, const std::string& skill_name);
 
   // Samples (or, deterministic: the mean and the argmax) an action and a termination decision,
   // in that order from rng; returns V and the decision.

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "common/error.h"
 #include "hrl/transition_policy.h"
 #include "hrl/transition_ppo.h"
 #include "rl/categorical.h"
@@ -78,6 +79,59 @@ TEST_CASE("transition policy: term_bias sets the starting P(terminate), and 0 ch
   const auto d = pi.Act(obs, false, &rng, &ws, a);
   const double p1 = std::exp(rl::CategoricalLogProb(d.logits, {1})[0]);
   CHECK(p1 == doctest::Approx(1.0 / (1.0 + std::exp(2.0))).epsilon(0.05));
+}
+
+// A trained-looking skill on TwoSkillEnv reading `groups`: random weights of every size and
+// input statistics away from the fresh ones.
+rl::ActorCritic MakeSkill(const std::vector<std::string>& groups, int hidden_size = 32) {
+  TwoSkillEnv env;
+  Rng rng(11);
+  rl::NetworkConfig config;
+  config.hidden_size = hidden_size;
+  rl::ActorCritic skill(env.spec(), groups, config, &rng);
+  Eigen::VectorXd theta = skill.GetParams();
+  for (Eigen::Index i = 0; i < theta.size(); ++i) theta[i] = 0.4 * rng.Normal();
+  skill.SetParams(theta);
+  Eigen::MatrixXd seen(4, 50);
+  for (Eigen::Index j = 0; j < seen.cols(); ++j)
+    seen.col(j) << rng.Uniform(1, 3), rng.Uniform(-4, 0), rng.Uniform(0, 1), rng.Uniform(-1, 1);
+  skill.mutable_normalizer().Update(seen);
+  return skill;
+}
+
+TEST_CASE("transition policy: init_from_skill starts it as its target skill's policy") {
+  const rl::ActorCritic skill = MakeSkill({"pos"});  // acc is the transition's alone
+  TransitionPolicy pi = MakePolicy(4);
+  const TransitionPolicy fresh = MakePolicy(4);
+  pi.StartFromSkill(skill, "s");
+  CHECK((pi.logstd().array() == skill.logstd().array()).all());
+  // the termination head and the value network keep their fresh weights
+  CHECK((pi.term_head().params().array() == fresh.term_head().params().array()).all());
+  CHECK((pi.vf().params().array() == fresh.vf().params().array()).all());
+  // the mean action is the skill's, on observations unlike the fresh statistics
+  TransitionPolicy::ActWorkspace ws;
+  rl::ActorCritic::ActWorkspace skill_ws;
+  Rng rng(6);
+  Eigen::VectorXd mine(2), theirs(2), obs(4);
+  for (int i = 0; i < 20; ++i) {
+    obs << rng.Uniform(0, 4), rng.Uniform(-5, 1), rng.Uniform(-3, 3), rng.Uniform(-3, 3);
+    pi.Act(obs, true, nullptr, &ws, mine);
+    skill.Act(obs, true, nullptr, &skill_ws, theirs);
+    for (int k = 0; k < 2; ++k) CHECK(mine[k] == doctest::Approx(theirs[k]).epsilon(1e-12));
+    CHECK(std::abs(theirs[0]) + std::abs(theirs[1]) > 1e-3);  // a test that can fail
+  }
+  // shapes that do not fit are refused by name
+  CHECK_THROWS_WITH_AS(pi.StartFromSkill(MakeSkill({"pos"}, 64), "wide"),
+                       doctest::Contains("transition.init_from_skill: skill 'wide': its policy "
+                                         "network is not this transition network's shape"),
+                       InputError);
+  TwoSkillEnv env;
+  Rng r(3);
+  TransitionPolicy pos_only(env.spec(), {"pos"}, 1, 2, TransitionNetworkConfig{}, &r);
+  CHECK_THROWS_WITH_AS(pos_only.StartFromSkill(MakeSkill({"acc", "pos"}), "both"),
+                       doctest::Contains("skill 'both': reads group 'acc', which this policy "
+                                         "does not"),
+                       InputError);
 }
 
 // A batch of 4 entries: two env steps ("continue"), one termination entry the policy chose, and a
