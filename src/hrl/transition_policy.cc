@@ -101,6 +101,25 @@ void TransitionPolicy::StartFromSkill(const rl::ActorCritic& skill, const std::s
       !std::equal(trunk_.activations().begin(), trunk_.activations().end(),
                   pi.activations().begin()))
     fail("its policy network is not this transition network's shape (transition.network.*)");
+  // where each of the skill's input groups sits here, all checked before anything is written
+  struct GroupCopy {
+    size_t own_group;
+    int own_at, skill_at, size;
+  };
+  std::vector<GroupCopy> copies;
+  const auto& own_groups = normalizer_.groups();
+  int skill_at = 0;
+  for (const env::ObsGroup& sg : skill.normalizer().groups()) {
+    int own_at = 0;
+    size_t k = 0;
+    while (k < own_groups.size() && own_groups[k].name != sg.name) own_at += own_groups[k++].size;
+    if (k == own_groups.size()) fail("reads group '" + sg.name + "', which this policy does not");
+    if (own_groups[k].size != sg.size)
+      fail("group '" + sg.name + "' has " + std::to_string(sg.size) + " values there, " +
+           std::to_string(own_groups[k].size) + " here");
+    copies.push_back({k, own_at, skill_at, sg.size});
+    skill_at += sg.size;
+  }
   for (int l = 1; l < hidden; ++l) {
     trunk_.mutable_W(l) = pi.W(l);
     trunk_.mutable_b(l) = pi.b(l);
@@ -111,21 +130,11 @@ void TransitionPolicy::StartFromSkill(const rl::ActorCritic& skill, const std::s
   // the first layer, group by group; every other input column at zero weight
   trunk_.mutable_W(0).setZero();
   trunk_.mutable_b(0) = pi.b(0);
-  const auto& own_groups = normalizer_.groups();
-  int skill_at = 0;
-  for (size_t g = 0; g < skill.normalizer().groups().size(); ++g) {
-    const env::ObsGroup& sg = skill.normalizer().groups()[g];
-    int own_at = 0;
-    size_t k = 0;
-    while (k < own_groups.size() && own_groups[k].name != sg.name) own_at += own_groups[k++].size;
-    if (k == own_groups.size()) fail("reads group '" + sg.name + "', which this policy does not");
-    if (own_groups[k].size != sg.size)
-      fail("group '" + sg.name + "' has " + std::to_string(sg.size) + " values there, " +
-           std::to_string(own_groups[k].size) + " here");
-    trunk_.mutable_W(0).middleCols(own_at, sg.size) = pi.W(0).middleCols(skill_at, sg.size);
+  for (size_t g = 0; g < copies.size(); ++g) {
+    const GroupCopy& c = copies[g];
+    trunk_.mutable_W(0).middleCols(c.own_at, c.size) = pi.W(0).middleCols(c.skill_at, c.size);
     const rl::RunningMeanStd& stats = skill.normalizer().stats()[g];
-    normalizer_.mutable_stats()[k].SetState(stats.sum(), stats.sumsq(), stats.count());
-    skill_at += sg.size;
+    normalizer_.mutable_stats()[c.own_group].SetState(stats.sum(), stats.sumsq(), stats.count());
   }
 }
 
