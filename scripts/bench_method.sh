@@ -17,7 +17,8 @@
 #
 #   scripts/bench_method.sh    (env: SB=build/skillbridge, ROUNDS=3, ITERS=3, WORKERS=2,
 #                               STEPS_PER_WORKER=10000, TASK=walker-patrol, METHOD=tp-dense,
-#                               SKILL=walker-forward)
+#                               SKILL=walker-forward, METHOD_SET="": more comma-separated
+#                               key=value settings for `train`, e.g. proximity.steps=157)
 # Not yet timed on an idle machine; on the loaded one of docs/benchmarks.md ("Where the method's
 # time goes") a round with ITERS=2 took about 6 minutes.
 set -euo pipefail
@@ -31,8 +32,9 @@ STEPS_PER_WORKER=${STEPS_PER_WORKER:-10000}
 TASK=${TASK:-walker-patrol}
 METHOD=${METHOD:-tp-dense}
 SKILL=${SKILL:-walker-forward}
+METHOD_SET=${METHOD_SET:-}
 [ "$ITERS" -ge 2 ] || { echo "ITERS must be >= 2 (iterations 2..ITERS are the steady state)" >&2; exit 2; }
-bench_start "bench method: train $TASK $METHOD vs train-skill $SKILL, W = $WORKERS, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $ROUNDS rounds"
+bench_start "bench method: train $TASK $METHOD${METHOD_SET:+ ($METHOD_SET)} vs train-skill $SKILL, W = $WORKERS, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $ROUNDS rounds"
 
 # measure NAME COMMAND...: runs the command with --run DIR --json appended, then appends
 # "<rate all iterations> <rate iterations 2..> <cpu us per env step> <env steps per iteration>
@@ -68,7 +70,7 @@ skill() {
 method() {
   measure method "$SB" train --task "$TASK" --method "$METHOD" --workers "$WORKERS" --seed 1 \
     --steps $((ITERS * WORKERS * STEPS_PER_WORKER)) --max-iterations "$ITERS" \
-    --set "steps_per_worker=$STEPS_PER_WORKER"
+    --set "steps_per_worker=$STEPS_PER_WORKER${METHOD_SET:+,$METHOD_SET}"
 }
 
 for r in $(seq 1 "$ROUNDS"); do
