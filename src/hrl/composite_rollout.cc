@@ -153,8 +153,8 @@ void CompositeController::Advance() {
         TransitionEntry e;
         e.obs = obs_;
         e.action.resize(action_.size());
-        const TransitionPolicy::Decision d =
-            pi.Act(obs_, options_.deterministic_transitions, rng_, &tp_ws_, e.action);
+        const TransitionPolicy::Decision d = pi.Act(
+            obs_, running_.previous, options_.deterministic_transitions, rng_, &tp_ws_, e.action);
         e.value = d.value;
         e.proximity = ProximityOf(current_, obs_);
         ++decisions_;

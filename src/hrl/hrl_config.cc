@@ -13,6 +13,7 @@ void HrlConfig::Validate() const {
   if (!transition.network.base_controller.empty())
     rl::FailConfigField("transition.network.base_controller", transition.network.base_controller,
                         "transition policies take no base controller (primitives only)");
+  transition.OnehotPrevious();  // names transition.onehot when it is neither value
   rl::RequireAtLeast("buffer_capacity", buffer_capacity, 1);
   rl::RequireAtLeast("max_decisions", max_decisions, 1);
   rl::RequireAtLeast("ppo.max_steps", ppo.max_steps, 0);

@@ -240,6 +240,7 @@ void HrlTrainer::GatherRows(const CompositeSegment& seg,
     const TransitionRecord& rec = seg.transitions[t];
     PrimitiveBatch& b = (*batches)[rec.primitive];
     b.rows.push_back(&rec.entries[i]);
+    b.previous.push_back(rec.previous);
     worker_adv[rec.primitive].push_back(tr.advantages[static_cast<Eigen::Index>(r)]);
     b.returns.push_back(tr.returns[static_cast<Eigen::Index>(r)]);
   }
@@ -348,7 +349,7 @@ void HrlTrainer::TrainTransitions(const std::vector<PrimitiveBatch>& batches,
       batch.returns[j] = b.returns[j];
     }
     pi.mutable_normalizer().Update(obs);
-    FillTransitionBatch(pi, obs, &batch);
+    FillTransitionBatch(pi, obs, b.previous, &batch);
     stats->primitives[p].update = TransitionPpoUpdate(config_.ppo, stats->lrmult, W, batch, &pi,
                                                       &transition_adam_[p], &update_rng_);
   }

@@ -141,6 +141,7 @@ class HrlTrainer {
   // One primitive's share of an iteration, gathered over the workers in order.
   struct PrimitiveBatch {
     std::vector<const TransitionEntry*> rows;  // its PPO rows (entries of its transitions)
+    std::vector<int> previous;                 // per row: the primitive run before its transition
     std::vector<double> advantages, returns;   // per row; advantages normalised per worker
     std::vector<Eigen::VectorXd> new_states;   // labelled states, for its predictor's normaliser
     int successes = 0;                         // over its transitions

@@ -8,12 +8,20 @@
 
 namespace sb::hrl {
 
+bool TransitionNetworkConfig::OnehotPrevious() const {
+  if (onehot == "target") return false;
+  if (onehot == "previous") return true;
+  throw InputError("config: field 'transition.onehot': value '" + onehot +
+                   "': must be 'target' or 'previous'");
+}
+
 TransitionPolicy::TransitionPolicy(const env::EnvSpec& complex_spec,
                                    const std::vector<std::string>& groups, int primitive,
                                    int num_primitives, const TransitionNetworkConfig& config,
                                    Rng* init_rng)
     : primitive_(primitive),
       num_primitives_(num_primitives),
+      onehot_previous_(config.OnehotPrevious()),
       input_groups_(groups),
       normalizer_(complex_spec, groups) {
   const rl::NetworkConfig& c = config.network;
@@ -138,25 +146,37 @@ void TransitionPolicy::StartFromSkill(const rl::ActorCritic& skill, const std::s
   }
 }
 
-void TransitionPolicy::MakeInput(const Eigen::Ref<const Eigen::VectorXd>& obs,
+void TransitionPolicy::MakeInput(const Eigen::Ref<const Eigen::VectorXd>& obs, int previous,
                                  Eigen::Ref<Eigen::VectorXd> input) const {
   const int d = normalizer_.input_dim();
   normalizer_.Normalize(obs, input.head(d));
   input.tail(num_primitives_).setZero();
-  input[d + primitive_] = 1.0;
+  if (!onehot_previous_) {
+    input[d + primitive_] = 1.0;
+  } else if (previous >= 0) {
+    SB_CHECK(previous < num_primitives_,
+             "transition input: previous primitive " << previous << " of " << num_primitives_);
+    input[d + previous] = 1.0;
+  }
 }
 
-Eigen::MatrixXd TransitionPolicy::MakeInputs(const Eigen::Ref<const Eigen::MatrixXd>& obs) const {
+Eigen::MatrixXd TransitionPolicy::MakeInputs(const Eigen::Ref<const Eigen::MatrixXd>& obs,
+                                             const std::vector<int>& previous) const {
+  SB_CHECK(previous.empty() || static_cast<Eigen::Index>(previous.size()) == obs.cols(),
+           "transition inputs: " << previous.size() << " previous primitives for " << obs.cols()
+                                 << " columns");
   Eigen::MatrixXd out(input_dim(), obs.cols());
-  for (Eigen::Index j = 0; j < obs.cols(); ++j) MakeInput(obs.col(j), out.col(j));
+  for (Eigen::Index j = 0; j < obs.cols(); ++j)
+    MakeInput(obs.col(j), previous.empty() ? -1 : previous[static_cast<size_t>(j)], out.col(j));
   return out;
 }
 
 TransitionPolicy::Decision TransitionPolicy::Act(const Eigen::Ref<const Eigen::VectorXd>& obs,
-                                                 bool deterministic, Rng* rng, ActWorkspace* ws,
+                                                 int previous, bool deterministic, Rng* rng,
+                                                 ActWorkspace* ws,
                                                  Eigen::Ref<Eigen::VectorXd> action) const {
   ws->input.resize(input_dim());
-  MakeInput(obs, ws->input);
+  MakeInput(obs, previous, ws->input);
   const Eigen::MatrixXd& h = trunk_.Forward(ws->input, &ws->trunk);
   const Eigen::MatrixXd& mean = mean_.Forward(h, &ws->mean);
   Decision d;

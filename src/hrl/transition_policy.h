@@ -3,7 +3,9 @@
 //
 // Input: the groups of the primitive's own env, alphabetical, acc included, each read as the
 // complex task's whole group of that name, normalised by its own running mean/std and clipped to
-// [-5, 5], then the primitive's one-hot (K entries, not normalised) appended.
+// [-5, 5], then a one-hot of K entries (not normalised) appended: the policy's own primitive (the
+// reference's constant input), or with transition.onehot = "previous" the primitive whose run
+// ended before the transition (none: all zero).
 // Networks (parameters in this order, one flat vector):
 //   trunk  input -> 2 x 32 tanh (normc 1.0)
 //   mean   trunk -> act_dim, linear (normc 0.01);   logstd: a free vector starting at 0
@@ -35,6 +37,12 @@ struct TransitionNetworkConfig {
   // target primitive's trained policy (TransitionPolicy::StartFromSkill); false is the
   // reference's (fresh weights). A project key (docs/method.md, "Hyperparameters")
   bool init_from_skill = false;
+  // what the K one-hot inputs say: "target" (the policy's own primitive, a constant: the
+  // reference's) or "previous" (the primitive run before this transition, so one policy can
+  // act differently after each predecessor). A project key (docs/method.md, "Hyperparameters")
+  std::string onehot = "target";
+
+  bool OnehotPrevious() const;  // InputError naming transition.onehot for other values
 
   template <class V>
   void Visit(V& v) {
@@ -42,6 +50,7 @@ struct TransitionNetworkConfig {
     v("term_normc", term_normc);
     v("term_bias", term_bias);
     v("init_from_skill", init_from_skill);
+    v("onehot", onehot);
   }
 };
 
@@ -84,10 +93,15 @@ class TransitionPolicy {
   // Every W, b and logstd as slices of the GetParams() layout (per-tensor clipping).
   std::vector<rl::ParamSegment> Tensors() const;
 
-  // Network input of one flat complex observation (input_dim): normalised groups, then one-hot.
-  void MakeInput(const Eigen::Ref<const Eigen::VectorXd>& obs,
+  bool onehot_previous() const { return onehot_previous_; }
+  // Network input of one flat complex observation (input_dim): normalised groups, then the
+  // one-hot. previous: the primitive run before the transition (-1: none); read only when the
+  // one-hot is the previous primitive's.
+  void MakeInput(const Eigen::Ref<const Eigen::VectorXd>& obs, int previous,
                  Eigen::Ref<Eigen::VectorXd> input) const;
-  Eigen::MatrixXd MakeInputs(const Eigen::Ref<const Eigen::MatrixXd>& obs) const;
+  // Column j from obs.col(j) and previous[j] (previous: one per column, or empty for none).
+  Eigen::MatrixXd MakeInputs(const Eigen::Ref<const Eigen::MatrixXd>& obs,
+                             const std::vector<int>& previous) const;
 
   // transition.init_from_skill: the policy acts as `skill` (its target primitive's trained
   // policy) from the start. The trunk's and mean head's weights and the logstd are the skill's;
@@ -100,12 +114,13 @@ class TransitionPolicy {
 
   // Samples (or, deterministic: the mean and the argmax) an action and a termination decision,
   // in that order from rng; returns V and the decision.
-  Decision Act(const Eigen::Ref<const Eigen::VectorXd>& obs, bool deterministic, Rng* rng,
-               ActWorkspace* ws, Eigen::Ref<Eigen::VectorXd> action) const;
+  Decision Act(const Eigen::Ref<const Eigen::VectorXd>& obs, int previous, bool deterministic,
+               Rng* rng, ActWorkspace* ws, Eigen::Ref<Eigen::VectorXd> action) const;
 
  private:
   int primitive_ = 0;
   int num_primitives_ = 1;
+  bool onehot_previous_ = false;
   std::vector<std::string> input_groups_;
   rl::ObsNormalizer normalizer_;
   rl::Mlp trunk_, mean_, term_, vf_;

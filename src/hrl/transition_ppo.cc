@@ -10,11 +10,12 @@
 namespace sb::hrl {
 
 void FillTransitionBatch(const TransitionPolicy& policy,
-                         const Eigen::Ref<const Eigen::MatrixXd>& obs, TransitionBatch* batch) {
+                         const Eigen::Ref<const Eigen::MatrixXd>& obs,
+                         const std::vector<int>& previous, TransitionBatch* batch) {
   const int n = static_cast<int>(obs.cols());
   SB_CHECK(batch->actions.cols() == n && static_cast<int>(batch->terms.size()) == n,
            "transition batch: column counts differ");
-  batch->inputs = policy.MakeInputs(obs);
+  batch->inputs = policy.MakeInputs(obs, previous);
   rl::Mlp::Workspace trunk, mean, term;
   const Eigen::MatrixXd h = policy.trunk().Forward(batch->inputs, &trunk);
   batch->old_logp_a =

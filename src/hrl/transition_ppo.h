@@ -72,10 +72,12 @@ struct TransitionBatch {
   int size() const { return static_cast<int>(inputs.cols()); }
 };
 
-// Fills inputs from flat observations and the old log-probabilities from policy's current
+// Fills inputs from flat observations (and each column's previous primitive, for a one-hot of
+// the previous primitive; empty: none) and the old log-probabilities from policy's current
 // networks (after its normaliser update). Other fields must already be set.
 void FillTransitionBatch(const TransitionPolicy& policy,
-                         const Eigen::Ref<const Eigen::MatrixXd>& obs, TransitionBatch* batch);
+                         const Eigen::Ref<const Eigen::MatrixXd>& obs,
+                         const std::vector<int>& previous, TransitionBatch* batch);
 
 struct TransitionLossTerms {
   double total = 0.0, policy = 0.0, value = 0.0, entropy = 0.0, clipfrac = 0.0;

@@ -27,8 +27,8 @@ TEST_CASE("transition policy: input is the normalised groups then the primitive'
   const TransitionPolicy pi = MakePolicy(1);
   CHECK(pi.input_dim() == 4 + 2);
   Eigen::VectorXd obs(4), in(6);
-  obs << 1.0, -2.0, 0.5, 0.25;  // pos, acc
-  pi.MakeInput(obs, in);
+  obs << 1.0, -2.0, 0.5, 0.25;            // pos, acc
+  pi.MakeInput(obs, /*previous=*/0, in);  // read only for a one-hot of the previous
   // fresh normalisers: mean 0, std 1, so the groups pass through in feeding order (acc, pos)
   CHECK(in[0] == doctest::Approx(0.5));
   CHECK(in[1] == doctest::Approx(0.25));
@@ -45,20 +45,60 @@ TEST_CASE("transition policy: input is the normalised groups then the primitive'
   CHECK(covered == pi.num_params());
 }
 
+TEST_CASE(
+    "transition policy: transition.onehot = previous feeds the previous primitive's one-hot") {
+  TwoSkillEnv env;
+  TransitionNetworkConfig config;
+  config.onehot = "previous";
+  Rng r0(1), r1(1);
+  const TransitionPolicy target(env.spec(), {"acc", "pos"}, 1, 2, TransitionNetworkConfig{}, &r0);
+  const TransitionPolicy pi(env.spec(), {"acc", "pos"}, 1, 2, config, &r1);
+  CHECK(pi.onehot_previous());
+  CHECK(pi.input_dim() == target.input_dim());
+  // the same draws: the networks start alike, only the one-hot's meaning differs
+  CHECK((pi.GetParams().array() == target.GetParams().array()).all());
+  Eigen::VectorXd obs(4), in(6), same(6);
+  obs << 1.0, -2.0, 0.5, 0.25;
+  pi.MakeInput(obs, 0, in);
+  CHECK(in[4] == 1.0);
+  CHECK(in[5] == 0.0);
+  pi.MakeInput(obs, -1, in);  // no previous primitive: all zero
+  CHECK(in.tail(2).isZero());
+  target.MakeInput(obs, 0, same);  // the reference's: its own index whatever came before
+  CHECK(same[5] == 1.0);
+  CHECK(same.head(4) == in.head(4));
+  // after different predecessors the same state gives different actions
+  TransitionPolicy::ActWorkspace ws;
+  Eigen::VectorXd a0(2), a1(2);
+  pi.Act(obs, 0, true, nullptr, &ws, a0);
+  pi.Act(obs, 1, true, nullptr, &ws, a1);
+  CHECK((a0 - a1).cwiseAbs().maxCoeff() > 0.0);
+  // batches take a predecessor per column
+  const Eigen::MatrixXd batch = pi.MakeInputs(obs.replicate(1, 2), {1, -1});
+  CHECK(batch(5, 0) == 1.0);
+  CHECK(batch.col(1).tail(2).isZero());
+  CHECK_THROWS_AS(pi.MakeInputs(obs.replicate(1, 2), {1}), std::exception);
+  // other values are refused by name
+  config.onehot = "next";
+  Rng r2(1);
+  CHECK_THROWS_WITH_AS(TransitionPolicy(env.spec(), {"acc", "pos"}, 1, 2, config, &r2),
+                       doctest::Contains("transition.onehot': value 'next'"), InputError);
+}
+
 TEST_CASE("transition policy: the termination head starts near P(terminate) = 0.5") {
   const TransitionPolicy pi = MakePolicy(2);
   TransitionPolicy::ActWorkspace ws;
   Rng rng(5);
   Eigen::VectorXd a(2), obs = Eigen::Vector4d(1.0, 0.5, 0.0, 0.0);
   int stops = 0;
-  for (int i = 0; i < 2000; ++i) stops += pi.Act(obs, false, &rng, &ws, a).terminate;
+  for (int i = 0; i < 2000; ++i) stops += pi.Act(obs, -1, false, &rng, &ws, a).terminate;
   CHECK(std::abs(stops - 1000) < 120);
-  const auto d = pi.Act(obs, false, &rng, &ws, a);
+  const auto d = pi.Act(obs, -1, false, &rng, &ws, a);
   const double p1 = std::exp(rl::CategoricalLogProb(d.logits, {1})[0]);
   CHECK(p1 == doctest::Approx(0.5).epsilon(0.05));
   // deterministic: the mean action and the argmax
   Eigen::VectorXd m(2);
-  const auto det = pi.Act(obs, true, nullptr, &ws, m);
+  const auto det = pi.Act(obs, -1, true, nullptr, &ws, m);
   CHECK(det.terminate == rl::CategoricalMode(det.logits));
 }
 
@@ -76,7 +116,7 @@ TEST_CASE("transition policy: term_bias sets the starting P(terminate), and 0 ch
   TransitionPolicy::ActWorkspace ws;
   Rng rng(5);
   Eigen::VectorXd a(2), obs = Eigen::Vector4d(1.0, 0.5, 0.0, 0.0);
-  const auto d = pi.Act(obs, false, &rng, &ws, a);
+  const auto d = pi.Act(obs, -1, false, &rng, &ws, a);
   const double p1 = std::exp(rl::CategoricalLogProb(d.logits, {1})[0]);
   CHECK(p1 == doctest::Approx(1.0 / (1.0 + std::exp(2.0))).epsilon(0.05));
 }
@@ -115,7 +155,7 @@ TEST_CASE("transition policy: init_from_skill starts it as its target skill's po
   Eigen::VectorXd mine(2), theirs(2), obs(4);
   for (int i = 0; i < 20; ++i) {
     obs << rng.Uniform(0, 4), rng.Uniform(-5, 1), rng.Uniform(-3, 3), rng.Uniform(-3, 3);
-    pi.Act(obs, true, nullptr, &ws, mine);
+    pi.Act(obs, -1, true, nullptr, &ws, mine);
     skill.Act(obs, true, nullptr, &skill_ws, theirs);
     for (int k = 0; k < 2; ++k) CHECK(mine[k] == doctest::Approx(theirs[k]).epsilon(1e-12));
     CHECK(std::abs(theirs[0]) + std::abs(theirs[1]) > 1e-3);  // a test that can fail
@@ -148,7 +188,7 @@ TransitionBatch MakeBatch(const TransitionPolicy& pi, Eigen::MatrixXd* obs_out) 
   b.term_mask = Eigen::Vector4d(1, 1, 1, 0);
   b.advantages = Eigen::Vector4d(1.0, -0.5, 2.0, 0.7);
   b.returns = Eigen::Vector4d(0.3, -0.2, 1.0, 0.1);
-  FillTransitionBatch(pi, obs, &b);
+  FillTransitionBatch(pi, obs, {}, &b);
   *obs_out = obs;
   return b;
 }
@@ -225,7 +265,7 @@ TEST_CASE("transition PPO: steps per epoch and the step cap") {
   b.term_mask = Eigen::VectorXd::Ones(n);
   b.advantages = Eigen::VectorXd::Random(n);
   b.returns = Eigen::VectorXd::Random(n);
-  FillTransitionBatch(pi, obs, &b);
+  FillTransitionBatch(pi, obs, {}, &b);
   TransitionPpoConfig cfg;
   rl::Adam adam = MakeTransitionAdam(pi, cfg);
   Rng rng(1);
