@@ -19,8 +19,8 @@
 #                               STEPS_PER_WORKER=10000, TASK=walker-patrol, METHOD=tp-dense,
 #                               SKILL=walker-forward, METHOD_SET="": more comma-separated
 #                               key=value settings for `train`, e.g. proximity.steps=157)
-# Not yet timed on an idle machine; on the loaded one of docs/benchmarks.md ("Where the method's
-# time goes") a round with ITERS=2 took about 6 minutes.
+# On a free machine the default run takes about a minute (docs/benchmarks.md, "Session 27":
+# 0.60 x at the reference's 785 predictor steps, 0.88-0.89 x with METHOD_SET=proximity.steps=157).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 . "$root/scripts/bench_lib.sh"
