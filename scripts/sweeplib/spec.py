@@ -353,9 +353,11 @@ def check_overrides(sweep, sb):
                 res = subprocess.run(argv + sweep.set_argv(), capture_output=True, text=True,
                                      cwd=ROOT)
                 message = res.stderr.strip().splitlines()[-1] if res.stderr.strip() else ""
-                if res.returncode != 0 and "--set" in message:
-                    m = re.search(r"field '([^']+)'", message)
-                    key = m.group(1) if m and m.group(1) in sweep.overrides else None
+                m = re.search(r"field '([^']+)'", message)
+                key = m.group(1) if m and m.group(1) in sweep.overrides else None
+                # "--set: field ..." (an unknown key or a value that does not parse) or
+                # "config: field '<a [set] key>' ..." (a value out of its range)
+                if res.returncode != 0 and ("--set" in message or key is not None):
                     field_name = "set" + (f".{key}" if key else "")
                     detail = message.split("error: ", 1)[-1]
                     raise SweepError(f"{shown_path(sweep.path)}:{sweep.override_lines[key]}: "

@@ -114,6 +114,11 @@ def main():
                     print(f"skillbridge: error: --set: field '{key}': unknown setting",
                           file=sys.stderr)
                     return 1
+                if key == "proximity.steps" and item.split("=", 1)[1].startswith("-"):
+                    # the binary's range check (HrlConfig::Validate), which names no --set
+                    print(f"skillbridge: error: config: field '{key}': value "
+                          f"'{item.split('=', 1)[1]}': must be >= 0", file=sys.stderr)
+                    return 1
         if os.environ.get("FAKE_SB_FAIL") == f"{task}/{method}":
             print(f"skillbridge: error: fake failure of {task}/{method}", file=sys.stderr)
             return 1

@@ -169,3 +169,12 @@ def test_the_binary_refuses_a_set_key_at_its_line(tmp_path):
         spec.check_overrides(s, FAKE)
     r = run_tool("sweep", "--check", tmp_path / "s.toml", sb=FAKE)
     assert r.returncode == 2 and "field 'set.proximity.steps'" in r.stderr
+
+
+def test_the_binary_refuses_a_set_value_out_of_range_at_its_line(tmp_path):
+    # the binary's range checks say "config: field 'k'", not "--set"; still the key's line
+    s = spec.load(write(tmp_path / "s.toml", GOOD + "[set]\nproximity.steps = -1\n"), FAKE)
+    with pytest.raises(SweepError, match=r"s.toml:8: field 'set.proximity.steps': refused by "
+                                         r"`train --task walker-patrol --method tp-dense`: "
+                                         r"config: field 'proximity.steps': value '-1'"):
+        spec.check_overrides(s, FAKE)
