@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "rl/categorical.h"
+#include "rl/config_checks.h"
 #include "rl/gaussian.h"
 
 namespace sb::hrl {
@@ -11,8 +12,7 @@ namespace sb::hrl {
 bool TransitionNetworkConfig::OnehotPrevious() const {
   if (onehot == "target") return false;
   if (onehot == "previous") return true;
-  throw InputError("config: field 'transition.onehot': value '" + onehot +
-                   "': must be 'target' or 'previous'");
+  rl::FailConfigField("transition.onehot", onehot, "must be 'target' or 'previous'");
 }
 
 TransitionPolicy::TransitionPolicy(const env::EnvSpec& complex_spec,
