@@ -18,7 +18,9 @@
 #   scripts/bench_method.sh    (env: SB=build/skillbridge, ROUNDS=3, ITERS=3, WORKERS=2,
 #                               STEPS_PER_WORKER=10000, TASK=walker-patrol, METHOD=tp-dense,
 #                               SKILL=walker-forward, METHOD_SET="": more comma-separated
-#                               key=value settings for `train`, e.g. proximity.steps=157)
+#                               key=value settings for `train`, e.g. proximity.steps=157;
+#                               SKILL_SET="": the same for `train-skill`, e.g. the shipped
+#                               jaco-catch's base, network.base_controller=stateless-catch)
 # On a free machine the default run takes about a minute (docs/benchmarks.md, "Session 27":
 # 0.60 x at the reference's 785 predictor steps, 0.88-0.89 x with METHOD_SET=proximity.steps=157).
 set -euo pipefail
@@ -33,8 +35,9 @@ TASK=${TASK:-walker-patrol}
 METHOD=${METHOD:-tp-dense}
 SKILL=${SKILL:-walker-forward}
 METHOD_SET=${METHOD_SET:-}
+SKILL_SET=${SKILL_SET:-}
 [ "$ITERS" -ge 2 ] || { echo "ITERS must be >= 2 (iterations 2..ITERS are the steady state)" >&2; exit 2; }
-bench_start "bench method: train $TASK $METHOD${METHOD_SET:+ ($METHOD_SET)} vs train-skill $SKILL, W = $WORKERS, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $ROUNDS rounds"
+bench_start "bench method: train $TASK $METHOD${METHOD_SET:+ ($METHOD_SET)} vs train-skill $SKILL${SKILL_SET:+ ($SKILL_SET)}, W = $WORKERS, $ITERS iterations x $STEPS_PER_WORKER steps/worker, $ROUNDS rounds"
 
 # measure NAME COMMAND...: runs the command with --run DIR --json appended, then appends
 # "<rate all iterations> <rate iterations 2..> <cpu us per env step> <env steps per iteration>
@@ -65,7 +68,7 @@ EOF
 
 skill() {
   measure skill "$SB" train-skill --task "$SKILL" --workers "$WORKERS" --seed 1 \
-    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS"
+    --set "steps_per_worker=$STEPS_PER_WORKER,max_iters=$ITERS${SKILL_SET:+,$SKILL_SET}"
 }
 method() {
   measure method "$SB" train --task "$TASK" --method "$METHOD" --workers "$WORKERS" --seed 1 \

@@ -23,22 +23,39 @@ JacoKinematics::JacoKinematics(const physics::RobotModel& model) : model_(&model
   }
   joint_dof_.assign(model.joints.size(), -1);
   for (size_t d = 0; d < model.dof_joints.size(); ++d) joint_dof_[model.dof_joints[d]] = d;
+
+  std::vector<bool> needed(model.links.size(), false);
+  std::vector<int> ends = hand_point_links_;
+  ends.push_back(hand_link_);
+  for (int link : ends)
+    for (int l = link; l > 0 && !needed[l];
+         l = model.joints[model.links[l].parent_joint].parent_link)
+      needed[l] = true;
+  for (size_t i = 1; i < model.links.size(); ++i)
+    if (needed[i]) ik_links_.push_back(static_cast<int>(i));
+  constexpr int kArm = 6;
+  ik_first_moved_.assign(kArm, ik_links_.size());
+  for (size_t pos = 0; pos < ik_links_.size(); ++pos) {
+    const int dof = joint_dof_[model.links[ik_links_[pos]].parent_joint];
+    if (dof >= 0 && dof < kArm && ik_first_moved_[dof] == ik_links_.size())
+      ik_first_moved_[dof] = pos;
+  }
+}
+
+Pose JacoKinematics::LocalPose(int link, const Eigen::VectorXd& q) const {
+  const int j = model_->links[link].parent_joint;
+  const physics::JointSpec& joint = model_->joints[j];
+  if (joint_dof_[j] < 0) return joint.X_PJ;
+  SB_CHECK(joint.type != physics::JointType::kPrismatic, "prismatic joints not supported");
+  return joint.X_PJ * Pose{Vec3::Zero(), Quat(Eigen::AngleAxisd(q[joint_dof_[j]], joint.axis_J))};
 }
 
 std::vector<Pose> JacoKinematics::LinkPoses(const Eigen::VectorXd& q) const {
   const physics::RobotModel& m = *model_;
   SB_CHECK(q.size() == m.nq(), "LinkPoses: q has " << q.size() << " values, expected " << m.nq());
   std::vector<Pose> X(m.links.size());
-  for (size_t i = 1; i < m.links.size(); ++i) {
-    const int j = m.links[i].parent_joint;
-    const physics::JointSpec& joint = m.joints[j];
-    Pose X_PC = joint.X_PJ;
-    if (joint_dof_[j] >= 0) {
-      SB_CHECK(joint.type != physics::JointType::kPrismatic, "prismatic joints not supported");
-      X_PC = X_PC * Pose{Vec3::Zero(), Quat(Eigen::AngleAxisd(q[joint_dof_[j]], joint.axis_J))};
-    }
-    X[i] = X[joint.parent_link] * X_PC;  // links are in topological order
-  }
+  for (size_t i = 1; i < m.links.size(); ++i)  // links are in topological order
+    X[i] = X[m.joints[m.links[i].parent_joint].parent_link] * LocalPose(static_cast<int>(i), q);
   return X;
 }
 
@@ -83,24 +100,44 @@ double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
   constexpr int kArm = 6;
   constexpr double kRotWeight = 0.1;  // m per rad
   constexpr double kStep = 1e-6;      // rad, finite differences
-  Eigen::VectorXd q = q_seed;
-  auto residual = [&](const Eigen::VectorXd& qq) {
-    const std::vector<Pose> X = LinkPoses(qq);
+  const physics::RobotModel& m = *model_;
+  SB_CHECK(q_seed.size() == m.nq(),
+           "SolveHandPose: q has " << q_seed.size() << " values, expected " << m.nq());
+  auto parent_of = [&](int link) { return m.joints[m.links[link].parent_joint].parent_link; };
+  // X and X_PC at q for the IK's links; Xk the same chain with one arm joint moved
+  std::vector<Pose> X(m.links.size()), X_PC(m.links.size()), Xk(m.links.size());
+  auto residual_of = [&](const std::vector<Pose>& XX) {
     Vec3 p = Vec3::Zero();
-    for (int link : hand_point_links_) p += X[link].p / 4.0;
-    const Eigen::AngleAxisd err(R_W * X[hand_link_].q.conjugate());
+    for (int link : hand_point_links_) p += XX[link].p / 4.0;
+    const Eigen::AngleAxisd err(R_W * XX[hand_link_].q.conjugate());
     Eigen::Matrix<double, 6, 1> r;
     r.head<3>() = p_W - p;
     r.tail<3>() = kRotWeight * err.angle() * err.axis();
     return r;
   };
-  Eigen::Matrix<double, 6, 1> r = residual(q);
+  auto residual_at = [&](const Eigen::VectorXd& qq) {
+    for (int link : ik_links_) {
+      X_PC[link] = LocalPose(link, qq);
+      X[link] = X[parent_of(link)] * X_PC[link];
+    }
+    return residual_of(X);
+  };
+  Eigen::VectorXd q = q_seed;
+  Eigen::Matrix<double, 6, 1> r = residual_at(q);
   for (int it = 0; it < iterations && r.norm() > 1e-9; ++it) {
     Eigen::Matrix<double, 6, kArm> J;
+    Xk = X;
     for (int k = 0; k < kArm; ++k) {
       Eigen::VectorXd qk = q;
       qk[k] += kStep;
-      J.col(k) = (r - residual(qk)) / kStep;  // d(achieved)/dq
+      const size_t first = ik_first_moved_[k];
+      for (size_t pos = first; pos < ik_links_.size(); ++pos) {
+        const int link = ik_links_[pos];
+        Xk[link] = Xk[parent_of(link)] * (pos == first ? LocalPose(link, qk) : X_PC[link]);
+      }
+      J.col(k) = (r - residual_of(Xk)) / kStep;  // d(achieved)/dq
+      for (size_t pos = first; pos < ik_links_.size(); ++pos)
+        Xk[ik_links_[pos]] = X[ik_links_[pos]];
     }
     const double lambda = 1e-4;
     const Eigen::Matrix<double, kArm, 1> dq =
@@ -109,7 +146,7 @@ double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
             .solve(J.transpose() * r);
     const double scale = std::min(1.0, 0.5 / dq.cwiseAbs().maxCoeff());
     q.head(kArm) += scale * dq;
-    r = residual(q);
+    r = residual_at(q);
   }
   *q_out = q;
   return r.head<3>().norm() + r.tail<3>().norm();

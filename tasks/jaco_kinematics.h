@@ -34,10 +34,19 @@ class JacoKinematics {
   int hand_link() const { return hand_link_; }
 
  private:
+  // X_PC of link i (its joint's frame times the joint's motion at q), as LinkPoses composes it.
+  physics::Pose LocalPose(int link, const Eigen::VectorXd& q) const;
+
   const physics::RobotModel* model_;
   int hand_link_ = -1;
   std::vector<int> hand_point_links_;
   std::vector<int> joint_dof_;  // per joint: index into q, or -1 for fixed
+  // The IK reads only the hand and hand-point links: those and their ancestors, ascending (so in
+  // topological order), and per arm joint k the first position in it whose pose depends on
+  // q[k]. Its finite differences recompute the chain from there, with the same operations in
+  // the same order as LinkPoses, so the solution keeps its bits.
+  std::vector<int> ik_links_;
+  std::vector<size_t> ik_first_moved_;
 };
 
 }  // namespace sb::tasks
