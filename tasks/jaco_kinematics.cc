@@ -33,6 +33,8 @@ JacoKinematics::JacoKinematics(const physics::RobotModel& model) : model_(&model
       needed[l] = true;
   for (size_t i = 1; i < model.links.size(); ++i)
     if (needed[i]) ik_links_.push_back(static_cast<int>(i));
+  ik_point_.assign(model.links.size(), false);
+  for (int link : hand_point_links_) ik_point_[link] = true;
   constexpr int kArm = 6;
   ik_first_moved_.assign(kArm, ik_links_.size());
   for (size_t pos = 0; pos < ik_links_.size(); ++pos) {
@@ -118,7 +120,10 @@ double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
   auto residual_at = [&](const Eigen::VectorXd& qq) {
     for (int link : ik_links_) {
       X_PC[link] = LocalPose(link, qq);
-      X[link] = X[parent_of(link)] * X_PC[link];
+      if (ik_point_[link])
+        X[link].p = X[parent_of(link)] * X_PC[link].p;
+      else
+        X[link] = X[parent_of(link)] * X_PC[link];
     }
     return residual_of(X);
   };
@@ -133,7 +138,12 @@ double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
       const size_t first = ik_first_moved_[k];
       for (size_t pos = first; pos < ik_links_.size(); ++pos) {
         const int link = ik_links_[pos];
-        Xk[link] = Xk[parent_of(link)] * (pos == first ? LocalPose(link, qk) : X_PC[link]);
+        if (pos == first)
+          Xk[link] = Xk[parent_of(link)] * LocalPose(link, qk);
+        else if (ik_point_[link])
+          Xk[link].p = Xk[parent_of(link)] * X_PC[link].p;
+        else
+          Xk[link] = Xk[parent_of(link)] * X_PC[link];
       }
       J.col(k) = (r - residual_of(Xk)) / kStep;  // d(achieved)/dq
       for (size_t pos = first; pos < ik_links_.size(); ++pos)

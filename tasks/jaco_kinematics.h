@@ -44,8 +44,10 @@ class JacoKinematics {
   // The IK reads only the hand and hand-point links: those and their ancestors, ascending (so in
   // topological order), and per arm joint k the first position in it whose pose depends on
   // q[k]. Its finite differences recompute the chain from there, with the same operations in
-  // the same order as LinkPoses, so the solution keeps its bits.
+  // the same order as LinkPoses, so the solution keeps its bits. Of the hand points (leaves) it
+  // computes only the position, which is the same expression as the pose's.
   std::vector<int> ik_links_;
+  std::vector<bool> ik_point_;  // per link: one of the hand points
   std::vector<size_t> ik_first_moved_;
 };
 
