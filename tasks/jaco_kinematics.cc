@@ -46,10 +46,13 @@ JacoKinematics::JacoKinematics(const physics::RobotModel& model) : model_(&model
 
 Pose JacoKinematics::LocalPose(int link, const Eigen::VectorXd& q) const {
   const int j = model_->links[link].parent_joint;
-  const physics::JointSpec& joint = model_->joints[j];
-  if (joint_dof_[j] < 0) return joint.X_PJ;
+  return joint_dof_[j] < 0 ? model_->joints[j].X_PJ : JointPose(link, q[joint_dof_[j]]);
+}
+
+Pose JacoKinematics::JointPose(int link, double angle) const {
+  const physics::JointSpec& joint = model_->joints[model_->links[link].parent_joint];
   SB_CHECK(joint.type != physics::JointType::kPrismatic, "prismatic joints not supported");
-  return joint.X_PJ * Pose{Vec3::Zero(), Quat(Eigen::AngleAxisd(q[joint_dof_[j]], joint.axis_J))};
+  return joint.X_PJ * Pose{Vec3::Zero(), Quat(Eigen::AngleAxisd(angle, joint.axis_J))};
 }
 
 std::vector<Pose> JacoKinematics::LinkPoses(const Eigen::VectorXd& q) const {
@@ -133,13 +136,12 @@ double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
     Eigen::Matrix<double, 6, kArm> J;
     Xk = X;
     for (int k = 0; k < kArm; ++k) {
-      Eigen::VectorXd qk = q;
-      qk[k] += kStep;
+      const double moved = q[k] + kStep;  // no copy of q: one allocation less per difference
       const size_t first = ik_first_moved_[k];
       for (size_t pos = first; pos < ik_links_.size(); ++pos) {
         const int link = ik_links_[pos];
         if (pos == first)
-          Xk[link] = Xk[parent_of(link)] * LocalPose(link, qk);
+          Xk[link] = Xk[parent_of(link)] * JointPose(link, moved);
         else if (ik_point_[link])
           Xk[link].p = Xk[parent_of(link)] * X_PC[link].p;
         else

@@ -36,6 +36,8 @@ class JacoKinematics {
  private:
   // X_PC of link i (its joint's frame times the joint's motion at q), as LinkPoses composes it.
   physics::Pose LocalPose(int link, const Eigen::VectorXd& q) const;
+  // The same for a link on a moving joint, at joint position `angle`.
+  physics::Pose JointPose(int link, double angle) const;
 
   const physics::RobotModel* model_;
   int hand_link_ = -1;
