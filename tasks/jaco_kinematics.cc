@@ -28,9 +28,7 @@ JacoKinematics::JacoKinematics(const physics::RobotModel& model) : model_(&model
   std::vector<int> ends = hand_point_links_;
   ends.push_back(hand_link_);
   for (int link : ends)
-    for (int l = link; l > 0 && !needed[l];
-         l = model.joints[model.links[l].parent_joint].parent_link)
-      needed[l] = true;
+    for (int l = link; l > 0 && !needed[l]; l = ParentLink(l)) needed[l] = true;
   for (size_t i = 1; i < model.links.size(); ++i)
     if (needed[i]) ik_links_.push_back(static_cast<int>(i));
   ik_point_.assign(model.links.size(), false);
@@ -42,6 +40,10 @@ JacoKinematics::JacoKinematics(const physics::RobotModel& model) : model_(&model
     if (dof >= 0 && dof < kArm && ik_first_moved_[dof] == ik_links_.size())
       ik_first_moved_[dof] = pos;
   }
+}
+
+int JacoKinematics::ParentLink(int link) const {
+  return model_->joints[model_->links[link].parent_joint].parent_link;
 }
 
 Pose JacoKinematics::LocalPose(int link, const Eigen::VectorXd& q) const {
@@ -60,7 +62,7 @@ std::vector<Pose> JacoKinematics::LinkPoses(const Eigen::VectorXd& q) const {
   SB_CHECK(q.size() == m.nq(), "LinkPoses: q has " << q.size() << " values, expected " << m.nq());
   std::vector<Pose> X(m.links.size());
   for (size_t i = 1; i < m.links.size(); ++i)  // links are in topological order
-    X[i] = X[m.joints[m.links[i].parent_joint].parent_link] * LocalPose(static_cast<int>(i), q);
+    X[i] = X[ParentLink(static_cast<int>(i))] * LocalPose(static_cast<int>(i), q);
   return X;
 }
 
@@ -108,7 +110,6 @@ double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
   const physics::RobotModel& m = *model_;
   SB_CHECK(q_seed.size() == m.nq(),
            "SolveHandPose: q has " << q_seed.size() << " values, expected " << m.nq());
-  auto parent_of = [&](int link) { return m.joints[m.links[link].parent_joint].parent_link; };
   // X and X_PC at q for the IK's links; Xk the same chain with one arm joint moved
   std::vector<Pose> X(m.links.size()), X_PC(m.links.size()), Xk(m.links.size());
   auto residual_of = [&](const std::vector<Pose>& XX) {
@@ -124,9 +125,9 @@ double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
     for (int link : ik_links_) {
       X_PC[link] = LocalPose(link, qq);
       if (ik_point_[link])
-        X[link].p = X[parent_of(link)] * X_PC[link].p;
+        X[link].p = X[ParentLink(link)] * X_PC[link].p;
       else
-        X[link] = X[parent_of(link)] * X_PC[link];
+        X[link] = X[ParentLink(link)] * X_PC[link];
     }
     return residual_of(X);
   };
@@ -141,11 +142,11 @@ double JacoKinematics::SolveHandPose(const Vec3& p_W, const Quat& R_W,
       for (size_t pos = first; pos < ik_links_.size(); ++pos) {
         const int link = ik_links_[pos];
         if (pos == first)
-          Xk[link] = Xk[parent_of(link)] * JointPose(link, moved);
+          Xk[link] = Xk[ParentLink(link)] * JointPose(link, moved);
         else if (ik_point_[link])
-          Xk[link].p = Xk[parent_of(link)] * X_PC[link].p;
+          Xk[link].p = Xk[ParentLink(link)] * X_PC[link].p;
         else
-          Xk[link] = Xk[parent_of(link)] * X_PC[link];
+          Xk[link] = Xk[ParentLink(link)] * X_PC[link];
       }
       J.col(k) = (r - residual_of(Xk)) / kStep;  // d(achieved)/dq
       for (size_t pos = first; pos < ik_links_.size(); ++pos)

@@ -34,6 +34,7 @@ class JacoKinematics {
   int hand_link() const { return hand_link_; }
 
  private:
+  int ParentLink(int link) const;
   // X_PC of link i (its joint's frame times the joint's motion at q), as LinkPoses composes it.
   physics::Pose LocalPose(int link, const Eigen::VectorXd& q) const;
   // The same for a link on a moving joint, at joint position `angle`.
