@@ -72,7 +72,8 @@ void RunBenchPhysics(const BenchPhysicsArgs& args) {
 }  // namespace
 
 void AddBenchCommand(CLI::App& app) {
-  auto* bench = app.add_subcommand("bench", "Benchmarks: throughput (physics, env, render) and fidelity against MuJoCo");
+  auto* bench = app.add_subcommand(
+      "bench", "Benchmarks: throughput (physics, env, render) and fidelity against MuJoCo");
   bench->require_subcommand(1);
   auto args = std::make_shared<BenchPhysicsArgs>();
   auto* physics =
