@@ -1,7 +1,8 @@
 #pragma once
 // Simulation: one robot (from a RobotModel) and its scene, stepped by Bullet's Featherstone
 // btMultiBody at a fixed substep. The only public face of Bullet in skillbridge; the
-// implementation (simulation.cc) is the only place that includes Bullet headers.
+// implementation (simulation.cc, simulation_build.cc and their simulation_impl.h) is the only
+// place that includes Bullet headers.
 //
 // State vectors follow MuJoCo's layout: qpos (nq x 1) and qvel (nv x 1) hold the moving joints
 // in RobotModel::dof_joints order (for a floating base, a 7-vector pose (x y z qw qx qy qz)
