@@ -1,7 +1,8 @@
 """Methods compared with intervals (scripts/compare): cells from several sweeps or reports pooled
 by task and method, each pool's mean success count with a bootstrap interval, its distance from
 the paper's tp-dense mean, and the paper's ordering tp-dense > tp-sparse > tp-task > no-tp tested
-pair by pair (neighbours among the methods evaluated: tp-dense > no-tp when the two are all).
+pair by pair (neighbours among the methods evaluated: tp-dense > no-tp when the two are all),
+and tp-dense against each flat baseline (trpo, ppo) evaluated, as the paper's tables set them.
 
 The interval resamples at two levels, as a sweep's noise has two sources: the seeds (a cell is
 drawn with replacement from the pool's cells) and each cell's 50 evaluation episodes (its mean is
@@ -19,6 +20,7 @@ from . import paper
 from . import tables as T
 
 ORDER = ["tp-dense", "tp-sparse", "tp-task", "no-tp"]  # the paper's claimed order, best first
+FLAT = ["trpo", "ppo"]  # each compared with tp-dense, as the paper's tables do
 FIELDS = ["arm", "task", "method", "seeds", "episodes", "mean", "std", "low", "high", "interval",
           "paper_mean", "paper_std", "sources"]
 
@@ -200,7 +202,7 @@ def _summaries(paths, tasks, rng, n, level):
 @dataclass
 class Comparison:
     rows: list       # one per (task, method) pool of the sources
-    pairs: list      # the paper's ordering, neighbour by neighbour
+    pairs: list      # the paper's ordering, neighbour by neighbour; then tp-dense > each flat
     against: list    # tp-dense against the paper's tp-dense mean
     changed: list = field(default_factory=list)  # the --change sources' pools
     changes: list = field(default_factory=list)  # each changed pool against the same pool here
@@ -221,7 +223,10 @@ def compare(paths, tasks=None, level=0.95, n=20000, seed=1, change=None):
     result = Comparison(rows, [], [])
     for task in dict.fromkeys(r["task"] for r in rows):
         present = [m for m in ORDER if (task, m) in by]  # neighbours among those evaluated
-        for better, worse in zip(present, present[1:]):
+        steps = list(zip(present, present[1:]))
+        # the paper's tables also put tp-dense above the flat baselines
+        steps += [("tp-dense", flat) for flat in FLAT if ("tp-dense" in present and (task, flat) in by)]
+        for better, worse in steps:
             result.pairs.append({**_difference(by[(task, better)], by[(task, worse)], tail),
                                  "better": better, "worse": worse})
         r = by.get((task, "tp-dense"))
