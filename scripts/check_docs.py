@@ -14,7 +14,7 @@ import sys
 
 LINK = re.compile(r"\]\(([^)\s#]+)(?:#[^)]*)?\)")
 NAMED = re.compile(r"`((?:docs|scripts|robots|tasks|src|tests|render|python)/[^`\s]*)`")
-PLACEHOLDER = re.compile(r"[*<>{}$]|\.\.\.|/X\b|_X\b|\bFILE\b|\bDIR\b|\bNAME\b|<")
+PLACEHOLDER = re.compile(r"[*<>{}$]|\.\.\.|/X\b|_X\b|\bFILE\b|\bDIR\b|\bNAME\b")
 
 
 def documents(root):
@@ -44,10 +44,9 @@ def broken_references(root, path):
         if fence:
             continue  # commands in code blocks name files that they make
         for m in NAMED.finditer(line):
-            target = m.group(1).split(" ")[0].rstrip(".,;:")
-            if PLACEHOLDER.search(target) or re.search(r"\([^)]*$", target):
+            target = m.group(1).rstrip(".,;:").split(":")[0]  # file:line names the file
+            if PLACEHOLDER.search(target):
                 continue
-            target = target.split(":")[0]  # file:line
             if not os.path.exists(os.path.join(root, target)):
                 out.append((number, "path", target))
     return out

@@ -224,8 +224,8 @@ def compare(paths, tasks=None, level=0.95, n=20000, seed=1, change=None):
     for task in dict.fromkeys(r["task"] for r in rows):
         present = [m for m in ORDER if (task, m) in by]  # neighbours among those evaluated
         steps = list(zip(present, present[1:]))
-        # the paper's tables also put tp-dense above the flat baselines
-        steps += [("tp-dense", flat) for flat in FLAT if ("tp-dense" in present and (task, flat) in by)]
+        if "tp-dense" in present:  # the paper's tables also put it above the flat baselines
+            steps += [("tp-dense", flat) for flat in FLAT if (task, flat) in by]
         for better, worse in steps:
             result.pairs.append({**_difference(by[(task, better)], by[(task, worse)], tail),
                                  "better": better, "worse": worse})

@@ -149,12 +149,14 @@ struct Simulation::Impl {
   // the state; then recomputes contacts for the new state, as mj_forward would.
   void ResetContactCaches();
   void GatherContacts();
+
+  // --- AddRobot's steps, in the order AddRobot calls them (the order fixes Bullet's object,
+  // constraint and shape order, so it is part of the simulation's numbers) ---
+
   // Numbers the robot's links for Bullet. why: a massless, collision-free leaf on a fixed joint
   // (a named frame such as the walker's foot_frame) only adds cost to every O(links) pass of
   // Featherstone; its pose follows from its parent's, so it is folded and gets no Bullet link.
   // Returns the number of Bullet links.
-  // AddRobot's steps, in the order AddRobot calls them (the order fixes Bullet's object,
-  // constraint and shape order, so it is part of the simulation's numbers).
   int NumberLinks();
   // The btMultiBody with one Bullet link per unfolded link, added to the world.
   void BuildMultibody(int num_bt_links, const Pose& X_WBase);

@@ -167,13 +167,11 @@ def test_a_change_is_read_against_the_same_pool_of_the_sources(tmp_path):
 
 def test_tp_dense_is_compared_with_each_flat_baseline(tmp_path):
     """The paper's tables put tp-dense above TRPO and PPO too: a pair for each one evaluated."""
-    path = tmp_path / "cells.csv"
-    rows = ["task,method,seed,state,env_steps,train_wall_s,episodes,mean_successes,std_successes"]
-    for seed, dense, trpo in [(1, 3.0, 4.0), (2, 3.2, 3.8), (3, 3.1, 3.9)]:
-        rows.append(f"walker-patrol,tp-dense,{seed},done,100,1,50,{dense},1.0")
-        rows.append(f"walker-patrol,trpo,{seed},done,100,1,50,{trpo},1.0")
-    path.write_text("\n".join(rows) + "\n")
-    res = K.compare([str(path)], n=2000)
+    path = cells_csv(tmp_path / "cells.csv", [
+        row for seed, dense, trpo in [(1, 3.0, 4.0), (2, 3.2, 3.8), (3, 3.1, 3.9)]
+        for row in [("walker-patrol", "tp-dense", seed, 100, dense, 1.0),
+                    ("walker-patrol", "trpo", seed, 100, trpo, 1.0)]])
+    res = K.compare([path], n=2000)
     pairs = {(p["better"], p["worse"]): p for p in res.pairs}
     assert list(pairs) == [("tp-dense", "trpo")]
     assert pairs[("tp-dense", "trpo")]["difference"] == pytest.approx(3.1 - 3.9)
